@@ -1,0 +1,7 @@
+# `adit`: the command-line front end. Each command is one file that
+# registers itself (see command.h); main.cpp dispatches.
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(SORT cli_sources)
+add_executable(adit ${cli_sources})
+target_link_libraries(adit PRIVATE adit_core adit_warnings)
+install(TARGETS adit RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

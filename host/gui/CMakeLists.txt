@@ -1,0 +1,1 @@
+# adit-gui: the desktop program.

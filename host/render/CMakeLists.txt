@@ -1,0 +1,1 @@
+# Render engine interface, OpenGL backend and mock backend (see gui).

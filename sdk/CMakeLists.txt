@@ -1,0 +1,28 @@
+# The SDK: header-only interfaces and plain data. Depends on nothing of the
+# host, ImGui or OpenGL; installs with an exported CMake package.
+add_library(adit_sdk INTERFACE)
+add_library(Adit::sdk ALIAS adit_sdk)
+target_include_directories(adit_sdk INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(adit_sdk INTERFACE cxx_std_17)
+set_target_properties(adit_sdk PROPERTIES EXPORT_NAME sdk)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/AditPlugin.cmake)
+
+install(TARGETS adit_sdk EXPORT AditTargets)
+install(DIRECTORY include/adit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT AditTargets NAMESPACE Adit:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Adit)
+
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/AditConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/AditConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Adit
+  PATH_VARS ADIT_INSTALL_PLUGIN_DIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/AditConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/AditConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/AditConfigVersion.cmake
+  cmake/AditPlugin.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Adit)

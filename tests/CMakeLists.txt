@@ -1,0 +1,24 @@
+# Tests mirror the source tree: tests/host/core, tests/plugins/<name>, ...
+# Every folder (at any depth) with a CMakeLists.txt adds its own tests.
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+# adit_add_test(<name> SOURCES <files...> [LIBRARIES <targets...>])
+function(adit_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain adit_warnings ${ARG_LIBRARIES})
+  target_compile_definitions(${name} PRIVATE
+    ADIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ADIT_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    ADIT_BUILD_PLUGIN_DIR="${ADIT_BUILD_PLUGIN_DIR}")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+endfunction()
+
+file(GLOB_RECURSE test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+list(SORT test_lists)
+foreach(list_file ${test_lists})
+  get_filename_component(dir ${list_file} DIRECTORY)
+  add_subdirectory(${dir})
+endforeach()
