@@ -1,7 +1,11 @@
 # The host: core (document, undo, plugin registry, model files, conformance),
-# the command-line front end `adit`, the render engine and the desktop
-# program `adit-gui`. Each folder adds its own targets.
+# optional host libraries (meshcheck, render), the command-line front end
+# `adit` and the desktop program `adit-gui`.
 add_subdirectory(core)
+foreach(lib meshcheck render)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
+    add_subdirectory(${lib})
+  endif()
+endforeach()
 add_subdirectory(cli)
-add_subdirectory(render)
 add_subdirectory(gui)

@@ -3,5 +3,7 @@
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(SORT cli_sources)
 add_executable(adit ${cli_sources})
-target_link_libraries(adit PRIVATE adit_core adit_warnings)
+target_link_libraries(adit PRIVATE adit_core adit_warnings
+  $<$<TARGET_EXISTS:adit_meshcheck>:adit_meshcheck>
+  $<$<TARGET_EXISTS:adit_render>:adit_render>)
 install(TARGETS adit RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,169 @@
+// `adit import FILE [--json] [--plugin ID] [--param name=value]...`: reads a
+// file with an importer plugin and says what it read, by layer.
+#include "arguments.h"
+#include "command.h"
+#include "terminal_progress.h"
+
+#include "core/conformance/imported_data_checks.h"
+#include "core/plugins/parameter_parsing.h"
+#include "core/plugins/plugin_boundary.h"
+#include "core/plugins/plugin_registry.h"
+
+#include <adit/importer.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+namespace adit::cli {
+namespace {
+
+struct LayerCounts {
+  std::size_t polylines = 0, polyline_vertices = 0, surfaces = 0, surface_vertices = 0, triangles = 0;
+};
+
+std::map<std::string, LayerCounts> count_by_layer(const ImportedData& data) {
+  std::map<std::string, LayerCounts> layers;
+  for (const Polyline& p : data.polylines) {
+    LayerCounts& c = layers[p.layer];
+    ++c.polylines;
+    c.polyline_vertices += p.points.size();
+  }
+  for (const TriangleSurface& s : data.surfaces) {
+    LayerCounts& c = layers[s.layer];
+    ++c.surfaces;
+    c.surface_vertices += s.vertices.size();
+    c.triangles += s.triangles.size();
+  }
+  return layers;
+}
+
+std::vector<std::string> attribute_names(const PointSet& set) {
+  std::vector<std::string> names;
+  for (const Field& f : set.attributes.fields) names.push_back(f.name);
+  return names;
+}
+
+nlohmann::json to_json(const std::string& file, const core::ComponentEntry& importer, const ImportedData& data) {
+  nlohmann::json layers = nlohmann::json::array();
+  LayerCounts total;
+  for (const auto& [name, c] : count_by_layer(data)) {
+    layers.push_back({{"layer", name},
+                      {"polylines", c.polylines},
+                      {"polyline_vertices", c.polyline_vertices},
+                      {"surfaces", c.surfaces},
+                      {"surface_vertices", c.surface_vertices},
+                      {"triangles", c.triangles}});
+    total.polylines += c.polylines;
+    total.polyline_vertices += c.polyline_vertices;
+    total.surfaces += c.surfaces;
+    total.surface_vertices += c.surface_vertices;
+    total.triangles += c.triangles;
+  }
+  nlohmann::json point_sets = nlohmann::json::array();
+  std::size_t points = 0;
+  for (const PointSet& set : data.point_sets) {
+    point_sets.push_back({{"name", set.name}, {"points", set.positions.size()}, {"attributes", attribute_names(set)}});
+    points += set.positions.size();
+  }
+  return {{"file", file},
+          {"importer", importer.id},
+          {"plugin", importer.plugin_id},
+          {"length_unit", data.length_unit},
+          {"layers", layers},
+          {"point_sets", point_sets},
+          {"totals",
+           {{"polylines", total.polylines},
+            {"polyline_vertices", total.polyline_vertices},
+            {"surfaces", total.surfaces},
+            {"surface_vertices", total.surface_vertices},
+            {"triangles", total.triangles},
+            {"point_sets", data.point_sets.size()},
+            {"points", points}}},
+          {"warnings", data.warnings}};
+}
+
+void print_text(const std::string& file, const core::ComponentEntry& importer, const ImportedData& data) {
+  std::cout << file << " (read by " << importer.id << ", lengths in " << data.length_unit << ")\n";
+  const auto layers = count_by_layer(data);
+  if (layers.empty() && data.point_sets.empty()) std::cout << "  nothing read\n";
+  for (const auto& [name, c] : layers) {
+    std::cout << "  layer \"" << name << "\": ";
+    bool first = true;
+    if (c.polylines) {
+      std::cout << c.polylines << " polyline" << (c.polylines == 1 ? "" : "s") << " (" << c.polyline_vertices << " vertices)";
+      first = false;
+    }
+    if (c.surfaces) {
+      std::cout << (first ? "" : ", ") << c.surfaces << " surface" << (c.surfaces == 1 ? "" : "s") << " ("
+                << c.surface_vertices << " vertices, " << c.triangles << " triangles)";
+    }
+    std::cout << "\n";
+  }
+  for (const PointSet& set : data.point_sets) {
+    std::cout << "  point set \"" << set.name << "\": " << set.positions.size() << " points";
+    const auto names = attribute_names(set);
+    for (std::size_t i = 0; i < names.size(); ++i) std::cout << (i ? ", " : "; attributes ") << names[i];
+    std::cout << "\n";
+  }
+  if (!data.warnings.empty()) {
+    std::cout << "warnings:\n";
+    for (const std::string& w : data.warnings) std::cout << "  " << w << "\n";
+  }
+}
+
+int run_import(const std::vector<std::string>& args) {
+  Arguments arguments(args, {"--json"}, {"--plugin"}, {"--param"});
+  const std::string& file = arguments.required_positional(0, "FILE");
+  if (arguments.positional().size() > 1) throw UsageError("unexpected argument '" + arguments.positional()[1] + "'");
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(file, error)) {
+    std::cerr << "adit import: cannot read " << file << "\n";
+    return kExitUsage;
+  }
+  core::PluginRegistry registry(core::PluginRegistry::standard_folders());
+  registry.rescan();
+  const std::optional<std::string> chosen = arguments.option("--plugin");
+  const core::ComponentEntry& entry = chosen ? [&]() -> const core::ComponentEntry& {
+    const core::ComponentEntry* found = registry.find(*chosen);
+    if (!found || found->kind != Kind::Importer) registry.create<Importer>(*chosen);  // throws, listing importers
+    return *found;
+  }() : registry.importer_for_file(file);
+  const ParamValues params = core::values_from_assignments(entry.parameters, arguments.repeated("--param"));
+
+  std::shared_ptr<Importer> importer = registry.create<Importer>(entry.id);
+  ImportedData data;
+  {
+    TerminalProgress progress;
+    data = core::call_plugin(entry.id, [&] { return importer->read(file, params, progress); });
+    progress.finish();
+  }
+  if (arguments.flag("--json"))
+    std::cout << to_json(file, entry, data).dump(2) << "\n";
+  else
+    print_text(file, entry, data);
+  const std::string problem = core::conformance::find_problem(data);
+  if (!problem.empty()) {
+    std::cerr << "adit import: " << file << ": the importer returned invalid data: " << problem << "\n";
+    return kExitInvalidInput;
+  }
+  return kExitOk;
+}
+
+CommandRegistration registration(
+    {"import", "read a file with an importer plugin and list what it holds",
+     "usage: adit import FILE [--json] [--plugin ID] [--param name=value]...\n\n"
+     "Reads FILE with the importer for its extension (or the one named by --plugin;\n"
+     "`adit plugins` lists them) and prints what it read: polylines, vertices,\n"
+     "surfaces and triangles by layer, point sets, and the importer's warnings.\n\n"
+     "  --json               machine-readable output\n"
+     "  --plugin ID          the importer to use\n"
+     "  --param name=value   an importer parameter (repeatable)\n\n"
+     "Exit code 0 on success, 1 when the importer returned invalid data, 2 on bad\n"
+     "usage or a file that cannot be read.\n",
+     run_import});
+
+}  // namespace
+}  // namespace adit::cli

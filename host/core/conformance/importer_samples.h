@@ -1,0 +1,20 @@
+// Small valid files in common formats, so the importer battery can check
+// reading (and truncation of a valid file) without a sample from the user.
+// Each is a unit tetrahedron (surfaces) or a closed square (drawings).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace adit::core::conformance {
+
+struct SampleFile {
+  std::string label;     // "ASCII STL tetrahedron"
+  std::string contents;  // the file's bytes
+};
+
+// The built-in samples for a lower-case extension with the dot (".obj",
+// ".stl", ".off", ".dxf"); none for other extensions.
+std::vector<SampleFile> builtin_samples(const std::string& extension);
+
+}  // namespace adit::core::conformance

@@ -1,0 +1,147 @@
+#include "core/document/document_model.h"
+
+#include "core/model/grid_lattice.h"
+
+#include <adit/error.h>
+
+#include <map>
+
+namespace adit::core {
+
+void load_into_document(const Model& model, Document& document, const ModelFileLoaders& loaders) {
+  document.clear();
+  DocumentSettings settings;
+  settings.units = model.units;
+  settings.axes = model.axes;
+  settings.material = model.material;
+  settings.materials = model.materials;
+  settings.field_stress = model.field_stress;
+  settings.analysis = model.analysis;
+  settings.plugins = model.plugins;
+  document.set_settings(std::move(settings));
+
+  std::map<std::string, EntityId> sets;
+  for (const PolylineSetSpec& set : model.polyline_sets)
+    sets[set.name] = document.add(set.name, PolylineSetData{set.polylines});
+
+  for (std::size_t i = 0; i < model.excavations.size(); ++i) {
+    const ExcavationSpec& spec = model.excavations[i];
+    ExcavationData excavation;
+    excavation.surface_file = spec.surface;
+    excavation.importer = spec.importer;
+    if (!spec.surface.empty() && loaders.surface) excavation.mesh = loaders.surface(spec);
+    const EntityId excavation_id = document.add(spec.name, excavation);
+    for (std::size_t j = 0; j < spec.recipe.size(); ++j) {
+      const RecipePart& part = spec.recipe[j];
+      SurfacePartData data;
+      data.excavation = excavation_id;
+      data.plugin = part.plugin;
+      data.parameters = part.parameters;
+      for (std::size_t k = 0; k < part.inputs.size(); ++k) {
+        const PartInput& input = part.inputs[k];
+        PartInputRef ref;
+        if (input.polyline) {
+          ref.polyline = input.polyline;
+        } else {
+          auto it = sets.find(input.polyline_set);
+          if (it == sets.end())
+            throw Error("excavations[" + std::to_string(i) + "].recipe[" + std::to_string(j) +
+                        "].inputs[" + std::to_string(k) + "]: no polyline set named '" +
+                        input.polyline_set + "'");
+          ref.polyline_set = it->second;
+        }
+        data.inputs.push_back(std::move(ref));
+      }
+      excavation.parts.push_back(document.add(part.name, std::move(data)));
+    }
+    if (!excavation.parts.empty()) document.set_data(excavation_id, excavation);
+  }
+
+  for (const GridSpec& spec : model.grids) document.add(spec.name, GridData{spec, make_grid(spec)});
+
+  for (const DatasetSpec& spec : model.datasets) {
+    DatasetData data;
+    if (loaders.dataset) data = loaders.dataset(spec);
+    data.source_file = spec.file;
+    data.importer = spec.importer;
+    data.parameters = spec.parameters;
+    document.add(spec.name, std::move(data));
+  }
+
+  for (const VisualSpec& spec : model.visuals)
+    document.add(spec.name, VisualLayerData{spec.plugin, spec.parameters, spec.visible});
+}
+
+namespace {
+
+std::string set_name(const Document& document, EntityId id, const std::string& part_name) {
+  const Entity* set = document.find(id);
+  if (!set || set->kind() != EntityKind::PolylineSet)
+    throw Error("surface part '" + part_name + "': its input polyline set " + std::to_string(id) +
+                " no longer exists");
+  for (EntityId other : document.ids(EntityKind::PolylineSet))
+    if (other != id && document.at(other).name == set->name)
+      throw Error("two polyline sets are named '" + set->name +
+                  "'; rename one so the recipes can name their inputs");
+  return set->name;
+}
+
+RecipePart recipe_part(const Document& document, const Entity& entity) {
+  const auto& data = std::get<SurfacePartData>(entity.data);
+  RecipePart part;
+  part.name = entity.name;
+  part.plugin = data.plugin;
+  part.parameters = data.parameters;
+  for (const PartInputRef& ref : data.inputs) {
+    PartInput input;
+    if (ref.polyline)
+      input.polyline = ref.polyline;
+    else
+      input.polyline_set = set_name(document, ref.polyline_set, entity.name);
+    part.inputs.push_back(std::move(input));
+  }
+  return part;
+}
+
+}  // namespace
+
+Model model_from_document(const Document& document) {
+  Model model;
+  const DocumentSettings& settings = document.settings();
+  model.units = settings.units;
+  model.axes = settings.axes;
+  model.material = settings.material;
+  model.materials = settings.materials;
+  model.field_stress = settings.field_stress;
+  model.analysis = settings.analysis;
+  model.plugins = settings.plugins;
+
+  for (EntityId id : document.ids()) {
+    const Entity& entity = document.at(id);
+    if (auto* set = std::get_if<PolylineSetData>(&entity.data)) {
+      model.polyline_sets.push_back({entity.name, set->polylines});
+    } else if (auto* excavation = std::get_if<ExcavationData>(&entity.data)) {
+      ExcavationSpec spec;
+      spec.name = entity.name;
+      spec.surface = excavation->surface_file;
+      spec.importer = excavation->importer;
+      for (EntityId part : excavation->parts)
+        if (const Entity* p = document.find(part); p && p->kind() == EntityKind::SurfacePart)
+          spec.recipe.push_back(recipe_part(document, *p));
+      model.excavations.push_back(std::move(spec));
+    } else if (auto* grid = std::get_if<GridData>(&entity.data)) {
+      GridSpec spec = grid->spec;
+      spec.name = entity.name;
+      model.grids.push_back(spec);
+    } else if (auto* dataset = std::get_if<DatasetData>(&entity.data)) {
+      if (!dataset->source_file.empty())
+        model.datasets.push_back(
+            {entity.name, dataset->source_file, dataset->importer, dataset->parameters});
+    } else if (auto* layer = std::get_if<VisualLayerData>(&entity.data)) {
+      model.visuals.push_back({entity.name, layer->plugin, layer->parameters, layer->visible});
+    }
+  }
+  return model;
+}
+
+}  // namespace adit::core

@@ -1,0 +1,52 @@
+// What each coordinate axis of a file or model means in the world: x, y and z
+// are each one of east / north / up / west / south / down. Importers map file
+// coordinates into the model's frame with these, exporters map back.
+#pragma once
+
+#include <adit/geometry.h>
+
+#include <array>
+#include <optional>
+#include <string>
+
+namespace adit::core {
+
+enum class WorldDirection { East, North, Up, West, South, Down };
+
+// "east", "north", ... (lower case, as in model files).
+const char* direction_name(WorldDirection direction);
+std::optional<WorldDirection> parse_direction(const std::string& name);  // case-insensitive
+
+struct Axes {
+  std::array<WorldDirection, 3> xyz{WorldDirection::East, WorldDirection::North,
+                                    WorldDirection::Up};
+};
+bool operator==(const Axes& a, const Axes& b);
+inline bool operator!=(const Axes& a, const Axes& b) { return !(a == b); }
+
+// Each world line (east-west, north-south, up-down) used by exactly one axis.
+bool is_valid(const Axes& axes);
+// True when the frame is right-handed (x cross y = z). Mapping between frames
+// of different handedness mirrors geometry: triangle windings must be flipped.
+bool is_right_handed(const Axes& axes);
+
+// Coordinates in the frame `axes` <-> east, north, up. Axes must be valid.
+Vec3 to_enu(const Axes& axes, Vec3 p);
+Vec3 from_enu(const Axes& axes, Vec3 enu);
+
+// File coordinates (frame file_axes) -> model coordinates (frame model_axes),
+// and back. Both frames must be valid.
+Vec3 file_to_model(const Axes& file_axes, const Axes& model_axes, Vec3 p);
+Vec3 model_to_file(const Axes& file_axes, const Axes& model_axes, Vec3 p);
+// True when file_to_model mirrors (flip triangle winding on import/export).
+bool mapping_mirrors(const Axes& file_axes, const Axes& model_axes);
+
+// Which model axis (0, 1, 2) points up or down, and +1 when it points up,
+// -1 when down; nullopt when no axis is vertical (cannot happen for valid axes).
+struct VerticalAxis {
+  int index = 2;
+  int sign = 1;
+};
+VerticalAxis vertical_axis(const Axes& axes);
+
+}  // namespace adit::core

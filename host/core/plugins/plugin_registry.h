@@ -1,0 +1,105 @@
+// The plugin registry: finds plugin libraries in the standard folders, reads
+// each one's handshake record from the file without running any of its code,
+// loads the compatible ones with Boost.DLL and lists every library as loaded
+// or refused, with the reason.
+//
+//   PluginRegistry registry(PluginRegistry::standard_folders());
+//   registry.rescan();
+//   auto importer = registry.create<adit::Importer>("surface-io.obj");
+//
+// Objects from create() hold their library loaded until the last of them is
+// destroyed, so a library is never unloaded while its code is in use.
+#pragma once
+
+#include "core/plugins/plugin_entries.h"
+
+#include <adit/component.h>
+#include <adit/error.h>
+#include <adit/plugin.h>
+
+#include <memory>
+#include <type_traits>
+#include <string>
+#include <vector>
+
+namespace adit::core {
+
+class LoadedLibrary;
+
+class PluginRegistry {
+ public:
+  // Folders are scanned in the order given; nothing is scanned until rescan().
+  explicit PluginRegistry(std::vector<std::string> folders = {});
+  ~PluginRegistry();
+  PluginRegistry(const PluginRegistry&) = delete;
+  PluginRegistry& operator=(const PluginRegistry&) = delete;
+
+  // In search order: the build's plugin folder (exe_dir/../plugins), the
+  // installed one (exe_dir/../lib/adit/plugins), the per-user one
+  // ($XDG_DATA_HOME or ~/.local/share)/adit/plugins, then each folder of
+  // ADIT_PLUGIN_PATH (colon-separated). exe_dir is the running program's.
+  static std::vector<std::string> standard_folders();
+
+  // Appended after the folders already known; takes effect at rescan().
+  void add_folder(const std::string& folder);
+  const std::vector<std::string>& folders() const { return folders_; }
+
+  // Scans every folder for *.so files. Libraries already loaded stay loaded
+  // (their objects may be alive); refused ones are examined again, and new
+  // files are examined and loaded. Missing folders are skipped silently.
+  void rescan();
+  // Examines and loads exactly one file (what `adit conformance` does).
+  // Returns its entry; entry.loaded tells whether it was accepted.
+  const LibraryEntry& load_file(const std::string& path);
+
+  // Every library seen, in scan order.
+  const std::vector<LibraryEntry>& libraries() const { return libraries_; }
+  // Every component of loaded libraries, in scan order.
+  const std::vector<ComponentEntry>& components() const { return components_; }
+  std::vector<ComponentEntry> components(Kind kind) const;
+  // nullptr when no loaded component has that id.
+  const ComponentEntry* find(const std::string& component_id) const;
+
+  // The first importer (in scan order) that lists the file's extension
+  // (case-insensitive). Throws adit::Error naming the extension and the
+  // importers available.
+  const ComponentEntry& importer_for_file(const std::string& path) const;
+
+  // A new object of the component. Throws adit::Error when there is no
+  // component of that id and kind ("no importer 'x'; available: a, b") or
+  // when the plugin's constructor throws (the message names the plugin).
+  template <class T>
+  std::shared_ptr<T> create(const std::string& component_id) const {
+    std::shared_ptr<T> object =
+        std::dynamic_pointer_cast<T>(create_component(component_id, kind_of<T>()));
+    if (!object) throw Error("'" + component_id + "' does not implement the " + kind_name(kind_of<T>()) + " interface");
+    return object;
+  }
+  std::shared_ptr<Component> create_component(const std::string& component_id, Kind kind) const;
+
+ private:
+  template <class T>
+  static constexpr Kind kind_of() {
+    if constexpr (std::is_base_of_v<Importer, T>) return Kind::Importer;
+    else if constexpr (std::is_base_of_v<Mesher, T>) return Kind::Mesher;
+    else if constexpr (std::is_base_of_v<Solver, T>) return Kind::Solver;
+    else if constexpr (std::is_base_of_v<Interpolator, T>) return Kind::Interpolator;
+    else if constexpr (std::is_base_of_v<Visualizer, T>) return Kind::Visualizer;
+    else {
+      static_assert(std::is_base_of_v<FailureCriterion, T>, "not an Adit interface");
+      return Kind::FailureCriterion;
+    }
+  }
+  struct Factory;
+
+  void examine(const std::string& path);
+  void forget_refused();
+
+  std::vector<std::string> folders_;
+  std::vector<LibraryEntry> libraries_;
+  std::vector<ComponentEntry> components_;
+  std::vector<std::shared_ptr<LoadedLibrary>> loaded_;
+  std::vector<Factory> factories_;  // parallel to components_
+};
+
+}  // namespace adit::core

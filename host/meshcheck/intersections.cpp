@@ -1,0 +1,118 @@
+// Triangle-triangle intersections within and between surfaces. Candidate
+// pairs come from CGAL's box intersection (overlapping bounding boxes, never
+// all pairs); each candidate is decided with exact predicates. Triangles of
+// one surface that share nodes are neighbours, not intersections, unless
+// they fold onto each other (shared edge) or an opposite edge pierces the
+// other triangle (shared node) -- the rule of CGAL's self_intersections().
+#include "mesh_check_parts.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/intersections.h>
+
+#include <algorithm>
+
+namespace adit::core::meshcheck {
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+
+struct Entry {
+  MeshTriangleRef ref;
+  std::array<std::uint32_t, 3> nodes;
+  std::array<Point, 3> corners;
+};
+
+bool shared_edge_folds(const Entry& a, const Entry& b) {
+  // shared nodes p, q; the others r (in a) and s (in b)
+  int ia = -1, ib = -1;  // index of the unshared corner
+  for (int i = 0; i < 3; ++i) {
+    if (std::find(b.nodes.begin(), b.nodes.end(), a.nodes[i]) == b.nodes.end()) ia = i;
+    if (std::find(a.nodes.begin(), a.nodes.end(), b.nodes[i]) == a.nodes.end()) ib = i;
+  }
+  const Point& p = a.corners[(ia + 1) % 3];
+  const Point& q = a.corners[(ia + 2) % 3];
+  const Point& r = a.corners[ia];
+  const Point& s = b.corners[ib];
+  return CGAL::orientation(p, q, r, s) == CGAL::COPLANAR &&
+         CGAL::coplanar_orientation(p, q, r, s) == CGAL::POSITIVE;
+}
+
+bool shared_node_pierces(const Entry& a, const Entry& b) {
+  int ia = 0, ib = 0;  // index of the shared corner in each
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (a.nodes[i] == b.nodes[j]) ia = i, ib = j;
+  Kernel::Segment_3 opposite_a(a.corners[(ia + 1) % 3], a.corners[(ia + 2) % 3]);
+  Kernel::Segment_3 opposite_b(b.corners[(ib + 1) % 3], b.corners[(ib + 2) % 3]);
+  Kernel::Triangle_3 ta(a.corners[0], a.corners[1], a.corners[2]);
+  Kernel::Triangle_3 tb(b.corners[0], b.corners[1], b.corners[2]);
+  return CGAL::do_intersect(opposite_a, tb) || CGAL::do_intersect(opposite_b, ta);
+}
+
+bool intersect(const Entry& a, const Entry& b) {
+  if (a.ref.surface == b.ref.surface) {
+    int shared = 0;
+    for (std::uint32_t n : a.nodes) shared += std::count(b.nodes.begin(), b.nodes.end(), n);
+    if (shared >= 3) return true;  // the same triangle twice
+    if (shared == 2) return shared_edge_folds(a, b);
+    if (shared == 1) return shared_node_pierces(a, b);
+  }
+  return CGAL::do_intersect(Kernel::Triangle_3(a.corners[0], a.corners[1], a.corners[2]),
+                            Kernel::Triangle_3(b.corners[0], b.corners[1], b.corners[2]));
+}
+
+bool before(const MeshTriangleRef& x, const MeshTriangleRef& y) {
+  return x.surface != y.surface ? x.surface < y.surface : x.triangle < y.triangle;
+}
+
+}  // namespace
+
+void check_intersections(const std::vector<TriangleSurface>& surfaces, const Usable& usable,
+                         const MeshCheckOptions& options, MeshCheckReport& report) {
+  std::vector<Entry> entries;
+  for (std::uint32_t si = 0; si < surfaces.size(); ++si) {
+    const TriangleSurface& s = surfaces[si];
+    for (std::uint32_t ti = 0; ti < s.triangles.size(); ++ti) {
+      if (!usable[si][ti]) continue;
+      Entry e{{si, ti}, s.triangles[ti], {}};
+      for (int k = 0; k < 3; ++k) {
+        const Vec3& v = s.vertices[e.nodes[k]];
+        e.corners[k] = Point(v.x, v.y, v.z);
+      }
+      // the quality check's threshold is relative; exact collinearity is
+      // a precondition of CGAL's triangle tests
+      if (CGAL::collinear(e.corners[0], e.corners[1], e.corners[2])) continue;
+      entries.push_back(e);
+    }
+  }
+  std::vector<Box> boxes;
+  boxes.reserve(entries.size());
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const auto& c = entries[i].corners;
+    boxes.emplace_back(c[0].bbox() + c[1].bbox() + c[2].bbox(), i);
+  }
+  std::vector<IntersectingPair> found;
+  CGAL::box_self_intersection_d<CGAL::Sequential_tag>(
+      boxes.begin(), boxes.end(), [&](const Box& x, const Box& y) {
+        const Entry& a = entries[x.info()];
+        const Entry& b = entries[y.info()];
+        if (!intersect(a, b)) return;
+        found.push_back(before(a.ref, b.ref) ? IntersectingPair{a.ref, b.ref}
+                                             : IntersectingPair{b.ref, a.ref});
+      });
+  // Box intersection reports in an order of its own: sort for determinism.
+  std::sort(found.begin(), found.end(), [](const IntersectingPair& x, const IntersectingPair& y) {
+    if (before(x.first, y.first) || before(y.first, x.first)) return before(x.first, y.first);
+    return before(x.second, y.second);
+  });
+  report.intersecting_pair_count = found.size();
+  if (found.size() > options.list_limit) found.resize(options.list_limit);
+  report.intersecting_pairs = std::move(found);
+  report.intersections_checked = true;
+}
+
+}  // namespace adit::core::meshcheck

@@ -1,0 +1,569 @@
+// [SECTION] GPU meshes and upload
+// [SECTION] Framebuffer
+// [SECTION] Frame: background, meshes, axis triad, overlay
+#include "render/gl_engine.h"
+
+#include "render/draw_order.h"
+#include "render/font.h"
+#include "render/gl_shaders.h"
+#include "render/mesh_checks.h"
+#include "render/overlay.h"
+#include "render/shapes.h"
+
+#include <adit/error.h>
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/glcorearb.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <optional>
+
+namespace adit::render {
+
+// [SECTION] GPU meshes and upload
+
+namespace {
+
+enum class MeshKind { Triangles, Lines, Glyphs };
+
+struct GpuMesh {
+  MeshKind kind = MeshKind::Triangles;
+  GLuint vao = 0;
+  std::vector<GLuint> buffers;
+  GLsizei index_count = 0, instance_count = 0;
+  bool has_normals = false, has_scalars = false;
+  Bounds bounds;
+};
+
+GLuint make_buffer(GLenum target, const void* data, std::size_t bytes) {
+  GLuint buffer = 0;
+  glGenBuffers(1, &buffer);
+  glBindBuffer(target, buffer);
+  glBufferData(target, static_cast<GLsizeiptr>(bytes), data, GL_STATIC_DRAW);
+  return buffer;
+}
+
+void float_attribute(GLuint location, int components, GLsizei stride = 0, std::size_t offset = 0) {
+  glEnableVertexAttribArray(location);
+  glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(offset));
+}
+
+std::vector<float> to_floats(const std::vector<Vec3>& v) {
+  std::vector<float> out;
+  out.reserve(v.size() * 3);
+  for (Vec3 p : v) out.insert(out.end(), {float(p.x), float(p.y), float(p.z)});
+  return out;
+}
+
+// Uploads positions (already in scene coordinates), optional normals and
+// scalars and the index buffer into a new VAO (left bound).
+GpuMesh upload_arrays(MeshKind kind, const std::vector<float>& positions, const RenderMesh& mesh) {
+  GpuMesh gpu;
+  gpu.kind = kind;
+  glGenVertexArrays(1, &gpu.vao);
+  glBindVertexArray(gpu.vao);
+  gpu.buffers.push_back(make_buffer(GL_ARRAY_BUFFER, positions.data(), positions.size() * sizeof(float)));
+  float_attribute(0, 3);
+  if (!mesh.normals.empty()) {
+    const std::vector<float> normals = to_floats(mesh.normals);
+    gpu.buffers.push_back(make_buffer(GL_ARRAY_BUFFER, normals.data(), normals.size() * sizeof(float)));
+    float_attribute(1, 3);
+    gpu.has_normals = true;
+  }
+  if (!mesh.scalars.empty()) {
+    gpu.buffers.push_back(
+        make_buffer(GL_ARRAY_BUFFER, mesh.scalars.data(), mesh.scalars.size() * sizeof(float)));
+    float_attribute(2, 1);
+    gpu.has_scalars = true;
+  }
+  gpu.buffers.push_back(make_buffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.data(),
+                                    mesh.indices.size() * sizeof(std::uint32_t)));
+  gpu.index_count = static_cast<GLsizei>(mesh.indices.size());
+  return gpu;
+}
+
+void destroy(GpuMesh& gpu) {
+  glDeleteVertexArrays(1, &gpu.vao);
+  glDeleteBuffers(static_cast<GLsizei>(gpu.buffers.size()), gpu.buffers.data());
+  gpu = GpuMesh{};
+}
+
+GLuint make_texture_rgba(int width, int height, const void* pixels, GLenum filter) {
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+  return texture;
+}
+
+const char* gl_error_name(GLenum error) {
+  switch (error) {
+    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    default: return "GL error";
+  }
+}
+
+}  // namespace
+
+struct GlEngine::Impl {
+  GLuint mesh_program = 0, background_program = 0, overlay_program = 0;
+  GLuint empty_vao = 0, overlay_vao = 0, overlay_vbo = 0;
+  std::map<ColourMapId, GLuint> colour_maps;
+  Font font{15.0f};
+  GLuint font_texture = 0;
+  GpuMesh arrow;
+
+  std::map<std::uint32_t, GpuMesh> meshes;
+  std::uint32_t next_id = 1;
+
+  int fb_width = 0, fb_height = 0, samples = 4;
+  GLuint ms_fbo = 0, ms_colour = 0, ms_depth = 0, resolve_fbo = 0, resolve_texture = 0;
+
+  bool in_frame = false, have_frame = false;
+  FrameSettings frame;
+  std::vector<std::pair<MeshId, DrawStyle>> queue;
+  std::vector<ColourBar> bars;
+  std::optional<TriadLabels> triad;
+  std::vector<std::string> errors;
+
+  GLint uniform(GLuint program, const char* name) const { return glGetUniformLocation(program, name); }
+  void resize(int width, int height);
+  void release_framebuffer();
+  void draw_background();
+  void draw_mesh(const GpuMesh& mesh, const DrawStyle& style, const glm::mat4& view,
+                 const glm::mat4& view_projection, const glm::mat4& model = glm::mat4(1.0f));
+  void draw_triad(const TriadLabels& labels, Overlay& overlay);
+  void draw_overlay(const Overlay& overlay);
+};
+
+GlEngine::GlEngine() : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.mesh_program = gl::build_program(gl::kMeshVertex, gl::kMeshFragment, "mesh");
+  m.background_program = gl::build_program(gl::kBackgroundVertex, gl::kBackgroundFragment, "background");
+  m.overlay_program = gl::build_program(gl::kOverlayVertex, gl::kOverlayFragment, "overlay");
+  glGenVertexArrays(1, &m.empty_vao);
+
+  for (ColourMapId id : all_colour_maps()) {
+    std::vector<std::uint8_t> texels;
+    for (glm::vec3 c : colour_map(id).sample(256))
+      for (float channel : {c.r, c.g, c.b, 1.0f})
+        texels.push_back(static_cast<std::uint8_t>(std::clamp(channel, 0.0f, 1.0f) * 255.0f + 0.5f));
+    m.colour_maps[id] = make_texture_rgba(256, 1, texels.data(), GL_LINEAR);
+  }
+  m.font_texture = make_texture_rgba(m.font.atlas_width(), m.font.atlas_height(),
+                                     m.font.atlas_pixels().data(), GL_LINEAR);
+
+  glGenVertexArrays(1, &m.overlay_vao);
+  glBindVertexArray(m.overlay_vao);
+  glGenBuffers(1, &m.overlay_vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, m.overlay_vbo);
+  float_attribute(0, 2, sizeof(OverlayVertex), offsetof(OverlayVertex, position));
+  float_attribute(1, 2, sizeof(OverlayVertex), offsetof(OverlayVertex, uv));
+  float_attribute(2, 4, sizeof(OverlayVertex), offsetof(OverlayVertex, colour));
+
+  const RenderMesh arrow = arrow_mesh();
+  m.arrow = upload_arrays(MeshKind::Triangles, to_floats(arrow.positions), arrow);
+  glBindVertexArray(0);
+
+  GLint max_samples = 4;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  m.samples = std::clamp(max_samples, 1, 4);
+}
+
+GlEngine::~GlEngine() {
+  Impl& m = *impl_;
+  for (auto& entry : m.meshes) destroy(entry.second);
+  destroy(m.arrow);
+  m.release_framebuffer();
+  for (auto& entry : m.colour_maps) glDeleteTextures(1, &entry.second);
+  glDeleteTextures(1, &m.font_texture);
+  glDeleteBuffers(1, &m.overlay_vbo);
+  glDeleteVertexArrays(1, &m.overlay_vao);
+  glDeleteVertexArrays(1, &m.empty_vao);
+  glDeleteProgram(m.mesh_program);
+  glDeleteProgram(m.background_program);
+  glDeleteProgram(m.overlay_program);
+}
+
+void GlEngine::fail(const std::string& message) { impl_->errors.push_back("render engine: " + message); }
+
+std::vector<std::string> GlEngine::take_errors() {
+  std::vector<std::string> errors;
+  errors.swap(impl_->errors);
+  return errors;
+}
+
+std::string GlEngine::driver_description() {
+  const GLubyte* renderer = glGetString(GL_RENDERER);
+  const GLubyte* version = glGetString(GL_VERSION);
+  return std::string(renderer ? reinterpret_cast<const char*>(renderer) : "?") + " / " +
+         (version ? reinterpret_cast<const char*>(version) : "?");
+}
+
+MeshId GlEngine::upload_triangles(const RenderMesh& mesh) {
+  if (std::string problem = check_mesh(mesh, 3, "triangle mesh"); !problem.empty()) {
+    fail(problem);
+    return {};
+  }
+  std::vector<float> positions;
+  positions.reserve(mesh.positions.size() * 3);
+  for (Vec3 p : mesh.positions) {
+    const glm::vec3 s = to_scene(p);
+    positions.insert(positions.end(), {s.x, s.y, s.z});
+  }
+  GpuMesh gpu = upload_arrays(MeshKind::Triangles, positions, mesh);
+  gpu.bounds = mesh_bounds(mesh, [this](Vec3 p) { return to_scene(p); });
+  glBindVertexArray(0);
+  const MeshId id{impl_->next_id++};
+  impl_->meshes[id.value] = std::move(gpu);
+  return id;
+}
+
+MeshId GlEngine::upload_lines(const RenderMesh& mesh) {
+  if (std::string problem = check_mesh(mesh, 2, "line set"); !problem.empty()) {
+    fail(problem);
+    return {};
+  }
+  RenderMesh without_normals = mesh;
+  without_normals.normals.clear();
+  std::vector<float> positions;
+  for (Vec3 p : mesh.positions) {
+    const glm::vec3 s = to_scene(p);
+    positions.insert(positions.end(), {s.x, s.y, s.z});
+  }
+  GpuMesh gpu = upload_arrays(MeshKind::Lines, positions, without_normals);
+  gpu.bounds = mesh_bounds(mesh, [this](Vec3 p) { return to_scene(p); });
+  glBindVertexArray(0);
+  const MeshId id{impl_->next_id++};
+  impl_->meshes[id.value] = std::move(gpu);
+  return id;
+}
+
+MeshId GlEngine::upload_glyphs(const GlyphSet& glyphs) {
+  if (std::string problem = check_glyphs(glyphs); !problem.empty()) {
+    fail(problem);
+    return {};
+  }
+  RenderMesh shape = glyphs.shape;
+  shape.scalars.clear();  // glyph colour comes from the instance
+  GpuMesh gpu = upload_arrays(MeshKind::Glyphs, to_floats(shape.positions), shape);
+  // Per instance: origin, three axes, scalar (13 floats).
+  std::vector<float> instances;
+  instances.reserve(glyphs.instances.size() * 13);
+  for (const GlyphInstance& g : glyphs.instances) {
+    const glm::vec3 o = to_scene(g.origin);
+    instances.insert(instances.end(), {o.x, o.y, o.z});
+    for (Vec3 a : g.axes) instances.insert(instances.end(), {float(a.x), float(a.y), float(a.z)});
+    instances.push_back(g.scalar);
+  }
+  gpu.buffers.push_back(make_buffer(GL_ARRAY_BUFFER, instances.data(), instances.size() * sizeof(float)));
+  const GLsizei stride = 13 * sizeof(float);
+  for (GLuint a = 0; a < 5; ++a) {
+    float_attribute(3 + a, a < 4 ? 3 : 1, stride, a * 3 * sizeof(float));
+    glVertexAttribDivisor(3 + a, 1);
+  }
+  glBindVertexArray(0);
+  gpu.instance_count = static_cast<GLsizei>(glyphs.instances.size());
+  gpu.has_scalars = true;
+  gpu.bounds = glyph_bounds(glyphs, [this](Vec3 p) { return to_scene(p); });
+  const MeshId id{impl_->next_id++};
+  impl_->meshes[id.value] = std::move(gpu);
+  return id;
+}
+
+void GlEngine::release(MeshId mesh) {
+  auto it = impl_->meshes.find(mesh.value);
+  if (it == impl_->meshes.end()) return fail("release of unknown mesh " + std::to_string(mesh.value));
+  destroy(it->second);
+  impl_->meshes.erase(it);
+}
+
+Bounds GlEngine::bounds(MeshId mesh) const {
+  auto it = impl_->meshes.find(mesh.value);
+  return it == impl_->meshes.end() ? Bounds{} : it->second.bounds;
+}
+
+// [SECTION] Framebuffer
+
+void GlEngine::Impl::release_framebuffer() {
+  glDeleteFramebuffers(1, &ms_fbo);
+  glDeleteFramebuffers(1, &resolve_fbo);
+  glDeleteRenderbuffers(1, &ms_colour);
+  glDeleteRenderbuffers(1, &ms_depth);
+  glDeleteTextures(1, &resolve_texture);
+  ms_fbo = resolve_fbo = ms_colour = ms_depth = resolve_texture = 0;
+  fb_width = fb_height = 0;
+}
+
+void GlEngine::Impl::resize(int width, int height) {
+  if (width == fb_width && height == fb_height) return;
+  release_framebuffer();
+  fb_width = width;
+  fb_height = height;
+  glGenRenderbuffers(1, &ms_colour);
+  glBindRenderbuffer(GL_RENDERBUFFER, ms_colour);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+  glGenRenderbuffers(1, &ms_depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, ms_depth);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+  glGenFramebuffers(1, &ms_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, ms_colour);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, ms_depth);
+  const GLenum ms_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+
+  resolve_texture = make_texture_rgba(width, height, nullptr, GL_LINEAR);
+  glGenFramebuffers(1, &resolve_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolve_texture, 0);
+  const GLenum resolve_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (ms_status != GL_FRAMEBUFFER_COMPLETE || resolve_status != GL_FRAMEBUFFER_COMPLETE)
+    throw Error("render engine: cannot create a " + std::to_string(width) + "x" +
+                std::to_string(height) + " framebuffer");
+}
+
+unsigned int GlEngine::colour_texture() const { return impl_->resolve_texture; }
+
+// [SECTION] Frame: background, meshes, axis triad, overlay
+
+void GlEngine::begin_frame(const FrameSettings& frame) {
+  Impl& m = *impl_;
+  if (m.in_frame) fail("begin_frame called twice without end_frame");
+  if (frame.width <= 0 || frame.height <= 0 || frame.width > 16384 || frame.height > 16384)
+    throw Error("render engine: picture size " + std::to_string(frame.width) + "x" +
+                std::to_string(frame.height) + " is out of range");
+  m.resize(frame.width, frame.height);
+  m.frame = frame;
+  m.in_frame = true;
+  m.queue.clear();
+  m.bars.clear();
+  m.triad.reset();
+}
+
+void GlEngine::draw(MeshId mesh, const DrawStyle& style) {
+  if (!impl_->in_frame) return fail("draw outside a frame");
+  if (!impl_->meshes.count(mesh.value)) return fail("draw of unknown mesh " + std::to_string(mesh.value));
+  impl_->queue.emplace_back(mesh, style);
+}
+
+void GlEngine::draw_colour_bar(const ColourBar& bar) {
+  if (!impl_->in_frame) return fail("colour bar outside a frame");
+  if (!(bar.mapping.max > bar.mapping.min)) return fail("colour bar range is empty");
+  impl_->bars.push_back(bar);
+}
+
+void GlEngine::draw_axis_triad(const TriadLabels& labels) {
+  if (!impl_->in_frame) return fail("axis triad outside a frame");
+  impl_->triad = labels;
+}
+
+void GlEngine::Impl::draw_background() {
+  glDisable(GL_DEPTH_TEST);
+  glUseProgram(background_program);
+  glUniform3fv(uniform(background_program, "u_top"), 1, glm::value_ptr(frame.background_top));
+  glUniform3fv(uniform(background_program, "u_bottom"), 1, glm::value_ptr(frame.background_bottom));
+  glBindVertexArray(empty_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void GlEngine::Impl::draw_mesh(const GpuMesh& mesh, const DrawStyle& style, const glm::mat4& view,
+                               const glm::mat4& view_projection, const glm::mat4& model) {
+  const GLuint p = mesh_program;
+  glUseProgram(p);
+  glUniformMatrix4fv(uniform(p, "u_view"), 1, GL_FALSE, glm::value_ptr(view));
+  glUniformMatrix4fv(uniform(p, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+  glUniformMatrix4fv(uniform(p, "u_model"), 1, GL_FALSE, glm::value_ptr(model));
+  glUniform1i(uniform(p, "u_instanced"), mesh.kind == MeshKind::Glyphs);
+  glUniform1i(uniform(p, "u_has_normals"), mesh.has_normals);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, colour_maps.at(style.scalars.map));
+  glUniform1i(uniform(p, "u_colour_map"), 0);
+  const bool scalars = style.use_scalars && mesh.has_scalars && style.scalars.max > style.scalars.min;
+  auto set_look = [&](bool use_scalars, glm::vec3 colour, bool lit) {
+    glUniform1i(uniform(p, "u_use_scalars"), use_scalars);
+    glUniform3fv(uniform(p, "u_colour"), 1, glm::value_ptr(colour));
+    glUniform1i(uniform(p, "u_lit"), lit);
+  };
+  set_look(scalars, style.colour, style.lit && mesh.kind != MeshKind::Lines);
+  glUniform1f(uniform(p, "u_min"), style.scalars.min);
+  glUniform1f(uniform(p, "u_max"), style.scalars.max);
+  glUniform1i(uniform(p, "u_bands"), std::max(style.scalars.bands, 0));
+  const float opacity = std::clamp(style.opacity, 0.0f, 1.0f);
+  glUniform1f(uniform(p, "u_opacity"), opacity);
+  glBindVertexArray(mesh.vao);
+  // Attributes a mesh lacks read these constants.
+  if (!mesh.has_normals) glVertexAttrib3f(1, 0.0f, 0.0f, 0.0f);
+  if (!mesh.has_scalars) glVertexAttrib1f(2, 0.0f);
+
+  auto submit = [&](GLenum mode) {
+    if (mesh.kind == MeshKind::Glyphs)
+      glDrawElementsInstanced(mode, mesh.index_count, GL_UNSIGNED_INT, nullptr, mesh.instance_count);
+    else
+      glDrawElements(mode, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+  };
+  if (mesh.kind == MeshKind::Lines) {
+    glLineWidth(style.line_width);
+    submit(GL_LINES);
+    return;
+  }
+  if (opacity < 1.0f) {
+    // Back faces first, then front faces, without writing depth: closed
+    // surfaces then blend in the right order; the meshes themselves are
+    // sorted far to near by the caller.
+    glDepthMask(GL_FALSE);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_FRONT);
+    submit(GL_TRIANGLES);
+    glCullFace(GL_BACK);
+    submit(GL_TRIANGLES);
+    glDisable(GL_CULL_FACE);
+    glDepthMask(GL_TRUE);
+  } else {
+    glEnable(GL_POLYGON_OFFSET_FILL);  // keeps wireframe edges on top
+    glPolygonOffset(1.0f, 1.0f);
+    submit(GL_TRIANGLES);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+  }
+  if (style.wireframe) {
+    set_look(false, style.wire_colour, false);
+    glUniform1f(uniform(p, "u_opacity"), std::min(1.0f, opacity + 0.3f));
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glLineWidth(style.line_width);
+    submit(GL_TRIANGLES);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  }
+}
+
+void GlEngine::Impl::draw_triad(const TriadLabels& labels, Overlay& overlay) {
+  const int size = std::clamp(std::min(frame.width, frame.height) / 5, 70, 140);
+  const int x0 = 8, y0 = 8;  // bottom-left corner, GL window coordinates
+  glViewport(x0, y0, size, size);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x0, y0, size, size);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+
+  const Camera& camera = frame.camera;
+  const glm::mat4 view = glm::lookAt(-3.0f * camera.forward(), glm::vec3(0.0f), camera.up());
+  const glm::mat4 projection = glm::ortho(-1.45f, 1.45f, -1.45f, 1.45f, 0.1f, 10.0f);
+  const AxisFrame& axes = camera.axes();
+  struct Arrow {
+    glm::vec3 direction, colour;
+    const std::string* label;
+  };
+  const Arrow arrows[] = {{axes.east, {0.86f, 0.30f, 0.26f}, &labels.east},
+                          {axes.north, {0.36f, 0.74f, 0.34f}, &labels.north},
+                          {axes.up, {0.30f, 0.50f, 0.92f}, &labels.up}};
+  for (const Arrow& a : arrows) {
+    // Rotate +z onto the direction; any perpendicular pair completes the frame.
+    const glm::vec3 z = glm::normalize(a.direction);
+    const glm::vec3 helper = std::fabs(z.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0);
+    const glm::vec3 x = glm::normalize(glm::cross(helper, z));
+    const glm::vec3 y = glm::cross(z, x);
+    const glm::mat4 model(glm::vec4(x, 0), glm::vec4(y, 0), glm::vec4(z, 0), glm::vec4(0, 0, 0, 1));
+    DrawStyle style;
+    style.use_scalars = false;
+    style.colour = a.colour;
+    draw_mesh(arrow, style, view, projection * view, model);
+
+    const glm::vec4 clip = projection * view * glm::vec4(z * 1.22f, 1.0f);
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    const glm::vec2 pixel(x0 + (ndc.x * 0.5f + 0.5f) * size,
+                          float(frame.height) - (y0 + (ndc.y * 0.5f + 0.5f) * size));
+    overlay.outlined_text(pixel - glm::vec2(0, 0.5f * overlay.font().line_height()), *a.label,
+                          glm::vec4(0.96f, 0.96f, 0.97f, 1.0f), Align::Centre);
+  }
+  glViewport(0, 0, frame.width, frame.height);
+}
+
+void GlEngine::Impl::draw_overlay(const Overlay& overlay) {
+  if (overlay.vertices().empty()) return;
+  glDisable(GL_DEPTH_TEST);
+  glUseProgram(overlay_program);
+  glUniform2f(uniform(overlay_program, "u_screen"), float(frame.width), float(frame.height));
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, font_texture);
+  glUniform1i(uniform(overlay_program, "u_atlas"), 0);
+  glBindVertexArray(overlay_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, overlay_vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(overlay.vertices().size() * sizeof(OverlayVertex)),
+               overlay.vertices().data(), GL_STREAM_DRAW);
+  glDrawArrays(GL_TRIANGLES, 0, GLsizei(overlay.vertices().size()));
+}
+
+void GlEngine::end_frame() {
+  Impl& m = *impl_;
+  if (!m.in_frame) return fail("end_frame without begin_frame");
+  m.in_frame = false;
+
+  glBindFramebuffer(GL_FRAMEBUFFER, m.ms_fbo);
+  glViewport(0, 0, m.frame.width, m.frame.height);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_BLEND);
+  // Colour blends over what is there; alpha stays opaque.
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glEnable(GL_MULTISAMPLE);
+  m.draw_background();
+
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_TRUE);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  const float aspect = float(m.frame.width) / float(m.frame.height);
+  const glm::mat4 view = m.frame.camera.view_matrix();
+  const glm::mat4 view_projection = m.frame.camera.projection_matrix(aspect, m.frame.scene_bounds) * view;
+  std::vector<DrawItem> items;
+  for (const auto& [id, style] : m.queue) items.push_back({m.meshes.at(id.value).bounds, style.opacity});
+  for (std::size_t i : draw_order(items, m.frame.camera))
+    m.draw_mesh(m.meshes.at(m.queue[i].first.value), m.queue[i].second, view, view_projection);
+
+  Overlay overlay(m.font);
+  if (m.triad) m.draw_triad(*m.triad, overlay);
+  for (const ColourBar& bar : m.bars) add_colour_bar(overlay, bar, m.frame.width, m.frame.height);
+  m.draw_overlay(overlay);
+
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.ms_fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.resolve_fbo);
+  glBlitFramebuffer(0, 0, m.frame.width, m.frame.height, 0, 0, m.frame.width, m.frame.height,
+                    GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glBindVertexArray(0);
+  glUseProgram(0);
+  glDisable(GL_DEPTH_TEST);
+  for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError())
+    m.errors.push_back(std::string("render engine: ") + gl_error_name(e) + " while drawing");
+  m.have_frame = true;
+}
+
+Image GlEngine::read_pixels() {
+  Impl& m = *impl_;
+  if (!m.have_frame) throw Error("render engine: read_pixels before any frame");
+  Image image;
+  image.width = m.fb_width;
+  image.height = m.fb_height;
+  image.rgba.resize(std::size_t(image.width) * image.height * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.resolve_fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+  flip_rows(image);
+  return image;
+}
+
+}  // namespace adit::render

@@ -1,0 +1,174 @@
+#include "render/gl_shaders.h"
+
+#include <adit/error.h>
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/glcorearb.h>
+
+#include <vector>
+
+namespace adit::render::gl {
+
+// Triangles, lines and instanced glyphs share one program. Glyph instances
+// map the unit shape with the 3x3 frame `axes`; normals go through its
+// cofactor matrix (det * inverse transpose), right for any non-degenerate
+// frame, including non-uniform scale.
+const char* const kMeshVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in float a_scalar;
+layout(location = 3) in vec3 i_origin;
+layout(location = 4) in vec3 i_axis0;
+layout(location = 5) in vec3 i_axis1;
+layout(location = 6) in vec3 i_axis2;
+layout(location = 7) in float i_scalar;
+uniform mat4 u_view_projection;
+uniform mat4 u_view;
+uniform mat4 u_model;
+uniform bool u_instanced;
+out vec3 v_view_position;
+out vec3 v_view_normal;
+out float v_scalar;
+void main() {
+  vec3 p = a_position;
+  vec3 n = a_normal;
+  float s = a_scalar;
+  if (u_instanced) {
+    p = i_origin + mat3(i_axis0, i_axis1, i_axis2) * a_position;
+    n = mat3(cross(i_axis1, i_axis2), cross(i_axis2, i_axis0), cross(i_axis0, i_axis1)) * a_normal;
+    s = i_scalar;
+  }
+  vec4 world = u_model * vec4(p, 1.0);
+  v_view_position = (u_view * world).xyz;
+  v_view_normal = mat3(u_view) * mat3(u_model) * n;
+  v_scalar = s;
+  gl_Position = u_view_projection * world;
+}
+)";
+
+// Two-sided Blinn-Phong with a key light above-left of the viewer, a weaker
+// fill from the right and a sky/ground ambient, in view space so the
+// lighting follows the camera. Without normals the face normal comes from
+// screen-space derivatives (flat shading).
+const char* const kMeshFragment = R"(#version 330 core
+in vec3 v_view_position;
+in vec3 v_view_normal;
+in float v_scalar;
+uniform bool u_use_scalars;
+uniform vec3 u_colour;
+uniform sampler2D u_colour_map;
+uniform float u_min;
+uniform float u_max;
+uniform int u_bands;
+uniform float u_opacity;
+uniform bool u_lit;
+uniform bool u_has_normals;
+out vec4 frag_colour;
+void main() {
+  vec3 base = u_colour;
+  if (u_use_scalars) {
+    float t = clamp((v_scalar - u_min) / (u_max - u_min), 0.0, 1.0);
+    if (u_bands > 0) t = (min(floor(t * float(u_bands)), float(u_bands - 1)) + 0.5) / float(u_bands);
+    base = texture(u_colour_map, vec2(t * (255.0 / 256.0) + 0.5 / 256.0, 0.5)).rgb;
+  }
+  vec3 colour = base;
+  if (u_lit) {
+    vec3 n = u_has_normals ? v_view_normal : cross(dFdx(v_view_position), dFdy(v_view_position));
+    n = length(n) > 0.0 ? normalize(n) : vec3(0.0, 0.0, 1.0);
+    vec3 v = normalize(-v_view_position);
+    if (dot(n, v) < 0.0) n = -n;
+    vec3 key = normalize(vec3(-0.35, 0.55, 0.75));
+    vec3 fill = normalize(vec3(0.6, -0.15, 0.5));
+    float diffuse = 0.62 * max(dot(n, key), 0.0) + 0.22 * max(dot(n, fill), 0.0);
+    float ambient = 0.24 + 0.08 * n.y;
+    float specular = 0.22 * pow(max(dot(n, normalize(key + v)), 0.0), 40.0);
+    colour = base * (ambient + diffuse) + vec3(specular);
+  }
+  frag_colour = vec4(colour, u_opacity);
+}
+)";
+
+// A full-screen triangle with a vertical gradient.
+const char* const kBackgroundVertex = R"(#version 330 core
+out float v_height;
+void main() {
+  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;
+  v_height = p.y * 0.5 + 0.5;
+  gl_Position = vec4(p, 0.0, 1.0);
+}
+)";
+
+const char* const kBackgroundFragment = R"(#version 330 core
+in float v_height;
+uniform vec3 u_top;
+uniform vec3 u_bottom;
+out vec4 frag_colour;
+void main() { frag_colour = vec4(mix(u_bottom, u_top, smoothstep(0.0, 1.0, v_height)), 1.0); }
+)";
+
+const char* const kOverlayVertex = R"(#version 330 core
+layout(location = 0) in vec2 a_position;
+layout(location = 1) in vec2 a_uv;
+layout(location = 2) in vec4 a_colour;
+uniform vec2 u_screen;
+out vec2 v_uv;
+out vec4 v_colour;
+void main() {
+  v_uv = a_uv;
+  v_colour = a_colour;
+  gl_Position = vec4(a_position.x / u_screen.x * 2.0 - 1.0, 1.0 - a_position.y / u_screen.y * 2.0, 0.0, 1.0);
+}
+)";
+
+const char* const kOverlayFragment = R"(#version 330 core
+in vec2 v_uv;
+in vec4 v_colour;
+uniform sampler2D u_atlas;
+out vec4 frag_colour;
+void main() { frag_colour = v_colour * texture(u_atlas, v_uv); }
+)";
+
+namespace {
+
+GLuint compile(GLenum type, const char* source, const std::string& what) {
+  GLuint shader = glCreateShader(type);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    GLint length = 0;
+    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    std::vector<char> log(std::max(length, 1));
+    glGetShaderInfoLog(shader, length, nullptr, log.data());
+    glDeleteShader(shader);
+    throw Error("render engine: " + what + " shader does not compile: " + log.data());
+  }
+  return shader;
+}
+
+}  // namespace
+
+unsigned int build_program(const char* vertex, const char* fragment, const std::string& what) {
+  GLuint vs = compile(GL_VERTEX_SHADER, vertex, what + " vertex");
+  GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, what + " fragment");
+  GLuint program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    GLint length = 0;
+    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+    std::vector<char> log(std::max(length, 1));
+    glGetProgramInfoLog(program, length, nullptr, log.data());
+    glDeleteProgram(program);
+    throw Error("render engine: " + what + " program does not link: " + log.data());
+  }
+  return program;
+}
+
+}  // namespace adit::render::gl

@@ -1,0 +1,18 @@
+// GLSL 330 sources of the backend's programs and a compile helper.
+#pragma once
+
+#include <string>
+
+namespace adit::render::gl {
+
+extern const char* const kMeshVertex;
+extern const char* const kMeshFragment;
+extern const char* const kBackgroundVertex;
+extern const char* const kBackgroundFragment;
+extern const char* const kOverlayVertex;
+extern const char* const kOverlayFragment;
+
+// Links a program; throws adit::Error with the compiler log naming `what`.
+unsigned int build_program(const char* vertex, const char* fragment, const std::string& what);
+
+}  // namespace adit::render::gl

@@ -1,0 +1,26 @@
+# The boundary-element solver. The numerical core is a static library so
+# tests and benchmarks can link it directly; the plugin wraps it.
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+add_library(adit_bem STATIC
+  assembly.cpp
+  bem_solution.cpp
+  bem_solver.cpp
+  boundary_mesh.cpp
+  element_quadrature.cpp
+  far_field_basis.cpp
+  field_evaluator.cpp
+  linear_solvers.cpp
+  parallel.cpp
+  principal_stress.cpp
+  triangle_quadrature.cpp
+  wall_stress.cpp)
+target_include_directories(adit_bem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+find_package(Threads REQUIRED)
+target_link_libraries(adit_bem PUBLIC Adit::sdk Eigen3::Eigen Threads::Threads PRIVATE adit_warnings)
+# The integration loops are the run time of a solve: vectorise them.
+target_compile_options(adit_bem PRIVATE -O3)
+set_target_properties(adit_bem PROPERTIES POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+adit_add_plugin(bem_solver SOURCES plugin.cpp LIBRARIES adit_bem)

@@ -1,0 +1,7 @@
+#include "bem_solver.h"
+
+#include <adit/plugin.h>
+
+ADIT_PLUGIN("adit.bem", "Boundary-element stress solver", "1.0.0", "solver") {
+  registrar.add<adit::bem::BemSolver>();
+}

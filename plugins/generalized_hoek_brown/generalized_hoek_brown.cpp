@@ -1,0 +1,70 @@
+#include "generalized_hoek_brown.h"
+
+#include "checked_parameters.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace adit::generalized_hoek_brown {
+
+namespace {
+constexpr const char* kName = "Generalized Hoek-Brown";
+
+ParamDesc real_parameter(const char* name, double value, double min, double max, const char* unit,
+                         const char* help) {
+  ParamDesc desc;
+  desc.name = name;
+  desc.default_value = value;
+  desc.min = min;
+  desc.max = max;
+  desc.unit = unit;
+  desc.help = help;
+  return desc;
+}
+}  // namespace
+
+RockMassConstants rock_mass_constants(double gsi, double m_i, double disturbance) {
+  RockMassConstants k;
+  k.m_b = m_i * std::exp((gsi - 100.0) / (28.0 - 14.0 * disturbance));
+  k.s = std::exp((gsi - 100.0) / (9.0 - 3.0 * disturbance));
+  k.a = 0.5 + (std::exp(-gsi / 15.0) - std::exp(-20.0 / 3.0)) / 6.0;
+  return k;
+}
+
+GeneralizedHoekBrownEnvelope::GeneralizedHoekBrownEnvelope(double sigma_ci, const RockMassConstants& constants)
+    : sigma_ci_(sigma_ci), constants_(constants),
+      tensile_limit_(-constants.s * sigma_ci / constants.m_b) {}
+
+double GeneralizedHoekBrownEnvelope::sigma1_at_failure(double sigma3) const {
+  if (!(sigma3 >= tensile_limit_)) return std::numeric_limits<double>::quiet_NaN();
+  // max: rounding just above the tensile limit must not give pow(-tiny, a).
+  const double base = std::max(constants_.m_b * sigma3 / sigma_ci_ + constants_.s, 0.0);
+  return sigma3 + sigma_ci_ * std::pow(base, constants_.a);
+}
+
+std::string GeneralizedHoekBrown::description() const {
+  return "sigma1f = sigma3 + sigma_ci (m_b sigma3/sigma_ci + s)^a, with m_b, s, a from GSI, m_i and D "
+         "(Hoek, Carranza-Torres and Corkum, 2002). Compression positive.";
+}
+
+std::vector<ParamDesc> GeneralizedHoekBrown::parameters() const {
+  return {real_parameter("sigma_ci", 100.0, 0.001, 1000.0, "MPa",
+                         "Uniaxial compressive strength of the intact rock."),
+          real_parameter("gsi", 50.0, 5.0, 100.0, "", "Geological Strength Index of the rock mass."),
+          real_parameter("m_i", 10.0, 1.0, 50.0, "", "Hoek-Brown constant m_i of the intact rock."),
+          real_parameter("disturbance", 0.0, 0.0, 1.0, "",
+                         "Disturbance factor D: 0 undisturbed, 1 heavily disturbed by blasting or relaxation.")};
+}
+
+std::unique_ptr<FailureEnvelope> GeneralizedHoekBrown::configure(const ParamValues& params) const {
+  const std::vector<ParamDesc> descs = parameters();
+  refuse_unknown(kName, descs, params);
+  const double sigma_ci = checked_real(kName, descs, params, "sigma_ci");
+  const double gsi = checked_real(kName, descs, params, "gsi");
+  const double m_i = checked_real(kName, descs, params, "m_i");
+  const double d = checked_real(kName, descs, params, "disturbance");
+  return std::make_unique<GeneralizedHoekBrownEnvelope>(sigma_ci, rock_mass_constants(gsi, m_i, d));
+}
+
+}  // namespace adit::generalized_hoek_brown

@@ -1,0 +1,8 @@
+#include "generalized_hoek_brown.h"
+
+#include <adit/plugin.h>
+
+ADIT_PLUGIN("adit.generalized-hoek-brown", "Generalized Hoek-Brown failure criterion (2002)", "1.0.0",
+            "failure-criterion") {
+  registrar.add<adit::generalized_hoek_brown::GeneralizedHoekBrown>();
+}

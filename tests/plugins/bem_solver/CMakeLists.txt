@@ -1,0 +1,10 @@
+find_package(Eigen3 REQUIRED NO_MODULE)
+# Meshes, analytic solutions and solve helpers shared by the solver tests
+# and the benchmarks in bench/bem.
+add_library(adit_bem_testing STATIC test_meshes.cpp analytic_solutions.cpp solve_helpers.cpp)
+target_include_directories(adit_bem_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(adit_bem_testing PUBLIC adit_bem Eigen3::Eigen PRIVATE adit_warnings)
+target_compile_options(adit_bem_testing PRIVATE -O2)
+
+adit_add_test(test_bem_kernels SOURCES kernels_test.cpp LIBRARIES adit_bem_testing)
+adit_add_test(test_bem_sphere SOURCES sphere_test.cpp LIBRARIES adit_bem_testing)

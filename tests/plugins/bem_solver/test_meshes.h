@@ -1,0 +1,17 @@
+// Exact test geometries built in code: icospheres and closed cylinders,
+// oriented as excavations (right-hand normals point into the rock).
+#pragma once
+
+#include <adit/geometry.h>
+
+namespace adit::bem::test {
+
+// Icosahedron subdivided `level` times, projected on the sphere:
+// 10 * 4^level + 2 nodes.
+TriangleSurface icosphere(double radius, int level, Vec3 centre = {});
+
+// Cylinder along z from z0 to z1, `segments` around, rings spaced so the
+// elements are near-equilateral, capped by fans at both ends.
+TriangleSurface cylinder(double radius, double z0, double z1, int segments);
+
+}  // namespace adit::bem::test

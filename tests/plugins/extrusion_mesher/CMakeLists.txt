@@ -1,0 +1,2 @@
+adit_add_test(test_extrusion_mesher SOURCES extrusion_mesher_test.cpp
+  LIBRARIES adit_extrusion_mesher adit_mesh_invariants)

@@ -1,0 +1,9 @@
+# The writers are compiled in from source (not via adit_core) so these tests
+# depend only on the readers and the writer they round-trip through.
+adit_add_test(surface_io_test
+  SOURCES obj_reader_test.cpp stl_reader_test.cpp off_reader_test.cpp
+          axis_mapping_test.cpp round_trip_test.cpp plugin_load_test.cpp
+          ${PROJECT_SOURCE_DIR}/host/core/surface_writers/surface_writers.cpp
+  LIBRARIES adit_surface_formats ${CMAKE_DL_LIBS})
+target_include_directories(surface_io_test PRIVATE ${PROJECT_SOURCE_DIR}/host)
+add_dependencies(surface_io_test surface_io)
