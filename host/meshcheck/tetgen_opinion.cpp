@@ -1,6 +1,8 @@
 #include "meshcheck/tetgen_opinion.h"
 
+#include <algorithm>
 #include <charconv>
+#include <map>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -62,7 +64,59 @@ int run_child(const std::string& program, const std::vector<std::string>& args,
   return status;
 }
 
+bool before(const MeshTriangleRef& x, const MeshTriangleRef& y) {
+  return x.surface != y.surface ? x.surface < y.surface : x.triangle < y.triangle;
+}
+bool same(const MeshTriangleRef& x, const MeshTriangleRef& y) {
+  return x.surface == y.surface && x.triangle == y.triangle;
+}
+
+// TetGen writes the intersecting facets to surfaces.1.face with the input's
+// 0-based node numbers; each is matched to an input triangle by its nodes.
+std::vector<MeshTriangleRef> read_listed_faces(const fs::path& face_file,
+                                               const std::vector<TriangleSurface>& surfaces) {
+  std::map<std::array<std::size_t, 3>, MeshTriangleRef> by_nodes;
+  std::size_t offset = 0;
+  for (std::uint32_t si = 0; si < surfaces.size(); ++si) {
+    const auto& s = surfaces[si];
+    for (std::uint32_t ti = 0; ti < s.triangles.size(); ++ti) {
+      std::array<std::size_t, 3> key{s.triangles[ti][0] + offset, s.triangles[ti][1] + offset,
+                                     s.triangles[ti][2] + offset};
+      std::sort(key.begin(), key.end());
+      by_nodes.emplace(key, MeshTriangleRef{si, ti});
+    }
+    offset += s.vertices.size();
+  }
+  std::vector<MeshTriangleRef> out;
+  std::ifstream in(face_file);
+  long long count = 0, markers = 0;
+  if (!(in >> count >> markers)) return out;
+  for (long long i = 0; i < count; ++i) {
+    long long id;
+    std::array<std::size_t, 3> key;
+    if (!(in >> id >> key[0] >> key[1] >> key[2])) break;
+    for (long long m = 0; m < markers; ++m) in >> id;
+    std::sort(key.begin(), key.end());
+    auto it = by_nodes.find(key);
+    if (it != by_nodes.end()) out.push_back(it->second);
+  }
+  std::sort(out.begin(), out.end(), before);
+  out.erase(std::unique(out.begin(), out.end(), same), out.end());
+  return out;
+}
+
 }  // namespace
+
+std::vector<MeshTriangleRef> triangles_in_pairs(const MeshCheckReport& report) {
+  std::vector<MeshTriangleRef> out;
+  for (const IntersectingPair& p : report.intersecting_pairs) {
+    out.push_back(p.first);
+    out.push_back(p.second);
+  }
+  std::sort(out.begin(), out.end(), before);
+  out.erase(std::unique(out.begin(), out.end(), same), out.end());
+  return out;
+}
 
 std::string default_tetgen_program() {
 #ifdef ADIT_TETGEN_EXECUTABLE
@@ -84,6 +138,7 @@ TetgenOpinion tetgen_intersection_opinion(const std::vector<TriangleSurface>& su
   const int status = run_child(program, {"-d", "surfaces.off"}, dir / "tetgen.log", dir);
   std::ifstream in(dir / "tetgen.log");
   const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  opinion.intersecting_triangles = read_listed_faces(dir / "surfaces.1.face", surfaces);
   std::error_code ignored;
   fs::remove_all(dir, ignored);
   if (status < 0 || !WIFEXITED(status) || WEXITSTATUS(status) == 127) {

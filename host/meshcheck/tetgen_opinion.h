@@ -8,6 +8,8 @@
 // check reports them.
 #pragma once
 
+#include "meshcheck/mesh_check.h"
+
 #include <adit/geometry.h>
 
 #include <string>
@@ -15,11 +17,19 @@
 
 namespace adit::core {
 
+// TetGen's pair count is its own (it counts facet pairs during its
+// recovery, several times more than the triangle pairs found by CGAL), so
+// the comparable result is the set of triangles it lists as intersecting.
 struct TetgenOpinion {
   bool ran = false;                // false: program missing, crashed or said nothing we know
-  long long intersecting_pairs = 0;
+  long long intersecting_pairs = 0;  // as TetGen reports it
+  std::vector<MeshTriangleRef> intersecting_triangles;  // sorted, unique
   std::string message;             // why it did not run, or its summary line
 };
+
+// The triangles taking part in the report's intersecting pairs, sorted and
+// unique: what to compare with TetgenOpinion::intersecting_triangles.
+std::vector<MeshTriangleRef> triangles_in_pairs(const MeshCheckReport& report);
 
 // The program from the build's configuration, else "tetgen" on PATH.
 std::string default_tetgen_program();

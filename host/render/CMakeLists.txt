@@ -13,5 +13,5 @@ target_include_directories(adit_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # GLM's experimental extensions are not used; radians everywhere.
 target_compile_definitions(adit_render PUBLIC GLM_FORCE_RADIANS)
 target_link_libraries(adit_render
-  PUBLIC Adit::sdk glm::glm
+  PUBLIC adit_core Adit::sdk glm::glm
   PRIVATE OpenGL::OpenGL OpenGL::EGL glfw ImGui::ImGui stb adit_warnings)

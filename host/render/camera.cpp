@@ -87,12 +87,22 @@ void Camera::zoom(float factor) {
 void Camera::fit(const Bounds& bounds, float aspect) {
   if (bounds.empty()) return;
   target_ = bounds.centre();
-  const float radius = std::max(bounds.radius(), 1e-6f);
-  // The sphere around the box fits inside the narrower of the two fields of
-  // view; a small margin keeps the object off the edges.
-  const float half_fov_x = std::atan(std::tan(0.5f * fov_y_) * std::max(aspect, 1e-3f));
-  const float half_fov = std::min(0.5f * fov_y_, half_fov_x);
-  distance_ = 1.05f * radius / std::sin(half_fov);
+  // Back off until every corner is inside both fields of view: a corner at
+  // offset o from the target, seen from distance d, is at depth d + o.f and
+  // needs |o.r| <= (d + o.f) tan(half fov x), likewise for up.
+  // The object fills 90% of the view: a margin off the edges.
+  const float tan_y = 0.9f * std::tan(0.5f * fov_y_);
+  const float tan_x = tan_y * std::max(aspect, 1e-3f);
+  const glm::vec3 f = forward(), r = right(), u = up();
+  float needed = 1e-6f;
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 corner(i & 1 ? bounds.max.x : bounds.min.x, i & 2 ? bounds.max.y : bounds.min.y,
+                           i & 4 ? bounds.max.z : bounds.min.z);
+    const glm::vec3 o = corner - target_;
+    needed = std::max({needed, std::abs(glm::dot(o, r)) / tan_x - glm::dot(o, f),
+                       std::abs(glm::dot(o, u)) / tan_y - glm::dot(o, f)});
+  }
+  distance_ = std::max(needed, 1e-6f + bounds.radius() * 0.05f);
 }
 
 void Camera::set_view(ViewPreset preset) {

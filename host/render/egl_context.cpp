@@ -34,13 +34,14 @@ class EglContext final : public OffscreenContext {
       eglTerminate(display_);
       throw Error("EGL: desktop OpenGL is not supported; error " + egl_error());
     }
-    const EGLint config_attributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
-    EGLConfig config = nullptr;
+    // Surfaceless needs no surface type; EGL's default (window) would match
+    // nothing. Without any config, EGL_KHR_no_config_context still works.
+    const EGLint config_attributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, 0,
+                                        EGL_NONE};
+    EGLConfig config = EGL_NO_CONFIG_KHR;
     EGLint count = 0;
-    if (!eglChooseConfig(display_, config_attributes, &config, 1, &count) || count < 1) {
-      eglTerminate(display_);
-      throw Error("EGL: no OpenGL configuration; error " + egl_error());
-    }
+    if (!eglChooseConfig(display_, config_attributes, &config, 1, &count) || count < 1)
+      config = EGL_NO_CONFIG_KHR;
     const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3,
                                          EGL_CONTEXT_MINOR_VERSION, 3,
                                          EGL_CONTEXT_OPENGL_PROFILE_MASK,

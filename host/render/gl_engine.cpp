@@ -449,7 +449,7 @@ void GlEngine::Impl::draw_mesh(const GpuMesh& mesh, const DrawStyle& style, cons
 }
 
 void GlEngine::Impl::draw_triad(const TriadLabels& labels, Overlay& overlay) {
-  const int size = std::clamp(std::min(frame.width, frame.height) / 5, 70, 140);
+  const int size = std::clamp(std::min(frame.width, frame.height) / 4, 90, 150);
   const int x0 = 8, y0 = 8;  // bottom-left corner, GL window coordinates
   glViewport(x0, y0, size, size);
   glEnable(GL_SCISSOR_TEST);

@@ -42,10 +42,17 @@ void Overlay::outlined_text(glm::vec2 anchor, const std::string& text, glm::vec4
 std::vector<std::string> tick_labels(float min, float max, int intervals) {
   intervals = std::max(intervals, 1);
   const double step = (double(max) - double(min)) / intervals;
-  // Decimals enough to resolve one step, none when the step is >= 10.
-  int decimals = 0;
-  if (step > 0 && std::isfinite(step))
-    decimals = std::clamp(int(std::ceil(-std::log10(step) + 1.0)), 0, 6);
+  // The fewest decimals that show the first tick and the step exactly
+  // (0.5 steps: one decimal); otherwise enough to resolve one step.
+  int decimals = -1;
+  for (int d = 0; d <= 4 && decimals < 0; ++d) {
+    const double scale = std::pow(10.0, d);
+    auto whole = [&](double v) { return std::fabs(v * scale - std::round(v * scale)) < 1e-3; };
+    if (whole(step) && whole(double(min))) decimals = d;
+  }
+  if (decimals < 0 && step > 0 && std::isfinite(step))
+    decimals = std::clamp(int(std::ceil(-std::log10(step))) + 1, 0, 6);
+  decimals = std::max(decimals, 0);
   const double magnitude = std::max(std::fabs(double(min)), std::fabs(double(max)));
   const bool scientific = magnitude >= 1e6 || (magnitude > 0 && magnitude < 1e-3);
   std::vector<std::string> labels;

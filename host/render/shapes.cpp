@@ -16,7 +16,7 @@ void add_ring_quad(RenderMesh& m, std::uint32_t a, std::uint32_t b, std::uint32_
 
 RenderMesh arrow_mesh(int segments) {
   RenderMesh m;
-  const double shaft_r = 0.035, head_r = 0.09, head_start = 0.72;
+  const double shaft_r = 0.05, head_r = 0.12, head_start = 0.7;
   const double cone_slope = head_r / (1.0 - head_start);  // normal tilt of the cone
   for (int i = 0; i <= segments; ++i) {
     const double a = 2 * kPi * i / segments, c = std::cos(a), s = std::sin(a);

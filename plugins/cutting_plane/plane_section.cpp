@@ -146,7 +146,7 @@ Section cut(const core::GridSampler& sampler, const core::ScalarSource& source, 
           const double sign = face % 2 == 0 ? 1.0 : -1.0;
           poly = clip(poly, [&](const Corner& c) {
             const double x = axis == 0 ? c.p.x : axis == 1 ? c.p.y : c.p.z;
-            return sign * (x - bounds[face]) + slack;
+            return sign * (x - bounds[face]);
           });
         }
         for (int n = 0; n < poly.size; ++n) poly.c[n].rock = rock_at(poly.c[n].p);

@@ -192,7 +192,9 @@ TriangleSurface tile_rings(const std::vector<std::vector<Vec3>>& rings, bool clo
       // about the stacking direction).
       const std::uint32_t a = id(r, k), b = id(r, k + 1), c = id(r + 1, k + 1), d = id(r + 1, k);
       const auto& v = surface.vertices;
-      if (norm(v[a] - v[c]) < norm(v[b] - v[d])) {
+      // Near-ties go to b-d, so rounding (e.g. at a large coordinate
+      // offset) cannot flip the choice.
+      if (norm(v[a] - v[c]) < (1 - 1e-7) * norm(v[b] - v[d])) {
         add(a, b, c);
         add(a, c, d);
       } else {

@@ -2,7 +2,10 @@
 // classification, generated from first principles (no copied tables):
 // on each face the iso-contour segments are found, ambiguous faces are split
 // by the decision the caller passes (asymptotic decider), and the segments
-// chain into closed loops that are fan-triangulated. Because a face's
+// chain into closed loops. A loop is fan-triangulated from a corner whose
+// diagonals all cross the cube's interior, or else around its centroid, so
+// every mesh edge on a cube face is a face segment shared by exactly the two
+// cubes beside it. Because a face's
 // segments depend only on that face's four values, neighbouring cubes agree
 // on every shared face and the surface is watertight.
 #pragma once
@@ -28,16 +31,29 @@ constexpr std::array<std::array<int, 4>, 6> kFaceCorners = {{
 // corners are joined across the face (true) or the two low ones are.
 bool face_is_ambiguous(unsigned high_mask, int face);
 
-// Triangles (edge triples) for a classification and the decision bits of
-// its ambiguous faces (bit f for face f; other bits ignored). Each triangle's
-// right-hand normal points towards higher values.
+// Ids in a triangle: 0-11 a vertex on that edge, kFirstCentroid + q the
+// centroid of the loop starting at offset q of centroid_loops().
+constexpr int kFirstCentroid = 12;
+
+// Triangles (vertex-id triples) for a classification and the decision bits
+// of its ambiguous faces (bit f for face f; other bits ignored). Each
+// triangle's right-hand normal points towards higher values.
 class CaseTable {
  public:
   CaseTable();
+  static unsigned key(unsigned high_mask, unsigned decisions, unsigned ambiguous) {
+    return high_mask * 64 + (decisions & ambiguous);
+  }
   const std::uint8_t* triangles(unsigned high_mask, unsigned decisions, int& count) const {
-    const unsigned key = high_mask * 64 + (decisions & ambiguous_[high_mask]);
-    count = (offset_[key + 1] - offset_[key]) / 3;
-    return edges_.data() + offset_[key];
+    const unsigned k = key(high_mask, decisions, ambiguous_[high_mask]);
+    count = static_cast<int>(offset_[k + 1] - offset_[k]) / 3;
+    return edges_.data() + offset_[k];
+  }
+  // Loops triangulated about their centroid, as [n, edge_1 .. edge_n] runs.
+  const std::uint8_t* centroid_loops(unsigned high_mask, unsigned decisions, int& length) const {
+    const unsigned k = key(high_mask, decisions, ambiguous_[high_mask]);
+    length = static_cast<int>(loop_offset_[k + 1] - loop_offset_[k]);
+    return loops_.data() + loop_offset_[k];
   }
   // Bit f set when face f is ambiguous for this classification.
   unsigned ambiguous_faces(unsigned high_mask) const { return ambiguous_[high_mask]; }
@@ -46,6 +62,8 @@ class CaseTable {
   std::array<unsigned, 256> ambiguous_{};
   std::vector<std::uint32_t> offset_;
   std::vector<std::uint8_t> edges_;
+  std::vector<std::uint32_t> loop_offset_;
+  std::vector<std::uint8_t> loops_;
 };
 
 const CaseTable& case_table();

@@ -11,6 +11,7 @@ namespace adit::marching_cubes {
 namespace {
 
 constexpr std::uint32_t kNoVertex = std::numeric_limits<std::uint32_t>::max();
+constexpr int kMaxCentroidRuns = 64;  // loop runs of one cube: at most 4 loops of up to 12 edges
 
 class Extractor {
  public:
@@ -70,9 +71,14 @@ class Extractor {
               if (first_high ? p02 > p13 : p13 > p02) decisions |= 1u << f;
             }
           }
-          int count = 0;
+          int count = 0, loops_length = 0;
           const std::uint8_t* tri = table.triangles(high, decisions, count);
-          for (int t = 0; t < 3 * count; ++t) mesh_.indices.push_back(vertex_on_edge(i, j, tri[t], v));
+          const std::uint8_t* loops = table.centroid_loops(high, decisions, loops_length);
+          std::uint32_t centroid[kMaxCentroidRuns];
+          for (int at = 0; at < loops_length; at += loops[at] + 1) centroid[at] = add_centroid(i, j, loops + at, v);
+          for (int t = 0; t < 3 * count; ++t)
+            mesh_.indices.push_back(tri[t] < kFirstCentroid ? vertex_on_edge(i, j, tri[t], v)
+                                                             : centroid[tri[t] - kFirstCentroid]);
         }
       }
     }
@@ -112,6 +118,19 @@ class Extractor {
     mesh_.positions.push_back(pa + t * (pb - pa));
     mesh_.normals.push_back(unit(ga + t * (gb - ga)));
     return id;
+  }
+
+  // A vertex at the mean of the loop's edge vertices (loop = [n, edges...]).
+  std::uint32_t add_centroid(int i, int j, const std::uint8_t* loop, const double (&v)[8]) {
+    Vec3 p{0, 0, 0}, n{0, 0, 0};
+    for (int m = 1; m <= loop[0]; ++m) {
+      const std::uint32_t id = vertex_on_edge(i, j, loop[m], v);
+      p = p + mesh_.positions[id];
+      n = n + mesh_.normals[id];
+    }
+    mesh_.positions.push_back((1.0 / loop[0]) * p);
+    mesh_.normals.push_back(unit(n));
+    return static_cast<std::uint32_t>(mesh_.positions.size() - 1);
   }
 
   Vec3 point(int i, int j, int k) const {

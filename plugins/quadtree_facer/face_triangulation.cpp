@@ -74,6 +74,17 @@ FaceMesh triangulate_face(const std::vector<Loop2>& loops, std::vector<Point2> n
   return mesh;
 }
 
+FaceMesh retriangulate(const std::vector<Loop2>& loops, const FaceMesh& mesh) {
+  std::vector<Point2> boundary, interior;
+  std::size_t given = 0;  // boundary points given by the loops come first
+  for (const Loop2& l : loops) given += l.points.size();
+  boundary.assign(mesh.nodes.begin(), mesh.nodes.begin() + given);
+  for (std::size_t v = given; v < mesh.nodes.size(); ++v) {
+    if (!mesh.on_boundary[v]) interior.push_back(mesh.nodes[v]);
+  }
+  return triangulate_face(loops, boundary, interior);
+}
+
 void smooth(FaceMesh& mesh, int iterations) {
   const std::size_t n = mesh.nodes.size();
   std::vector<std::vector<std::uint32_t>> neighbours(n), incident(n);

@@ -25,6 +25,10 @@ struct FaceMesh {
 FaceMesh triangulate_face(const std::vector<Loop2>& loops, std::vector<Point2> nodes,
                           const std::vector<Point2>& interior);
 
+// The same boundary with the mesh's interior nodes (e.g. after smoothing)
+// triangulated afresh, so the triangles are Delaunay for the moved nodes.
+FaceMesh retriangulate(const std::vector<Loop2>& loops, const FaceMesh& mesh);
+
 // Laplacian smoothing (thesis 3.4.3) of nodes not on the boundary: each
 // moves to the mean of its neighbours, unless that would fold a triangle.
 void smooth(FaceMesh& mesh, int iterations);

@@ -95,11 +95,20 @@ Quadtree balanced_quadtree(const std::vector<Loop2>& loops, double element_size)
   Point2 lo, hi;
   bounds(loops, lo, hi);
   const double side = std::max(hi.x - lo.x, hi.y - lo.y);
-  // A margin so boundary nodes on the bounding box fall strictly inside.
-  tree.size = side * 1.02 + 1e-9;
-  tree.corner = {lo.x - 0.01 * side - 0.5e-9, lo.y - 0.01 * side - 0.5e-9};
+  // Root side element_size * 2^k, so the largest leaves match the element
+  // size; a margin keeps boundary nodes on the bounding box inside.
+  tree.size = element_size;
+  while (tree.size < side * 1.02 + 1e-9 && tree.size < element_size * (1LL << kMaxLevel)) tree.size *= 2;
+  tree.corner = {(lo.x + hi.x) / 2 - tree.size / 2, (lo.y + hi.y) / 2 - tree.size / 2};
+  // Boundary nodes shared by two loops count once.
   std::vector<Point2> boundary;
   for (const Loop2& l : loops) boundary.insert(boundary.end(), l.points.begin(), l.points.end());
+  std::sort(boundary.begin(), boundary.end(),
+            [](Point2 a, Point2 b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
+  const double same = 1e-9 * std::max(side, element_size);
+  boundary.erase(std::unique(boundary.begin(), boundary.end(),
+                             [same](Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y) <= same; }),
+                 boundary.end());
   // Never finer than element_size / 16: nearly coincident boundary nodes
   // (at a crossing of two loops) must not drive the tree to the bottom.
   int deepest = 0;
@@ -176,7 +185,7 @@ std::vector<Point2> grid_nodes(const std::vector<Loop2>& loops, double element_s
     for (long long i = 0; i < nx; ++i) {
       for (int attempt = 0; attempt < 5; ++attempt) {
         const Point2 p{lo.x + (i + uniform()) * r, lo.y + (j + uniform()) * r};
-        if (region_code(loops, p) == 0 || too_close(p) || distance_to_boundary(loops, p) < 0.5 * keep_apart) continue;
+        if (region_code(loops, p) == 0 || too_close(p) || distance_to_boundary(loops, p) < kBoundaryClearance * r) continue;
         nodes.push_back(p);
         add(p);
         break;

@@ -155,7 +155,12 @@ TriangleSurface QuadtreeFacer::mesh(const std::vector<Polyline>& inputs, const P
   FaceMesh face = triangulate_face(loops, nodes2, interior);
   if (face.triangles.empty()) throw Error("facer: the face region is empty (the sides' polygons coincide)");
   progress.report(0.7, "smoothing");
-  smooth(face, static_cast<int>(params.integer("smoothing_iterations")));
+  const int passes = static_cast<int>(params.integer("smoothing_iterations"));
+  if (passes > 0) {
+    smooth(face, passes);
+    // Smoothing moved nodes off the Delaunay configuration; restore it.
+    face = retriangulate(loops, face);
+  }
 
   // Output: only used nodes; boundary nodes with their exact coordinates.
   const Vec3 rock_a = rock_direction(params.text("rock_direction"), normal);

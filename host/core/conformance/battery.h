@@ -16,8 +16,12 @@
 // exception escape for an expected failure; the runner still catches any
 // exception and records it as a failed check naming the battery.
 //
-// Linking: adit_core is a static library, so a battery file is only linked
-// in when the program links adit_core whole (see docs/plugins.md).
+// Linking: adit_core is a static library, and a linker drops an archive
+// member nobody references, registration and all. A program that runs
+// conformance must link adit_core whole ($<LINK_LIBRARY:WHOLE_ARCHIVE,adit_core>)
+// for every battery file to be kept; the built-in importer battery is also
+// referenced from the runner. A kind without a battery shows up in the
+// report as "no conformance battery for <kind> yet".
 #pragma once
 
 #include "core/conformance/report.h"

@@ -35,7 +35,10 @@ class TemporaryFolder {
 
 }  // namespace
 
+void link_importer_battery();
+
 ConformanceRun run_conformance(const std::string& plugin_file, BatteryContext context) {
+  link_importer_battery();  // keeps the built-in battery linked in (see battery.h)
   ConformanceRun run;
   PluginRegistry registry;  // no folders: only this one library
   run.library = registry.load_file(plugin_file);

@@ -252,4 +252,8 @@ void run_importer_battery(const ComponentFactory& make, const BatteryContext& co
 BatteryRegistration registration(Kind::Importer, "importer", run_importer_battery);
 
 }  // namespace
+
+// Referenced by the runner so the linker keeps this file (see battery.h).
+void link_importer_battery() {}
+
 }  // namespace adit::core::conformance

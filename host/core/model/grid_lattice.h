@@ -7,8 +7,8 @@
 
 namespace adit::core {
 
-// dims = cells + 1 points per axis, spacing = size / cells; no fields, mask
-// all zero.
+// dims = cells + 1 points per axis, spacing = size / cells (1 along a flat
+// axis); no fields, mask all zero.
 Grid3D make_grid(const GridSpec& spec);
 
 }  // namespace adit::core

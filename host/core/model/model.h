@@ -103,11 +103,12 @@ struct ExcavationSpec {
 };
 
 // "grids": a box of origin + size sampled by cells (+1 points per axis).
+// A flat axis has size 0 and 0 cells (a plane of points, e.g. a plan view).
 struct GridSpec {
   std::string name;
   Vec3 origin;
-  Vec3 size{1, 1, 1};               // m, each > 0
-  std::array<int, 3> cells{1, 1, 1};  // each >= 1
+  Vec3 size{1, 1, 1};               // m, each >= 0
+  std::array<int, 3> cells{1, 1, 1};  // each >= 0; 0 exactly where size is 0
 };
 
 // "datasets": external data (seismic catalogue, tomography) read by an importer.

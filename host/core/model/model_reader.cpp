@@ -311,24 +311,36 @@ void read_grids(const ModelJson& list, const std::string& path, Model& model,
     grid.name = r.text("name", true).value_or("");
     if (r.has("name")) check_unique(r, grid.name, names);
     if (auto origin = r.vec3("origin", true)) grid.origin = *origin;
-    if (auto size = r.vec3("size", true)) {
-      if (!(size->x > 0 && size->y > 0 && size->z > 0))
-        r.error("size", "each extent must be > 0 m");
+    const std::optional<Vec3> size = r.vec3("size", true);
+    if (size) {
+      if (!(size->x >= 0 && size->y >= 0 && size->z >= 0))
+        r.error("size", "each extent must be >= 0 m");
       grid.size = *size;
     }
+    bool cells_good = false;
     if (const ModelJson* cells = r.get("cells", true)) {
-      bool good = cells->is_array() && cells->size() == 3;
-      for (std::size_t c = 0; good && c < 3; ++c)
-        good = (*cells)[c].is_number_integer() && (*cells)[c].get<long long>() >= 1 &&
-               (*cells)[c].get<long long>() <= 100000;
-      if (!good) {
-        r.error("cells", "must be three whole numbers [nx, ny, nz], each in [1, 100000]");
+      cells_good = cells->is_array() && cells->size() == 3;
+      for (std::size_t c = 0; cells_good && c < 3; ++c)
+        cells_good = (*cells)[c].is_number_integer() && (*cells)[c].get<long long>() >= 0 &&
+                     (*cells)[c].get<long long>() <= 100000;
+      if (!cells_good) {
+        r.error("cells", "must be three whole numbers [nx, ny, nz], each in [0, 100000]");
       } else {
         for (std::size_t c = 0; c < 3; ++c) grid.cells[c] = (*cells)[c].get<int>();
         // Points, not cells, are allocated: keep them addressable and sane.
         const double points = (grid.cells[0] + 1.0) * (grid.cells[1] + 1.0) * (grid.cells[2] + 1.0);
         if (points > 1e9) r.error("cells", "too many grid points (more than 1e9)");
       }
+    }
+    if (size && cells_good) {
+      // A flat axis (a plane or a line of points) has size 0 and 0 cells.
+      const double extent[3] = {size->x, size->y, size->z};
+      const char* axis[3] = {"x", "y", "z"};
+      for (int c = 0; c < 3; ++c)
+        if ((extent[c] == 0) != (grid.cells[static_cast<std::size_t>(c)] == 0))
+          r.error("cells", std::string("along ") + axis[c] +
+                               ": size 0 goes with 0 cells (a flat grid), a size > 0 with "
+                               "1 or more cells");
     }
     model.grids.push_back(std::move(grid));
   }

@@ -123,7 +123,7 @@ void PluginRegistry::rescan() {
   }
 }
 
-const LibraryEntry& PluginRegistry::load_file(const std::string& path) {
+LibraryEntry PluginRegistry::load_file(const std::string& path) {
   examine(path);
   const std::string canonical = canonical_or_same(path);
   for (const LibraryEntry& entry : libraries_)

@@ -49,8 +49,8 @@ class PluginRegistry {
   // files are examined and loaded. Missing folders are skipped silently.
   void rescan();
   // Examines and loads exactly one file (what `adit conformance` does).
-  // Returns its entry; entry.loaded tells whether it was accepted.
-  const LibraryEntry& load_file(const std::string& path);
+  // Returns (a copy of) its entry; entry.loaded tells whether it was accepted.
+  LibraryEntry load_file(const std::string& path);
 
   // Every library seen, in scan order.
   const std::vector<LibraryEntry>& libraries() const { return libraries_; }

@@ -59,8 +59,8 @@ TEST_CASE("fit puts the whole bounding box in view", "[camera]") {
         camera.fit(box, aspect);
         INFO("view " << view_name(view) << " aspect " << aspect);
         CHECK(box_in_view(camera, box, aspect));
-        // Fitting the bounding sphere leaves a margin but not a tiny object.
-        CHECK(extent_in_view(camera, box, aspect) > 0.25f);
+        // The fit leaves a margin but does not leave the object small.
+        CHECK(extent_in_view(camera, box, aspect) > 0.6f);
         check_vec(camera.target(), box.centre());
       }
 }

@@ -8,3 +8,5 @@ target_compile_options(adit_bem_testing PRIVATE -O2)
 
 adit_add_test(test_bem_kernels SOURCES kernels_test.cpp LIBRARIES adit_bem_testing)
 adit_add_test(test_bem_sphere SOURCES sphere_test.cpp LIBRARIES adit_bem_testing)
+adit_add_test(test_bem_invariance SOURCES invariance_test.cpp LIBRARIES adit_bem_testing)
+adit_add_test(test_bem_tunnel SOURCES tunnel_test.cpp LIBRARIES adit_bem_testing)

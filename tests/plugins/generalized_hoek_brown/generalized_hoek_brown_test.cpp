@@ -65,7 +65,9 @@ TEST_CASE("generalized Hoek-Brown strength factor by both methods") {
     CHECK(core::strength_factor(*env, s.s1, s.s3, StrengthMethod::ShearRatio).value ==
           Approx(s.shear_ratio).epsilon(1e-12));
   }
-  CHECK(env->sigma1_at_failure(-0.18444578108245582) == Approx(-0.18444578108245582).epsilon(1e-9));
+  // At the tensile limit f = sigma3, but f' is infinite there: a rounding
+  // error d in sigma3 shows as sigma_ci (m_b d / sigma_ci)^a ~ 1e-7.
+  CHECK(env->sigma1_at_failure(-0.18444578108245582) == Approx(-0.18444578108245582).margin(1e-6));
   CHECK(std::isnan(env->sigma1_at_failure(-0.185)));
   CHECK(core::strength_factor(*env, 12.0, -0.2, StrengthMethod::ShearRatio).value == 0.0);
 }

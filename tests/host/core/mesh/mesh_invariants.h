@@ -11,6 +11,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -32,6 +33,23 @@ inline double max_aspect_ratio(const TriangleSurface& s) {
     worst = std::max(worst, aspect_ratio(s.vertices[t[0]], s.vertices[t[1]], s.vertices[t[2]]));
   }
   return worst;
+}
+
+// "x y z / x y z / x y z" of the worst-shaped triangle, for test messages.
+inline std::string worst_triangle(const TriangleSurface& s) {
+  double worst = -1;
+  std::string text;
+  for (const auto& t : s.triangles) {
+    const double r = aspect_ratio(s.vertices[t[0]], s.vertices[t[1]], s.vertices[t[2]]);
+    if (r <= worst) continue;
+    worst = r;
+    text.clear();
+    for (auto i : t) {
+      const Vec3 v = s.vertices[i];
+      text += std::to_string(v.x) + " " + std::to_string(v.y) + " " + std::to_string(v.z) + " / ";
+    }
+  }
+  return text;
 }
 
 inline double area(const TriangleSurface& s) {

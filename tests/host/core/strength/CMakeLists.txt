@@ -1,3 +1,9 @@
 adit_add_test(test_core_strength
   SOURCES failure_circle_test.cpp strength_factor_test.cpp strength_fields_test.cpp
   LIBRARIES adit_core)
+
+# The battery registers itself from its own archive member: link adit_core
+# whole so it is kept (see host/core/conformance/battery.h).
+adit_add_test(test_failure_criterion_battery
+  SOURCES failure_criterion_battery_test.cpp
+  LIBRARIES "$<LINK_LIBRARY:WHOLE_ARCHIVE,adit_core>")

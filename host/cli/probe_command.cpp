@@ -1,0 +1,142 @@
+// `adit probe MODEL --points P.csv -o OUT.csv [--set key=value]...`: stresses
+// and displacements at listed points (x,y,z columns, model coordinates).
+#include "arguments.h"
+#include "command.h"
+
+#include "core/model/model.h"
+#include "core/scalars/principal_stress.h"
+
+#include <adit/error.h>
+#include <adit/solver.h>
+
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+namespace adit::cli {
+
+// Defined in solve_command.cpp.
+struct SolveRequest {
+  std::string model_path;
+  std::vector<std::string> overrides;
+  std::optional<std::string> plugin;
+  std::optional<std::string> threads;
+};
+using SolvedModelUse = std::function<void(const core::Model&, const Solution&, Progress&)>;
+void with_solved_model(const SolveRequest& request, const SolvedModelUse& use);
+
+namespace {
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) {
+    const auto b = cell.find_first_not_of(" \t\r"), e = cell.find_last_not_of(" \t\r");
+    cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+  }
+  return cells;
+}
+
+bool parse_number(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  std::istringstream in(s);
+  in >> v;
+  return in && in.peek() == std::char_traits<char>::eof() && std::isfinite(v);
+}
+
+// x, y, z columns by header name (any order, other columns ignored), or the
+// first three columns when the first line is numeric.
+std::vector<Vec3> read_points(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error("cannot read points file '" + path + "'");
+  std::vector<Vec3> points;
+  std::string line;
+  int column[3] = {0, 1, 2};
+  std::size_t line_no = 0;
+  bool first = true;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
+    const std::vector<std::string> cells = split_csv(line);
+    double probe;
+    if (first && !cells.empty() && !parse_number(cells[0], probe)) {
+      first = false;
+      int found = 0;
+      for (int k = 0; k < 3; ++k)
+        for (std::size_t c = 0; c < cells.size(); ++c) {
+          std::string name = cells[c];
+          for (char& ch : name) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+          if (name == std::string(1, "xyz"[k])) column[k] = static_cast<int>(c), ++found;
+        }
+      if (found != 3) throw Error(path + ":" + std::to_string(line_no) + ": header needs x, y and z columns");
+      continue;
+    }
+    first = false;
+    double v[3];
+    for (int k = 0; k < 3; ++k)
+      if (column[k] >= static_cast<int>(cells.size()) || !parse_number(cells[column[k]], v[k]))
+        throw Error(path + ":" + std::to_string(line_no) + ": '" + "xyz"[k] + "' is not a number");
+    points.push_back({v[0], v[1], v[2]});
+  }
+  if (points.empty()) throw Error(path + ": no points");
+  return points;
+}
+
+int run_probe(const std::vector<std::string>& args) {
+  Arguments arguments(args, {}, {"--points", "--out", "-o", "--plugin", "--threads"}, {"--set"});
+  SolveRequest request;
+  request.model_path = arguments.required_positional(0, "MODEL");
+  if (arguments.positional().size() > 1) throw UsageError("unexpected argument '" + arguments.positional()[1] + "'");
+  const std::optional<std::string> points_path = arguments.option("--points");
+  if (!points_path) throw UsageError("missing --points P.csv");
+  std::optional<std::string> out_path = arguments.option("-o");
+  if (!out_path) out_path = arguments.option("--out");
+  if (!out_path) throw UsageError("missing -o OUT.csv");
+  request.overrides = arguments.repeated("--set");
+  request.plugin = arguments.option("--plugin");
+  request.threads = arguments.option("--threads");
+  const std::vector<Vec3> points = read_points(*points_path);
+
+  with_solved_model(request, [&](const core::Model&, const Solution& solution, Progress& progress) {
+    const std::vector<PointResult> results = solution.evaluate(points, progress);
+    std::ostringstream out;
+    out << std::setprecision(std::numeric_limits<double>::max_digits10);
+    out << "x,y,z,sxx,syy,szz,sxy,syz,szx,s1,s2,s3,ux,uy,uz,inside\n";
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const PointResult& r = results[i];
+      out << points[i].x << ',' << points[i].y << ',' << points[i].z;
+      if (r.inside) {
+        out << ",,,,,,,,,,,,,1\n";  // no values inside an opening
+        continue;
+      }
+      const core::PrincipalStresses p = core::principal_stresses(r.stress);
+      for (double s : r.stress) out << ',' << s;
+      for (double s : p.values) out << ',' << s;
+      out << ',' << r.displacement.x << ',' << r.displacement.y << ',' << r.displacement.z << ",0\n";
+    }
+    std::ofstream file(*out_path, std::ios::trunc);
+    if (!(file << out.str())) throw Error("cannot write '" + *out_path + "'");
+    std::cout << "probed " << points.size() << " points; wrote " << *out_path << "\n";
+  });
+  return kExitOk;
+}
+
+CommandRegistration registration(
+    {"probe", "stresses and displacements at points listed in a CSV file",
+     "usage: adit probe MODEL --points P.csv -o OUT.csv [--set key=value]... [--plugin ID] [--threads N]\n\n"
+     "P.csv has x,y,z columns (model coordinates; a header line names them, other\n"
+     "columns are ignored). OUT.csv has x,y,z,sxx,syy,szz,sxy,syz,szx,s1,s2,s3,\n"
+     "ux,uy,uz,inside: stresses in MPa, compression positive, s1 >= s2 >= s3;\n"
+     "displacements in m; inside = 1 (and no values) for points in an opening.\n\n"
+     "  --set key=value   override a model value (repeatable)\n"
+     "  --plugin ID       the solver component\n"
+     "  --threads N       worker threads\n",
+     run_probe});
+
+}  // namespace
+}  // namespace adit::cli

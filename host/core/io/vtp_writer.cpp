@@ -1,0 +1,172 @@
+#include "core/io/vtp_writer.h"
+
+#include <adit/error.h>
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <vector>
+
+namespace adit::core {
+namespace {
+
+Vec3 unit(Vec3 v) {
+  const double length = std::sqrt(dot(v, v));
+  return length > 0 ? (1.0 / length) * v : Vec3{0, 0, 0};
+}
+
+void check_indices(const RenderMesh& m, const std::string& what) {
+  for (std::size_t n = 0; n < m.indices.size(); ++n)
+    if (m.indices[n] >= m.positions.size())
+      throw Error(what + ": index " + std::to_string(m.indices[n]) + " at " + std::to_string(n) + " but only " +
+                  std::to_string(m.positions.size()) + " points");
+}
+
+std::vector<Vec3> normals_of(const RenderMesh& m, bool triangles) {
+  if (m.normals.size() == m.positions.size()) return m.normals;
+  std::vector<Vec3> normals(m.positions.size(), Vec3{0, 0, 0});
+  if (!triangles) return normals;
+  for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+    const auto a = m.indices[t], b = m.indices[t + 1], c = m.indices[t + 2];
+    const Vec3 n = cross(m.positions[b] - m.positions[a], m.positions[c] - m.positions[a]);
+    for (auto v : {a, b, c}) normals[v] = normals[v] + n;
+  }
+  for (Vec3& n : normals) n = unit(n);
+  return normals;
+}
+
+struct Part {
+  const RenderMesh* mesh;
+  bool triangles;
+  int id;
+};
+
+}  // namespace
+
+RenderMesh expand_glyphs(const GlyphSet& glyphs) {
+  const RenderMesh& shape = glyphs.shape;
+  check_indices(shape, "glyph shape");
+  const std::vector<Vec3> shape_normals = normals_of(shape, true);
+  RenderMesh out;
+  out.opacity = shape.opacity;
+  out.positions.reserve(shape.positions.size() * glyphs.instances.size());
+  for (const GlyphInstance& g : glyphs.instances) {
+    const auto base = static_cast<std::uint32_t>(out.positions.size());
+    const Vec3 &a0 = g.axes[0], &a1 = g.axes[1], &a2 = g.axes[2];
+    // Columns of the inverse transpose, up to the factor 1 / det (sign kept).
+    const double det = dot(a0, cross(a1, a2));
+    const double sign = det < 0 ? -1.0 : 1.0;
+    const Vec3 c0 = cross(a1, a2), c1 = cross(a2, a0), c2 = cross(a0, a1);
+    for (std::size_t v = 0; v < shape.positions.size(); ++v) {
+      const Vec3 p = shape.positions[v], n = shape_normals[v];
+      out.positions.push_back(g.origin + p.x * a0 + p.y * a1 + p.z * a2);
+      out.normals.push_back(unit(sign * (n.x * c0 + n.y * c1 + n.z * c2)));
+      out.scalars.push_back(g.scalar);
+    }
+    for (std::size_t n = 0; n + 2 < shape.indices.size(); n += 3) {
+      // A mirroring frame would turn the faces inside out: swap the winding.
+      const std::uint32_t a = shape.indices[n], b = shape.indices[n + 1], c = shape.indices[n + 2];
+      if (det < 0) out.indices.insert(out.indices.end(), {base + a, base + c, base + b});
+      else out.indices.insert(out.indices.end(), {base + a, base + b, base + c});
+    }
+  }
+  return out;
+}
+
+void write_vtp(const RenderGeometry& geometry, std::ostream& out) {
+  std::vector<RenderMesh> expanded;
+  expanded.reserve(geometry.glyph_sets.size());
+  for (const GlyphSet& g : geometry.glyph_sets) expanded.push_back(expand_glyphs(g));
+
+  std::vector<Part> polys, lines;
+  int id = 0;
+  for (std::size_t n = 0; n < geometry.triangle_meshes.size(); ++n) {
+    check_indices(geometry.triangle_meshes[n], "triangle mesh " + std::to_string(n));
+    polys.push_back({&geometry.triangle_meshes[n], true, id++});
+  }
+  for (const RenderMesh& m : expanded) polys.push_back({&m, true, id++});
+  for (std::size_t n = 0; n < geometry.line_sets.size(); ++n) {
+    check_indices(geometry.line_sets[n], "line set " + std::to_string(n));
+    lines.push_back({&geometry.line_sets[n], false, id++});
+  }
+
+  // Points: every part's in order, lines after polys.
+  std::vector<const Part*> parts;
+  for (const Part& p : polys) parts.push_back(&p);
+  for (const Part& p : lines) parts.push_back(&p);
+  std::size_t points = 0, poly_count = 0, line_count = 0;
+  for (const Part* p : parts) points += p->mesh->positions.size();
+  for (const Part& p : polys) poly_count += p.mesh->indices.size() / 3;
+  for (const Part& p : lines) line_count += p.mesh->indices.size() / 2;
+  const std::string scalar_name = geometry.scalar_name.empty() ? std::string("scalar") : geometry.scalar_name;
+
+  out << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n"
+      << "<FieldData>\n<DataArray type=\"Float32\" Name=\"scalar_range\" NumberOfTuples=\"2\" format=\"ascii\">"
+      << geometry.scalar_min << " " << geometry.scalar_max << "</DataArray>\n</FieldData>\n"
+      << "<Piece NumberOfPoints=\"" << points << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << line_count
+      << "\" NumberOfStrips=\"0\" NumberOfPolys=\"" << poly_count << "\">\n";
+
+  out << "<PointData Scalars=\"" << scalar_name << "\" Normals=\"Normals\">\n"
+      << "<DataArray type=\"Float32\" Name=\"" << scalar_name << "\" format=\"ascii\">\n";
+  out << std::setprecision(9);
+  for (const Part* p : parts)
+    for (std::size_t v = 0; v < p->mesh->positions.size(); ++v)
+      out << (v < p->mesh->scalars.size() && std::isfinite(p->mesh->scalars[v]) ? p->mesh->scalars[v] : 0.0f) << "\n";
+  out << "</DataArray>\n<DataArray type=\"Float32\" Name=\"Normals\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (const Part* p : parts)
+    for (const Vec3& n : normals_of(*p->mesh, p->triangles))
+      out << static_cast<float>(n.x) << " " << static_cast<float>(n.y) << " " << static_cast<float>(n.z) << "\n";
+  out << "</DataArray>\n</PointData>\n";
+
+  // Cell data follows VTK's cell order: verts, lines, strips, polys.
+  out << "<CellData Scalars=\"part\">\n<DataArray type=\"Int32\" Name=\"part\" format=\"ascii\">\n";
+  for (const Part& p : lines)
+    for (std::size_t c = 0; c < p.mesh->indices.size() / 2; ++c) out << p.id << "\n";
+  for (const Part& p : polys)
+    for (std::size_t c = 0; c < p.mesh->indices.size() / 3; ++c) out << p.id << "\n";
+  out << "</DataArray>\n<DataArray type=\"Float32\" Name=\"opacity\" format=\"ascii\">\n";
+  for (const Part& p : lines)
+    for (std::size_t c = 0; c < p.mesh->indices.size() / 2; ++c) out << p.mesh->opacity << "\n";
+  for (const Part& p : polys)
+    for (std::size_t c = 0; c < p.mesh->indices.size() / 3; ++c) out << p.mesh->opacity << "\n";
+  out << "</DataArray>\n</CellData>\n";
+
+  // Double precision keeps mine coordinates (millions of metres) to the mm.
+  out << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n"
+      << std::setprecision(17);
+  for (const Part* p : parts)
+    for (const Vec3& v : p->mesh->positions) out << v.x << " " << v.y << " " << v.z << "\n";
+  out << "</DataArray>\n</Points>\n";
+
+  auto cells = [&](const char* tag, const std::vector<Part>& group, std::size_t first_point, std::size_t per_cell) {
+    out << "<" << tag << ">\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+    std::size_t base = first_point;
+    for (const Part& p : group) {
+      for (std::size_t n = 0; n + per_cell <= p.mesh->indices.size(); n += per_cell) {
+        for (std::size_t c = 0; c < per_cell; ++c) out << base + p.mesh->indices[n + c] << (c + 1 < per_cell ? " " : "\n");
+      }
+      base += p.mesh->positions.size();
+    }
+    out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+    std::size_t offset = 0;
+    for (const Part& p : group)
+      for (std::size_t n = 0; n + per_cell <= p.mesh->indices.size(); n += per_cell) out << (offset += per_cell) << "\n";
+    out << "</DataArray>\n</" << tag << ">\n";
+  };
+  std::size_t poly_points = 0;
+  for (const Part& p : polys) poly_points += p.mesh->positions.size();
+  cells("Lines", lines, poly_points, 2);
+  cells("Polys", polys, 0, 3);
+  out << "</Piece>\n</PolyData>\n</VTKFile>\n";
+}
+
+void write_vtp_file(const RenderGeometry& geometry, const std::string& path) {
+  std::ofstream file(path);
+  if (!file) throw Error("cannot write '" + path + "'");
+  write_vtp(geometry, file);
+  file.flush();
+  if (!file) throw Error("error while writing '" + path + "'");
+}
+
+}  // namespace adit::core

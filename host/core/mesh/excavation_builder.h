@@ -1,0 +1,42 @@
+// Building an excavation's surface from its recipe: each part's mesher runs
+// on its polylines, facer parts first have their boundaries conformed to
+// the parts built before them (boundary_conform.h), and the parts are
+// welded into one surface, T-junctions at crossing boundaries repaired and
+// the result oriented outward (into the rock).
+#pragma once
+
+#include "core/model/model.h"
+
+#include <adit/mesher.h>
+#include <adit/progress.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace adit::core {
+
+// Creates the mesher with the given component id (throws adit::Error
+// naming it when there is none); the command line uses the plugin registry.
+using MesherFactory = std::function<std::shared_ptr<const Mesher>(const std::string& id)>;
+
+// The component id whose parts are conformed to the parts before them.
+constexpr const char* kFacerId = "adit.quadtree-facer";
+
+struct ExcavationMesh {
+  TriangleSurface surface;         // named after the excavation
+  std::size_t merged_nodes = 0;    // welded across parts
+  std::size_t split_triangles = 0;  // T-junction repairs
+  std::size_t flipped_triangles = 0;
+};
+
+// A part's input polylines: polyline sets by name, in order, and inline
+// polylines. Throws adit::Error naming `where` and the missing set.
+std::vector<Polyline> part_polylines(const Model& model, const RecipePart& part, const std::string& where);
+
+// Throws adit::Error prefixed with "excavation 'NAME' part K (plugin): ".
+ExcavationMesh build_excavation(const Model& model, const ExcavationSpec& excavation, const MesherFactory& meshers,
+                                Progress& progress);
+
+}  // namespace adit::core

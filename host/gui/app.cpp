@@ -1,0 +1,233 @@
+#include "gui/app.h"
+
+#include "core/document/commands.h"
+#include "core/document/document_model.h"
+#include "core/model/model_file.h"
+#include "gui/settings_paths.h"
+#include "render/document_loading.h"
+#include "render/shapes.h"
+
+#include <adit/error.h>
+
+#include <filesystem>
+#include <map>
+
+namespace adit::gui {
+namespace {
+
+std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
+// What opening a model reads on the worker thread: the model and the
+// surface of each excavation that names a file, in model order.
+struct OpenedModel {
+  core::Model model;
+  std::vector<TriangleSurface> surfaces;
+  std::vector<std::string> warnings;
+};
+
+}  // namespace
+
+App::App(const AppOptions& options)
+    : registry(core::PluginRegistry::standard_folders()),
+      recent((std::filesystem::path(config_folder()) / "recent-files.txt").string()),
+      recovery(state_folder()) {
+  rescan_plugins();
+  document_token_ = document.subscribe([this](const core::DocumentChange&) { viewport.scene_changed(); });
+  if (options.demo_mesh) {
+    // A sphere with a height field: shows lighting, bands and the colour bar
+    // without any plugin or file.
+    TriangleSurface sphere = render::uv_sphere({0, 0, 0}, 10.0, 32, 64);
+    Field height{"height", FieldKind::Scalar, "m", {}};
+    for (Vec3 v : sphere.vertices) height.values.push_back(v.z);
+    sphere.point_fields.set(height);
+    core::DatasetData dataset;
+    dataset.surfaces.push_back(sphere);
+    document.add("demo sphere", dataset);
+    undo_stack.clear();
+  }
+  if (!options.model.empty()) {
+    open(options.model);
+  } else if (options.offer_recovery && recovery.found()) {
+    dialog = Dialog::RestoreRecovery;
+  }
+}
+
+App::~App() { document.unsubscribe(document_token_); }
+
+void App::rescan_plugins() {
+  if (worker.busy()) {
+    log.warning("plugins are rescanned when the current work has finished");
+    return;
+  }
+  registry.rescan();
+  int loaded = 0, refused = 0;
+  for (const core::LibraryEntry& library : registry.libraries()) {
+    if (library.loaded) {
+      ++loaded;
+    } else {
+      ++refused;
+      log.warning("plugin refused: " + library.path + ": " + library.reason);
+    }
+  }
+  log.info("plugins: " + std::to_string(loaded) + " loaded, " + std::to_string(refused) + " refused");
+}
+
+void App::unless_unsaved(std::function<void()> action) {
+  if (!dirty()) {
+    action();
+    return;
+  }
+  pending_action = std::move(action);
+  dialog = Dialog::ConfirmDiscard;
+}
+
+void App::new_document() {
+  document.clear();
+  undo_stack.clear();
+  path.clear();
+  selected = core::kNoEntity;
+  restored_unsaved_ = false;
+  viewport.request_fit();
+  log.info("new document");
+}
+
+void App::open(const std::string& model_path) {
+  auto result = std::make_shared<OpenedModel>();
+  const bool from_recovery = model_path == recovery.model_path();
+  const bool started = worker.start(
+      "Open " + file_name(model_path),
+      [this, model_path, result](Progress& progress) {
+        result->model = core::load_model(model_path, {}, &result->warnings);
+        const auto& excavations = result->model.excavations;
+        for (std::size_t i = 0; i < excavations.size(); ++i) {
+          progress.report(double(i) / double(excavations.size()), "reading " + excavations[i].name);
+          progress.check();
+          if (excavations[i].surface.empty()) continue;
+          const ImportedData data =
+              render::import_file(registry, excavations[i].surface, excavations[i].importer, progress);
+          result->surfaces.push_back(render::merge_surfaces(data.surfaces, excavations[i].name));
+        }
+      },
+      [this, model_path, result, from_recovery] {
+        std::size_t next = 0;
+        core::ModelFileLoaders loaders;
+        loaders.surface = [&](const core::ExcavationSpec& excavation) {
+          // Called in model order for the excavations that name a file.
+          if (next >= result->surfaces.size()) throw Error("excavation '" + excavation.name + "' was not read");
+          return result->surfaces[next++];
+        };
+        core::load_into_document(result->model, document, loaders);
+        undo_stack.clear();
+        selected = core::kNoEntity;
+        viewport.request_fit();
+        for (const std::string& w : result->warnings) log.warning(file_name(model_path) + ": " + w);
+        if (from_recovery) {
+          path = recovery.source_of_found();
+          restored_unsaved_ = true;
+          log.info("restored unsaved work" + (path.empty() ? std::string() : " of " + path));
+        } else {
+          path = std::filesystem::absolute(model_path).string();
+          restored_unsaved_ = false;
+          recent.add(path);
+          log.info("opened " + path);
+        }
+      });
+  if (!started) log.warning("busy: wait for '" + worker.label() + "' or cancel it");
+}
+
+void App::save() {
+  if (path.empty()) {
+    dialog = Dialog::SaveAs;
+    dialog_path = "model.adit";
+    return;
+  }
+  save_as(path);
+}
+
+void App::save_as(const std::string& target) {
+  std::string file = target;
+  if (std::filesystem::path(file).extension().empty()) file += ".adit";
+  try {
+    core::save_model(core::model_from_document(document), file);
+    mark_saved(std::filesystem::absolute(file).string());
+    log.info("saved " + path);
+  } catch (const std::exception& e) {
+    log.error("cannot save " + file + ": " + e.what());
+  }
+}
+
+void App::mark_saved(const std::string& saved_path) {
+  path = saved_path;
+  undo_stack.set_clean();
+  restored_unsaved_ = false;
+  recovery.discard();
+  recent.add(path);
+}
+
+void App::import(const std::string& file) {
+  auto data = std::make_shared<ImportedData>();
+  const bool started = worker.start(
+      "Import " + file_name(file),
+      [this, file, data](Progress& progress) { *data = render::import_file(registry, file, "", progress); },
+      [this, file, data] {
+        auto entities = render::entities_from_import(file, "", *data);
+        if (entities.empty()) {
+          log.warning(file_name(file) + " holds nothing Adit can use");
+          return;
+        }
+        undo_stack.begin_macro("Import " + file_name(file));
+        for (auto& [name, entity] : entities) {
+          const core::EntityKind kind = core::kind_of(entity);
+          undo_stack.push(std::make_unique<core::AddEntityCommand>(document.unique_name(kind, name), std::move(entity)));
+        }
+        undo_stack.end_macro();
+        for (const std::string& w : data->warnings) log.warning(file_name(file) + ": " + w);
+        viewport.request_fit();
+        log.info("imported " + file);
+      });
+  if (!started) log.warning("busy: wait for '" + worker.label() + "' or cancel it");
+}
+
+void App::undo() {
+  if (!undo_stack.can_undo()) return;
+  log.info("undo " + undo_stack.undo_text());
+  undo_stack.undo();
+}
+
+void App::redo() {
+  if (!undo_stack.can_redo()) return;
+  log.info("redo " + undo_stack.redo_text());
+  undo_stack.redo();
+}
+
+void App::request_quit() {
+  unless_unsaved([this] { quit_ = true; });
+}
+
+void App::tick() {
+  worker.poll();
+  autosave();
+}
+
+void App::autosave() {
+  if (!dirty() || !recovery.due()) return;
+  try {
+    core::save_model(core::model_from_document(document), recovery.model_path());
+    recovery.saved(path);
+  } catch (const std::exception& e) {
+    recovery.saved(path);  // try again after the interval, not every frame
+    log.warning(std::string("autosave failed: ") + e.what());
+  }
+}
+
+void App::shutdown() {
+  worker.cancel();
+  recovery.discard();
+}
+
+std::string App::title() const {
+  const std::string name = path.empty() ? "untitled" : file_name(path);
+  return name + (dirty() ? "*" : "") + " - Adit";
+}
+
+}  // namespace adit::gui

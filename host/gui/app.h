@@ -1,0 +1,83 @@
+// The desktop program's state and the actions its menus, shortcuts and
+// panels call: one owned Document with its UndoStack, the plugin registry,
+// the log, the background worker, recent files and crash recovery. The
+// ImGui drawing lives in the panel files (panels.h); this file has no ImGui.
+#pragma once
+
+#include "core/document/document.h"
+#include "core/document/undo_stack.h"
+#include "core/plugins/plugin_registry.h"
+#include "gui/log.h"
+#include "gui/recent_files.h"
+#include "gui/recovery.h"
+#include "gui/viewport.h"
+#include "gui/worker.h"
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace adit::gui {
+
+struct AppOptions {
+  std::string model;       // open at start ("" = empty document)
+  bool demo_mesh = false;  // add a built-in test surface (hidden flag, tests)
+  bool offer_recovery = true;
+};
+
+// Which modal popup is open (ImGui path-entry dialogs and questions).
+enum class Dialog { None, Open, SaveAs, Import, ConfirmDiscard, RestoreRecovery, About };
+
+class App {
+ public:
+  explicit App(const AppOptions& options);
+  ~App();
+
+  // ---- actions (menus, shortcuts)
+  void new_document();
+  void open(const std::string& path);  // on the worker; replaces the document
+  void save();                         // asks for a path when there is none
+  void save_as(const std::string& path);
+  void import(const std::string& path);  // on the worker; one undo step
+  void undo();
+  void redo();
+  void request_quit();
+  void rescan_plugins();
+  // Runs `action` now when there is nothing unsaved, otherwise after the
+  // user chose Save or Discard in the confirmation popup.
+  void unless_unsaved(std::function<void()> action);
+
+  // ---- per frame
+  void tick();  // worker completion, autosave
+  bool dirty() const { return undo_stack.dirty() || restored_unsaved_; }
+  std::string title() const;  // "sphere.adit* - Adit"
+  bool quit_requested() const { return quit_; }
+  // After a clean exit: no recovery prompt next time.
+  void shutdown();
+
+  // ---- state the panels read and edit
+  core::Document document;
+  core::UndoStack undo_stack{document};
+  core::PluginRegistry registry;
+  Log log;
+  Worker worker{log};
+  RecentFiles recent;
+  Recovery recovery;
+  Viewport viewport;
+  std::string path;  // "" for a new, unsaved document
+  core::EntityId selected = core::kNoEntity;
+
+  Dialog dialog = Dialog::None;
+  std::string dialog_path;  // the text in the path-entry popup
+  std::function<void()> pending_action;  // after ConfirmDiscard
+
+ private:
+  void autosave();
+  void mark_saved(const std::string& saved_path);
+  bool quit_ = false;
+  bool restored_unsaved_ = false;
+  int document_token_ = 0;
+};
+
+}  // namespace adit::gui

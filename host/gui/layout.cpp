@@ -1,0 +1,56 @@
+// Fixed layout (ImGui 1.86 has no docking): menu bar on top, document tree
+// and properties on the left, log along the bottom, viewport in the rest.
+#include "gui/app.h"
+#include "gui/panels.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+
+namespace adit::gui {
+namespace {
+
+constexpr ImGuiWindowFlags kPanelFlags =
+    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings;
+
+bool begin_panel(const char* name, ImVec2 pos, ImVec2 size, ImGuiWindowFlags extra = 0) {
+  ImGui::SetNextWindowPos(pos);
+  ImGui::SetNextWindowSize(size);
+  return ImGui::Begin(name, nullptr, kPanelFlags | extra);
+}
+
+}  // namespace
+
+void draw_layout(App& app) {
+  handle_shortcuts(app);
+  draw_main_menu(app);
+
+  const ImGuiViewport* screen = ImGui::GetMainViewport();
+  const ImVec2 origin = screen->WorkPos, size = screen->WorkSize;  // below the menu bar
+  const float left = std::clamp(size.x * 0.24f, 240.0f, 360.0f);
+  const float bottom = std::clamp(size.y * 0.2f, 110.0f, 220.0f);
+  const float tree_height = (size.y - bottom) * 0.45f;
+
+  if (begin_panel("Document", origin, ImVec2(left, tree_height))) draw_document_tree(app);
+  ImGui::End();
+  if (begin_panel("Properties", ImVec2(origin.x, origin.y + tree_height),
+                  ImVec2(left, size.y - tree_height)))
+    draw_properties(app);
+  ImGui::End();
+  if (begin_panel("Log", ImVec2(origin.x + left, origin.y + size.y - bottom), ImVec2(size.x - left, bottom)))
+    draw_log_panel(app);
+  ImGui::End();
+
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
+  if (begin_panel("Viewport", ImVec2(origin.x + left, origin.y), ImVec2(size.x - left, size.y - bottom),
+                  ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse))
+    app.viewport.draw(app.document, app.log);
+  ImGui::End();
+  ImGui::PopStyleVar(2);
+
+  draw_dialogs(app);
+}
+
+}  // namespace adit::gui

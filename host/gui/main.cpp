@@ -1,0 +1,104 @@
+// `adit-gui [MODEL]`: the desktop program. `--screenshot FILE.png
+// [--frames N]` draws N frames, writes the last one and exits.
+#include "gui/app.h"
+#include "gui/panels.h"
+#include "gui/window.h"
+
+#include <adit/error.h>
+
+#include <cstring>
+#include <iostream>
+#include <string>
+
+namespace {
+
+struct CommandLine {
+  adit::gui::AppOptions app;
+  std::string screenshot;
+  int frames = 5;
+};
+
+constexpr const char* kUsage =
+    "usage: adit-gui [MODEL] [--screenshot FILE.png [--frames N]]\n\n"
+    "  MODEL                 a model file (.adit) to open\n"
+    "  --screenshot FILE     draw N frames, write the window to FILE (PNG), exit\n"
+    "  --frames N            frames before the screenshot (default 5)\n";
+
+bool parse(int argc, char** argv, CommandLine& line) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&](const char* what) -> std::string {
+      if (i + 1 >= argc) throw adit::Error(std::string(what) + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::cout << kUsage;
+      return false;
+    } else if (arg == "--screenshot") {
+      line.screenshot = value("--screenshot");
+    } else if (arg == "--frames") {
+      line.frames = std::stoi(value("--frames"));
+      if (line.frames < 1) throw adit::Error("--frames must be at least 1");
+    } else if (arg == "--demo-mesh") {  // hidden: a built-in test surface
+      line.app.demo_mesh = true;
+    } else if (!arg.empty() && arg[0] == '-') {
+      throw adit::Error("unknown option '" + arg + "'");
+    } else if (line.app.model.empty()) {
+      line.app.model = arg;
+    } else {
+      throw adit::Error("unexpected argument '" + arg + "'");
+    }
+  }
+  // A screenshot run is unattended: no recovery question.
+  line.app.offer_recovery = line.screenshot.empty();
+  return true;
+}
+
+int run(const CommandLine& line) {
+  adit::gui::MainWindow window(1280, 800, "Adit");
+  adit::gui::App app(line.app);
+  const bool screenshot = !line.screenshot.empty();
+  int frames = 0;
+  bool failed = false;
+  while (!app.quit_requested()) {
+    if (window.close_requested()) {
+      window.cancel_close();
+      app.request_quit();
+    }
+    // A screenshot shows the loaded model: wait for the worker first.
+    if (screenshot) app.worker.wait();
+    window.begin_frame(!screenshot && !app.worker.busy());
+    app.tick();
+    adit::gui::draw_layout(app);
+    window.set_title(app.title());
+    window.render();
+    if (screenshot && ++frames >= line.frames) {
+      try {
+        adit::render::write_png(window.read_back_buffer(), line.screenshot);
+        std::cout << "wrote " << line.screenshot << "\n";
+      } catch (const std::exception& e) {
+        std::cerr << "adit-gui: " << e.what() << "\n";
+        failed = true;
+      }
+      window.swap();
+      break;
+    }
+    window.swap();
+  }
+  app.viewport.release_gl();
+  app.shutdown();
+  return failed ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    CommandLine line;
+    if (!parse(argc, argv, line)) return 0;
+    return run(line);
+  } catch (const std::exception& e) {
+    std::cerr << "adit-gui: " << e.what() << "\n" << kUsage;
+    return 2;
+  }
+}

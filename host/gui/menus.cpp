@@ -1,0 +1,120 @@
+// The main menu bar and the keyboard shortcuts.
+#include "gui/app.h"
+#include "gui/panels.h"
+
+#include <imgui.h>
+
+#include <filesystem>
+
+namespace adit::gui {
+namespace {
+
+bool plugins_window_open = false;
+
+void file_menu(App& app) {
+  if (!ImGui::BeginMenu("File")) return;
+  if (ImGui::MenuItem("New")) app.unless_unsaved([&app] { app.new_document(); });
+  if (ImGui::MenuItem("Open...", "Ctrl+O")) {
+    app.dialog = Dialog::Open;
+    app.dialog_path.clear();
+  }
+  if (ImGui::MenuItem("Save", "Ctrl+S")) app.save();
+  if (ImGui::MenuItem("Save As...")) {
+    app.dialog = Dialog::SaveAs;
+    app.dialog_path = app.path.empty() ? "model.adit" : app.path;
+  }
+  if (ImGui::BeginMenu("Recent", !app.recent.paths().empty())) {
+    for (const std::string& p : app.recent.paths())
+      if (ImGui::MenuItem(p.c_str())) app.unless_unsaved([&app, p] { app.open(p); });
+    ImGui::Separator();
+    if (ImGui::MenuItem("Clear list")) app.recent.clear();
+    ImGui::EndMenu();
+  }
+  ImGui::Separator();
+  if (ImGui::MenuItem("Import...")) {
+    app.dialog = Dialog::Import;
+    app.dialog_path.clear();
+  }
+  ImGui::Separator();
+  if (ImGui::MenuItem("Quit", "Ctrl+Q")) app.request_quit();
+  ImGui::EndMenu();
+}
+
+void edit_menu(App& app) {
+  if (!ImGui::BeginMenu("Edit")) return;
+  const std::string undo = "Undo " + app.undo_stack.undo_text();
+  const std::string redo = "Redo " + app.undo_stack.redo_text();
+  if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, app.undo_stack.can_undo())) app.undo();
+  if (ImGui::MenuItem(redo.c_str(), "Ctrl+Y", false, app.undo_stack.can_redo())) app.redo();
+  ImGui::EndMenu();
+}
+
+void view_menu(App& app) {
+  if (!ImGui::BeginMenu("View")) return;
+  for (render::ViewPreset preset : render::all_views()) {
+    std::string name = render::view_name(preset);
+    name[0] = char(std::toupper(static_cast<unsigned char>(name[0])));
+    if (ImGui::MenuItem(name.c_str())) app.viewport.set_view(preset);
+  }
+  ImGui::Separator();
+  if (ImGui::MenuItem("Fit", "F")) app.viewport.request_fit();
+  bool wire = app.viewport.wireframe();
+  if (ImGui::MenuItem("Wireframe", "W", &wire)) app.viewport.set_wireframe(wire);
+  if (ImGui::BeginMenu("Colour map")) {
+    for (render::ColourMapId id : render::all_colour_maps()) {
+      const bool current = app.viewport.options().colour_map == id;
+      if (ImGui::MenuItem(render::colour_map(id).name, nullptr, current)) {
+        app.viewport.options().colour_map = id;
+        app.viewport.scene_changed();
+      }
+    }
+    ImGui::EndMenu();
+  }
+  ImGui::EndMenu();
+}
+
+void plugins_menu(App& app) {
+  if (!ImGui::BeginMenu("Plugins")) return;
+  if (ImGui::MenuItem("List...")) plugins_window_open = true;
+  if (ImGui::MenuItem("Rescan")) app.rescan_plugins();
+  ImGui::EndMenu();
+}
+
+}  // namespace
+
+void draw_main_menu(App& app) {
+  if (ImGui::BeginMainMenuBar()) {
+    file_menu(app);
+    edit_menu(app);
+    view_menu(app);
+    plugins_menu(app);
+    ImGui::EndMainMenuBar();
+  }
+  if (plugins_window_open) draw_plugins_window(app, &plugins_window_open);
+}
+
+void handle_shortcuts(App& app) {
+  ImGuiIO& io = ImGui::GetIO();
+  if (app.dialog != Dialog::None) return;
+  // ImGui 1.86's GLFW backend indexes keys by GLFW key code, which for
+  // letters is the upper-case ASCII code.
+  auto pressed = [](char letter) { return ImGui::IsKeyPressed(letter, false); };
+  const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
+  if (ctrl && !io.WantTextInput) {
+    if (pressed('Z') && shift) app.redo();
+    else if (pressed('Z')) app.undo();
+    if (pressed('Y')) app.redo();
+  }
+  if (ctrl) {
+    if (pressed('S')) app.save();
+    if (pressed('O')) {
+      app.dialog = Dialog::Open;
+      app.dialog_path.clear();
+    }
+    if (pressed('Q')) app.request_quit();
+  }
+  if (!ctrl && !io.WantTextInput && pressed('W'))
+    app.viewport.set_wireframe(!app.viewport.wireframe());
+}
+
+}  // namespace adit::gui

@@ -1,0 +1,18 @@
+// The ImGui parts of the desktop program, one file each. All take the App
+// and draw into the current frame.
+#pragma once
+
+namespace adit::gui {
+
+class App;
+
+void draw_layout(App& app);          // layout.cpp: places every panel
+void draw_main_menu(App& app);       // menus.cpp
+void handle_shortcuts(App& app);     // menus.cpp
+void draw_document_tree(App& app);   // document_tree.cpp
+void draw_properties(App& app);      // properties_panel.cpp
+void draw_log_panel(App& app);       // log_panel.cpp
+void draw_dialogs(App& app);         // dialogs.cpp
+void draw_plugins_window(App& app, bool* open);  // plugins_window.cpp
+
+}  // namespace adit::gui

@@ -1,0 +1,103 @@
+#include "gui/viewport.h"
+
+#include "gui/log.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace adit::gui {
+
+Viewport::Viewport() = default;
+Viewport::~Viewport() = default;
+
+void Viewport::release_gl() {
+  renderer_.reset();
+  engine_.reset();
+}
+
+void Viewport::set_view(render::ViewPreset preset) {
+  camera_.set_view(preset);
+  fit_pending_ = true;
+}
+
+void Viewport::set_wireframe(bool on) {
+  options_.wireframe = on;
+  scene_dirty_ = true;
+}
+
+void Viewport::rebuild(const core::Document& document, Log& log) {
+  try {
+    scene_ = render::scene_from_document(document, options_);
+  } catch (const std::exception& e) {
+    log.error(std::string("cannot show the document: ") + e.what());
+    scene_ = {};
+  }
+  const render::AxisFrame& old_axes = camera_.axes();
+  const render::AxisFrame& new_axes = scene_.axes;
+  if (old_axes.east != new_axes.east || old_axes.north != new_axes.north || old_axes.up != new_axes.up)
+    camera_.set_axes(new_axes);
+  renderer_->upload(scene_);
+  for (const std::string& e : engine_->take_errors()) log.error(e);
+  scene_dirty_ = false;
+}
+
+void Viewport::handle_mouse(float width, float height) {
+  ImGuiIO& io = ImGui::GetIO();
+  if (ImGui::IsItemHovered()) {
+    if (io.MouseWheel != 0.0f) camera_.zoom(std::pow(1.15f, io.MouseWheel));
+    if (ImGui::IsKeyPressed('F', false) && !io.WantTextInput) fit_pending_ = true;
+  }
+  if (ImGui::IsItemActive()) {
+    const ImVec2 d = io.MouseDelta;
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left))
+      camera_.orbit(d.x * 0.008f, d.y * 0.008f);
+    else if (ImGui::IsMouseDown(ImGuiMouseButton_Right) || ImGui::IsMouseDown(ImGuiMouseButton_Middle))
+      camera_.pan(d.x / std::max(height, 1.0f), -d.y / std::max(height, 1.0f));
+  }
+  (void)width;
+}
+
+void Viewport::draw(const core::Document& document, Log& log) {
+  if (!engine_) {
+    engine_ = std::make_unique<render::GlEngine>();
+    renderer_ = std::make_unique<render::SceneRenderer>(*engine_);
+    log.info("OpenGL: " + render::GlEngine::driver_description());
+  }
+  if (scene_dirty_) rebuild(document, log);
+
+  const ImVec2 size = ImGui::GetContentRegionAvail();
+  const int width = std::max(16, int(size.x)), height = std::max(16, int(size.y));
+  aspect_ = float(width) / float(height);
+  if (fit_pending_) {
+    camera_.fit(renderer_->bounds(scene_), aspect_);
+    fit_pending_ = false;
+  }
+  render::FrameSettings frame;
+  frame.width = width;
+  frame.height = height;
+  frame.camera = camera_;
+  renderer_->draw(scene_, frame);
+  for (const std::string& e : engine_->take_errors()) log.error(e);
+
+  // The texture's row 0 is the bottom: flip with the uv coordinates.
+  const ImTextureID texture = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(engine_->colour_texture()));
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  ImGui::InvisibleButton("##viewport", ImVec2(float(width), float(height)),
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                             ImGuiButtonFlags_MouseButtonMiddle);
+  handle_mouse(float(width), float(height));
+  ImGui::GetWindowDrawList()->AddImage(texture, origin, ImVec2(origin.x + width, origin.y + height),
+                                       ImVec2(0, 1), ImVec2(1, 0));
+  if (scene_.empty()) {
+    const char* hint = "Empty document: File > Open a model or File > Import a surface (OBJ, STL, OFF)";
+    const ImVec2 text = ImGui::CalcTextSize(hint);
+    ImGui::GetWindowDrawList()->AddText(
+        ImVec2(origin.x + 0.5f * (width - text.x), origin.y + 0.5f * (height - text.y)),
+        IM_COL32(220, 224, 230, 200), hint);
+  }
+}
+
+}  // namespace adit::gui

@@ -1,0 +1,49 @@
+// The 3D viewport panel: the document's scene drawn by the OpenGL render
+// engine into a texture shown as an ImGui image. Mouse: left drag orbits,
+// right or middle drag pans, wheel zooms; F fits. The scene is rebuilt
+// from the document when it changes.
+#pragma once
+
+#include "core/document/document.h"
+#include "render/camera.h"
+#include "render/document_scene.h"
+#include "render/gl_engine.h"
+#include "render/scene.h"
+
+#include <memory>
+
+namespace adit::gui {
+
+class Log;
+
+class Viewport {
+ public:
+  Viewport();
+  ~Viewport();
+
+  void scene_changed() { scene_dirty_ = true; }
+  void request_fit() { fit_pending_ = true; }
+  void set_view(render::ViewPreset preset);
+  void set_wireframe(bool on);
+  bool wireframe() const { return options_.wireframe; }
+  render::SceneOptions& options() { return options_; }
+
+  // Draws into the current ImGui window's remaining content region.
+  void draw(const core::Document& document, Log& log);
+  // Releases GL objects while the context is still current.
+  void release_gl();
+
+ private:
+  void rebuild(const core::Document& document, Log& log);
+  void handle_mouse(float width, float height);
+
+  render::SceneOptions options_;
+  std::unique_ptr<render::GlEngine> engine_;
+  std::unique_ptr<render::SceneRenderer> renderer_;
+  render::Scene scene_;
+  render::Camera camera_;
+  bool scene_dirty_ = true, fit_pending_ = true;
+  float aspect_ = 1.5f;
+};
+
+}  // namespace adit::gui

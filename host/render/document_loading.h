@@ -1,0 +1,42 @@
+// Filling a Document from files with importer plugins, shared by
+// `adit render` and the desktop program: a model file (its excavation
+// surfaces read by the importer for each file's extension) or a bare data
+// file (OBJ, STL, OFF, DXF, ...: what the importer reads becomes entities).
+#pragma once
+
+#include "core/document/document.h"
+#include "core/plugins/plugin_registry.h"
+
+#include <adit/importer.h>
+#include <adit/progress.h>
+
+#include <string>
+#include <vector>
+
+namespace adit::render {
+
+// Reads `path` with importer `importer_id` ("" = by extension) and its
+// default parameters. Plugin exceptions come back as adit::Error.
+ImportedData import_file(const core::PluginRegistry& registry, const std::string& path,
+                         const std::string& importer_id, Progress& progress);
+
+// All surfaces of an import as one (vertices renumbered), named `name`.
+TriangleSurface merge_surfaces(const std::vector<TriangleSurface>& surfaces, const std::string& name);
+
+// True for ".adit" files.
+bool is_model_file(const std::string& path);
+
+// Replaces the document's content by the model file's. Throws
+// core::UnreadableModel / core::InvalidModel / adit::Error.
+void open_model(const std::string& path, const core::PluginRegistry& registry,
+                core::Document& document, Progress& progress,
+                std::vector<std::string>* warnings = nullptr);
+
+// What an import adds: surfaces become one excavation named after the file
+// (surface_file = path), polylines a polyline set, point sets a dataset.
+// Returns the new entities' (name, data), for the caller to add directly or
+// through undoable commands.
+std::vector<std::pair<std::string, core::EntityData>> entities_from_import(
+    const std::string& path, const std::string& importer_id, const ImportedData& data);
+
+}  // namespace adit::render

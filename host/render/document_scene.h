@@ -1,0 +1,23 @@
+// What the viewport and `adit render` show of a document: excavation meshes
+// (or their parts while unassembled) lit in a rock-like colour, polyline
+// sets as lines, dataset surfaces coloured by their first scalar field,
+// point sets as small cubes; the triad follows the model's axes.
+#pragma once
+
+#include "core/document/document.h"
+#include "render/scene.h"
+
+namespace adit::render {
+
+struct SceneOptions {
+  bool wireframe = false;
+  ColourMapId colour_map = ColourMapId::Viridis;
+  int colour_bands = 10;
+};
+
+Scene scene_from_document(const core::Document& document, const SceneOptions& options = {});
+
+// East, north and up in model coordinates for these axes.
+AxisFrame axis_frame(const core::Axes& axes);
+
+}  // namespace adit::render

@@ -1,0 +1,20 @@
+# Conformance harness tests. The faulty fixture plugin breaks each contract
+# on purpose; the good fixture of tests/host/core/plugins passes them all.
+set(ADIT_CONFORMANCE_FIXTURE_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixtures CACHE INTERNAL "conformance fixture plugins")
+
+# Function scope: unsetting ADIT_INSTALL_PLUGIN_DIR keeps adit_add_plugin
+# from installing the fixture.
+function(adit_add_conformance_fixture name)
+  unset(ADIT_INSTALL_PLUGIN_DIR)
+  adit_add_plugin(${name} SOURCES fixtures/${name}.cpp OUTPUT_DIRECTORY ${ADIT_CONFORMANCE_FIXTURE_DIR})
+endfunction()
+adit_add_conformance_fixture(faulty_importer_plugin)
+
+adit_add_test(conformance_test
+  SOURCES conformance_runner_test.cpp isolated_call_test.cpp imported_data_checks_test.cpp
+  LIBRARIES adit_core)
+add_dependencies(conformance_test faulty_importer_plugin good_plugin layout_plugin)
+target_compile_definitions(conformance_test PRIVATE
+  FAULTY_PLUGIN="$<TARGET_FILE:faulty_importer_plugin>"
+  GOOD_PLUGIN="$<TARGET_FILE:good_plugin>"
+  LAYOUT_PLUGIN="$<TARGET_FILE:layout_plugin>")

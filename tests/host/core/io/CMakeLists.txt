@@ -1,0 +1,1 @@
+adit_add_test(test_vtk_writer SOURCES vtk_writer_test.cpp LIBRARIES adit_core)

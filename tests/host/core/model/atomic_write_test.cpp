@@ -1,0 +1,78 @@
+#include "core/model/atomic_write.h"
+
+#include "temp_folder.h"
+
+#include <adit/error.h>
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+using adit::Error;
+using adit::core::atomic_write;
+using namespace adit::test;
+
+namespace {
+std::size_t file_count(const std::filesystem::path& folder) {
+  std::size_t n = 0;
+  for (auto it = std::filesystem::directory_iterator(folder);
+       it != std::filesystem::directory_iterator(); ++it)
+    ++n;
+  return n;
+}
+}  // namespace
+
+TEST_CASE("atomic_write creates and replaces a file", "[atomic_write]") {
+  TempFolder folder;
+  const std::string path = folder.file("model.adit");
+  atomic_write(path, "first");
+  CHECK(read_text(path) == "first");
+  const std::string big(3 << 20, 'x');  // several write() calls' worth
+  atomic_write(path, big);
+  CHECK(read_text(path) == big);
+  CHECK(file_count(folder.path()) == 1);  // no temporary left behind
+}
+
+TEST_CASE("a failure before the rename leaves the old file intact", "[atomic_write]") {
+  TempFolder folder;
+  const std::string path = folder.file("model.adit");
+  atomic_write(path, "old contents");
+  bool reached = false;
+  CHECK_THROWS_AS(atomic_write(path, "new contents",
+                               [&] {
+                                 reached = true;
+                                 throw Error("simulated crash before rename");
+                               }),
+                  Error);
+  CHECK(reached);
+  CHECK(read_text(path) == "old contents");
+  CHECK(file_count(folder.path()) == 1);
+}
+
+TEST_CASE("a failing rename leaves the target and no temporary", "[atomic_write]") {
+  TempFolder folder;
+  // A non-empty directory cannot be replaced by a file: rename fails.
+  const std::string target = folder.file("taken");
+  write_text(folder.file("taken/inside.txt"), "keep");
+  try {
+    atomic_write(target, "bytes");
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK(std::string(e.what()).find(target) != std::string::npos);
+  }
+  CHECK(read_text(folder.file("taken/inside.txt")) == "keep");
+  CHECK(file_count(folder.path()) == 1);
+}
+
+TEST_CASE("an unwritable folder is reported with the path", "[atomic_write]") {
+  TempFolder folder;
+  const std::string path = folder.file("no/such/folder/model.adit");
+  try {
+    atomic_write(path, "bytes");
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK(std::string(e.what()).find(path) != std::string::npos);
+  }
+  // /proc refuses new files even to root.
+  CHECK_THROWS_AS(atomic_write("/proc/adit-model-test.adit", "bytes"), Error);
+}

@@ -1,0 +1,162 @@
+// Every error names its key path; unreadable files are told apart.
+#include "core/model/model_file.h"
+
+#include "temp_folder.h"
+
+#include <catch2/catch.hpp>
+
+using namespace adit::core;
+using namespace adit::test;
+
+namespace {
+
+const char* kHeader = R"("format": "adit-model", "version": 1,)";
+
+// The errors of a model body (without format/version), loaded from a folder
+// holding a.obj.
+std::vector<std::string> errors_of(const std::string& body, std::vector<std::string>* warnings = nullptr) {
+  TempFolder folder;
+  write_text(folder.file("a.obj"), "v 0 0 0\n");
+  write_text(folder.file("m.adit"), std::string("{") + kHeader + body + "}");
+  try {
+    load_model(folder.file("m.adit"), {}, warnings);
+  } catch (const InvalidModel& e) {
+    return e.errors();
+  }
+  return {};
+}
+
+const std::string kGood = R"(
+  "material": {"E": 50000, "nu": 0.25},
+  "field_stress": {"sxx": 10, "syy": 10, "szz": 10},
+  "excavations": [{"name": "a", "surface": "a.obj"}])";
+
+// kGood with `from` replaced by `to` (must occur).
+std::string good_with(const std::string& from, const std::string& to) {
+  std::string s = kGood;
+  const auto at = s.find(from);
+  REQUIRE(at != std::string::npos);
+  return s.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST_CASE("the good model has no errors", "[model_errors]") {
+  std::vector<std::string> warnings;
+  CHECK(errors_of(kGood, &warnings).empty());
+  CHECK(warnings.empty());
+}
+
+TEST_CASE("errors name the key path", "[model_errors]") {
+  using Case = std::pair<std::string, std::string>;  // body, expected first error
+  const std::vector<Case> cases = {
+      {good_with("\"nu\": 0.25", "\"nu\": 0.5"), "material.nu: must be in [0, 0.5)"},
+      {good_with("\"E\": 50000", "\"E\": -1"), "material.E: must be > 0 (MPa)"},
+      {good_with("\"E\": 50000", "\"E\": \"soft\""), "material.E: must be a number"},
+      {good_with("\"E\": 50000, ", ""), "material.E: missing"},
+      {good_with("a.obj\"}]", "a.obj\"}, {\"name\": \"b\", \"surface\": \"stope.obj\"}]"),
+       "excavations[1].surface: file not found: stope.obj"},
+      {good_with("\"name\": \"a\", ", ""), "excavations[0].name: missing"},
+      {good_with("\"surface\": \"a.obj\"", "\"surface\": \"a.obj\", \"recipe\": []"),
+       "excavations[0]: give either \"surface\" (a file) or \"recipe\""},
+      {good_with("\"surface\": \"a.obj\"",
+                 "\"recipe\": [{\"plugin\": \"adit.extrude\", \"inputs\": [\"nope\"]}]"),
+       "excavations[0].recipe[0].inputs[0]: no polyline set named 'nope'"},
+      {good_with("\"surface\": \"a.obj\"",
+                 "\"recipe\": [{\"plugin\": \"adit.extrude\", \"inputs\": [{\"points\": [[0,0,0]]}]}]"),
+       "excavations[0].recipe[0].inputs[0].points: a open polyline needs at least 2 points"},
+      {good_with("\"szz\": 10", "\"szz\": 10, \"sigma1\": {}"),
+       "field_stress: give either sxx..szx or sigma1, sigma2, sigma3, not both"},
+      {good_with("{\"sxx\": 10, \"syy\": 10, \"szz\": 10}",
+                 "{\"sigma1\": {\"magnitude\": 10, \"trend\": 0, \"plunge\": 0}, "
+                 "\"sigma2\": {\"magnitude\": 20, \"trend\": 90, \"plunge\": 0}, "
+                 "\"sigma3\": {\"magnitude\": 5, \"trend\": 0, \"plunge\": 90}}"),
+       "field_stress.sigma2.magnitude: must not exceed sigma1.magnitude"},
+      {good_with("{\"sxx\": 10, \"syy\": 10, \"szz\": 10}",
+                 "{\"sigma1\": {\"magnitude\": 30, \"trend\": 0, \"plunge\": 0}, "
+                 "\"sigma2\": {\"magnitude\": 20, \"trend\": 45, \"plunge\": 0}, "
+                 "\"sigma3\": {\"magnitude\": 5, \"trend\": 0, \"plunge\": 90}}"),
+       "field_stress.sigma2: direction is not perpendicular to sigma1 (within 2 degrees)"},
+      {good_with("\"szz\": 10", "\"szz\": 10, \"gravity\": {\"unit_weight\": 0.027, \"k\": [1]}"),
+       "field_stress.gravity.k: must be two horizontal-to-vertical ratios [k1, k2], each >= 0"},
+      {std::string("\"axes\": {\"z\": \"sideways\"},") + kGood,
+       "axes.z: must be one of east, north, up, west, south, down (got \"sideways\")"},
+      {std::string("\"axes\": {\"x\": \"north\"},") + kGood,
+       "axes: x, y and z must each lie along a different one of east-west, north-south, up-down"},
+      {std::string("\"units\": {\"length\": \"ft\"},") + kGood, "units.length: must be \"m\" (got \"ft\")"},
+      {kGood + R"(, "grids": [{"name": "g", "origin": [0, 0], "size": [1, 1, 1], "cells": [2, 2, 2]}])",
+       "grids[0].origin: must be a list of three numbers [x, y, z]"},
+      {kGood + R"(, "grids": [{"name": "g", "origin": [0, 0, 0], "size": [1, 0, 1], "cells": [2, 2, 2]}])",
+       "grids[0].cells: along y: size 0 goes with 0 cells (a flat grid), a size > 0 with 1 or more cells"},
+      {kGood + R"(, "datasets": [{"name": "ev", "file": "events.csv"}])",
+       "datasets[0].file: file not found: events.csv"},
+      {kGood + R"(, "analysis": {"strength_factor": "ratio"})",
+       "analysis.strength_factor: must be \"stress_ratio\" or \"shear_ratio\" (got \"ratio\")"},
+      {kGood + R"(, "plugins": {"renderer": "x"})",
+       "plugins.renderer: unknown interface (importer, mesher, solver, interpolator, visualizer, "
+       "failure-criterion)"},
+      {kGood + R"(, "visuals": [{"plugin": "v", "parameters": {"levels": [1, 2]}}])",
+       "visuals[0].parameters.levels: must be a number, true/false or a string"},
+      {good_with("\"nu\": 0.25", "\"nu\": 0.25, \"criterion\": {\"parameters\": {}}"),
+       "material.criterion.plugin: missing"},
+      {kGood + R"(, "polyline_sets": [{"name": "p", "polylines": []}, {"name": "p", "polylines": []}])",
+       "polyline_sets[1].name: 'p' is used twice"},
+      {good_with(R"("field_stress": {"sxx": 10, "syy": 10, "szz": 10},)", ""), "field_stress: missing"},
+  };
+  for (const auto& [body, expected] : cases) {
+    INFO(body);
+    const std::vector<std::string> errors = errors_of(body);
+    REQUIRE_FALSE(errors.empty());
+    CHECK(errors.front() == expected);
+  }
+}
+
+TEST_CASE("all errors are reported, not only the first", "[model_errors]") {
+  const auto errors = errors_of(R"(
+    "material": {"E": 0, "nu": 0.7},
+    "field_stress": {"sxx": "high"},
+    "excavations": [{"name": "a", "surface": "missing.obj"}, {"name": "a", "surface": "a.obj"}])");
+  const std::vector<std::string> expected = {
+      "material.E: must be > 0 (MPa)", "material.nu: must be in [0, 0.5)",
+      "field_stress.sxx: must be a number", "excavations[0].surface: file not found: missing.obj",
+      "excavations[1].name: 'a' is used twice"};
+  CHECK(errors == expected);
+}
+
+TEST_CASE("unknown keys are warned about, with their path", "[model_errors]") {
+  std::vector<std::string> warnings;
+  const auto errors = errors_of(good_with("\"nu\": 0.25", "\"nu\": 0.25, \"density\": 2700") +
+                                    ", \"colour\": \"red\"",
+                                &warnings);
+  CHECK(errors.empty());
+  CHECK(warnings == std::vector<std::string>{"material.density: unknown key (ignored)",
+                                             "colour: unknown key (ignored)"});
+}
+
+TEST_CASE("unreadable files are told apart from invalid ones", "[model_errors]") {
+  TempFolder folder;
+  auto message = [&](const std::string& text) -> std::string {
+    write_text(folder.file("m.adit"), text);
+    try {
+      load_model(folder.file("m.adit"));
+    } catch (const UnreadableModel& e) {
+      return e.what();
+    } catch (const InvalidModel&) {
+      return "invalid";
+    }
+    return "loaded";
+  };
+  CHECK(message("{\"format\": \"adit-model\",\n \"version\": 1,,}").find("not valid JSON") !=
+        std::string::npos);
+  CHECK(message("{\"format\": \"adit-model\",\n \"version\": 1,,}").find("line 2") !=
+        std::string::npos);
+  CHECK(message("[1, 2]").find("not an Adit model") != std::string::npos);
+  CHECK(message("{\"version\": 1}").find("\"format\": \"adit-model\" is missing") !=
+        std::string::npos);
+  CHECK(message("{\"format\": \"other\", \"version\": 1}").find("not an Adit model") !=
+        std::string::npos);
+  CHECK(message("{\"format\": \"adit-model\", \"version\": 2}")
+            .find("version 2 is newer than this Adit reads (up to 1)") != std::string::npos);
+  CHECK(message("{\"format\": \"adit-model\", \"version\": 1}") == "invalid");
+  CHECK_THROWS_AS(load_model(folder.file("absent.adit")), UnreadableModel);
+}

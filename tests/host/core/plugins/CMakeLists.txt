@@ -1,0 +1,30 @@
+# Plugin registry tests and their fixture plugins. The fixtures land in a
+# test-only folder (never the real plugin folder) and are never installed.
+set(ADIT_FIXTURE_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixtures CACHE INTERNAL "fixture plugins of the registry tests")
+
+# adit_add_plugin installs whatever it builds when ADIT_INSTALL_PLUGIN_DIR is
+# defined; unset here (function scope only) so `cmake --install` skips fixtures.
+function(adit_add_fixture_plugin name)
+  unset(ADIT_INSTALL_PLUGIN_DIR)
+  adit_add_plugin(${name} SOURCES fixtures/${name}.cpp OUTPUT_DIRECTORY ${ADIT_FIXTURE_PLUGIN_DIR})
+  set_target_properties(${name} PROPERTIES OUTPUT_NAME ${name})
+endfunction()
+
+set(fixture_plugins good_plugin other_sdk_plugin newer_minor_plugin layout_plugin no_entry_plugin
+    throwing_register_plugin throwing_constructor_plugin twin_plugin)
+foreach(fixture ${fixture_plugins})
+  adit_add_fixture_plugin(${fixture})
+endforeach()
+
+# A plain shared library, not a plugin: no handshake record, no entry point.
+add_library(not_a_plugin SHARED fixtures/not_a_plugin.cpp)
+set_target_properties(not_a_plugin PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${ADIT_FIXTURE_PLUGIN_DIR})
+target_link_libraries(not_a_plugin PRIVATE adit_warnings)
+
+adit_add_test(plugin_registry_test
+  SOURCES plugin_registry_test.cpp handshake_test.cpp standard_folders_test.cpp test_folders.cpp
+  LIBRARIES adit_core)
+adit_add_test(parameter_parsing_test SOURCES parameter_parsing_test.cpp parameter_json_test.cpp LIBRARIES adit_core)
+add_dependencies(plugin_registry_test ${fixture_plugins} not_a_plugin)
+target_compile_definitions(plugin_registry_test PRIVATE ADIT_FIXTURE_PLUGIN_DIR="${ADIT_FIXTURE_PLUGIN_DIR}")
+target_compile_definitions(plugin_registry_test PRIVATE ADIT_INSTALL_PLUGIN_DIR_REL="${ADIT_INSTALL_PLUGIN_DIR}")

@@ -1,0 +1,117 @@
+// The failure-criterion conformance battery (host/core/conformance/
+// failure_criterion_battery.cpp) against criteria written here: a correct one
+// passes every check, and each way of breaking the contract fails the check
+// that describes it.
+#include "core/conformance/battery.h"
+
+#include "test_envelopes.h"
+
+#include <adit/failure_criterion.h>
+
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+
+using namespace adit;
+using namespace adit::core;
+using namespace adit::core::conformance;
+
+namespace {
+
+enum class Flaw { None, AcceptsAnything, Decreasing, WrongClosedForm, Crashes };
+
+class TestEnvelope : public FailureEnvelope {
+ public:
+  TestEnvelope(double cohesion, Flaw flaw) : cohesion_(cohesion), flaw_(flaw) {}
+  // Mohr-Coulomb with phi = 30 deg: q = 2 c sqrt(3), k = 3.
+  double sigma1_at_failure(double sigma3) const override {
+    if (flaw_ == Flaw::Crashes) std::abort();
+    if (flaw_ == Flaw::Decreasing) return 2.0 * cohesion_ * std::sqrt(3.0) - 0.5 * sigma3;
+    if (sigma3 < -cohesion_ * std::sqrt(3.0)) return test::kNaN;
+    return 2.0 * cohesion_ * std::sqrt(3.0) + 3.0 * sigma3;
+  }
+  std::optional<double> max_shear_at_mean(double p) const override {
+    if (flaw_ != Flaw::WrongClosedForm) return std::nullopt;
+    return 1.1 * (0.5 * cohesion_ * std::sqrt(3.0) + 0.5 * p);
+  }
+
+ private:
+  double cohesion_;
+  Flaw flaw_;
+};
+
+class TestCriterion : public FailureCriterion {
+ public:
+  explicit TestCriterion(Flaw flaw) : flaw_(flaw) {}
+  std::string id() const override { return "test-criterion"; }
+  std::string name() const override { return "Test criterion"; }
+  std::vector<ParamDesc> parameters() const override {
+    ParamDesc c;
+    c.name = "cohesion";
+    c.default_value = 10.0;
+    c.min = 0.5;
+    c.max = 100.0;
+    c.unit = "MPa";
+    c.help = "Cohesion.";
+    return {c};
+  }
+  std::unique_ptr<FailureEnvelope> configure(const ParamValues& params) const override {
+    const double c = params.has("cohesion") ? params.real("cohesion") : 10.0;
+    if (flaw_ != Flaw::AcceptsAnything && !(c >= 0.5 && c <= 100.0))
+      throw Error("parameter 'cohesion' out of range");
+    return std::make_unique<TestEnvelope>(c, flaw_);
+  }
+
+ private:
+  Flaw flaw_;
+};
+
+Report run_battery(Flaw flaw) {
+  const std::vector<Battery> batteries = batteries_for(Kind::FailureCriterion);
+  REQUIRE(batteries.size() == 1);
+  Report report;
+  batteries[0].run([flaw] { return std::make_shared<TestCriterion>(flaw); }, BatteryContext{}, report);
+  return report;
+}
+
+bool failed(const Report& report, const std::string& check_part) {
+  for (const CheckResult& r : report.results())
+    if (!r.passed && r.check.find(check_part) != std::string::npos) return true;
+  return false;
+}
+
+std::string failures(const Report& report) {
+  std::string text;
+  for (const CheckResult& r : report.results())
+    if (!r.passed) text += r.check + ": " + r.detail + "\n";
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("a correct criterion passes the whole battery") {
+  const Report report = run_battery(Flaw::None);
+  INFO(failures(report));
+  CHECK(report.failed() == 0);
+  CHECK(report.passed() >= 10);
+}
+
+TEST_CASE("a criterion accepting out-of-range values fails the range check") {
+  const Report report = run_battery(Flaw::AcceptsAnything);
+  CHECK(failed(report, "out of range are refused"));
+  CHECK(report.failed() == 1);
+}
+
+TEST_CASE("a decreasing envelope fails the monotonicity check") {
+  CHECK(failed(run_battery(Flaw::Decreasing), "non-decreasing"));
+}
+
+TEST_CASE("a wrong closed-form failure circle is caught") {
+  const Report report = run_battery(Flaw::WrongClosedForm);
+  CHECK(failed(report, "closed-form failure circle agrees"));
+  CHECK(failed(report, "SF = 1 on the envelope"));
+}
+
+TEST_CASE("a crashing criterion fails a check instead of ending the run") {
+  CHECK(failed(run_battery(Flaw::Crashes), "without crashing"));
+}

@@ -1,0 +1,2 @@
+adit_add_test(test_quadtree_facer SOURCES quadtree_facer_test.cpp facing_closes_test.cpp
+  LIBRARIES adit_quadtree_facer adit_extrusion_mesher adit_skin_mesher adit_mesh_invariants)
