@@ -52,15 +52,15 @@ void draw_document_tree(App& app) {
       ImGui::TreeNodeEx(reinterpret_cast<void*>(static_cast<std::intptr_t>(id)), flags, "%s",
                         entity.name.c_str());
       if (ImGui::IsItemClicked()) app.selected = id;
+      if (ImGui::BeginPopupContextItem()) {  // right click on the node
+        app.selected = id;
+        if (ImGui::MenuItem("Delete")) to_remove = id;
+        ImGui::EndPopup();
+      }
       const std::string info = summary(entity);
       if (!info.empty()) {
         ImGui::SameLine();
         ImGui::TextDisabled("%s", info.c_str());
-      }
-      if (ImGui::BeginPopupContextItem()) {
-        app.selected = id;
-        if (ImGui::MenuItem("Delete")) to_remove = id;
-        ImGui::EndPopup();
       }
     }
     ImGui::TreePop();

@@ -110,6 +110,7 @@ void BemSolution::set_field_stress(const FieldStress& field) {
         if (c[k] != 0) t = t + c[k] * basis_traction(mesh, mesh.elements[ei], a, k);
       state_.traction[ei][a] = t;
     }
+  prepare_far_field(mesh, state_);
 }
 
 std::vector<TriangleSurface> BemSolution::wall_results() const {

@@ -17,17 +17,54 @@ struct RawEvaluation {
   std::array<double, 3> nearest_bary{};
 };
 
+// The one-point rule of an element beyond the far ratio, written out so
+// the loop over the (many) far elements stays short.
+inline void add_far(const ElasticConstants& c, const FarElement& f, Vec3 x, RawEvaluation& out) {
+  const Vec3 r = f.centroid - x;
+  const double r2 = dot(r, r), inv_r = 1.0 / std::sqrt(r2);
+  const Vec3 d = inv_r * r;
+  const Vec3 t = f.area_traction, u = f.area_displacement, n = f.normal;
+  const double nu = c.nu, b = 1.0 - 2.0 * nu;
+  const double dt = dot(d, t), du = dot(d, u), nu_dot = dot(n, u), q = dot(d, n);
+  // Displacement: U.t - T.u.
+  const double fu = c.cu * inv_r, ft = c.ct * inv_r * inv_r;
+  out.displacement = out.displacement + fu * ((3.0 - 4.0 * nu) * t + dt * d) -
+                     ft * (q * (b * u + (3.0 * du) * d) - b * (nu_dot * d - du * n));
+  // Stress: D.t - S.u (see kelvin_kernels.h).
+  const double fd = c.cd * inv_r * inv_r, fs = c.cs * inv_r * inv_r * inv_r;
+  const double D[3] = {d.x, d.y, d.z}, N[3] = {n.x, n.y, n.z}, T[3] = {t.x, t.y, t.z}, U[3] = {u.x, u.y, u.z};
+  static const int I[6] = {0, 1, 2, 0, 1, 2}, J[6] = {0, 1, 2, 1, 2, 0};
+  for (int s = 0; s < 6; ++s) {
+    const int i = I[s], j = J[s];
+    const double delta = i == j ? 1.0 : 0.0, dd = D[i] * D[j];
+    const double single = b * (T[i] * D[j] + T[j] * D[i] - delta * dt) + 3.0 * dd * dt;
+    const double dbl = 3.0 * q * (b * delta * du + nu * (U[i] * D[j] + U[j] * D[i]) - 5.0 * dd * du) +
+                       3.0 * nu * (N[i] * D[j] + N[j] * D[i]) * du + b * (3.0 * nu_dot * dd + N[j] * U[i] + N[i] * U[j]) -
+                       (1.0 - 4.0 * nu) * nu_dot * delta;
+    out.stress[s] += fd * single - fs * dbl;
+  }
+  out.winding -= f.area * q * inv_r * inv_r / (4.0 * 3.14159265358979323846);
+}
+
 RawEvaluation integrate_identity(const BoundaryMesh& mesh, const ElasticConstants& elastic,
                                  const CurrentBoundaryState& state, const QuadratureSettings& quad, Vec3 x) {
   RawEvaluation out;
   const double four_pi = 4.0 * 3.14159265358979323846;
+  const double far2 = quad.far_ratio * quad.far_ratio;
   for (std::size_t ei = 0; ei < mesh.elements.size(); ++ei) {
+    const FarElement& f = state.far[ei];
+    const Vec3 rc = f.centroid - x;
+    const double rc2 = dot(rc, rc);
+    if (rc2 >= far2 * f.size_squared) {
+      add_far(elastic, f, x, out);
+      continue;
+    }
     const Element& e = mesh.elements[ei];
     const Vec3 p[3] = {mesh.nodes[e.nodes[0]], mesh.nodes[e.nodes[1]], mesh.nodes[e.nodes[2]]};
     const Vec3 u[3] = {state.displacement[e.nodes[0]], state.displacement[e.nodes[1]],
                        state.displacement[e.nodes[2]]};
     const std::array<Vec3, 3>& t = state.traction[ei];
-    const double centroid_distance = norm(e.centroid - x);
+    const double centroid_distance = std::sqrt(rc2);
     const bool near = centroid_distance < quad.near_ratio * e.size;
     if (centroid_distance < 1.5 * e.size + out.nearest_distance) {
       const std::array<double, 3> b = closest_point_bary(x, p[0], p[1], p[2]);
@@ -56,6 +93,23 @@ RawEvaluation integrate_identity(const BoundaryMesh& mesh, const ElasticConstant
 }
 
 }  // namespace
+
+void prepare_far_field(const BoundaryMesh& mesh, CurrentBoundaryState& state) {
+  state.far.resize(mesh.elements.size());
+  for (std::size_t ei = 0; ei < mesh.elements.size(); ++ei) {
+    const Element& e = mesh.elements[ei];
+    FarElement& f = state.far[ei];
+    f.centroid = e.centroid;
+    f.normal = e.normal;
+    f.area = e.area;
+    f.size_squared = e.size * e.size;
+    const std::array<Vec3, 3>& t = state.traction[ei];
+    const Vec3 u_mean = (1.0 / 3.0) * (state.displacement[e.nodes[0]] + state.displacement[e.nodes[1]] +
+                                       state.displacement[e.nodes[2]]);
+    f.area_traction = (e.area / 3.0) * (t[0] + t[1] + t[2]);
+    f.area_displacement = e.area * u_mean;
+  }
+}
 
 PointEvaluation evaluate_point(const BoundaryMesh& mesh, const ElasticConstants& elastic,
                                const CurrentBoundaryState& state, const EvaluationSettings& settings, Vec3 x) {

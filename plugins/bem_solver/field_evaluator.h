@@ -15,11 +15,23 @@
 
 namespace adit::bem {
 
+// One-point summary of an element for the far field: all an element
+// contributes when it is many element sizes away.
+struct FarElement {
+  Vec3 centroid, normal;
+  Vec3 area_traction, area_displacement;  // area times the centroid values
+  double area = 0, size_squared = 0;
+};
+
 struct CurrentBoundaryState {
   std::vector<Vec3> displacement;                   // per node (perturbation)
   std::vector<std::array<Vec3, 3>> traction;        // per element node (perturbation)
   std::vector<std::array<double, 6>> wall_stress;   // per node (perturbation, tension positive)
+  std::vector<FarElement> far;                      // from prepare_far_field()
 };
+
+// Fills state.far from the displacements and tractions; call after changing them.
+void prepare_far_field(const BoundaryMesh& mesh, CurrentBoundaryState& state);
 
 struct PointEvaluation {
   std::array<double, 6> stress{};  // perturbation, tension positive

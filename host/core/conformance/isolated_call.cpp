@@ -40,6 +40,9 @@ IsolatedOutcome run_isolated(const std::function<std::string()>& fn, int timeout
   }
   if (child == 0) {
     ::close(pipe_fds[0]);
+    // A crash must end the child: handlers the parent installed (a test
+    // framework's, a crash reporter's) would otherwise run in it.
+    for (int crash_signal : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTRAP, SIGSYS}) ::signal(crash_signal, SIG_DFL);
     std::string text;
     try {
       text = fn();

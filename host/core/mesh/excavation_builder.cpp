@@ -2,6 +2,7 @@
 
 #include "core/mesh/boundary_conform.h"
 #include "core/mesh/surface_weld.h"
+#include "core/plugins/plugin_boundary.h"
 
 #include <adit/error.h>
 
@@ -84,7 +85,8 @@ ExcavationMesh build_excavation(const Model& model, const ExcavationSpec& excava
     TriangleSurface surface;
     try {
       const std::shared_ptr<const Mesher> mesher = meshers(part.plugin);
-      surface = mesher->mesh(lines, part.parameters, progress);
+      // call_plugin copies plugin exceptions into host-made ones.
+      surface = call_plugin(part.plugin, [&] { return mesher->mesh(lines, part.parameters, progress); });
     } catch (const Cancelled&) {
       throw;
     } catch (const std::exception& e) {

@@ -35,8 +35,8 @@ StrengthFactor shear_ratio(const FailureEnvelope& envelope, double sigma1, doubl
 
 const char* strength_method_name(StrengthMethod method) {
   switch (method) {
-    case StrengthMethod::StressRatio: return "stress-ratio";
-    case StrengthMethod::ShearRatio: return "shear-ratio";
+    case StrengthMethod::StressRatio: return "stress_ratio";
+    case StrengthMethod::ShearRatio: return "shear_ratio";
   }
   return "unknown";
 }
@@ -45,7 +45,7 @@ StrengthMethod parse_strength_method(const std::string& name) {
   for (StrengthMethod method : {StrengthMethod::StressRatio, StrengthMethod::ShearRatio})
     if (name == strength_method_name(method)) return method;
   throw Error("unknown strength factor method '" + name +
-              "' (expected 'stress-ratio' or 'shear-ratio')");
+              "' (expected 'stress_ratio' or 'shear_ratio')");
 }
 
 StrengthFactor strength_factor(const FailureEnvelope& envelope, double sigma1, double sigma3,

@@ -19,7 +19,7 @@ namespace adit::core {
 
 enum class StrengthMethod { StressRatio, ShearRatio };
 
-// "stress-ratio" / "shear-ratio": the names used in model files and options.
+// "stress_ratio" / "shear_ratio": the names used in model files and options.
 const char* strength_method_name(StrengthMethod method);
 // Throws adit::Error listing the accepted names.
 StrengthMethod parse_strength_method(const std::string& name);

@@ -21,7 +21,7 @@ namespace adit::core {
 constexpr const char* kStrengthFactorField = "strength_factor";
 
 struct StrengthOptions {
-  StrengthMethod method = StrengthMethod::ShearRatio;
+  StrengthMethod method = StrengthMethod::StressRatio;  // the model file's default
   // Values above this, including the +inf of a state without shear, are
   // stored as the ceiling so colour maps and isosurfaces get finite ranges.
   double ceiling = 1000.0;

@@ -91,6 +91,7 @@ TEST_CASE("Somigliana identities reproduce an exact exterior field") {
     state.traction.push_back(t);
   }
   state.wall_stress.assign(mesh.nodes.size(), {});
+  prepare_far_field(mesh, state);
   EvaluationSettings settings;
   settings.quadrature = make_quadrature_settings(6, 2.0, 4.0, 10.0);
   settings.blend_fraction = 0.0;  // the identity alone

@@ -2,3 +2,17 @@
 add_library(adit_mesh_invariants INTERFACE)
 target_include_directories(adit_mesh_invariants INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(adit_mesh_invariants INTERFACE Adit::sdk)
+
+# The assembly (weld, conform, orient) and the three examples, meshed with
+# the meshers linked in directly and, once, through the plugin registry.
+set(mesh_test_libraries adit_core adit_extrusion_mesher adit_skin_mesher adit_quadtree_facer adit_mesh_invariants)
+if(TARGET adit_meshcheck)
+  list(APPEND mesh_test_libraries adit_meshcheck)
+endif()
+adit_add_test(test_mesh_assembly SOURCES surface_weld_test.cpp boundary_conform_test.cpp examples_test.cpp
+  LIBRARIES ${mesh_test_libraries})
+if(TARGET adit_meshcheck)
+  target_compile_definitions(test_mesh_assembly PRIVATE ADIT_HAVE_MESHCHECK=1)
+endif()
+# The plugins must be built for the registry test.
+add_dependencies(test_mesh_assembly extrusion_mesher skin_mesher quadtree_facer)

@@ -78,7 +78,7 @@ TEST_CASE("integer and real parameters keep their types", "[model_file]") {
   create_referenced_files(folder);
   save_model(full_model(folder.path().string()), folder.file("m.adit"));
   const std::string text = read_text(folder.file("m.adit"));
-  CHECK(text.find("\"divisions\": 12\n") != std::string::npos);
+  CHECK(text.find("\"divisions\": 12,") != std::string::npos);
   CHECK(text.find("\"cohesion\": 12.5") != std::string::npos);
   const Model loaded = load_model(folder.file("m.adit"));
   const auto& params = loaded.excavations[0].recipe[0].parameters.all();

@@ -7,7 +7,9 @@ set(ADIT_FIXTURE_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixtures CACHE INTERNAL 
 function(adit_add_fixture_plugin name)
   unset(ADIT_INSTALL_PLUGIN_DIR)
   adit_add_plugin(${name} SOURCES fixtures/${name}.cpp OUTPUT_DIRECTORY ${ADIT_FIXTURE_PLUGIN_DIR})
-  set_target_properties(${name} PROPERTIES OUTPUT_NAME ${name})
+  # Without GNU unique symbols (std::to_string's tables, for one) a library
+  # can really be unloaded, which the keep-alive test observes.
+  target_compile_options(${name} PRIVATE -fno-gnu-unique)
 endfunction()
 
 set(fixture_plugins good_plugin other_sdk_plugin newer_minor_plugin layout_plugin no_entry_plugin

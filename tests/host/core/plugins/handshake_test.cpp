@@ -32,7 +32,7 @@ TEST_CASE("the good fixture's record is read and accepted") {
 
 TEST_CASE("files that are not ELF shared libraries are refused with a reason") {
   TemporaryFolder folder;
-  write_text(folder.file("text.so"), "hello, I am not a library\n");
+  write_text(folder.file("text.so"), std::string(100, '#') + " a text file, longer than an ELF header\n");
   write_text(folder.file("empty.so"), "");
   CHECK(read_handshake(folder.file("text.so")).reason == "not an ELF shared library");
   CHECK(read_handshake(folder.file("empty.so")).reason == "not an ELF shared library (file too short)");

@@ -100,7 +100,12 @@ TEST_CASE("every fixture library is listed, loaded or refused with its reason") 
 
 TEST_CASE("no code of a library refused by the handshake ever runs") {
   FixtureScan scan;
-  // Positive control: the marker mechanism works for a library that loads.
+  // Positive control: the marker mechanism works for a library that loads
+  // (a private copy, in case this process loaded the fixture before).
+  TemporaryFolder folder;
+  copy_file(fixture("good_plugin.so"), folder.file("marker_control.so"));
+  PluginRegistry control({folder.path()});
+  control.rescan();
   CHECK(exists(scan.markers.file("good_plugin.ran")));
   for (const char* refused : {"other_sdk_plugin", "newer_minor_plugin", "layout_plugin", "not_a_plugin", "no_entry_plugin"}) {
     INFO(refused);

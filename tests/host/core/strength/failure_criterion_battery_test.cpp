@@ -25,7 +25,9 @@ class TestEnvelope : public FailureEnvelope {
   TestEnvelope(double cohesion, Flaw flaw) : cohesion_(cohesion), flaw_(flaw) {}
   // Mohr-Coulomb with phi = 30 deg: q = 2 c sqrt(3), k = 3.
   double sigma1_at_failure(double sigma3) const override {
-    if (flaw_ == Flaw::Crashes) std::abort();
+    // _Exit rather than abort: Catch's own signal handler would report the
+    // child's abort as a failure of this test.
+    if (flaw_ == Flaw::Crashes) std::_Exit(3);
     if (flaw_ == Flaw::Decreasing) return 2.0 * cohesion_ * std::sqrt(3.0) - 0.5 * sigma3;
     if (sigma3 < -cohesion_ * std::sqrt(3.0)) return test::kNaN;
     return 2.0 * cohesion_ * std::sqrt(3.0) + 3.0 * sigma3;
@@ -112,6 +114,6 @@ TEST_CASE("a wrong closed-form failure circle is caught") {
   CHECK(failed(report, "SF = 1 on the envelope"));
 }
 
-TEST_CASE("a crashing criterion fails a check instead of ending the run") {
+TEST_CASE("a criterion that ends the process fails a check instead of ending the run") {
   CHECK(failed(run_battery(Flaw::Crashes), "without crashing"));
 }

@@ -107,5 +107,5 @@ TEST_CASE("NaN and infinite stresses, and criteria without an answer, give NaN")
 TEST_CASE("method names round-trip and unknown names are refused") {
   for (StrengthMethod method : {StrengthMethod::StressRatio, StrengthMethod::ShearRatio})
     CHECK(parse_strength_method(strength_method_name(method)) == method);
-  CHECK_THROWS_WITH(parse_strength_method("ratio"), Catch::Contains("'ratio'") && Catch::Contains("shear-ratio"));
+  CHECK_THROWS_WITH(parse_strength_method("ratio"), Catch::Contains("'ratio'") && Catch::Contains("shear_ratio"));
 }

@@ -93,7 +93,9 @@ TEST_CASE("grid points inside an opening get NaN") {
   grid.dims = {3, 1, 1};
   grid.mask = {0, 1, 0};
   grid.fields.set(tensor_field({rotated_tensor(40, 20, 5), rotated_tensor(40, 20, 5), rotated_tensor(40, 20, 5)}));
-  add_strength_factor(grid, LinearEnvelope(true, true));
+  StrengthOptions shear;
+  shear.method = StrengthMethod::ShearRatio;
+  add_strength_factor(grid, LinearEnvelope(true, true), shear);
   const Field& sf = *grid.fields.find(kStrengthFactorField);
   CHECK(sf.values[0] == Approx(1.1377288021625364).epsilon(1e-9));
   CHECK(std::isnan(sf.values[1]));

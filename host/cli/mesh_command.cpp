@@ -1,0 +1,126 @@
+// `adit mesh MODEL -o OUT.{obj,stl,vtu}`: builds every excavation's surface
+// from its recipe (core/mesh/excavation_builder.h) and writes them all;
+// excavations given as surface files are imported and written along.
+#include "arguments.h"
+#include "command.h"
+#include "terminal_progress.h"
+
+#include "core/io/vtk_writer.h"
+#include "core/mesh/excavation_builder.h"
+#include "core/model/model_file.h"
+#include "core/plugins/plugin_boundary.h"
+#include "core/plugins/plugin_registry.h"
+#include "core/surface_writers/surface_writers.h"
+
+#include <adit/importer.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+namespace adit::cli {
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+std::vector<TriangleSurface> imported(core::PluginRegistry& registry, const core::ExcavationSpec& ex) {
+  const core::ComponentEntry& entry = ex.importer.empty() ? registry.importer_for_file(ex.surface)
+                                                          : *[&] {
+                                                              const auto* e = registry.find(ex.importer);
+                                                              if (!e) registry.create<Importer>(ex.importer);  // throws
+                                                              return e;
+                                                            }();
+  std::shared_ptr<Importer> importer = registry.create<Importer>(entry.id);
+  SilentProgress quiet;
+  ImportedData data = core::call_plugin(entry.id, [&] { return importer->read(ex.surface, {}, quiet); });
+  if (data.surfaces.empty()) throw Error(ex.surface + ": holds no triangle surfaces");
+  for (auto& s : data.surfaces) {
+    if (s.name.empty() || data.surfaces.size() == 1) s.name = ex.name;
+  }
+  return std::move(data.surfaces);
+}
+
+int run_mesh(const std::vector<std::string>& args) {
+  Arguments a(args, {}, {"--out", "-o", "--only"});
+  const std::string model_path = a.required_positional(0, "MODEL");
+  const auto out = a.option("--out") ? a.option("--out") : a.option("-o");
+  if (!out) throw UsageError("mesh: give the output file with -o OUT.obj|.stl|.vtu");
+  const std::string ext = lower_extension(*out);
+  if (ext != ".obj" && ext != ".stl" && ext != ".vtu") throw UsageError("mesh: the output must end in .obj, .stl or .vtu");
+
+  core::Model model;
+  try {
+    model = core::load_model(model_path);
+  } catch (const core::InvalidModel& e) {
+    std::cerr << model_path << ": invalid model\n";
+    for (const std::string& line : e.errors()) std::cerr << "  " << line << "\n";
+    return kExitInvalidInput;
+  } catch (const Error& e) {
+    std::cerr << e.what() << "\n";
+    return kExitUsage;
+  }
+  core::PluginRegistry registry(core::PluginRegistry::standard_folders());
+  registry.rescan();
+  const core::MesherFactory meshers = [&](const std::string& id) -> std::shared_ptr<const Mesher> {
+    return registry.create<Mesher>(id);
+  };
+
+  std::vector<TriangleSurface> surfaces;
+  try {
+    for (const core::ExcavationSpec& ex : model.excavations) {
+      if (a.option("--only") && ex.name != *a.option("--only")) continue;
+      if (!ex.surface.empty()) {
+        for (auto& s : imported(registry, ex)) surfaces.push_back(std::move(s));
+        std::cout << ex.name << ": imported from " << ex.surface << "\n";
+        continue;
+      }
+      const auto start = std::chrono::steady_clock::now();
+      TerminalProgress progress;
+      core::ExcavationMesh built = core::build_excavation(model, ex, meshers, progress);
+      progress.finish();
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      std::cout << ex.name << ": " << built.surface.triangles.size() << " triangles, " << built.surface.vertices.size()
+                << " nodes from " << ex.recipe.size() << " parts (" << built.merged_nodes << " nodes welded, "
+                << built.split_triangles << " T-junctions repaired) in " << static_cast<long>(ms) << " ms\n";
+      surfaces.push_back(std::move(built.surface));
+    }
+  } catch (const Cancelled&) {
+    std::cerr << "mesh: cancelled\n";
+    return 130;
+  } catch (const Error& e) {
+    std::cerr << model_path << ": " << e.what() << "\n";
+    return kExitInvalidInput;
+  }
+  if (surfaces.empty()) {
+    std::cerr << model_path << ": no excavation to mesh\n";
+    return kExitInvalidInput;
+  }
+  try {
+    if (ext == ".vtu") {
+      core::write_vtu(*out, surfaces);
+    } else {
+      core::write_surface_file(*out, surfaces);
+    }
+  } catch (const Error& e) {
+    std::cerr << e.what() << "\n";
+    return kExitUsage;
+  }
+  std::cout << "wrote " << *out << "\n";
+  return kExitOk;
+}
+
+CommandRegistration reg({"mesh", "build every excavation's surface from its recipe",
+                         "usage: adit mesh MODEL -o OUT.{obj,stl,vtu} [--only NAME]\n"
+                         "Runs each excavation's recipe (extrusions, skins, faces), welds the parts\n"
+                         "into one closed surface per excavation, oriented into the rock, and\n"
+                         "writes them all. --only meshes one excavation.\n"
+                         "Exit codes: 0 written, 1 invalid model or meshing failed, 2 usage/unreadable.\n",
+                         run_mesh});
+
+}  // namespace
+}  // namespace adit::cli

@@ -1,0 +1,30 @@
+// Reads the VTK XML files `adit solve` writes (see vtk_writer.h): image data
+// (.vti) as a Grid3D with its point fields and opening mask, unstructured
+// grids (.vtu) of triangles as excavation surfaces with point and cell
+// fields, split again by the "surface" cell array. ASCII encoding only.
+// Field kinds follow the component count: 1 scalar, 3 vector, 6 symmetric
+// tensor (xx yy zz xy yz xz, the SDK order). Units are not stored in these
+// files, so fields come back without one.
+#pragma once
+
+#include <adit/visualizer.h>
+
+#include <string>
+#include <vector>
+
+namespace adit::core {
+
+// The grid is named after the file's stem. Throws adit::Error naming the
+// file and line on anything unexpected.
+Grid3D read_vti(const std::string& path);
+
+// Surfaces are named "<stem> <n>" for the n-th value of "surface".
+std::vector<TriangleSurface> read_vtu(const std::string& path);
+
+// Either of the above by the file's VTKFile type, as visualizer input.
+VisualInput read_vtk_result(const std::string& path);
+
+// The same from text already in memory (`path` is only used in messages).
+VisualInput parse_vtk_result(const std::string& text, const std::string& path);
+
+}  // namespace adit::core

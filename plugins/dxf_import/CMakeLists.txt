@@ -1,0 +1,18 @@
+# DXF drawings on dxflib: polylines (with bulges), LINE/ARC chains, circles,
+# polyface and polygon meshes and 3DFACEs, blocks and inserts, entity
+# coordinate systems and $INSUNITS. The reader is a static library for the
+# tests and the fuzz target; the plugin is a thin Importer around it.
+find_package(Dxflib REQUIRED)
+
+add_library(adit_dxf_formats STATIC
+  dxf_collector.cpp
+  dxf_units.cpp
+  transform.cpp
+  arcs.cpp
+  line_chains.cpp
+  dxf_flatten.cpp
+  dxf_reader.cpp)
+target_include_directories(adit_dxf_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(adit_dxf_formats PUBLIC Adit::sdk adit_surface_formats PRIVATE Dxflib::Dxflib adit_warnings)
+
+adit_add_plugin(dxf_import SOURCES dxf_importer.cpp LIBRARIES adit_dxf_formats)

@@ -1,0 +1,10 @@
+# The `adit plugins`, `adit conformance` and `adit import` commands, run as
+# the built program against the registry's fixture plugins.
+find_package(nlohmann_json REQUIRED)
+adit_add_test(plugin_commands_test SOURCES plugin_commands_test.cpp run_adit.cpp
+  LIBRARIES nlohmann_json::nlohmann_json)
+add_dependencies(plugin_commands_test adit good_plugin not_a_plugin other_sdk_plugin faulty_importer_plugin)
+target_compile_definitions(plugin_commands_test PRIVATE
+  ADIT_FIXTURE_PLUGIN_DIR="${ADIT_FIXTURE_PLUGIN_DIR}"
+  GOOD_PLUGIN="$<TARGET_FILE:good_plugin>"
+  FAULTY_PLUGIN="$<TARGET_FILE:faulty_importer_plugin>")

@@ -1,0 +1,1 @@
+adit_add_test(test_vtk_reader SOURCES vtk_reader_test.cpp LIBRARIES adit_core)

@@ -1,0 +1,1 @@
+adit_add_test(test_vtp_writer SOURCES vtp_writer_test.cpp LIBRARIES adit_core)

@@ -1,0 +1,130 @@
+#include "core/io/vtp_writer.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <regex>
+#include <sstream>
+
+using namespace adit;
+
+namespace {
+
+// The whitespace-separated tokens of the DataArray named `name`.
+std::vector<double> array_values(const std::string& text, const std::string& name) {
+  const std::string open = "Name=\"" + name + "\"";
+  const std::size_t at = text.find(open);
+  REQUIRE(at != std::string::npos);
+  const std::size_t begin = text.find('>', at) + 1;
+  const std::size_t end = text.find("</DataArray>", begin);
+  std::istringstream in(text.substr(begin, end - begin));
+  std::vector<double> values;
+  double v;
+  while (in >> v) values.push_back(v);
+  return values;
+}
+
+// The connectivity or offsets of the <Lines> or <Polys> block.
+std::vector<double> cell_array(const std::string& text, const std::string& block, const std::string& name) {
+  const std::size_t at = text.find("<" + block + ">");
+  REQUIRE(at != std::string::npos);
+  return array_values(text.substr(at), name);
+}
+
+long attribute(const std::string& text, const std::string& name) {
+  std::smatch m;
+  REQUIRE(std::regex_search(text, m, std::regex(name + "=\"([0-9]+)\"")));
+  return std::stol(m[1]);
+}
+
+RenderGeometry sample_geometry() {
+  RenderGeometry g;
+  g.scalar_name = "sigma1";
+  g.scalar_min = 1;
+  g.scalar_max = 9;
+  RenderMesh square;
+  square.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  square.scalars = {1, 2, 3, 4};
+  square.indices = {0, 1, 2, 0, 2, 3};  // no normals: computed
+  g.triangle_meshes.push_back(square);
+  RenderMesh line;
+  line.positions = {{5.1e5, 7.2e6, -1000.125}, {5.1e5 + 1, 7.2e6, -1000.125}};
+  line.scalars = {7, 8};
+  line.indices = {0, 1};
+  g.line_sets.push_back(line);
+  GlyphSet glyphs;
+  glyphs.shape.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  glyphs.shape.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  glyphs.shape.indices = {0, 1, 2};
+  glyphs.instances.push_back({{10, 0, 0}, {Vec3{2, 0, 0}, Vec3{0, 3, 0}, Vec3{0, 0, 4}}, 9.0f});
+  glyphs.instances.push_back({{20, 0, 0}, {Vec3{0, 1, 0}, Vec3{-1, 0, 0}, Vec3{0, 0, 1}}, 5.0f});
+  g.glyph_sets.push_back(glyphs);
+  return g;
+}
+
+}  // namespace
+
+TEST_CASE("glyph instances expand through their frames", "[vtp_writer]") {
+  GlyphSet set;
+  set.shape.positions = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  // The plane x + y + z = 1, facing (1, 1, 1).
+  const double r = 1 / std::sqrt(3.0);
+  set.shape.normals.assign(3, Vec3{r, r, r});
+  set.shape.indices = {0, 1, 2};
+  set.instances.push_back({{1, 2, 3}, {Vec3{2, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 0.5}}, 4.0f});
+  const RenderMesh m = core::expand_glyphs(set);
+  REQUIRE(m.positions.size() == 3);
+  CHECK(m.positions[0] == Vec3{3, 2, 3});
+  CHECK(m.positions[2] == Vec3{1, 2, 3.5});
+  // Normals stay perpendicular to the stretched face (inverse transpose).
+  for (const Vec3& n : m.normals) {
+    CHECK(dot(n, m.positions[1] - m.positions[0]) == Approx(0).margin(1e-12));
+    CHECK(dot(n, m.positions[2] - m.positions[0]) == Approx(0).margin(1e-12));
+    CHECK(dot(n, n) == Approx(1));
+    CHECK(dot(n, cross(m.positions[1] - m.positions[0], m.positions[2] - m.positions[0])) > 0);
+  }
+  CHECK(m.scalars == std::vector<float>{4, 4, 4});
+  // A mirroring frame flips the winding so the face still faces its normal.
+  set.instances[0].axes[2] = Vec3{0, 0, -0.5};
+  const RenderMesh mirrored = core::expand_glyphs(set);
+  const Vec3 face = cross(mirrored.positions[mirrored.indices[1]] - mirrored.positions[mirrored.indices[0]],
+                          mirrored.positions[mirrored.indices[2]] - mirrored.positions[mirrored.indices[0]]);
+  CHECK(dot(face, mirrored.normals[0]) > 0);
+}
+
+TEST_CASE("vtp holds every part with consistent counts, indices and data", "[vtp_writer]") {
+  std::ostringstream out;
+  core::write_vtp(sample_geometry(), out);
+  const std::string text = out.str();
+  // Points: square 4 + glyphs 2 x 3 + line 2.
+  CHECK(attribute(text, "NumberOfPoints") == 12);
+  CHECK(attribute(text, "NumberOfPolys") == 4);
+  CHECK(attribute(text, "NumberOfLines") == 1);
+  const auto points = array_values(text.substr(text.find("<Points>")), "");  // first array after <Points>
+  (void)points;
+  const auto scalars = array_values(text, "sigma1");
+  CHECK(scalars == std::vector<double>{1, 2, 3, 4, 9, 9, 9, 5, 5, 5, 7, 8});
+  const auto normals = array_values(text, "Normals");
+  REQUIRE(normals.size() == 36);
+  CHECK(normals[2] == Approx(1.0));  // the square faces +z (computed)
+  const auto parts = array_values(text, "part");
+  CHECK(parts == std::vector<double>{2, 0, 0, 1, 1});  // lines first, then polys
+  CHECK(cell_array(text, "Polys", "connectivity") == std::vector<double>{0, 1, 2, 0, 2, 3, 4, 5, 6, 7, 8, 9});
+  CHECK(cell_array(text, "Polys", "offsets") == std::vector<double>{3, 6, 9, 12});
+  CHECK(cell_array(text, "Lines", "connectivity") == std::vector<double>{10, 11});
+  CHECK(cell_array(text, "Lines", "offsets") == std::vector<double>{2});
+  // Mine coordinates survive to the millimetre.
+  CHECK(text.find("-1000.125") != std::string::npos);
+  CHECK(text.find("7200000") != std::string::npos);
+}
+
+TEST_CASE("vtp writer rejects bad indices and unwritable paths", "[vtp_writer]") {
+  RenderGeometry g = sample_geometry();
+  g.triangle_meshes[0].indices.push_back(17);
+  std::ostringstream out;
+  CHECK_THROWS_WITH(core::write_vtp(g, out), Catch::Contains("17"));
+  CHECK_THROWS_WITH(core::write_vtp_file(sample_geometry(), "/nonexistent/dir/x.vtp"), Catch::Contains("/nonexistent/dir/x.vtp"));
+  std::ostringstream empty;
+  CHECK_NOTHROW(core::write_vtp(RenderGeometry{}, empty));
+  CHECK(empty.str().find("NumberOfPoints=\"0\"") != std::string::npos);
+}
