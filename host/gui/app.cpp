@@ -17,14 +17,6 @@ namespace {
 
 std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
-// What opening a model reads on the worker thread: the model and the
-// surface of each excavation that names a file, in model order.
-struct OpenedModel {
-  core::Model model;
-  std::vector<TriangleSurface> surfaces;
-  std::vector<std::string> warnings;
-};
-
 }  // namespace
 
 App::App(const AppOptions& options)
@@ -92,35 +84,19 @@ void App::new_document() {
 }
 
 void App::open(const std::string& model_path) {
-  auto result = std::make_shared<OpenedModel>();
+  auto contents = std::make_shared<render::ModelContents>();
   const bool from_recovery = model_path == recovery.model_path();
   const bool started = worker.start(
       "Open " + file_name(model_path),
-      [this, model_path, result](Progress& progress) {
-        result->model = core::load_model(model_path, {}, &result->warnings);
-        const auto& excavations = result->model.excavations;
-        for (std::size_t i = 0; i < excavations.size(); ++i) {
-          progress.report(double(i) / double(excavations.size()), "reading " + excavations[i].name);
-          progress.check();
-          if (excavations[i].surface.empty()) continue;
-          const ImportedData data =
-              render::import_file(registry, excavations[i].surface, excavations[i].importer, progress);
-          result->surfaces.push_back(render::merge_surfaces(data.surfaces, excavations[i].name));
-        }
+      [this, model_path, contents](Progress& progress) {
+        *contents = render::read_model(model_path, registry, progress);
       },
-      [this, model_path, result, from_recovery] {
-        std::size_t next = 0;
-        core::ModelFileLoaders loaders;
-        loaders.surface = [&](const core::ExcavationSpec& excavation) {
-          // Called in model order for the excavations that name a file.
-          if (next >= result->surfaces.size()) throw Error("excavation '" + excavation.name + "' was not read");
-          return result->surfaces[next++];
-        };
-        core::load_into_document(result->model, document, loaders);
+      [this, model_path, contents, from_recovery] {
+        render::fill_document(*contents, document);
         undo_stack.clear();
         selected = core::kNoEntity;
         viewport.request_fit();
-        for (const std::string& w : result->warnings) log.warning(file_name(model_path) + ": " + w);
+        for (const std::string& w : contents->warnings) log.warning(file_name(model_path) + ": " + w);
         if (from_recovery) {
           path = recovery.source_of_found();
           restored_unsaved_ = true;

@@ -80,6 +80,10 @@ int run(const CommandLine& line) {
         std::cerr << "adit-gui: " << e.what() << "\n";
         failed = true;
       }
+      // An unattended run fails when anything went wrong (the log's errors
+      // were printed to stderr as they happened).
+      for (const adit::gui::LogLine& logged : app.log.lines())
+        failed |= logged.level == adit::gui::LogLevel::Error;
       window.swap();
       break;
     }

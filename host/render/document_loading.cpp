@@ -1,11 +1,13 @@
 #include "render/document_loading.h"
 
 #include "core/document/document_model.h"
+#include "core/mesh/excavation_builder.h"
 #include "core/model/model_file.h"
 #include "core/plugins/parameter_parsing.h"
 #include "core/plugins/plugin_boundary.h"
 
 #include <adit/error.h>
+#include <adit/mesher.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -50,17 +52,67 @@ bool is_model_file(const std::string& path) {
   return ext == ".adit";
 }
 
-void open_model(const std::string& path, const core::PluginRegistry& registry,
-                core::Document& document, Progress& progress, std::vector<std::string>* warnings) {
-  const core::Model model = core::load_model(path, {}, warnings);
+ModelContents read_model(const std::string& path, const core::PluginRegistry& registry, Progress& progress) {
+  ModelContents contents;
+  contents.model = core::load_model(path, {}, &contents.warnings);
+  const auto& excavations = contents.model.excavations;
+  const core::MesherFactory meshers = [&registry](const std::string& id) -> std::shared_ptr<const Mesher> {
+    return registry.create<Mesher>(id);
+  };
+  for (std::size_t i = 0; i < excavations.size(); ++i) {
+    const core::ExcavationSpec& excavation = excavations[i];
+    progress.report(double(i) / double(excavations.size()), "excavation " + excavation.name);
+    progress.check();
+    if (!excavation.surface.empty()) {
+      const ImportedData data = import_file(registry, excavation.surface, excavation.importer, progress);
+      if (data.surfaces.empty())
+        throw Error("excavation '" + excavation.name + "': " + excavation.surface + " holds no surface");
+      contents.excavation_surfaces.push_back(merge_surfaces(data.surfaces, excavation.name));
+      continue;
+    }
+    try {
+      contents.excavation_surfaces.push_back(
+          core::call_plugin("mesher", [&] { return core::build_excavation(contents.model, excavation, meshers, progress); })
+              .surface);
+    } catch (const Cancelled&) {
+      throw;
+    } catch (const std::exception& e) {
+      // The model still opens; the opening shows as its polylines only.
+      contents.warnings.push_back(std::string("cannot build the surface: ") + e.what());
+      contents.excavation_surfaces.emplace_back();
+    }
+  }
+  return contents;
+}
+
+void fill_document(const ModelContents& contents, core::Document& document) {
+  std::size_t next = 0;
   core::ModelFileLoaders loaders;
   loaders.surface = [&](const core::ExcavationSpec& excavation) {
-    const ImportedData data = import_file(registry, excavation.surface, excavation.importer, progress);
-    if (data.surfaces.empty())
-      throw Error("excavation '" + excavation.name + "': " + excavation.surface + " holds no surface");
-    return merge_surfaces(data.surfaces, excavation.name);
+    // Called for the excavations that name a file, in model order.
+    while (next < contents.model.excavations.size() && contents.model.excavations[next].surface.empty()) ++next;
+    if (next >= contents.excavation_surfaces.size())
+      throw Error("excavation '" + excavation.name + "' was not read");
+    return contents.excavation_surfaces[next++];
   };
-  core::load_into_document(model, document, loaders);
+  core::load_into_document(contents.model, document, loaders);
+  // Recipe excavations: the mesh built from their parts.
+  for (std::size_t i = 0; i < contents.model.excavations.size(); ++i) {
+    const core::ExcavationSpec& spec = contents.model.excavations[i];
+    if (!spec.surface.empty() || contents.excavation_surfaces[i].triangles.empty()) continue;
+    const core::EntityId id = document.find_by_name(core::EntityKind::Excavation, spec.name);
+    if (id == core::kNoEntity) continue;
+    core::EntityData data = document.at(id).data;
+    std::get<core::ExcavationData>(data).mesh = contents.excavation_surfaces[i];
+    document.set_data(id, std::move(data));
+  }
+}
+
+void open_model(const std::string& path, const core::PluginRegistry& registry,
+                core::Document& document, Progress& progress, std::vector<std::string>* warnings) {
+  const ModelContents contents = read_model(path, registry, progress);
+  fill_document(contents, document);
+  if (warnings) warnings->insert(warnings->end(), contents.warnings.begin(), contents.warnings.end());
 }
 
 std::vector<std::pair<std::string, core::EntityData>> entities_from_import(

@@ -26,8 +26,23 @@ TriangleSurface merge_surfaces(const std::vector<TriangleSurface>& surfaces, con
 // True for ".adit" files.
 bool is_model_file(const std::string& path);
 
-// Replaces the document's content by the model file's. Throws
-// core::UnreadableModel / core::InvalidModel / adit::Error.
+// Everything read for a model file: the model, each excavation's surface
+// (from its file, or built from its recipe by the mesher plugins), in model
+// order; an empty surface when it could not be built (see warnings).
+struct ModelContents {
+  core::Model model;
+  std::vector<TriangleSurface> excavation_surfaces;  // parallel to model.excavations
+  std::vector<std::string> warnings;
+};
+
+// Touches no document, so it may run on a worker thread. Throws
+// core::UnreadableModel / core::InvalidModel, or adit::Error when a surface
+// file cannot be read; a recipe that fails to build is only a warning.
+ModelContents read_model(const std::string& path, const core::PluginRegistry& registry, Progress& progress);
+// Replaces the document's content by the model's.
+void fill_document(const ModelContents& contents, core::Document& document);
+
+// read_model then fill_document.
 void open_model(const std::string& path, const core::PluginRegistry& registry,
                 core::Document& document, Progress& progress,
                 std::vector<std::string>* warnings = nullptr);

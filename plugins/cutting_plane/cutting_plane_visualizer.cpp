@@ -37,7 +37,6 @@ std::string CuttingPlaneVisualizer::description() const {
 
 std::vector<ParamDesc> CuttingPlaneVisualizer::parameters() const {
   using namespace core;
-  const double nan = std::nan("");
   return {
       text_param("field", "sigma1", "Scalar to show: sigma1, sigma3, max_shear, strength_factor, sxx, ... or any grid field."),
       choice_param("orientation", "plan", {"plan", "north-south", "east-west", "normal"},
@@ -49,8 +48,8 @@ std::vector<ParamDesc> CuttingPlaneVisualizer::parameters() const {
                  "Plane positions along the normal (plan: elevation z; north-south: x; east-west: y), "
                  "comma separated for several planes; empty: through the grid centre."),
       integer_param("count", 10, 1, 256, "Number of contour intervals."),
-      real_param("min", nan, "", "Lower end of the contour range; unset (nan): the smallest value shown."),
-      real_param("max", nan, "", "Upper end of the contour range; unset (nan): the largest value shown."),
+      text_param("min", "", "Lower end of the contour range; empty: the smallest value shown."),
+      text_param("max", "", "Upper end of the contour range; empty: the largest value shown."),
       choice_param("mode", "bands", {"bands", "smooth"}, "Discrete filled bands or smoothly varying colours."),
       boolean_param("lines", false, "Draw contour lines at the interval boundaries."),
       real_param("step", 0, "m", "Sampling step in the plane; 0: the smallest grid spacing.", 0),
@@ -88,9 +87,8 @@ RenderGeometry CuttingPlaneVisualizer::build(const VisualInput& input, const Par
   std::vector<double> shown;
   for (const Section& s : sections) shown.insert(shown.end(), s.values.begin(), s.values.end());
   auto [lo, hi] = core::finite_range(shown);
-  const double user_min = core::real_or(params, "min", NAN), user_max = core::real_or(params, "max", NAN);
-  if (std::isfinite(user_min)) lo = user_min;
-  if (std::isfinite(user_max)) hi = user_max;
+  lo = core::optional_real(params, "min", lo);
+  hi = core::optional_real(params, "max", hi);
   if (hi < lo) throw Error("contour range: max " + std::to_string(hi) + " is below min " + std::to_string(lo));
   const core::ContourLevels levels(lo, hi, static_cast<int>(count));
 

@@ -36,6 +36,10 @@ struct RawRecord {
   double z30 = 0, elevation38 = 0;
 };
 
+bool is_face_record(const RawRecord& r) {
+  return r.type == "VERTEX" && (r.flags70 & 128) && !(r.flags70 & 64);
+}
+
 class Collector final : public DL_CreationAdapter {
  public:
   explicit Collector(std::string label) : label_(std::move(label)) {}
@@ -49,6 +53,13 @@ class Collector final : public DL_CreationAdapter {
     ++pairs_;
     if (code == 0) {
       done_ = std::move(current_);
+      // dxflib drops polyface face records; they are taken from the pairs.
+      if (open_ && is_face_record(done_)) {
+        DxfVertex v;
+        v.flags = done_.flags70;
+        v.face = done_.face;
+        polyline_.vertices.push_back(v);
+      }
       current_ = RawRecord{};
       current_.type = value;
       current_.line = 2 * pairs_ - 1;  // code line of this pair, if one pair per two lines
@@ -101,6 +112,7 @@ class Collector final : public DL_CreationAdapter {
   }
   void addVertex(const DL_VertexData& data) override {
     if (!open_) return;  // a VERTEX outside a POLYLINE: nothing to attach it to
+    if (done_.type == "VERTEX" && is_face_record(done_)) return;  // taken from the pairs
     DxfVertex v;
     v.point = checked({data.x, data.y, data.z}, polyline_.tag);
     v.bulge = data.bulge;

@@ -72,14 +72,9 @@ std::string RibbonVisualizer::description() const {
 
 std::vector<ParamDesc> RibbonVisualizer::parameters() const {
   using namespace core;
-  const double nan = std::nan("");
   return {text_param("field", "stress", "Tensor field to follow."),
-          real_param("start_x", nan, "m", "Rake line start, x; unset (nan): the grid's west side at mid height."),
-          real_param("start_y", nan, "m", "Rake line start, y."),
-          real_param("start_z", nan, "m", "Rake line start, z."),
-          real_param("end_x", nan, "m", "Rake line end, x; unset (nan): the grid's east side at mid height."),
-          real_param("end_y", nan, "m", "Rake line end, y."),
-          real_param("end_z", nan, "m", "Rake line end, z."),
+          text_param("start", "", "Rake line start 'x, y, z' (m); empty: the grid's west side at mid height."),
+          text_param("end", "", "Rake line end 'x, y, z' (m); empty: the grid's east side at mid height."),
           integer_param("count", 10, 1, 10000, "Number of seeds, equally spaced along the rake line."),
           real_param("width", 0, "m", "Ribbon width; 0: half the smallest grid spacing.", 0),
           real_param("step", 0, "m", "Initial integration step; 0: half the smallest grid spacing.", 0),
@@ -95,12 +90,14 @@ RenderGeometry RibbonVisualizer::build(const VisualInput& input, const ParamValu
   const double h = std::min({grid.spacing.x, grid.spacing.y, grid.spacing.z});
   const Vec3 lo = grid.origin, hi = grid.point(grid.dims[0] - 1, grid.dims[1] - 1, grid.dims[2] - 1);
   const Vec3 mid = lo + 0.5 * (hi - lo);
-  auto coordinate = [&](const char* name, double fallback) {
-    const double v = core::real_or(params, name, NAN);
-    return std::isfinite(v) ? v : fallback;
+  auto point = [&](const char* name, Vec3 fallback) {
+    const std::vector<double> v = core::parse_value_list(core::text_or(params, name, ""), std::string("parameter '") + name + "'");
+    if (v.empty()) return fallback;
+    if (v.size() != 3) throw Error(std::string("parameter '") + name + "' needs three coordinates 'x, y, z'");
+    return Vec3{v[0], v[1], v[2]};
   };
-  const Vec3 start{coordinate("start_x", lo.x), coordinate("start_y", mid.y), coordinate("start_z", mid.z)};
-  const Vec3 end{coordinate("end_x", hi.x), coordinate("end_y", mid.y), coordinate("end_z", mid.z)};
+  const Vec3 start = point("start", {lo.x, mid.y, mid.z});
+  const Vec3 end = point("end", {hi.x, mid.y, mid.z});
   const long long count = core::integer_or(params, "count", 10);
   if (count < 1 || count > 10000) throw Error("parameter 'count' must be between 1 and 10000");
   auto positive_or = [&](const char* name, double fallback) {

@@ -19,11 +19,10 @@ std::string WallContoursVisualizer::description() const {
 
 std::vector<ParamDesc> WallContoursVisualizer::parameters() const {
   using namespace core;
-  const double nan = std::nan("");
   return {text_param("field", "sigma1", "Scalar to show: sigma1, sigma3, max_shear, strength_factor, ... or any surface field."),
           integer_param("count", 10, 1, 256, "Number of contour intervals."),
-          real_param("min", nan, "", "Lower end of the contour range; unset (nan): the smallest value."),
-          real_param("max", nan, "", "Upper end of the contour range; unset (nan): the largest value."),
+          text_param("min", "", "Lower end of the contour range; empty: the smallest value shown."),
+          text_param("max", "", "Upper end of the contour range; empty: the largest value shown."),
           choice_param("mode", "bands", {"bands", "smooth"}, "Discrete filled bands or smoothly varying colours."),
           boolean_param("lines", false, "Draw contour lines at the interval boundaries."),
           text_param("surface", "", "Only the surface with this name or layer; empty: every surface."),
@@ -55,9 +54,8 @@ RenderGeometry WallContoursVisualizer::build(const VisualInput& input, const Par
     all.insert(all.end(), values.back().begin(), values.back().end());
   }
   auto [lo, hi] = core::finite_range(all);
-  const double user_min = core::real_or(params, "min", NAN), user_max = core::real_or(params, "max", NAN);
-  if (std::isfinite(user_min)) lo = user_min;
-  if (std::isfinite(user_max)) hi = user_max;
+  lo = core::optional_real(params, "min", lo);
+  hi = core::optional_real(params, "max", hi);
   if (hi < lo) throw Error("contour range: max " + std::to_string(hi) + " is below min " + std::to_string(lo));
   const core::ContourLevels levels(lo, hi, static_cast<int>(count));
 

@@ -7,6 +7,7 @@
 #include <exception>
 
 #include <poll.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -43,6 +44,8 @@ IsolatedOutcome run_isolated(const std::function<std::string()>& fn, int timeout
     // A crash must end the child: handlers the parent installed (a test
     // framework's, a crash reporter's) would otherwise run in it.
     for (int crash_signal : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTRAP, SIGSYS}) ::signal(crash_signal, SIG_DFL);
+    const rlimit no_core{0, 0};  // an expected crash leaves no core file behind
+    ::setrlimit(RLIMIT_CORE, &no_core);
     std::string text;
     try {
       text = fn();

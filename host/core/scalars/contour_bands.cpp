@@ -111,7 +111,8 @@ void append_contour_segments(const ContourVertex (&corner)[3], const ContourLeve
       const ContourVertex& b = corner[(e + 1) % 3];
       if ((a.value >= level) != (b.value >= level)) ends[found++] = crossing(a, b, level);
     }
-    if (found != 2) continue;
+    // A level through a corner only touches the triangle: no segment.
+    if (found != 2 || ends[0].position == ends[1].position) continue;
     const auto base = static_cast<std::uint32_t>(out.positions.size());
     for (const ContourVertex& end : ends) {
       out.positions.push_back(end.position);

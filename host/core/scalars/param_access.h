@@ -24,6 +24,11 @@ inline std::string text_or(const ParamValues& p, const std::string& name, const 
   return p.has(name) ? p.text(name) : fallback;
 }
 
+// A number given as text, where empty text means "automatic": a Real
+// parameter cannot say "unset" (its value must be finite). Accepts a
+// number-valued parameter too.
+double optional_real(const ParamValues& p, const std::string& name, double fallback);
+
 inline ParamDesc real_param(std::string name, double value, std::string unit, std::string help,
                             double min = -std::numeric_limits<double>::infinity(),
                             double max = std::numeric_limits<double>::infinity()) {

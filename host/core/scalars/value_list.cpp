@@ -1,9 +1,12 @@
 #include "core/scalars/value_list.h"
 
+#include "core/scalars/param_access.h"
+
 #include <adit/error.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <variant>
 
 namespace adit::core {
 
@@ -25,6 +28,14 @@ std::vector<double> parse_value_list(const std::string& text, const std::string&
   }
   flush();
   return values;
+}
+
+double optional_real(const ParamValues& p, const std::string& name, double fallback) {
+  if (!p.has(name)) return fallback;
+  if (!std::holds_alternative<std::string>(p.all().at(name))) return p.real(name);
+  const std::vector<double> v = parse_value_list(p.text(name), "parameter '" + name + "'");
+  if (v.size() > 1) throw Error("parameter '" + name + "': give one number or nothing");
+  return v.empty() ? fallback : v.front();
 }
 
 const Grid3D& select_grid(const VisualInput& input, const std::string& name) {

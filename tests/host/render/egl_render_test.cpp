@@ -134,3 +134,26 @@ TEST_CASE("transparent, wireframe, lines and glyphs draw without GL errors", "[e
   // ring, the box inside, the glyphs and the wire count: well over 3%.
   CHECK(coverage(image, 0, 0, image.width * 3 / 4, image.height).fraction > 0.03);
 }
+
+// Hidden from the default run (needs an X display); the render_glfw_hidden
+// test runs it under xvfb-run.
+TEST_CASE("a hidden GLFW window renders the same scene", "[.glfw]") {
+  auto context = create_glfw_hidden_context();
+  CHECK(context->kind() == "glfw-hidden");
+  GlEngine engine;
+  Image image;
+  {
+    Scene scene = sphere_scene({0, 0, 0});
+    SceneRenderer renderer(engine);
+    renderer.upload(scene);
+    FrameSettings frame;
+    frame.width = 320;
+    frame.height = 240;
+    frame.camera.fit(renderer.bounds(scene), 320.0f / 240.0f);
+    renderer.draw(scene, frame);
+    image = engine.read_pixels();
+  }
+  CHECK(engine.take_errors().empty());
+  const Coverage c = coverage(image, 0, 0, image.width * 3 / 4, image.height);
+  CHECK(c.fraction > 0.10);  // as in the EGL test: the sphere is ~25%
+}

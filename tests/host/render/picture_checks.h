@@ -13,16 +13,16 @@ struct Coverage {
   double centre_x = 0, centre_y = 0;  // mean position of those pixels, 0..1
 };
 
-// A pixel counts as the object when any channel differs from the
-// background colour expected at its row by more than `threshold` (the
-// background is a vertical gradient, so it is sampled from the left edge
-// of each row, which the pictures keep clear).
+// A pixel of the region [x0, x1) x [y0, y1) counts as the object when any
+// channel differs from the background at its row by more than `threshold`.
+// The background is a vertical gradient, so it is sampled on each row just
+// inside the region's left edge, which the pictures keep clear.
 inline Coverage coverage(const Image& image, int x0, int y0, int x1, int y1, int threshold = 40) {
   Coverage c;
   long count = 0;
   double sx = 0, sy = 0;
   for (int y = y0; y < y1; ++y) {
-    const std::uint8_t* bg = image.pixel(0, y);
+    const std::uint8_t* bg = image.pixel(x0 + 2, y);
     for (int x = x0; x < x1; ++x) {
       const std::uint8_t* p = image.pixel(x, y);
       if (std::abs(p[0] - bg[0]) > threshold || std::abs(p[1] - bg[1]) > threshold ||

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <functional>
+#include <sstream>
 
 using namespace adit;
 using namespace adit::trajectory_ribbons;
@@ -52,12 +53,14 @@ TEST_CASE("a uniform field gives straight ribbons along sigma1", "[ribbons]") {
   VisualInput input;
   input.grids.push_back(tensor_grid({11, 11, 11}, origin, 2.0, [&](Vec3) { return t; }));
   ParamValues params;
-  params.set("start_x", origin.x + 4);
-  params.set("start_y", origin.y + 10);
-  params.set("start_z", origin.z + 10);
-  params.set("end_x", origin.x + 16);
-  params.set("end_y", origin.y + 10);
-  params.set("end_z", origin.z + 10);
+  auto text = [](Vec3 p) {
+    std::ostringstream out;
+    out.precision(17);
+    out << p.x << ", " << p.y << " " << p.z;
+    return out.str();
+  };
+  params.set("start", text(origin + Vec3{4, 10, 10}));
+  params.set("end", text(origin + Vec3{16, 10, 10}));
   params.set("count", 4LL);
   params.set("width", 0.5);
   SilentProgress progress;
@@ -178,4 +181,7 @@ TEST_CASE("ribbons report bad input as adit::Error", "[ribbons]") {
   params.set("field", std::string("stress"));
   params.set("width", -1.0);
   CHECK_THROWS_WITH(RibbonVisualizer().build(input, params, progress), Catch::Contains("width"));
+  params.set("width", 0.0);
+  params.set("start", std::string("1, 2"));
+  CHECK_THROWS_WITH(RibbonVisualizer().build(input, params, progress), Catch::Contains("start"));
 }

@@ -24,7 +24,7 @@ std::string error_of(ordered_json& j, const std::string& assignment) {
 }
 }  // namespace
 
-TEST_CASE("--set replaces numbers, strings and nested values", "[override]") {
+TEST_CASE("overrides replace numbers, strings and nested values", "[override]") {
   ordered_json j = sample();
   apply_override(j, "material.E=50000");
   CHECK(j["material"]["E"].is_number_integer());
@@ -41,7 +41,7 @@ TEST_CASE("--set replaces numbers, strings and nested values", "[override]") {
   CHECK(j["flag"] == true);
 }
 
-TEST_CASE("--set creates missing object keys on the way", "[override]") {
+TEST_CASE("overrides create missing object keys on the way", "[override]") {
   ordered_json j = sample();
   apply_override(j, "analysis.parameters.tolerance=1e-8");
   CHECK(j["analysis"]["parameters"]["tolerance"] == 1e-8);
@@ -49,7 +49,7 @@ TEST_CASE("--set creates missing object keys on the way", "[override]") {
   CHECK(j["field_stress"]["sxx"] == 30);
 }
 
-TEST_CASE("--set errors name the assignment and the path", "[override]") {
+TEST_CASE("override errors name the assignment and the path", "[override]") {
   ordered_json j = sample();
   CHECK(error_of(j, "material.E") == "--set material.E: expected key=value");
   CHECK(error_of(j, "excavations[2].surface=x.obj") ==

@@ -1,3 +1,4 @@
+#include "core/strength/envelope_curve.h"
 #include "core/strength/failure_circle.h"
 
 #include "test_envelopes.h"
@@ -64,4 +65,25 @@ TEST_CASE("NaN, infinite strength and broken criteria give explicit answers") {
   CHECK(std::isnan(failure_circle_radius_numerical(line, std::numeric_limits<double>::infinity())));
   CHECK(std::isinf(failure_circle_radius_numerical(UnbreakableEnvelope(), 5.0)));
   CHECK(std::isnan(failure_circle_radius_numerical(DecreasingEnvelope(), 5.0)));
+}
+
+TEST_CASE("the tensile limit and the plotted envelope start at the apex or the cutoff") {
+  CHECK(tensile_limit(LinearEnvelope(false, true)) == Approx(LinearEnvelope::apex()).epsilon(1e-14));
+  // Continued below the apex, f < sigma3 there: the limit is still the apex.
+  CHECK(tensile_limit(LinearEnvelope(false, false)) == Approx(LinearEnvelope::apex()).epsilon(1e-14));
+  CHECK(tensile_limit(CutoffEnvelope()) == Approx(-2.0).epsilon(1e-14));
+  CHECK(tensile_limit(GriffithEnvelope()) == Approx(-1.0).epsilon(1e-14));
+
+  const EnvelopeCurve curve = envelope_curve(CutoffEnvelope(), 30.0, 33);
+  REQUIRE(curve.sigma3.size() == 33);
+  CHECK(curve.sigma3.front() == Approx(-2.0));
+  CHECK(curve.sigma3.back() == 30.0);
+  CHECK(curve.sigma1[16] == Approx(LinearEnvelope::q() + 3.0 * curve.sigma3[16]));
+
+  // Mohr circles of sigma1 = 40, sigma3 = 5: centre 22.5, radius 17.5,
+  // failure radius 5 sqrt(3) + 11.25.
+  const MohrCircles circles = mohr_circles(LinearEnvelope(false, true), 5.0, 40.0);
+  CHECK(circles.centre == 22.5);
+  CHECK(circles.radius == 17.5);
+  CHECK(circles.failure_radius == Approx(5.0 * std::sqrt(3.0) + 11.25).epsilon(kRelative));
 }

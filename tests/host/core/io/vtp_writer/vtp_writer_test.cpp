@@ -100,8 +100,14 @@ TEST_CASE("vtp holds every part with consistent counts, indices and data", "[vtp
   CHECK(attribute(text, "NumberOfPoints") == 12);
   CHECK(attribute(text, "NumberOfPolys") == 4);
   CHECK(attribute(text, "NumberOfLines") == 1);
-  const auto points = array_values(text.substr(text.find("<Points>")), "");  // first array after <Points>
-  (void)points;
+  const std::size_t points_at = text.find("<Points>");
+  REQUIRE(points_at != std::string::npos);
+  std::istringstream point_text(text.substr(text.find('>', text.find("<DataArray", points_at)) + 1));
+  std::vector<double> xyz(36);
+  for (double& v : xyz) point_text >> v;
+  CHECK(xyz[3 * 5] == 12.0);   // second glyph vertex of instance 1: origin 10 + 2 * x
+  CHECK(xyz[3 * 8 + 1] == 1);  // instance 2 maps x to +y
+  CHECK(xyz[3 * 10 + 2] == -1000.125);
   const auto scalars = array_values(text, "sigma1");
   CHECK(scalars == std::vector<double>{1, 2, 3, 4, 9, 9, 9, 5, 5, 5, 7, 8});
   const auto normals = array_values(text, "Normals");

@@ -1,0 +1,180 @@
+// `adit viz PLUGIN --input RESULT... [--param name=value]... -o OUT.vtp`:
+// runs a visualizer plugin in batch on solve results (.vti grids, .vtu
+// walls, a folder of them) or on a model (solved first), and writes the
+// render geometry as VTK polydata that ParaView opens.
+#include "arguments.h"
+#include "command.h"
+#include "terminal_progress.h"
+
+#include "core/io/vtk_reader.h"
+#include "core/io/vtp_writer.h"
+#include "core/model/grid_lattice.h"
+#include "core/model/model_file.h"
+#include "core/plugins/parameter_parsing.h"
+#include "core/plugins/plugin_boundary.h"
+#include "core/plugins/plugin_registry.h"
+
+#include <adit/solver.h>
+#include <adit/visualizer.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+
+namespace adit::cli {
+
+// From solve_command.cpp: loads, meshes and solves a model.
+struct SolveRequest {
+  std::string model_path;
+  std::vector<std::string> overrides;
+  std::optional<std::string> plugin;
+  std::optional<std::string> threads;
+};
+using SolvedModelUse = std::function<void(const core::Model&, const Solution&, Progress&)>;
+void with_solved_model(const SolveRequest& request, const SolvedModelUse& use);
+
+namespace {
+
+bool has_extension(const std::filesystem::path& p, const char* ext) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e == ext;
+}
+
+void append(VisualInput& to, VisualInput&& from) {
+  for (auto& s : from.surfaces) to.surfaces.push_back(std::move(s));
+  for (auto& g : from.grids) to.grids.push_back(std::move(g));
+  for (auto& p : from.point_sets) to.point_sets.push_back(std::move(p));
+}
+
+// The stress and displacement the visualizers derive everything from.
+Grid3D evaluated_grid(const core::GridSpec& spec, const Solution& solution, Progress& progress) {
+  Grid3D grid = core::make_grid(spec);
+  std::vector<Vec3> points;
+  points.reserve(grid.point_count());
+  for (int k = 0; k < grid.dims[2]; ++k)
+    for (int j = 0; j < grid.dims[1]; ++j)
+      for (int i = 0; i < grid.dims[0]; ++i) points.push_back(grid.point(i, j, k));
+  const std::vector<PointResult> results = solution.evaluate(points, progress);
+  Field stress{"stress", FieldKind::SymTensor, "MPa", std::vector<double>(6 * points.size(), 0.0)};
+  Field disp{"displacement", FieldKind::Vector, "m", std::vector<double>(3 * points.size(), 0.0)};
+  grid.mask.assign(points.size(), 0);
+  for (std::size_t n = 0; n < results.size() && n < points.size(); ++n) {
+    if (results[n].inside) {
+      grid.mask[n] = 1;
+      continue;
+    }
+    std::copy(results[n].stress.begin(), results[n].stress.end(), stress.values.begin() + 6 * n);
+    disp.values[3 * n] = results[n].displacement.x;
+    disp.values[3 * n + 1] = results[n].displacement.y;
+    disp.values[3 * n + 2] = results[n].displacement.z;
+  }
+  grid.fields.set(std::move(stress));
+  grid.fields.set(std::move(disp));
+  return grid;
+}
+
+VisualInput read_input(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code error;
+  const std::filesystem::path p(path);
+  if (std::filesystem::is_directory(p, error)) {
+    // A solve output folder: every .vtu and .vti in it, in name order.
+    std::vector<std::filesystem::path> files;
+    for (const auto& entry : std::filesystem::directory_iterator(p))
+      if (has_extension(entry.path(), ".vtu") || has_extension(entry.path(), ".vti")) files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw Error(path + ": the folder holds no .vtu or .vti results");
+    VisualInput input;
+    for (const auto& f : files) append(input, core::read_vtk_result(f.string()));
+    return input;
+  }
+  if (!std::filesystem::is_regular_file(p, error)) throw UsageError("cannot read " + path);
+  if (has_extension(p, ".vti") || has_extension(p, ".vtu")) return core::read_vtk_result(path);
+  // Anything else is a model: solve it and evaluate its grids.
+  VisualInput input;
+  SolveRequest request;
+  request.model_path = path;
+  request.overrides = overrides;
+  with_solved_model(request, [&](const core::Model& model, const Solution& solution, Progress& progress) {
+    input.surfaces = solution.wall_results();
+    for (const core::GridSpec& spec : model.grids) input.grids.push_back(evaluated_grid(spec, solution, progress));
+  });
+  return input;
+}
+
+// The visualizer by component id, or by the id of a plugin with one.
+const core::ComponentEntry& find_visualizer(const core::PluginRegistry& registry, const std::string& name) {
+  if (const core::ComponentEntry* e = registry.find(name); e && e->kind == Kind::Visualizer) return *e;
+  const core::ComponentEntry* by_plugin = nullptr;
+  for (const core::ComponentEntry& e : registry.components())
+    if (e.kind == Kind::Visualizer && e.plugin_id == name) {
+      if (by_plugin) throw UsageError("plugin '" + name + "' has several visualizers; name one: " + by_plugin->id + ", " + e.id);
+      by_plugin = &e;
+    }
+  if (by_plugin) return *by_plugin;
+  std::string list;
+  for (const core::ComponentEntry& e : registry.components(Kind::Visualizer)) list += (list.empty() ? "" : ", ") + e.id;
+  throw UsageError("no visualizer '" + name + "'; available: " + (list.empty() ? std::string("none") : list));
+}
+
+std::size_t count(const RenderGeometry& g, std::size_t& triangles, std::size_t& segments, std::size_t& glyphs) {
+  triangles = segments = glyphs = 0;
+  for (const RenderMesh& m : g.triangle_meshes) triangles += m.indices.size() / 3;
+  for (const RenderMesh& m : g.line_sets) segments += m.indices.size() / 2;
+  for (const GlyphSet& s : g.glyph_sets) glyphs += s.instances.size();
+  return triangles + segments + glyphs;
+}
+
+int run_viz(const std::vector<std::string>& args) {
+  Arguments arguments(args, {}, {"--out", "-o"}, {"--input", "--param", "--set"});
+  const std::string& plugin = arguments.required_positional(0, "PLUGIN");
+  if (arguments.positional().size() > 1) throw UsageError("unexpected argument '" + arguments.positional()[1] + "'");
+  const std::vector<std::string> inputs = arguments.repeated("--input");
+  if (inputs.empty()) throw UsageError("missing --input RESULT");
+  std::optional<std::string> out = arguments.option("--out");
+  if (!out) out = arguments.option("-o");
+  if (!out) throw UsageError("missing -o OUT.vtp");
+
+  core::PluginRegistry registry(core::PluginRegistry::standard_folders());
+  registry.rescan();
+  const core::ComponentEntry& entry = find_visualizer(registry, plugin);
+  const ParamValues params = core::values_from_assignments(entry.parameters, arguments.repeated("--param"));
+
+  VisualInput input;
+  for (const std::string& path : inputs) append(input, read_input(path, arguments.repeated("--set")));
+  std::shared_ptr<Visualizer> visualizer = registry.create<Visualizer>(entry.id);
+  RenderGeometry geometry;
+  {
+    TerminalProgress progress;
+    geometry = core::call_plugin(entry.id, [&] { return visualizer->build(input, params, progress); });
+    progress.finish();
+  }
+  core::write_vtp_file(geometry, *out);
+  std::size_t triangles, segments, glyphs;
+  count(geometry, triangles, segments, glyphs);
+  std::cout << entry.id << ": " << triangles << " triangles, " << segments << " line segments, " << glyphs
+            << " glyphs of " << (geometry.scalar_name.empty() ? std::string("(no scalar)") : geometry.scalar_name)
+            << " [" << geometry.scalar_min << ", " << geometry.scalar_max << "]"
+            << (geometry.scalar_unit.empty() ? "" : " " + geometry.scalar_unit) << "; wrote " << *out << "\n";
+  return kExitOk;
+}
+
+CommandRegistration registration(
+    {"viz", "run a visualizer on results and write VTK polydata (.vtp)",
+     "usage: adit viz PLUGIN --input RESULT [--input RESULT]... [--param name=value]...\n"
+     "                -o OUT.vtp [--set key=value]...\n\n"
+     "Runs the visualizer PLUGIN (a component id such as isosurface, cutting-plane,\n"
+     "wall-contours, stress-ribbons, tensor-glyphs, or the id of a plugin with one\n"
+     "visualizer; `adit plugins` lists them) and writes what it builds to OUT.vtp,\n"
+     "which ParaView opens: triangles and expanded glyphs as polygons, lines,\n"
+     "point scalars and normals.\n\n"
+     "  --input RESULT      a .vti grid or .vtu walls written by `adit solve`, a\n"
+     "                      folder of them, or a model (solved first); repeatable\n"
+     "  --param name=value  a visualizer parameter (repeatable), e.g. field=sigma1\n"
+     "  -o, --out OUT.vtp   the file to write\n"
+     "  --set key=value     a model override when RESULT is a model (repeatable)\n\n"
+     "Exit code 0 on success, 2 on bad usage, unreadable input or invalid parameters.\n",
+     run_viz});
+
+}  // namespace
+}  // namespace adit::cli

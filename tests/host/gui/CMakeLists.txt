@@ -1,0 +1,29 @@
+set(gui_dir ${PROJECT_SOURCE_DIR}/host/gui)
+
+# The GUI's window-free state classes, compiled from the program's sources.
+adit_add_test(gui_state_test
+  SOURCES gui_state_test.cpp ${gui_dir}/log.cpp ${gui_dir}/recent_files.cpp
+          ${gui_dir}/recovery.cpp ${gui_dir}/worker.cpp
+  LIBRARIES Adit::sdk)
+target_include_directories(gui_state_test PRIVATE ${PROJECT_SOURCE_DIR}/host)
+find_package(Threads REQUIRED)
+target_link_libraries(gui_state_test PRIVATE Threads::Threads)
+
+# The screenshot test: adit-gui under xvfb-run on the bundled example, then
+# a check that the picture shows the model (not blank, not only background).
+add_executable(gui_screenshot_check screenshot_check.cpp)
+target_link_libraries(gui_screenshot_check PRIVATE adit_render adit_warnings)
+set_target_properties(gui_screenshot_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+
+set(example ${PROJECT_SOURCE_DIR}/assets/examples/sphere.adit)
+if(EXISTS ${example} AND EXISTS ${PROJECT_SOURCE_DIR}/assets/examples/surfaces/sphere.obj)
+  set(screenshot_input ${example})
+else()
+  set(screenshot_input --demo-mesh)  # until the example model exists
+endif()
+set(shot ${PROJECT_BINARY_DIR}/tests/gui_screenshot.png)
+add_test(NAME gui_screenshot
+  COMMAND sh -c "rm -f '${shot}' && xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>' --screenshot '${shot}' --frames 5 ${screenshot_input} && '$<TARGET_FILE:gui_screenshot_check>' '${shot}'")
+# Keep the program's recent files and recovery out of the user's home.
+set_tests_properties(gui_screenshot PROPERTIES
+  ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 60)

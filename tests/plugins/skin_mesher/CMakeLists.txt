@@ -1,0 +1,1 @@
+adit_add_test(test_skin_mesher SOURCES skin_mesher_test.cpp LIBRARIES adit_skin_mesher adit_mesh_invariants)
