@@ -87,6 +87,7 @@ int run_mesh(const std::vector<std::string>& args) {
       std::cout << ex.name << ": " << built.surface.triangles.size() << " triangles, " << built.surface.vertices.size()
                 << " nodes from " << ex.recipe.size() << " parts (" << built.merged_nodes << " nodes welded, "
                 << built.split_triangles << " T-junctions repaired) in " << static_cast<long>(ms) << " ms\n";
+      for (const std::string& note : built.notes) std::cout << "  note: " << note << "\n";
       surfaces.push_back(std::move(built.surface));
     }
   } catch (const Cancelled&) {

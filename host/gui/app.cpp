@@ -17,6 +17,12 @@ namespace {
 
 std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
+std::string absolute_path(const std::string& path) {
+  std::error_code error;
+  const std::filesystem::path p = std::filesystem::weakly_canonical(std::filesystem::absolute(path), error);
+  return error ? path : p.string();
+}
+
 }  // namespace
 
 App::App(const AppOptions& options)
@@ -102,7 +108,7 @@ void App::open(const std::string& model_path) {
           restored_unsaved_ = true;
           log.info("restored unsaved work" + (path.empty() ? std::string() : " of " + path));
         } else {
-          path = std::filesystem::absolute(model_path).string();
+          path = absolute_path(model_path);
           restored_unsaved_ = false;
           recent.add(path);
           log.info("opened " + path);
@@ -125,7 +131,7 @@ void App::save_as(const std::string& target) {
   if (std::filesystem::path(file).extension().empty()) file += ".adit";
   try {
     core::save_model(core::model_from_document(document), file);
-    mark_saved(std::filesystem::absolute(file).string());
+    mark_saved(absolute_path(file));
     log.info("saved " + path);
   } catch (const std::exception& e) {
     log.error("cannot save " + file + ": " + e.what());

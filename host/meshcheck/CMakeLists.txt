@@ -3,6 +3,7 @@
 find_package(CGAL REQUIRED)
 find_package(TetGen)
 find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
 
 add_library(adit_meshcheck STATIC
   mesh_check.cpp
@@ -16,7 +17,7 @@ add_library(adit_meshcheck STATIC
 target_include_directories(adit_meshcheck PUBLIC ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(adit_meshcheck
   PUBLIC Adit::sdk nlohmann_json::nlohmann_json
-  PRIVATE CGAL::CGAL adit_warnings)
+  PRIVATE CGAL::CGAL Threads::Threads adit_warnings)
 if(TETGEN_EXECUTABLE)
   target_compile_definitions(adit_meshcheck PRIVATE ADIT_TETGEN_EXECUTABLE="${TETGEN_EXECUTABLE}")
 endif()

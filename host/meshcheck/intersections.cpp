@@ -11,6 +11,7 @@
 #include <CGAL/intersections.h>
 
 #include <algorithm>
+#include <thread>
 
 namespace adit::core::meshcheck {
 
@@ -41,11 +42,23 @@ bool shared_edge_folds(const Entry& a, const Entry& b) {
          CGAL::coplanar_orientation(p, q, r, s) == CGAL::POSITIVE;
 }
 
+// True when both points lie strictly on one side of the triangle's plane:
+// then the segment between them cannot meet the triangle (exact predicate).
+bool strictly_one_side(const Entry& t, const Point& p, const Point& q) {
+  const auto op = CGAL::orientation(t.corners[0], t.corners[1], t.corners[2], p);
+  return op != CGAL::COPLANAR && op == CGAL::orientation(t.corners[0], t.corners[1], t.corners[2], q);
+}
+
 bool shared_node_pierces(const Entry& a, const Entry& b) {
   int ia = 0, ib = 0;  // index of the shared corner in each
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       if (a.nodes[i] == b.nodes[j]) ia = i, ib = j;
+  // the usual case for neighbours on a smooth surface, decided by four
+  // orientation tests instead of two segment-triangle intersections
+  if (strictly_one_side(b, a.corners[(ia + 1) % 3], a.corners[(ia + 2) % 3]) &&
+      strictly_one_side(a, b.corners[(ib + 1) % 3], b.corners[(ib + 2) % 3]))
+    return false;
   Kernel::Segment_3 opposite_a(a.corners[(ia + 1) % 3], a.corners[(ia + 2) % 3]);
   Kernel::Segment_3 opposite_b(b.corners[(ib + 1) % 3], b.corners[(ib + 2) % 3]);
   Kernel::Triangle_3 ta(a.corners[0], a.corners[1], a.corners[2]);
@@ -95,15 +108,32 @@ void check_intersections(const std::vector<TriangleSurface>& surfaces, const Usa
     const auto& c = entries[i].corners;
     boxes.emplace_back(c[0].bbox() + c[1].bbox() + c[2].bbox(), i);
   }
-  std::vector<IntersectingPair> found;
+  // Candidate pairs first (overlapping boxes), then the exact tests split
+  // over two threads (this is a 2-core target); the sort below makes the
+  // result independent of the split.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates;
   CGAL::box_self_intersection_d<CGAL::Sequential_tag>(
       boxes.begin(), boxes.end(), [&](const Box& x, const Box& y) {
-        const Entry& a = entries[x.info()];
-        const Entry& b = entries[y.info()];
-        if (!intersect(a, b)) return;
-        found.push_back(before(a.ref, b.ref) ? IntersectingPair{a.ref, b.ref}
-                                             : IntersectingPair{b.ref, a.ref});
+        candidates.emplace_back(static_cast<std::uint32_t>(x.info()), static_cast<std::uint32_t>(y.info()));
       });
+  const unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
+  std::vector<std::vector<IntersectingPair>> per_thread(threads);
+  auto work = [&](unsigned part) {
+    const std::size_t begin = candidates.size() * part / threads, end = candidates.size() * (part + 1) / threads;
+    for (std::size_t k = begin; k < end; ++k) {
+      const Entry& a = entries[candidates[k].first];
+      const Entry& b = entries[candidates[k].second];
+      if (!intersect(a, b)) continue;
+      per_thread[part].push_back(before(a.ref, b.ref) ? IntersectingPair{a.ref, b.ref}
+                                                      : IntersectingPair{b.ref, a.ref});
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (std::thread& t : pool) t.join();
+  std::vector<IntersectingPair> found;
+  for (auto& part : per_thread) found.insert(found.end(), part.begin(), part.end());
   // Box intersection reports in an order of its own: sort for determinism.
   std::sort(found.begin(), found.end(), [](const IntersectingPair& x, const IntersectingPair& y) {
     if (before(x.first, y.first) || before(y.first, x.first)) return before(x.first, y.first);

@@ -77,11 +77,11 @@ void main() {
     n = length(n) > 0.0 ? normalize(n) : vec3(0.0, 0.0, 1.0);
     vec3 v = normalize(-v_view_position);
     if (dot(n, v) < 0.0) n = -n;
-    vec3 key = normalize(vec3(-0.35, 0.55, 0.75));
-    vec3 fill = normalize(vec3(0.6, -0.15, 0.5));
-    float diffuse = 0.62 * max(dot(n, key), 0.0) + 0.22 * max(dot(n, fill), 0.0);
-    float ambient = 0.24 + 0.08 * n.y;
-    float specular = 0.22 * pow(max(dot(n, normalize(key + v)), 0.0), 40.0);
+    vec3 key = normalize(vec3(-0.3, 0.45, 0.85));
+    vec3 fill = normalize(vec3(0.65, -0.2, 0.45));
+    float diffuse = 0.56 * max(dot(n, key), 0.0) + 0.28 * max(dot(n, fill), 0.0);
+    float ambient = 0.28 + 0.06 * n.y;
+    float specular = 0.16 * pow(max(dot(n, normalize(key + v)), 0.0), 40.0);
     colour = base * (ambient + diffuse) + vec3(specular);
   }
   frag_colour = vec4(colour, u_opacity);

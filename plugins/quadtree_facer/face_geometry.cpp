@@ -58,12 +58,17 @@ int region_code(const std::vector<Loop2>& loops, Point2 p) {
   return in[0] ? 1 : 2;
 }
 
-double distance_to_boundary(const std::vector<Loop2>& loops, Point2 p) {
+double distance_to_boundary(const std::vector<Loop2>& loops, Point2 p, double* segment_length) {
   double best = std::numeric_limits<double>::infinity();
   for (const Loop2& loop : loops) {
     const std::size_t n = loop.points.size();
     for (std::size_t i = 0; i < n; ++i) {
-      best = std::min(best, segment_distance(p, loop.points[i], loop.points[(i + 1) % n]));
+      const Point2 a = loop.points[i], b = loop.points[(i + 1) % n];
+      const double d = segment_distance(p, a, b);
+      if (d < best) {
+        best = d;
+        if (segment_length) *segment_length = std::hypot(b.x - a.x, b.y - a.y);
+      }
     }
   }
   return best;

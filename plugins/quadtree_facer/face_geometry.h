@@ -36,8 +36,9 @@ FacePlane make_plane(Vec3 origin, Vec3 unit_normal);
 // 0: outside the face region; 1: inside side 0 only; 2: inside side 1 only.
 int region_code(const std::vector<Loop2>& loops, Point2 p);
 
-// Distance from p to the nearest boundary segment.
-double distance_to_boundary(const std::vector<Loop2>& loops, Point2 p);
+// Distance from p to the nearest boundary segment; that segment's length
+// goes to *segment_length when given.
+double distance_to_boundary(const std::vector<Loop2>& loops, Point2 p, double* segment_length = nullptr);
 
 // Twice the signed area of triangle abc (positive counter-clockwise).
 double orient(Point2 a, Point2 b, Point2 c);

@@ -64,7 +64,12 @@ FaceMesh triangulate_face(const std::vector<Loop2>& loops, std::vector<Point2> n
     const std::array<std::uint32_t, 3> t{f->vertex(0)->info().index, f->vertex(1)->info().index,
                                          f->vertex(2)->info().index};
     const Point2 a = nodes[t[0]], b = nodes[t[1]], c = nodes[t[2]];
-    if (!(orient(a, b, c) > 0)) continue;
+    // A flat sliver between nearly collinear boundary nodes (a subdivided
+    // straight edge is not exactly straight in floating point) is dropped;
+    // its neighbour then spans the kink, and the assembly splits it there.
+    const double longest = std::max({std::hypot(b.x - a.x, b.y - a.y), std::hypot(c.x - b.x, c.y - b.y),
+                                     std::hypot(a.x - c.x, a.y - c.y)});
+    if (!(orient(a, b, c) > 1e-9 * longest * longest)) continue;
     const int code = region_code(loops, {(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3});
     if (code == 0) continue;
     mesh.triangles.push_back(t);

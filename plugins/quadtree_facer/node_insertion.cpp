@@ -13,6 +13,7 @@ namespace {
 
 constexpr int kMaxLevel = 16;
 constexpr double kBoundaryClearance = 0.6;  // in box sizes (quadtree)
+constexpr double kSegmentClearance = 0.55;  // in lengths of the nearest boundary segment
 
 void bounds(const std::vector<Loop2>& loops, Point2& lo, Point2& hi) {
   lo = {INFINITY, INFINITY};
@@ -142,7 +143,11 @@ std::vector<Point2> quadtree_nodes(const std::vector<Loop2>& loops, double eleme
   for (const auto& [key, s] : corners) {
     const Point2 p{tree.corner.x + key.first * unit, tree.corner.y + key.second * unit};
     if (region_code(loops, p) == 0) continue;
-    if (distance_to_boundary(loops, p) < kBoundaryClearance * s) continue;
+    // Clear of the boundary by a share of the box and of the nearest
+    // boundary segment, so the triangle on that segment is not flat.
+    double segment = 0;
+    const double d = distance_to_boundary(loops, p, &segment);
+    if (d < kBoundaryClearance * s || d < kSegmentClearance * segment) continue;
     nodes.push_back(p);
   }
   return nodes;
@@ -185,7 +190,10 @@ std::vector<Point2> grid_nodes(const std::vector<Loop2>& loops, double element_s
     for (long long i = 0; i < nx; ++i) {
       for (int attempt = 0; attempt < 5; ++attempt) {
         const Point2 p{lo.x + (i + uniform()) * r, lo.y + (j + uniform()) * r};
-        if (region_code(loops, p) == 0 || too_close(p) || distance_to_boundary(loops, p) < kBoundaryClearance * r) continue;
+        if (region_code(loops, p) == 0 || too_close(p)) continue;
+        double segment = 0;
+        const double d = distance_to_boundary(loops, p, &segment);
+        if (d < kBoundaryClearance * r || d < kSegmentClearance * segment) continue;
         nodes.push_back(p);
         add(p);
         break;

@@ -54,7 +54,9 @@ std::string QuadtreeFacer::description() const {
          "right-hand normal of the first polyline, its reverse, or the plane normal nearest a "
          "world axis; the side-B-only region faces the opposite way. Every boundary segment is "
          "kept as an edge and gets no new nodes (unless 'refine_boundary'), except where "
-         "boundaries cross between vertices; boundary nodes keep their exact coordinates.";
+         "boundaries cross between vertices; boundary nodes keep their exact coordinates. Nodes of a boundary that lie on "
+         "a straight line between their neighbours (to rounding) may be left out of the "
+         "triangles; the assembly (adit mesh) splits the adjoining triangle there.";
 }
 
 std::vector<ParamDesc> QuadtreeFacer::parameters() const {

@@ -169,9 +169,9 @@ def stope():
 
 # --- Underground powerhouse ------------------------------------------------------
 # Machine cavern (x 0..60, y -10..10, floor 0, walls 25 m, arch rise 5 m),
-# transformer gallery (x 5..55, y 30..44, floor 5, walls 12 m, rise 3 m) and two
+# transformer gallery (x 5..55, y 30..44, floor 5, walls 14 m, rise 3 m) and two
 # busbar tunnels along +y between them at x = 18 and x = 42 (6 m wide arched,
-# floor at z = 6). The long walls facing each other are faces with holes.
+# 7 m high, floor at z = 8). The long walls facing each other are faces with holes.
 def arch(y0, y1, z, rise, n):
     """Circular roof from (y0, z) to (y1, z) rising `rise` at mid-span."""
     half = (y1 - y0) / 2
@@ -220,7 +220,7 @@ def powerhouse():
     sets, parts, near_holes, far_holes = [], [], [], []
     for i, x in enumerate([18.0, 42.0]):
         label = "busbar %d" % (i + 1)
-        start, end = (x, 10.0, 6.0), (x, 30.0, 6.0)
+        start, end = (x, 10.0, 8.0), (x, 30.0, 8.0)
         contour = section(start, (0.0, 1.0, 0.0), tunnel_offsets)
         sets.append({"name": label + " contour", "polylines": [polyline(label, "busbar", contour, True)]})
         sets.append({"name": label + " path", "polylines": [polyline(label + " path", "busbar", [start, end], False)]})
@@ -231,7 +231,7 @@ def powerhouse():
     s, p = cavern("cavern", 0.0, 60.0, -10.0, 10.0, 0.0, 25.0, 5.0, 10.0, near_holes, 3.0)
     sets += s
     parts += p
-    s, p = cavern("gallery", 5.0, 55.0, 30.0, 44.0, 5.0, 12.0, 3.0, 30.0, far_holes, 3.0)
+    s, p = cavern("gallery", 5.0, 55.0, 30.0, 44.0, 5.0, 14.0, 3.0, 30.0, far_holes, 3.0)
     sets += s
     parts += p
     write("powerhouse.adit", {

@@ -16,8 +16,9 @@ struct IsolatedOutcome {
 
 // fn runs in the child; its return value is sent back to the parent. An
 // exception escaping fn is reported as Finished with text
-// "uncaught exception: <what>". Deterministic output order: the child's
-// stdout/stderr are left as they are.
+// "uncaught exception: <what>". The child's stdout and stderr are the
+// parent's. fork() copies only the calling thread: call this from a
+// single-threaded program (the command line), not from the GUI.
 IsolatedOutcome run_isolated(const std::function<std::string()>& fn, int timeout_seconds);
 
 }  // namespace adit::core::conformance

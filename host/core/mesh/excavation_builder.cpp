@@ -71,6 +71,7 @@ ExcavationMesh build_excavation(const Model& model, const ExcavationSpec& excava
   const double tolerance = weld_tolerance(model_size(outline));
 
   TriangleSurface built;
+  std::vector<std::pair<std::size_t, std::size_t>> ranges;  // each part's triangles in `built`
   for (std::size_t k = 0; k < excavation.recipe.size(); ++k) {
     const RecipePart& part = excavation.recipe[k];
     const std::string where = name + " part " + std::to_string(k + 1) +
@@ -98,11 +99,23 @@ ExcavationMesh build_excavation(const Model& model, const ExcavationSpec& excava
       }
     }
     std::size_t merged = 0;
+    const std::size_t before = built.triangles.size();
     built = weld_parts({built, surface}, tolerance, &merged);
+    ranges.emplace_back(before, built.triangles.size());
     result.merged_nodes += merged;
   }
   result.split_triangles = repair_t_junctions(built, tolerance);
-  result.flipped_triangles = orient_outward(built);
+  std::vector<bool> reversed;
+  result.flipped_triangles = orient_outward(built, &reversed);
+  for (std::size_t k = 0; k < ranges.size(); ++k) {
+    std::size_t count = 0;
+    for (std::size_t t = ranges[k].first; t < ranges[k].second; ++t) count += reversed[t];
+    if (2 * count > ranges[k].second - ranges[k].first) {
+      const RecipePart& part = excavation.recipe[k];
+      result.notes.push_back("part " + std::to_string(k + 1) + (part.name.empty() ? "" : " '" + part.name + "'") +
+                             " faced the opening and was reversed");
+    }
+  }
   built.name = excavation.name;
   built.layer = excavation.name;
   result.surface = std::move(built);

@@ -29,6 +29,9 @@ struct ExcavationMesh {
   std::size_t merged_nodes = 0;    // welded across parts
   std::size_t split_triangles = 0;  // T-junction repairs
   std::size_t flipped_triangles = 0;
+  // Parts whose triangles mostly had to be reversed (a recipe's orientation
+  // parameter is the wrong way round), e.g. "part 3 'roof' was reversed".
+  std::vector<std::string> notes;
 };
 
 // A part's input polylines: polyline sets by name, in order, and inline

@@ -145,8 +145,9 @@ std::size_t repair_t_junctions(TriangleSurface& s, double tolerance) {
   return splits;
 }
 
-std::size_t orient_outward(TriangleSurface& s) {
+std::size_t orient_outward(TriangleSurface& s, std::vector<bool>* reversed) {
   const std::size_t n = s.triangles.size();
+  std::vector<bool> flip(n, false);
   // Undirected edge -> triangles using it.
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> users;
   for (std::uint32_t t = 0; t < n; ++t) {
@@ -184,6 +185,7 @@ std::size_t orient_outward(TriangleSurface& s) {
         // A neighbour agreeing with t uses the shared edge as b -> a.
         if (has_directed(s.triangles[u], a, b)) {
           std::swap(s.triangles[u][1], s.triangles[u][2]);
+          flip[u] = true;
           ++flipped;
         }
         component[u] = components;
@@ -198,12 +200,19 @@ std::size_t orient_outward(TriangleSurface& s) {
         volume += dot(s.vertices[tri[0]] - o, cross(s.vertices[tri[1]] - o, s.vertices[tri[2]] - o));
       }
       if (volume < 0) {
-        for (std::uint32_t t : members) std::swap(s.triangles[t][1], s.triangles[t][2]);
-        flipped += members.size();
+        for (std::uint32_t t : members) {
+          std::swap(s.triangles[t][1], s.triangles[t][2]);
+          flip[t] = !flip[t];
+        }
+        flipped = 0;
+        for (bool f : flip) flipped += f;
       }
     }
     ++components;
   }
+  if (reversed) *reversed = flip;
+  flipped = 0;
+  for (bool f : flip) flipped += f;
   return flipped;
 }
 

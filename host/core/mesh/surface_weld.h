@@ -31,7 +31,8 @@ TriangleSurface weld_parts(const std::vector<TriangleSurface>& parts, double tol
 // Returns the number of triangles split.
 std::size_t repair_t_junctions(TriangleSurface& surface, double tolerance);
 
-// Returns the number of triangles reversed.
-std::size_t orient_outward(TriangleSurface& surface);
+// Returns the number of triangles reversed; `reversed` (when given) gets
+// one flag per triangle.
+std::size_t orient_outward(TriangleSurface& surface, std::vector<bool>* reversed = nullptr);
 
 }  // namespace adit::core

@@ -1,6 +1,7 @@
 #include "core/model/model_file.h"
 
 #include "core/model/atomic_write.h"
+#include "core/model/json_format.h"
 #include "core/model/json_override.h"
 
 #include <filesystem>
@@ -64,7 +65,7 @@ Model load_model(const std::string& path, const LoadOptions& options,
 }
 
 void save_model(const Model& model, const std::string& path) {
-  atomic_write(path, model_to_json(model, folder_of(path)).dump(2) + "\n");
+  atomic_write(path, format_json(model_to_json(model, folder_of(path))));
 }
 
 }  // namespace adit::core

@@ -5,6 +5,7 @@
 
 #include <adit/component.h>
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -321,12 +322,14 @@ void read_grids(const ModelJson& list, const std::string& path, Model& model,
     if (const ModelJson* cells = r.get("cells", true)) {
       cells_good = cells->is_array() && cells->size() == 3;
       for (std::size_t c = 0; cells_good && c < 3; ++c)
-        cells_good = (*cells)[c].is_number_integer() && (*cells)[c].get<long long>() >= 0 &&
-                     (*cells)[c].get<long long>() <= 100000;
+        cells_good = (*cells)[c].is_number() && (*cells)[c].get<double>() >= 0 &&
+                     (*cells)[c].get<double>() <= 100000 &&
+                     std::floor((*cells)[c].get<double>()) == (*cells)[c].get<double>();
       if (!cells_good) {
         r.error("cells", "must be three whole numbers [nx, ny, nz], each in [0, 100000]");
       } else {
-        for (std::size_t c = 0; c < 3; ++c) grid.cells[c] = (*cells)[c].get<int>();
+        for (std::size_t c = 0; c < 3; ++c)
+          grid.cells[c] = static_cast<int>((*cells)[c].get<double>());
         // Points, not cells, are allocated: keep them addressable and sane.
         const double points = (grid.cells[0] + 1.0) * (grid.cells[1] + 1.0) * (grid.cells[2] + 1.0);
         if (points > 1e9) r.error("cells", "too many grid points (more than 1e9)");

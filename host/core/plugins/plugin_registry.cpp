@@ -142,7 +142,7 @@ void PluginRegistry::examine(const std::string& file) {
   entry.path = path;
   std::error_code error;
   if (!fs::is_regular_file(path, error)) {
-    entry.reason = "no such file";
+    entry.reason = fs::exists(path, error) ? "not a regular file" : "no such file";
     libraries_.push_back(std::move(entry));
     return;
   }

@@ -52,7 +52,8 @@ class PluginRegistry {
   // Returns (a copy of) its entry; entry.loaded tells whether it was accepted.
   LibraryEntry load_file(const std::string& path);
 
-  // Every library seen, in scan order.
+  // Every library seen, in scan order. References and pointers into these
+  // lists stay valid until the next rescan() or load_file().
   const std::vector<LibraryEntry>& libraries() const { return libraries_; }
   // Every component of loaded libraries, in scan order.
   const std::vector<ComponentEntry>& components() const { return components_; }

@@ -15,11 +15,15 @@ add_executable(gui_screenshot_check screenshot_check.cpp)
 target_link_libraries(gui_screenshot_check PRIVATE adit_render adit_warnings)
 set_target_properties(gui_screenshot_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 
-set(example ${PROJECT_SOURCE_DIR}/assets/examples/sphere.adit)
-if(EXISTS ${example} AND EXISTS ${PROJECT_SOURCE_DIR}/assets/examples/surfaces/sphere.obj)
-  set(screenshot_input ${example})
+# The sphere example once its surface file exists; until then the
+# powerhouse example (built from its recipe by the mesher plugins).
+set(examples ${PROJECT_SOURCE_DIR}/assets/examples)
+if(EXISTS ${examples}/sphere.adit AND EXISTS ${examples}/surfaces/sphere.obj)
+  set(screenshot_input ${examples}/sphere.adit)
+elseif(EXISTS ${examples}/powerhouse.adit)
+  set(screenshot_input ${examples}/powerhouse.adit)
 else()
-  set(screenshot_input --demo-mesh)  # until the example model exists
+  set(screenshot_input --demo-mesh)  # a built-in test surface
 endif()
 set(shot ${PROJECT_BINARY_DIR}/tests/gui_screenshot.png)
 add_test(NAME gui_screenshot

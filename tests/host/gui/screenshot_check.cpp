@@ -1,5 +1,6 @@
-// gui_screenshot_check FILE.png: exits 0 when the desktop program's
-// screenshot shows a model in its viewport, 1 otherwise (with the figures).
+// gui_screenshot_check FILE.png [X0 X1 Y0 Y1]: exits 0 when the picture
+// shows a model in the box (percent of the width and height), 1 otherwise
+// (with the figures). The default box is the desktop program's viewport.
 // The window is 1280 x 800 with the fixed layout of host/gui/layout.cpp:
 // panels take the left 24% and the bottom 20%, the colour bar sits at the
 // right edge and the axis triad in the viewport's bottom-left corner. The
@@ -9,17 +10,20 @@
 
 #include "render/image.h"
 
+#include <cstdlib>
 #include <iostream>
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: gui_screenshot_check FILE.png\n";
+  if (argc != 2 && argc != 6) {
+    std::cerr << "usage: gui_screenshot_check FILE.png [X0 X1 Y0 Y1]\n";
     return 2;
   }
+  int box[4] = {35, 80, 12, 60};
+  for (int i = 0; argc == 6 && i < 4; ++i) box[i] = std::atoi(argv[2 + i]);
   try {
     const adit::render::Image image = adit::render::read_png(argv[1]);
-    const int x0 = image.width * 35 / 100, x1 = image.width * 80 / 100;
-    const int y0 = image.height * 12 / 100, y1 = image.height * 60 / 100;
+    const int x0 = image.width * box[0] / 100, x1 = image.width * box[1] / 100;
+    const int y0 = image.height * box[2] / 100, y1 = image.height * box[3] / 100;
     const auto c = adit::render::testing::coverage(image, x0, y0, x1, y1);
     // Box-relative centre of the object pixels.
     const double cx = (c.centre_x * image.width - x0) / (x1 - x0);

@@ -7,3 +7,11 @@ adit_add_test(render_egl_test SOURCES egl_render_test.cpp LIBRARIES adit_render)
 add_test(NAME render_glfw_hidden
   COMMAND xvfb-run -a -s "-screen 0 640x480x24" $<TARGET_FILE:render_egl_test> "[.glfw]")
 set_tests_properties(render_glfw_hidden PROPERTIES TIMEOUT 60)
+
+# `adit render` with no X display at all (DISPLAY removed): EGL surfaceless.
+# The picture is checked like the GUI screenshot, in a central box (percent
+# of width and height) clear of the axis triad in the bottom-left corner.
+set(render_out ${PROJECT_BINARY_DIR}/tests/adit_render_cylinder.png)
+add_test(NAME adit_render_without_display
+  COMMAND sh -c "rm -f '${render_out}' && env -u DISPLAY '$<TARGET_FILE:adit>' render '${PROJECT_SOURCE_DIR}/assets/examples/surfaces/cylinder.obj' -o '${render_out}' --view north --width 640 --height 400 && '$<TARGET_FILE:gui_screenshot_check>' '${render_out}' 25 75 10 70")
+set_tests_properties(adit_render_without_display PROPERTIES TIMEOUT 60)

@@ -7,4 +7,5 @@ add_dependencies(plugin_commands_test adit good_plugin not_a_plugin other_sdk_pl
 target_compile_definitions(plugin_commands_test PRIVATE
   ADIT_FIXTURE_PLUGIN_DIR="${ADIT_FIXTURE_PLUGIN_DIR}"
   GOOD_PLUGIN="$<TARGET_FILE:good_plugin>"
-  FAULTY_PLUGIN="$<TARGET_FILE:faulty_importer_plugin>")
+  FAULTY_PLUGIN="$<TARGET_FILE:faulty_importer_plugin>"
+  ADIT_CONFORMANCE_FIXTURE_DIR="${ADIT_CONFORMANCE_FIXTURE_DIR}")

@@ -160,3 +160,10 @@ TEST_CASE("adit import reports bad files, parameters and importers with exit cod
   CHECK(run_adit("import").exit_code == 2);
   CHECK(run_adit("import --help").exit_code == 0);
 }
+
+TEST_CASE("adit import exits with 1 when the importer returns invalid data") {
+  TempFile words("words.obj", "not the sample\n");
+  auto run = run_adit("import --plugin test.faulty.reader " + words.path, ADIT_CONFORMANCE_FIXTURE_DIR);
+  CHECK(run.exit_code == 1);
+  CHECK_THAT(run.err, Catch::Contains("the importer returned invalid data: surface '' (#0): triangle 0 uses vertex 99 of 3"));
+}

@@ -18,3 +18,21 @@ target_compile_definitions(conformance_test PRIVATE
   FAULTY_PLUGIN="$<TARGET_FILE:faulty_importer_plugin>"
   GOOD_PLUGIN="$<TARGET_FILE:good_plugin>"
   LAYOUT_PLUGIN="$<TARGET_FILE:layout_plugin>")
+
+# Every shipped plugin passes `adit conformance` (issue 2, section 7): one
+# CTest per plugin library built into the build's plugin folder.
+file(GLOB plugin_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/plugins/*)
+list(SORT plugin_dirs)
+foreach(dir ${plugin_dirs})
+  if(NOT EXISTS ${dir}/CMakeLists.txt)
+    continue()
+  endif()
+  get_property(plugin_targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target ${plugin_targets})
+    get_target_property(type ${target} TYPE)
+    get_target_property(output_dir ${target} LIBRARY_OUTPUT_DIRECTORY)
+    if(type STREQUAL "MODULE_LIBRARY" AND output_dir STREQUAL ADIT_BUILD_PLUGIN_DIR)
+      add_test(NAME "conformance: ${target}" COMMAND adit conformance $<TARGET_FILE:${target}>)
+    endif()
+  endforeach()
+endforeach()

@@ -4,6 +4,7 @@
 #include "core/mesh/excavation_builder.h"
 #include "core/model/model_file.h"
 #include "core/plugins/plugin_registry.h"
+#include "core/surface_writers/surface_writers.h"
 #include "extrusion_mesher.h"
 #include "mesh_invariants.h"
 #include "quadtree_facer.h"
@@ -32,7 +33,14 @@ core::ExcavationMesh build(const std::string& file, const core::MesherFactory& m
   return core::build_excavation(model, model.excavations[0], meshers, progress);
 }
 
+// Written for inspection when a check fails.
+void keep_for_inspection(const TriangleSurface& s) {
+  core::write_surface_file(std::string(ADIT_BINARY_DIR) + "/tests/failed_" + s.name + ".obj", {s});
+}
+
 void check_valid(const TriangleSurface& s, long genus) {
+  const bool valid = test::closed_and_oriented(s) && !test::has_degenerate_triangle(s) && test::max_aspect_ratio(s) <= 3;
+  if (!valid) keep_for_inspection(s);
   REQUIRE(test::indices_valid(s));
   CHECK(test::closed_and_oriented(s));
   CHECK(test::open_edge_count(s) == 0);
@@ -57,7 +65,7 @@ void check_valid(const TriangleSurface& s, long genus) {
 TEST_CASE("the ramped access tunnel meshes closed and outward", "[mesh][examples]") {
   const core::ExcavationMesh m = build("tunnel_ramp.adit");
   check_valid(m.surface, 0);
-  CHECK(m.flipped_triangles == 0);  // the recipe's orientations were right
+  CHECK(m.notes.empty());  // no part was built inside out  // the recipe's orientations were right
   CHECK(m.surface.triangles.size() < 5000);
   // Tunnel volume (Pappus: the section's centroid is centred across the
   // path): section area 5 x 3 + pi 2.5^2 / 2 = 24.82 m^2 times the path,
@@ -71,7 +79,7 @@ TEST_CASE("the ramped access tunnel meshes closed and outward", "[mesh][examples
 TEST_CASE("the two-part stope meshes closed through its intersection face", "[mesh][examples]") {
   const core::ExcavationMesh m = build("stope.adit");
   check_valid(m.surface, 0);
-  CHECK(m.flipped_triangles == 0);
+  CHECK(m.notes.empty());  // no part was built inside out
   CHECK(m.surface.triangles.size() < 5000);
 }
 
@@ -80,7 +88,7 @@ TEST_CASE("the powerhouse complex meshes to one closed surface of genus one", "[
   // Machine cavern and transformer gallery joined by two busbar tunnels:
   // one handle.
   check_valid(m.surface, 1);
-  CHECK(m.flipped_triangles == 0);
+  CHECK(m.notes.empty());  // no part was built inside out
   CHECK(m.surface.triangles.size() < 8000);
 }
 

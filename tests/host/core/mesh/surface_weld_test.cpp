@@ -60,9 +60,9 @@ TEST_CASE("a node on another part's open edge splits that edge's triangle", "[me
   TriangleSurface right{"", "", {{2, 0, 0}, {4, 1, 0}, {2, 2, 0}, {2, 1, 0}}, {{0, 1, 3}, {3, 1, 2}}, {}, {}};
   TriangleSurface s = weld_parts({left, right}, 1e-9);
   CHECK(repair_t_junctions(s, 1e-9) == 1);
-  // Now the only open edges are the outline: 4 (left) + 2 (right) segments,
-  // plus the left square's right edge halves are shared.
-  CHECK(test::open_edge_count(s) == 6);
+  // Now the only open edges are the outline: 3 of the square's sides and
+  // the fan's 2 outer edges; the split right side is shared.
+  CHECK(test::open_edge_count(s) == 5);
   CHECK(test::area(s) == Approx(4 + 2));
   CHECK_FALSE(test::has_degenerate_triangle(s));
 }

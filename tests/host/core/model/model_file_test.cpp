@@ -152,3 +152,15 @@ TEST_CASE("require_files=false loads a model whose files are not there yet", "[m
   CHECK(load_model(folder.file("m.adit"), options).excavations[0].surface ==
         folder.file("later/a.obj"));
 }
+
+TEST_CASE("saved files are laid out for people", "[model_file]") {
+  TempFolder folder;
+  create_referenced_files(folder);
+  save_model(full_model(folder.path().string()), folder.file("m.adit"));
+  const std::string text = read_text(folder.file("m.adit"));
+  CHECK(text.rfind("{\n  \"format\": \"adit-model\",\n  \"version\": 1,\n", 0) == 0);
+  CHECK(text.find("\"origin\": [-10.0, -10.5, -3.0]") != std::string::npos);
+  CHECK(text.find("\n              [4.0, 0.0, 3.0],\n") != std::string::npos);  // a point per line
+  // And it is the same JSON as the plain dump.
+  CHECK(ModelJson::parse(text) == model_to_json(full_model(folder.path().string()), folder.path().string()));
+}

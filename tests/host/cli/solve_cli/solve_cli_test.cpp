@@ -1,0 +1,129 @@
+// `adit solve` and `adit probe` end to end: a sphere model written here
+// (OBJ surface + .adit file), solved by the real executable and plugins.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kAdit = std::string(ADIT_BINARY_DIR) + "/bin/adit";
+
+int run(const std::string& command) {
+  const int status = std::system((command + " > /dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Icosahedron subdivided once (42 nodes) of radius 1, as an OBJ file.
+void write_sphere_obj(const fs::path& path) {
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<std::array<double, 3>> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                                          {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<int, 3>> f = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                                       {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
+                                       {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  std::map<std::pair<int, int>, int> mid;
+  auto midpoint = [&](int a, int b) {
+    const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+    if (mid.count(key)) return mid[key];
+    v.push_back({v[a][0] + v[b][0], v[a][1] + v[b][1], v[a][2] + v[b][2]});
+    return mid[key] = static_cast<int>(v.size() - 1);
+  };
+  std::vector<std::array<int, 3>> next;
+  for (const auto& tri : f) {
+    const int a = midpoint(tri[0], tri[1]), b = midpoint(tri[1], tri[2]), c = midpoint(tri[2], tri[0]);
+    next.insert(next.end(), {{tri[0], a, c}, {tri[1], b, a}, {tri[2], c, b}, {a, b, c}});
+  }
+  std::ofstream out(path);
+  out.precision(17);
+  for (auto p : v) {
+    const double n = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    out << "v " << p[0] / n << ' ' << p[1] / n << ' ' << p[2] / n << "\n";
+  }
+  for (const auto& tri : next) out << "f " << tri[0] + 1 << ' ' << tri[1] + 1 << ' ' << tri[2] + 1 << "\n";
+}
+
+fs::path make_model_folder(const std::string& leaf) {
+  const fs::path dir = fs::path(ADIT_BINARY_DIR) / "tests" / ("solve_cli_" + leaf);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_sphere_obj(dir / "sphere.obj");
+  std::ofstream(dir / "model.adit") << R"({
+  "format": "adit-model", "version": 1,
+  "units": {"length": "m", "stress": "MPa"},
+  "axes": {"x": "east", "y": "north", "z": "up"},
+  "material": {"E": 50000.0, "nu": 0.25},
+  "field_stress": {"sxx": 10, "syy": 10, "szz": 10, "sxy": 0, "syz": 0, "szx": 0},
+  "excavations": [{"name": "sphere", "surface": "sphere.obj"}],
+  "grids": [{"name": "box", "origin": [-2, -2, -2], "size": [4, 4, 4], "cells": [4, 4, 4]}]
+})";
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST_CASE("adit solve writes walls.vtu, one .vti per grid and summary.json") {
+  const fs::path dir = make_model_folder("solve");
+  REQUIRE(run(kAdit + " solve " + (dir / "model.adit").string() + " --out " + (dir / "out").string() +
+              " --threads 2") == 0);
+  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "out" / "summary.json"));
+  CHECK(summary.at("nodes") == 42);
+  CHECK(summary.at("elements") == 80);
+  CHECK(summary.at("residual").get<double>() < 1e-8);
+  CHECK(summary.at("peak_memory_mb").get<double>() > 0);
+  const std::string walls = slurp(dir / "out" / "walls.vtu");
+  for (const char* name : {"displacement", "stress", "sigma1", "sigma2", "sigma3", "sigma1_direction"})
+    CHECK(walls.find(std::string("Name=\"") + name + "\"") != std::string::npos);
+  const std::string grid = slurp(dir / "out" / "box.vti");
+  CHECK(grid.find("WholeExtent=\"0 4 0 4 0 4\"") != std::string::npos);
+  CHECK(grid.find("Name=\"mask\"") != std::string::npos);
+}
+
+TEST_CASE("adit probe writes the stress at listed points, compression positive") {
+  const fs::path dir = make_model_folder("probe");
+  std::ofstream(dir / "points.csv") << "x,y,z\n0,0,0\n30,0,0\n";
+  REQUIRE(run(kAdit + " probe " + (dir / "model.adit").string() + " --points " + (dir / "points.csv").string() +
+              " -o " + (dir / "out.csv").string() + " --set field_stress.szz=20") == 0);
+  std::istringstream lines(slurp(dir / "out.csv"));
+  std::string header, centre, far;
+  std::getline(lines, header);
+  std::getline(lines, centre);
+  std::getline(lines, far);
+  CHECK(header == "x,y,z,sxx,syy,szz,sxy,syz,szx,s1,s2,s3,ux,uy,uz,inside");
+  CHECK(centre.substr(centre.size() - 2) == ",1");  // inside the opening
+  std::vector<double> v;
+  std::stringstream cells(far);
+  for (std::string c; std::getline(cells, c, ',');) v.push_back(std::stod(c));
+  REQUIRE(v.size() == 16);
+  // 30 radii away the perturbation is (1/30)^3 ~ 4e-5 of the far field.
+  CHECK(v[3] == Approx(10).epsilon(1e-3));
+  CHECK(v[5] == Approx(20).epsilon(1e-3));  // the --set override took effect
+  CHECK(v[9] == Approx(20).epsilon(1e-3));  // s1
+  CHECK(v[15] == 0);
+}
+
+TEST_CASE("adit solve reports bad usage and invalid models with their exit codes") {
+  const fs::path dir = make_model_folder("errors");
+  CHECK(run(kAdit + " solve " + (dir / "model.adit").string()) == 2);  // no --out
+  CHECK(run(kAdit + " solve " + (dir / "missing.adit").string() + " --out " + (dir / "x").string()) == 2);
+  CHECK(run(kAdit + " solve " + (dir / "model.adit").string() + " --out " + (dir / "x").string() +
+            " --set material.nu=0.7") == 1);
+  CHECK_FALSE(fs::exists(dir / "x"));
+}
+
+}  // namespace
