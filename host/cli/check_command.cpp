@@ -7,6 +7,7 @@
 #include "command.h"
 #include "terminal_progress.h"
 
+#include "core/mesh/excavation_builder.h"
 #include "core/model/model_file.h"
 #include "core/plugins/parameter_parsing.h"
 #include "core/plugins/plugin_boundary.h"
@@ -25,8 +26,6 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
-#include <map>
-#include <tuple>
 
 namespace adit::cli {
 namespace {
@@ -67,44 +66,6 @@ std::vector<TriangleSurface> import_surfaces(core::PluginRegistry& registry, con
   return std::move(data.surfaces);
 }
 
-// The parts of a recipe share their boundary nodes exactly (the facer keeps
-// every boundary segment), so exact coincidence joins them into one surface.
-TriangleSurface join_parts(const std::string& name, const std::vector<TriangleSurface>& parts) {
-  TriangleSurface joined;
-  joined.name = name;
-  std::map<std::tuple<double, double, double>, std::uint32_t> node_at;
-  for (const TriangleSurface& part : parts) {
-    std::vector<std::uint32_t> local(part.vertices.size());
-    for (std::size_t i = 0; i < part.vertices.size(); ++i) {
-      const Vec3 v = part.vertices[i];
-      auto [it, inserted] = node_at.try_emplace({v.x + 0.0, v.y + 0.0, v.z + 0.0},
-                                                static_cast<std::uint32_t>(joined.vertices.size()));
-      if (inserted) joined.vertices.push_back(v);
-      local[i] = it->second;
-    }
-    for (const Triangle& t : part.triangles)
-      joined.triangles.push_back({local.at(t[0]), local.at(t[1]), local.at(t[2])});
-  }
-  return joined;
-}
-
-std::vector<Polyline> part_inputs(const core::Model& model, const core::RecipePart& part,
-                                  const std::string& where) {
-  std::vector<Polyline> inputs;
-  for (const core::PartInput& input : part.inputs) {
-    if (input.polyline) {
-      inputs.push_back(*input.polyline);
-      continue;
-    }
-    auto set = std::find_if(model.polyline_sets.begin(), model.polyline_sets.end(),
-                            [&](const core::PolylineSetSpec& s) { return s.name == input.polyline_set; });
-    if (set == model.polyline_sets.end())
-      throw Unreadable(where + ": no polyline set '" + input.polyline_set + "'");
-    inputs.insert(inputs.end(), set->polylines.begin(), set->polylines.end());
-  }
-  return inputs;
-}
-
 std::vector<TriangleSurface> model_surfaces(core::PluginRegistry& registry, const std::string& path,
                                             std::vector<std::string>& warnings) {
   core::Model model;
@@ -129,24 +90,22 @@ std::vector<TriangleSurface> model_surfaces(core::PluginRegistry& registry, cons
       }
       continue;
     }
-    std::vector<TriangleSurface> parts;
-    for (std::size_t p = 0; p < ex.recipe.size(); ++p) {
-      const core::RecipePart& part = ex.recipe[p];
-      const std::string part_where = where + " recipe[" + std::to_string(p) + "]";
-      std::shared_ptr<Mesher> mesher = registry.create<Mesher>(part.plugin);
-      const std::vector<Polyline> inputs = part_inputs(model, part, part_where);
-      try {
-        TerminalProgress progress;
-        parts.push_back(core::call_plugin(part.plugin, [&] { return mesher->mesh(inputs, part.parameters, progress); }));
-        progress.finish();
-      } catch (const Cancelled&) {
-        throw;
-      } catch (const Error& e) {
-        throw Unreadable(part_where + ": " + e.what());
-      }
+    // a recipe is meshed and assembled as `adit mesh` does (core/mesh)
+    const core::MesherFactory meshers = [&](const std::string& id) -> std::shared_ptr<const Mesher> {
+      return registry.create<Mesher>(id);
+    };
+    try {
+      TerminalProgress progress;
+      core::ExcavationMesh built = core::call_plugin(
+          ex.name, [&] { return core::build_excavation(model, ex, meshers, progress); });
+      progress.finish();
+      for (const std::string& note : built.notes) warnings.push_back(where + ": " + note);
+      surfaces.push_back(std::move(built.surface));
+    } catch (const Cancelled&) {
+      throw;
+    } catch (const Error& e) {
+      throw Unreadable(where + ": " + e.what());
     }
-    if (parts.empty()) throw Unreadable(where + ": neither a surface file nor a recipe");
-    surfaces.push_back(join_parts(ex.name, parts));
   }
   if (surfaces.empty()) throw Unreadable(path + ": the model has no excavations");
   return surfaces;

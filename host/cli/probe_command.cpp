@@ -28,6 +28,7 @@ struct SolveRequest {
 };
 using SolvedModelUse = std::function<void(const core::Model&, const Solution&, Progress&)>;
 void with_solved_model(const SolveRequest& request, const SolvedModelUse& use);
+int exit_code_of(const std::string& command, const std::function<int()>& body);
 
 namespace {
 
@@ -102,6 +103,7 @@ int run_probe(const std::vector<std::string>& args) {
   request.threads = arguments.option("--threads");
   const std::vector<Vec3> points = read_points(*points_path);
 
+  return exit_code_of("probe", [&] {
   with_solved_model(request, [&](const core::Model&, const Solution& solution, Progress& progress) {
     const std::vector<PointResult> results = solution.evaluate(points, progress);
     std::ostringstream out;
@@ -124,6 +126,7 @@ int run_probe(const std::vector<std::string>& args) {
     std::cout << "probed " << points.size() << " points; wrote " << *out_path << "\n";
   });
   return kExitOk;
+  });
 }
 
 CommandRegistration registration(

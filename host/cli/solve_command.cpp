@@ -43,6 +43,27 @@ struct SolveRequest {
 };
 using SolvedModelUse = std::function<void(const core::Model&, const Solution&, Progress&)>;
 void with_solved_model(const SolveRequest& request, const SolvedModelUse& use);
+// Runs `body`, turning model and solver errors into exit codes: 1 for an
+// invalid model or a model the solver cannot analyse, 2 for one that cannot
+// be read. Usage errors and Cancelled pass through to main().
+int exit_code_of(const std::string& command, const std::function<int()>& body);
+
+int exit_code_of(const std::string& command, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const core::InvalidModel& e) {
+    for (const std::string& line : e.errors()) std::cerr << "adit " << command << ": " << line << "\n";
+    return kExitInvalidInput;
+  } catch (const core::UnreadableModel& e) {
+    std::cerr << "adit " << command << ": " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const Cancelled&) {
+    throw;
+  } catch (const Error& e) {
+    std::cerr << "adit " << command << ": " << e.what() << "\n";
+    return kExitInvalidInput;
+  }
+}
 
 namespace {
 
@@ -210,6 +231,7 @@ int run_solve(const std::vector<std::string>& args) {
   request.threads = arguments.option("--threads");
 
   const auto t_start = std::chrono::steady_clock::now();
+  return exit_code_of("solve", [&] {
   with_solved_model(request, [&](const core::Model& model, const Solution& solution, Progress& progress) {
     const std::vector<TriangleSurface> walls = solution.wall_results();
     std::vector<Grid3D> grids;
@@ -259,6 +281,7 @@ int run_solve(const std::vector<std::string>& args) {
               << "\n";
   });
   return kExitOk;
+  });
 }
 
 CommandRegistration registration(

@@ -21,6 +21,10 @@
 #include <filesystem>
 #include <iostream>
 
+namespace adit::core::conformance {
+void link_visualizer_battery();  // host/core/conformance/visualizer_battery.cpp
+}
+
 namespace adit::cli {
 
 // From solve_command.cpp: loads, meshes and solves a model.
@@ -124,6 +128,9 @@ std::size_t count(const RenderGeometry& g, std::size_t& triangles, std::size_t& 
   for (const GlyphSet& s : g.glyph_sets) glyphs += s.instances.size();
   return triangles + segments + glyphs;
 }
+
+// Keeps the visualizer conformance battery in the program (`adit conformance`).
+const bool kBatteryLinked = (core::conformance::link_visualizer_battery(), true);
 
 int run_viz(const std::vector<std::string>& args) {
   Arguments arguments(args, {}, {"--out", "-o"}, {"--input", "--param", "--set"});

@@ -46,7 +46,25 @@ void assemble_row(const BoundaryMesh& mesh, const ElasticConstants& elastic, con
   const Vec3 x = mesh.nodes[i];
   RowMoments moments;
   double* h_rows[3] = {system.H.row(3 * i).data(), system.H.row(3 * i + 1).data(), system.H.row(3 * i + 2).data()};
+  const double far2 = quad.far_ratio * quad.far_ratio;
   for (const Element& e : mesh.elements) {
+    const Vec3 rc = e.centroid - x;
+    if (dot(rc, rc) >= far2 * e.size * e.size) {
+      // One point at the centroid (N = 1/3 each), written out: most elements are here.
+      Mat3 U, T;
+      kelvin_ut(elastic, rc, e.normal, U, T);
+      const double w = e.area / 3.0;
+      for (int a = 0; a < 3; ++a) {
+        const std::size_t col = 3 * e.nodes[a];
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) h_rows[r][col + c] += w * T[3 * r + c];
+      }
+      Mat3 g_sum{}, g_z{};
+      add_scaled(g_sum, U, e.area);
+      add_scaled(g_z, U, e.area * e.centroid.z);  // sum_a N_a z_a = z_centroid
+      add_moments(moments, g_sum, g_z, e.normal);
+      continue;
+    }
     const Vec3 p[3] = {mesh.nodes[e.nodes[0]], mesh.nodes[e.nodes[1]], mesh.nodes[e.nodes[2]]};
     Mat3 h[3] = {}, g[3] = {};
     auto accumulate = [&](const Bary& N, Vec3 y, double w) {

@@ -16,6 +16,10 @@ using meshing::norm;
 
 namespace {
 
+// Triangles worse than this get a node at their circumcentre (the
+// contract's limit is 3; refining from 2.5 leaves a margin).
+constexpr double kRefineAbove = 2.5;
+
 const char* const kDirections[] = {"right-hand", "left-hand", "+x", "-x", "+y", "-y", "+z", "-z"};
 
 ParamValues with_defaults(const std::vector<ParamDesc>& descs, const ParamValues& given) {
@@ -40,6 +44,45 @@ Vec3 rock_direction(const std::string& choice, Vec3 normal) {
   const double d = dot(axis, normal);
   if (std::abs(d) < 1e-3) throw Error("facer: rock_direction " + choice + " lies in the face's plane");
   return d > 0 ? normal : -1.0 * normal;
+}
+
+// Aspect ratio sqrt(3) L^2 / (4 A) of a plane triangle (1 equilateral).
+double aspect(Point2 a, Point2 b, Point2 c) {
+  const double l2 = std::max({(b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y),
+                              (c.x - b.x) * (c.x - b.x) + (c.y - b.y) * (c.y - b.y),
+                              (a.x - c.x) * (a.x - c.x) + (a.y - c.y) * (a.y - c.y)});
+  const double area = orient(a, b, c) / 2;
+  return area > 0 ? std::sqrt(3.0) * l2 / (4 * area) : INFINITY;
+}
+
+// Where the nodes left a poorly shaped triangle (next to a finely divided
+// boundary, say), its circumcentre is added and the face triangulated
+// again (Delaunay refinement), a few rounds at most.
+FaceMesh refine(FaceMesh face, const std::vector<Loop2>& loops, const std::vector<Point2>& boundary, double limit) {
+  constexpr int kRounds = 4;
+  for (int round = 0; round < kRounds; ++round) {
+    std::vector<Point2> interior, added;
+    for (std::size_t v = boundary.size(); v < face.nodes.size(); ++v) {
+      if (!face.on_boundary[v]) interior.push_back(face.nodes[v]);
+    }
+    for (const auto& t : face.triangles) {
+      const Point2 a = face.nodes[t[0]], b = face.nodes[t[1]], c = face.nodes[t[2]];
+      if (aspect(a, b, c) <= limit) continue;
+      const double d = 2 * orient(a, b, c);
+      const double a2 = a.x * a.x + a.y * a.y, b2 = b.x * b.x + b.y * b.y, c2 = c.x * c.x + c.y * c.y;
+      const Point2 centre{(a2 * (b.y - c.y) + b2 * (c.y - a.y) + c2 * (a.y - b.y)) / d,
+                          (a2 * (c.x - b.x) + b2 * (a.x - c.x) + c2 * (b.x - a.x)) / d};
+      const double r = std::hypot(centre.x - a.x, centre.y - a.y);
+      if (region_code(loops, centre) == 0 || distance_to_boundary(loops, centre) < 0.5 * r) continue;
+      bool crowded = false;
+      for (const Point2& q : added) crowded = crowded || std::hypot(q.x - centre.x, q.y - centre.y) < r;
+      if (!crowded) added.push_back(centre);
+    }
+    if (added.empty()) break;
+    interior.insert(interior.end(), added.begin(), added.end());
+    face = triangulate_face(loops, boundary, interior);
+  }
+  return face;
 }
 
 }  // namespace
@@ -163,6 +206,7 @@ TriangleSurface QuadtreeFacer::mesh(const std::vector<Polyline>& inputs, const P
     // Smoothing moved nodes off the Delaunay configuration; restore it.
     face = retriangulate(loops, face);
   }
+  face = refine(std::move(face), loops, nodes2, kRefineAbove);
 
   // Output: only used nodes; boundary nodes with their exact coordinates.
   const Vec3 rock_a = rock_direction(params.text("rock_direction"), normal);

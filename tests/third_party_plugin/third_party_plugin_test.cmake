@@ -62,3 +62,34 @@ if(run_output MATCHES "no conformance battery for failure-criterion")
   message(FATAL_ERROR "adit conformance ran no failure-criterion battery:\n${run_output}")
 endif()
 message(STATUS "example.griffith: installed, built out of tree, loaded, ${passed} conformance checks passed")
+
+# 5. A solve that uses it. `adit solve` writes strength factors once the
+# model assigns a criterion (issue 6); until its help says so, this step
+# only reports that it was skipped.
+run("adit solve --help" ${adit} solve --help)
+if(NOT run_output MATCHES "strength_factor")
+  message(STATUS "adit solve does not write strength factors yet: solve step skipped")
+  return()
+endif()
+set(model ${WORK_DIR}/griffith.adit)
+file(WRITE ${model} "{
+  \"format\": \"adit-model\", \"version\": 1,
+  \"units\": {\"length\": \"m\", \"stress\": \"MPa\"},
+  \"material\": {\"E\": 50000.0, \"nu\": 0.25,
+    \"criterion\": {\"plugin\": \"griffith\", \"parameters\": {\"tensile_strength\": 4.0}}},
+  \"field_stress\": {\"sxx\": 30, \"syy\": 20, \"szz\": 15, \"sxy\": 0, \"syz\": 0, \"szx\": 0},
+  \"excavations\": [{\"name\": \"sphere\", \"surface\": \"${ASSETS_DIR}/surfaces/icosphere_1.obj\"}],
+  \"grids\": [{\"name\": \"box\", \"origin\": [-3, -3, -3], \"size\": [6, 6, 6], \"cells\": [4, 4, 4]}],
+  \"analysis\": {\"strength_factor\": \"shear_ratio\"}
+}
+")
+run("adit solve with the Griffith criterion"
+  ${CMAKE_COMMAND} -E env ADIT_PLUGIN_PATH=${example_build}/plugins
+  ${adit} solve ${model} --out ${WORK_DIR}/results)
+foreach(result walls.vtu box.vti)
+  file(READ ${WORK_DIR}/results/${result} contents)
+  if(NOT contents MATCHES "strength_factor")
+    message(FATAL_ERROR "adit solve wrote no strength_factor field to ${result}")
+  endif()
+endforeach()
+message(STATUS "adit solve wrote strength factors with the Griffith criterion")

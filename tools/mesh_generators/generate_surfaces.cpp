@@ -53,6 +53,11 @@ int main(int argc, char** argv) {
   const std::string dir = argv[1];
   for (int level = 0; level <= 3; ++level)
     emit(dir, "icosphere_" + std::to_string(level) + ".obj", tools::icosphere(level, 1.0));
+  // the unit sphere of assets/examples/sphere.adit (analytic Kirsch-type
+  // solutions exist for it): level 3, 1280 triangles
+  TriangleSurface sphere = tools::icosphere(3, 1.0);
+  sphere.name = "sphere";
+  emit(dir, "sphere.obj", sphere);
   emit(dir, "cylinder.obj", tools::closed_cylinder(1.0, 4.0, 16));
   const TriangleSurface b = tools::box(2.0, 1.0, 1.0, 0.5);
   emit(dir, "box.obj", b);

@@ -189,7 +189,8 @@ def cavern(name, x0, x1, y0, y1, floor, wall, rise, holes_side, hole_sets, h):
     sets, parts = [], []
     sets.append({"name": name + " roof", "polylines": [polyline(name + " roof", name, [(x0, y, z) for y, z in roof], False)]})
     sets.append({"name": name + " axis", "polylines": [polyline(name + " axis", name, [(x0, 0, 0), (x1, 0, 0)], False)]})
-    parts.append({"name": name + " roof", "plugin": "adit.extrusion", "parameters": {"element_size": h},
+    # An open contour has no inside: "reverse" makes the roof face up.
+    parts.append({"name": name + " roof", "plugin": "adit.extrusion", "parameters": {"element_size": h, "reverse": True},
                   "inputs": [name + " roof", name + " axis"]})
     fl = [(x0, y0, floor), (x1, y0, floor), (x1, y1, floor), (x0, y1, floor)]
     sets.append({"name": name + " floor", "polylines": [polyline(name + " floor", name, fl, True)]})

@@ -269,4 +269,9 @@ void run_visualizer_battery(const ComponentFactory& make, const BatteryContext&,
 BatteryRegistration registration(Kind::Visualizer, "visualizer", run_visualizer_battery);
 
 }  // namespace
+
+// Referenced from the `adit` program so the linker keeps this file (and its
+// registration) even where adit_core is not linked whole (see battery.h).
+void link_visualizer_battery() {}
+
 }  // namespace adit::core::conformance

@@ -9,6 +9,7 @@
 #include <random>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace adit::core {
@@ -72,6 +73,10 @@ void atomic_write(const std::string& path, const std::string& bytes,
   TemporaryFile tmp(temporary_name(target));
   tmp.fd() = ::open(tmp.path().c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (tmp.fd() < 0) throw Error(system_error("cannot create a file in " + folder.string(), path));
+  // Keep the permissions of the file being replaced.
+  struct stat existing;
+  if (::stat(path.c_str(), &existing) == 0 && S_ISREG(existing.st_mode))
+    ::fchmod(tmp.fd(), existing.st_mode & 07777);
   write_all(tmp.fd(), bytes, path);
   if (::fsync(tmp.fd()) != 0) throw Error(system_error("fsync failed", path));
   if (::close(tmp.fd()) != 0) {

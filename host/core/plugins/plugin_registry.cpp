@@ -68,7 +68,7 @@ std::vector<ComponentEntry> describe(const std::vector<Registration>& registrati
   for (std::size_t i = 0; i < registrations.size(); ++i) {
     const Registration& r = registrations[i];
     const std::string what = std::string(kind_name(r.kind)) + " #" + std::to_string(i + 1);
-    ComponentEntry entry = call_plugin(what, [&] {
+    auto describe_one = [&] {
       std::unique_ptr<Component> object(r.factory());
       if (!object) throw Error("its factory returned null");
       ComponentEntry e;
@@ -82,7 +82,16 @@ std::vector<ComponentEntry> describe(const std::vector<Registration>& registrati
         for (const std::string& extension : importer->extensions()) e.extensions.push_back(lower(extension));
       }
       return e;
-    });
+    };
+    ComponentEntry entry;
+    // Messages are copied out before the plugin's exception object is freed.
+    try {
+      entry = describe_one();
+    } catch (const std::exception& e) {
+      throw Error("creating " + what + " failed: " + std::string(e.what()));
+    } catch (...) {
+      throw Error("creating " + what + " failed with an unknown exception");
+    }
     if (entry.id.empty()) throw Error(what + " has an empty id");
     if (std::find(declared.begin(), declared.end(), kind_name(r.kind)) == declared.end()) {
       throw Error("registers " + what + " '" + entry.id + "' but its handshake declares kinds '" +

@@ -1,4 +1,6 @@
 set(gui_dir ${PROJECT_SOURCE_DIR}/host/gui)
+find_package(Threads REQUIRED)
+find_package(ImGui REQUIRED)
 
 # The GUI's window-free state classes, compiled from the program's sources.
 adit_add_test(gui_state_test
@@ -6,7 +8,6 @@ adit_add_test(gui_state_test
           ${gui_dir}/recovery.cpp ${gui_dir}/worker.cpp
   LIBRARIES Adit::sdk)
 target_include_directories(gui_state_test PRIVATE ${PROJECT_SOURCE_DIR}/host)
-find_package(Threads REQUIRED)
 target_link_libraries(gui_state_test PRIVATE Threads::Threads)
 
 # The screenshot test: adit-gui under xvfb-run on the bundled example, then
@@ -31,3 +32,11 @@ add_test(NAME gui_screenshot
 # Keep the program's recent files and recovery out of the user's home.
 set_tests_properties(gui_screenshot PROPERTIES
   ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 60)
+
+# The App's actions (no window: the viewport is never drawn).
+adit_add_test(gui_app_test
+  SOURCES app_test.cpp ${gui_dir}/app.cpp ${gui_dir}/viewport.cpp ${gui_dir}/log.cpp
+          ${gui_dir}/recent_files.cpp ${gui_dir}/recovery.cpp ${gui_dir}/worker.cpp
+          ${gui_dir}/settings_paths.cpp
+  LIBRARIES adit_render adit_core ImGui::ImGui Threads::Threads)
+target_include_directories(gui_app_test PRIVATE ${PROJECT_SOURCE_DIR}/host)

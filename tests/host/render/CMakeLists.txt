@@ -15,3 +15,10 @@ set(render_out ${PROJECT_BINARY_DIR}/tests/adit_render_cylinder.png)
 add_test(NAME adit_render_without_display
   COMMAND sh -c "rm -f '${render_out}' && env -u DISPLAY '$<TARGET_FILE:adit>' render '${PROJECT_SOURCE_DIR}/assets/examples/surfaces/cylinder.obj' -o '${render_out}' --view north --width 640 --height 400 && '$<TARGET_FILE:gui_screenshot_check>' '${render_out}' 25 75 10 70")
 set_tests_properties(adit_render_without_display PROPERTIES TIMEOUT 60)
+
+# A model whose excavation is built from its recipe by the mesher plugins,
+# seen in plan.
+set(model_out ${PROJECT_BINARY_DIR}/tests/adit_render_stope_plan.png)
+add_test(NAME adit_render_model_plan
+  COMMAND sh -c "rm -f '${model_out}' && env -u DISPLAY '$<TARGET_FILE:adit>' render '${PROJECT_SOURCE_DIR}/assets/examples/stope.adit' -o '${model_out}' --view plan --width 640 --height 400 && '$<TARGET_FILE:gui_screenshot_check>' '${model_out}' 25 75 10 70")
+set_tests_properties(adit_render_model_plan PROPERTIES TIMEOUT 60)

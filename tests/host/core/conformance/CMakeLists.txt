@@ -1,6 +1,6 @@
 # Conformance harness tests. The faulty fixture plugin breaks each contract
 # on purpose; the good fixture of tests/host/core/plugins passes them all.
-set(ADIT_CONFORMANCE_FIXTURE_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixtures CACHE INTERNAL "conformance fixture plugins")
+set(ADIT_CONFORMANCE_FIXTURE_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
 
 # Function scope: unsetting ADIT_INSTALL_PLUGIN_DIR keeps adit_add_plugin
 # from installing the fixture.

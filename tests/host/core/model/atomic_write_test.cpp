@@ -76,3 +76,14 @@ TEST_CASE("an unwritable folder is reported with the path", "[atomic_write]") {
   // /proc refuses new files even to root.
   CHECK_THROWS_AS(atomic_write("/proc/adit-model-test.adit", "bytes"), Error);
 }
+
+TEST_CASE("a replaced file keeps its permissions", "[atomic_write]") {
+  TempFolder folder;
+  const std::string path = folder.file("private.adit");
+  atomic_write(path, "one");
+  std::filesystem::permissions(path, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  atomic_write(path, "two");
+  CHECK(read_text(path) == "two");
+  CHECK(std::filesystem::status(path).permissions() ==
+        (std::filesystem::perms::owner_read | std::filesystem::perms::owner_write));
+}

@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <regex>
+
 using namespace adit;
 using namespace adit::core;
 using namespace adit::test;
@@ -160,7 +162,7 @@ TEST_CASE("saved files are laid out for people", "[model_file]") {
   const std::string text = read_text(folder.file("m.adit"));
   CHECK(text.rfind("{\n  \"format\": \"adit-model\",\n  \"version\": 1,\n", 0) == 0);
   CHECK(text.find("\"origin\": [-10.0, -10.5, -3.0]") != std::string::npos);
-  CHECK(text.find("\n              [4.0, 0.0, 3.0],\n") != std::string::npos);  // a point per line
+  CHECK(std::regex_search(text, std::regex("\n +\\[4\\.0, 0\\.0, 3\\.0\\],\n")));  // a point per line
   // And it is the same JSON as the plain dump.
   CHECK(ModelJson::parse(text) == model_to_json(full_model(folder.path().string()), folder.path().string()));
 }

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <sys/wait.h>
 
@@ -87,9 +88,15 @@ TEST_CASE("adit validate exits 2 for unreadable input", "[cli][validate]") {
 }
 
 TEST_CASE("the bundled examples validate", "[cli][validate]") {
-  const std::string examples = std::string(ADIT_SOURCE_DIR) + "/assets/examples/";
-  // sphere.adit names surfaces/sphere.obj, provided beside it.
-  const Run run = validate(quoted(examples + "sphere.adit"));
-  INFO(run.out);
-  CHECK(run.status == 0);
+  // Every model in assets/examples (sphere.adit names surfaces/sphere.obj).
+  const std::filesystem::path examples = std::filesystem::path(ADIT_SOURCE_DIR) / "assets/examples";
+  int models = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(examples)) {
+    if (entry.path().extension() != ".adit") continue;
+    ++models;
+    const Run run = validate(quoted(entry.path().string()));
+    INFO(run.out);
+    CHECK(run.status == 0);
+  }
+  CHECK(models >= 1);
 }

@@ -1,6 +1,6 @@
 # Plugin registry tests and their fixture plugins. The fixtures land in a
 # test-only folder (never the real plugin folder) and are never installed.
-set(ADIT_FIXTURE_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixtures CACHE INTERNAL "fixture plugins of the registry tests")
+set(ADIT_FIXTURE_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
 
 # adit_add_plugin installs whatever it builds when ADIT_INSTALL_PLUGIN_DIR is
 # defined; unset here (function scope only) so `cmake --install` skips fixtures.

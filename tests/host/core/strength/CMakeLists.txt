@@ -7,3 +7,5 @@ adit_add_test(test_core_strength
 adit_add_test(test_failure_criterion_battery
   SOURCES failure_criterion_battery_test.cpp
   LIBRARIES "$<LINK_LIBRARY:WHOLE_ARCHIVE,adit_core>")
+# Its last test runs the shipped criteria through the whole conformance run.
+add_dependencies(test_failure_criterion_battery mohr_coulomb hoek_brown generalized_hoek_brown)

@@ -3,6 +3,7 @@
 // passes every check, and each way of breaking the contract fails the check
 // that describes it.
 #include "core/conformance/battery.h"
+#include "core/conformance/conformance_runner.h"
 
 #include "test_envelopes.h"
 
@@ -116,4 +117,20 @@ TEST_CASE("a wrong closed-form failure circle is caught") {
 
 TEST_CASE("a criterion that ends the process fails a check instead of ending the run") {
   CHECK(failed(run_battery(Flaw::Crashes), "without crashing"));
+}
+
+TEST_CASE("the shipped criteria pass the whole conformance run") {
+  for (const char* name : {"mohr_coulomb", "hoek_brown", "generalized_hoek_brown"}) {
+    const std::string path = std::string(ADIT_BUILD_PLUGIN_DIR) + "/" + name + ".so";
+    const ConformanceRun run = run_conformance(path);
+    INFO(path << "\n" << failures(run.report));
+    CHECK(run.library.loaded);
+    CHECK(run.report.failed() == 0);
+    CHECK(failed(run.report, "failure criterion") == false);
+    // The battery ran: its checks are in the report.
+    bool battery_ran = false;
+    for (const CheckResult& r : run.report.results())
+      battery_ran = battery_ran || r.check.find("SF = 1 on the envelope") != std::string::npos;
+    CHECK(battery_ran);
+  }
 }

@@ -1,0 +1,157 @@
+// Speed of the visualizers on a 128^3 grid (targets from issue 5):
+//   marching cubes, single-threaded        < 100 ms
+//   cutting-plane refresh                  < 5 ms
+//   100 stress trajectory ribbons          < 200 ms
+// and, when Debian's python3-vtk9 is installed (not a CI dependency), VTK's
+// vtkFlyingEdges3D on the same volume and the ratio of the two times.
+#include "cutting_plane_visualizer.h"
+#include "isosurface.h"
+#include "ribbon_visualizer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+using namespace adit;
+
+namespace {
+
+constexpr int kN = 128;
+
+double best_ms(int runs, const std::function<void()>& work) {
+  double best = 1e300;
+  for (int r = 0; r < runs; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    work();
+    best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return best;
+}
+
+// A wavy blob: a sphere of radius 0.35 of the box with ripples, so the
+// surface has many saddles and about 10^5 triangles at 128^3.
+double blob(double x, double y, double z) {
+  const double r = std::sqrt(x * x + y * y + z * z);
+  return r - 0.35 - 0.04 * std::sin(9 * x) * std::sin(9 * y) * std::sin(9 * z);
+}
+
+// Kirsch's stress around a vertical circular opening of radius a under a
+// far-field 30 MPa east-west, 15 MPa north-south and 20 MPa vertical: the
+// principal axes turn around the opening, which ribbons must follow.
+void kirsch(double x, double y, double a, double* t) {
+  const double r2 = std::max(x * x + y * y, a * a), th = std::atan2(y, x);
+  const double p = 22.5, q = 7.5, a2r2 = a * a / r2;
+  const double srr = p * (1 - a2r2) + q * (1 - 4 * a2r2 + 3 * a2r2 * a2r2) * std::cos(2 * th);
+  const double stt = p * (1 + a2r2) - q * (1 + 3 * a2r2 * a2r2) * std::cos(2 * th);
+  const double srt = -q * (1 + 2 * a2r2 - 3 * a2r2 * a2r2) * std::sin(2 * th);
+  const double c = std::cos(th), s = std::sin(th);
+  t[0] = srr * c * c + stt * s * s - 2 * srt * s * c;
+  t[1] = srr * s * s + stt * c * c + 2 * srt * s * c;
+  t[2] = 20;
+  t[3] = (srr - stt) * s * c + srt * (c * c - s * s);
+  t[4] = 0;
+  t[5] = 0;
+}
+
+// VTK's flying edges on the same volume, via python3-vtk9 if present.
+bool time_flying_edges(const std::vector<float>& volume, double& ms, long& triangles) {
+  if (std::system("/usr/bin/python3 -c 'import vtk' > /dev/null 2>&1") != 0) return false;
+  const std::string raw = "/tmp/adit_bench_viz_volume.raw";
+  std::ofstream(raw, std::ios::binary).write(reinterpret_cast<const char*>(volume.data()),
+                                             static_cast<std::streamsize>(volume.size() * sizeof(float)));
+  const std::string command = std::string("/usr/bin/python3 ") + ADIT_SOURCE_DIR + "/bench/viz/flying_edges.py " + raw +
+                              " " + std::to_string(kN) + " " + std::to_string(kN) + " " + std::to_string(kN) + " 0";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return false;
+  const bool ok = std::fscanf(pipe, "%lf %ld", &ms, &triangles) == 2;
+  pclose(pipe);
+  std::remove(raw.c_str());
+  return ok;
+}
+
+}  // namespace
+
+int main() {
+  const double h = 1.0 / (kN - 1);
+  std::vector<double> values(static_cast<std::size_t>(kN) * kN * kN);
+  std::vector<float> as_float(values.size());
+  for (int k = 0; k < kN; ++k)
+    for (int j = 0; j < kN; ++j)
+      for (int i = 0; i < kN; ++i) {
+        const std::size_t n = i + kN * (j + static_cast<std::size_t>(kN) * k);
+        values[n] = blob(i * h - 0.5, j * h - 0.5, k * h - 0.5);
+        as_float[n] = static_cast<float>(values[n]);
+      }
+  marching_cubes::ScalarVolume volume;
+  volume.dims = {kN, kN, kN};
+  volume.spacing = {h, h, h};
+  volume.values = values.data();
+  SilentProgress progress;
+  std::size_t triangles = 0;
+  const double mc_ms = best_ms(5, [&] { triangles = marching_cubes::extract_isosurface(volume, 0.0, progress).indices.size() / 3; });
+  std::printf("marching cubes 128^3 (single thread): %.1f ms, %zu triangles (target < 100 ms)\n", mc_ms, triangles);
+  double vtk_ms = 0;
+  long vtk_triangles = 0;
+  if (time_flying_edges(as_float, vtk_ms, vtk_triangles))
+    std::printf("VTK vtkFlyingEdges3D, same volume (sequential): %.1f ms, %ld triangles; ours / VTK = %.2f\n", vtk_ms,
+                vtk_triangles, mc_ms / vtk_ms);
+  else
+    std::printf("VTK flying edges: python3-vtk9 not available (apt-get install python3-vtk9), no ratio\n");
+
+  // Cutting planes on a 128^3 grid result of a scalar and of sigma1.
+  VisualInput input;
+  {
+    Grid3D g;
+    g.name = "bench";
+    g.dims = {kN, kN, kN};
+    g.spacing = {1, 1, 1};
+    g.origin = {-63.5, -63.5, -63.5};
+    Field scalar{"value", FieldKind::Scalar, "MPa", values};
+    Field stress{"stress", FieldKind::SymTensor, "MPa", std::vector<double>(6 * values.size())};
+    g.mask.assign(values.size(), 0);
+    for (int k = 0; k < kN; ++k)
+      for (int j = 0; j < kN; ++j)
+        for (int i = 0; i < kN; ++i) {
+          const std::size_t n = g.index(i, j, k);
+          const Vec3 p = g.point(i, j, k);
+          kirsch(p.x, p.y, 10.0, &stress.values[6 * n]);
+          g.mask[n] = p.x * p.x + p.y * p.y < 100.0;
+        }
+    g.fields.set(std::move(scalar));
+    g.fields.set(std::move(stress));
+    input.grids.push_back(std::move(g));
+  }
+  const cutting_plane::CuttingPlaneVisualizer planes;
+  for (const char* field : {"value", "sigma1"}) {
+    for (const char* orientation : {"plan", "normal"}) {
+      ParamValues params;
+      params.set("field", std::string(field));
+      params.set("orientation", std::string(orientation));
+      params.set("normal_x", 1.0);
+      params.set("normal_y", 0.5);
+      params.set("normal_z", 0.3);
+      params.set("positions", std::string("3.3"));
+      std::size_t plane_triangles = 0;
+      const double ms = best_ms(10, [&] { plane_triangles = planes.build(input, params, progress).triangle_meshes[0].indices.size() / 3; });
+      std::printf("cutting plane 128^3, %s, %s: %.2f ms, %zu triangles (target < 5 ms)\n", field,
+                  std::string(orientation) == "plan" ? "plan" : "oblique", ms, plane_triangles);
+    }
+  }
+
+  // 100 ribbons through the Kirsch field, seeded on a north-south rake.
+  const trajectory_ribbons::RibbonVisualizer ribbons;
+  ParamValues params;
+  params.set("start", std::string("20, -60, 0"));
+  params.set("end", std::string("20, 60, 0"));
+  params.set("count", 100LL);
+  std::size_t segments = 0;
+  const double ribbon_ms = best_ms(3, [&] { segments = ribbons.build(input, params, progress).line_sets[0].indices.size() / 2; });
+  std::printf("100 stress ribbons on 128^3: %.1f ms, %zu steps in all (target < 200 ms)\n", ribbon_ms, segments);
+  return 0;
+}
