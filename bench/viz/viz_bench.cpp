@@ -1,12 +1,11 @@
 // Speed of the visualizers on a 128^3 grid (targets from issue 5):
 //   marching cubes, single-threaded        < 100 ms
 //   cutting-plane refresh                  < 5 ms
-//   100 stress trajectory ribbons          < 200 ms
-// and, when Debian's python3-vtk9 is installed (not a CI dependency), VTK's
+// (the ribbons are timed by ribbons_bench.cpp) and, when Debian's python3-vtk9 is installed (not a CI dependency), VTK's
 // vtkFlyingEdges3D on the same volume and the ratio of the two times.
 #include "cutting_plane_visualizer.h"
 #include "isosurface.h"
-#include "ribbon_visualizer.h"
+#include "kirsch_grid.h"
 
 #include <algorithm>
 #include <chrono>
@@ -39,24 +38,6 @@ double best_ms(int runs, const std::function<void()>& work) {
 double blob(double x, double y, double z) {
   const double r = std::sqrt(x * x + y * y + z * z);
   return r - 0.35 - 0.04 * std::sin(9 * x) * std::sin(9 * y) * std::sin(9 * z);
-}
-
-// Kirsch's stress around a vertical circular opening of radius a under a
-// far-field 30 MPa east-west, 15 MPa north-south and 20 MPa vertical: the
-// principal axes turn around the opening, which ribbons must follow.
-void kirsch(double x, double y, double a, double* t) {
-  const double r2 = std::max(x * x + y * y, a * a), th = std::atan2(y, x);
-  const double p = 22.5, q = 7.5, a2r2 = a * a / r2;
-  const double srr = p * (1 - a2r2) + q * (1 - 4 * a2r2 + 3 * a2r2 * a2r2) * std::cos(2 * th);
-  const double stt = p * (1 + a2r2) - q * (1 + 3 * a2r2 * a2r2) * std::cos(2 * th);
-  const double srt = -q * (1 + 2 * a2r2 - 3 * a2r2 * a2r2) * std::sin(2 * th);
-  const double c = std::cos(th), s = std::sin(th);
-  t[0] = srr * c * c + stt * s * s - 2 * srt * s * c;
-  t[1] = srr * s * s + stt * c * c + 2 * srt * s * c;
-  t[2] = 20;
-  t[3] = (srr - stt) * s * c + srt * (c * c - s * s);
-  t[4] = 0;
-  t[5] = 0;
 }
 
 // VTK's flying edges on the same volume, via python3-vtk9 if present.
@@ -105,28 +86,7 @@ int main() {
     std::printf("VTK flying edges: python3-vtk9 not available (apt-get install python3-vtk9), no ratio\n");
 
   // Cutting planes on a 128^3 grid result of a scalar and of sigma1.
-  VisualInput input;
-  {
-    Grid3D g;
-    g.name = "bench";
-    g.dims = {kN, kN, kN};
-    g.spacing = {1, 1, 1};
-    g.origin = {-63.5, -63.5, -63.5};
-    Field scalar{"value", FieldKind::Scalar, "MPa", values};
-    Field stress{"stress", FieldKind::SymTensor, "MPa", std::vector<double>(6 * values.size())};
-    g.mask.assign(values.size(), 0);
-    for (int k = 0; k < kN; ++k)
-      for (int j = 0; j < kN; ++j)
-        for (int i = 0; i < kN; ++i) {
-          const std::size_t n = g.index(i, j, k);
-          const Vec3 p = g.point(i, j, k);
-          kirsch(p.x, p.y, 10.0, &stress.values[6 * n]);
-          g.mask[n] = p.x * p.x + p.y * p.y < 100.0;
-        }
-    g.fields.set(std::move(scalar));
-    g.fields.set(std::move(stress));
-    input.grids.push_back(std::move(g));
-  }
+  const VisualInput input = bench::kirsch_input(kN, &values);
   const cutting_plane::CuttingPlaneVisualizer planes;
   for (const char* field : {"value", "sigma1"}) {
     for (const char* orientation : {"plan", "normal"}) {
@@ -144,14 +104,5 @@ int main() {
     }
   }
 
-  // 100 ribbons through the Kirsch field, seeded on a north-south rake.
-  const trajectory_ribbons::RibbonVisualizer ribbons;
-  ParamValues params;
-  params.set("start", std::string("20, -60, 0"));
-  params.set("end", std::string("20, 60, 0"));
-  params.set("count", 100LL);
-  std::size_t segments = 0;
-  const double ribbon_ms = best_ms(3, [&] { segments = ribbons.build(input, params, progress).line_sets[0].indices.size() / 2; });
-  std::printf("100 stress ribbons on 128^3: %.1f ms, %zu steps in all (target < 200 ms)\n", ribbon_ms, segments);
   return 0;
 }

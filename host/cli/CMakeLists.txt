@@ -7,3 +7,6 @@ target_link_libraries(adit PRIVATE adit_core adit_warnings
   $<$<TARGET_EXISTS:adit_meshcheck>:adit_meshcheck>
   $<$<TARGET_EXISTS:adit_render>:adit_render>)
 install(TARGETS adit RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# adit_core is static: link it whole so self-registering conformance batteries
+# (files nothing else references) are kept.
+target_link_options(adit PRIVATE "LINKER:--whole-archive,$<TARGET_FILE:adit_core>,--no-whole-archive")

@@ -15,6 +15,10 @@ using namespace adit::meshing;
 namespace {
 
 constexpr double kMaxTriangles = 5e6;
+// Longest quad side over shortest keeping both triangles' aspect ratio
+// (sqrt(3) L^2 / 4A) under 3: r + 1/r <= 2 sqrt(3) gives r <= 3.2; with a
+// margin for skewed quads.
+constexpr double kSideRatio = 2.5;
 
 ParamValues with_defaults(const std::vector<ParamDesc>& descs, const ParamValues& given) {
   ParamValues values;
@@ -134,7 +138,15 @@ TriangleSurface SkinMesher::mesh(const std::vector<Polyline>& inputs, const Para
     const auto &a = dense[s - 1], &b = dense[s];
     double gap = 0;
     for (std::size_t k = 0; k < a.size(); ++k) gap += norm(b[k] - a[k]) / a.size();
-    const int steps = std::max(1, static_cast<int>(std::lround(gap / h)));
+    // About h apart, but never more than kSideRatio times the shortest
+    // ring edge, so quads stay within the aspect-ratio bound where a
+    // section is finely divided (a tapering skin's narrow end).
+    double shortest_a, shortest_b, longest;
+    segment_range(a, closed, shortest_a, longest);
+    segment_range(b, closed, shortest_b, longest);
+    const double finest = std::min(shortest_a, shortest_b);
+    const int steps = std::max({1, static_cast<int>(std::lround(gap / h)),
+                                static_cast<int>(std::min(1e6, std::ceil(gap / (kSideRatio * finest))))});
     triangles += 2.0 * ring_size * steps;
     if (triangles > kMaxTriangles) throw Error("skin: element_size is too small (millions of triangles)");
     for (int i = 1; i <= steps; ++i) {

@@ -13,6 +13,9 @@ function(adit_add_plugin name)
   target_link_libraries(${name} PRIVATE Adit::sdk ${ARG_LIBRARIES})
   target_compile_features(${name} PRIVATE cxx_std_17)
   target_link_options(${name} PRIVATE -Wl,--no-undefined)
+  # GNU unique symbols (from inline statics, e.g. in std::to_string) would
+  # keep the library mapped forever; plugins must be unloadable.
+  target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
   if(ARG_OUTPUT_DIRECTORY)
     set(out "${ARG_OUTPUT_DIRECTORY}")
   elseif(DEFINED ADIT_BUILD_PLUGIN_DIR)

@@ -75,6 +75,15 @@ TEST_CASE("Mohr-Coulomb closed-form failure circle matches the host's numerical 
   }
 }
 
+TEST_CASE("Mohr-Coulomb with phi = 0 is Tresca: S_max = c at every mean stress") {
+  const auto env = MohrCoulomb().configure(values(7.0, 0.0));
+  for (double p : {-1e4, -50.0, 0.0, 30.0}) {
+    CHECK(*env->max_shear_at_mean(p) == Approx(7.0).epsilon(kRelative));
+    CHECK(core::failure_circle_radius_numerical(*env, p) == Approx(7.0).epsilon(1e-12));
+  }
+  CHECK(env->sigma1_at_failure(-1e6) == Approx(-1e6 + 14.0).epsilon(kRelative));
+}
+
 TEST_CASE("Mohr-Coulomb tensile cutoff") {
   ParamValues v = values(10.0, 30.0);
   v.set("tension_cutoff", true);

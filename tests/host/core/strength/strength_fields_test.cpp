@@ -51,16 +51,19 @@ Field scalar_field(const std::string& name, std::vector<double> values) {
 
 TEST_CASE("strength factor from a stress tensor field, compression positive") {
   FieldSet fields;
-  fields.set(tensor_field({rotated_tensor(40.0, 20.0, 5.0), rotated_tensor(-1.0, -2.0, -30.0)}));
+  std::array<double, 6> broken = rotated_tensor(40.0, 20.0, 5.0);
+  broken[4] = kNaN;
+  fields.set(tensor_field({rotated_tensor(40.0, 20.0, 5.0), rotated_tensor(-1.0, -2.0, -30.0), broken}));
   add_strength_factor(fields, LinearEnvelope(false, true), StrengthMethod::ShearRatio);
   const Field* sf = fields.find(kStrengthFactorField);
   REQUIRE(sf);
-  REQUIRE(sf->size() == 2);
+  REQUIRE(sf->size() == 3);
   CHECK(sf->kind == FieldKind::Scalar);
   // Same state as the scalar test: 1.1377288021625364. The trigonometric
   // principal stresses lose a few digits to the rotation: 1e-9.
   CHECK(sf->values[0] == Approx(1.1377288021625364).epsilon(1e-9));
   CHECK(sf->values[1] == 0.0);  // sigma3 = -30 is beyond the apex -17.3
+  CHECK(std::isnan(sf->values[2]));  // a NaN component: no principal stresses
 }
 
 TEST_CASE("strength factor from sigma1 and sigma3 fields, with the ceiling and NaN") {
