@@ -1,13 +1,18 @@
-// `adit render MODEL|SURFACE_FILE -o pic.png`: a picture without any window
-// (EGL surfaceless), for reports, servers and CI.
+// `adit render MODEL|RESULT|SURFACE_FILE -o pic.png [--layer PLUGIN:name=value,...]`:
+// a picture without any window (EGL surfaceless), for reports, servers and
+// CI. Visual layers run on the model's solve results (solved first when
+// layers are asked for) or on a result file (.vtu / .vti from `adit solve`).
 #include "arguments.h"
 #include "command.h"
 #include "terminal_progress.h"
 
+#include "core/io/vtk_reader.h"
 #include "core/plugins/plugin_registry.h"
+#include "render/analysis.h"
 #include "render/document_loading.h"
 #include "render/document_scene.h"
 #include "render/offscreen_render.h"
+#include "render/visual_layers.h"
 
 #include <adit/error.h>
 
@@ -29,9 +34,39 @@ int parse_size(const std::optional<std::string>& text, int fallback, const char*
                    *text + "'");
 }
 
+bool is_result_file(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  return ext == ".vtu" || ext == ".vti";
+}
+
+bool has_results(const core::Document& document) {
+  return document.find_by_name(core::EntityKind::Dataset, render::kResultsDatasetName) != core::kNoEntity;
+}
+
+// The first display when no layer is named: wall contours of sigma1 (or a
+// cutting plane through a grid-only result), when that plugin is loaded.
+void add_default_layer(const core::PluginRegistry& registry, core::Document& document) {
+  const core::DatasetData& results =
+      std::get<core::DatasetData>(document.at(document.find_by_name(core::EntityKind::Dataset, render::kResultsDatasetName)).data);
+  const char* plugin = !results.surfaces.empty() ? "wall-contours" : !results.grids.empty() ? "cutting-plane" : nullptr;
+  if (!plugin || !registry.find(plugin)) return;  // scene_from_document colours the walls instead
+  document.add(plugin, render::layer_data(registry, {plugin, {"field=sigma1"}}));
+}
+
+void solve_into(const core::PluginRegistry& registry, core::Document& document) {
+  TerminalProgress progress;
+  const SolveProblem problem = render::solve_problem(document);
+  const render::SolvedAnalysis analysis = render::run_analysis(registry, document.settings(), problem, progress);
+  render::store_results(document, render::results_dataset(*analysis.solution, render::document_grids(document), progress));
+  progress.finish();
+  const SolveStats stats = analysis.solution->stats();
+  std::cout << "solved " << stats.nodes << " nodes (" << stats.method << ", " << stats.iterations << " iterations)\n";
+}
+
 int run_render(const std::vector<std::string>& args) {
-  Arguments arguments(args, {"--wireframe"}, {"-o", "--out", "--view", "--width", "--height", "--colour-map"});
-  const std::string& input = arguments.required_positional(0, "MODEL or SURFACE_FILE");
+  Arguments arguments(args, {"--wireframe"}, {"-o", "--out", "--view", "--width", "--height", "--colour-map"},
+                      {"--layer"});
+  const std::string& input = arguments.required_positional(0, "MODEL, RESULT or SURFACE_FILE");
   if (arguments.positional().size() > 1)
     throw UsageError("unexpected argument '" + arguments.positional()[1] + "'");
   std::optional<std::string> out = arguments.option("-o");
@@ -53,6 +88,14 @@ int run_render(const std::vector<std::string>& args) {
     if (!id) throw UsageError("unknown colour map '" + *map + "'");
     scene_options.colour_map = *id;
   }
+  std::vector<render::LayerSpec> layer_specs;
+  for (const std::string& text : arguments.repeated("--layer")) {
+    try {
+      layer_specs.push_back(render::parse_layer_spec(text));
+    } catch (const Error& e) {
+      throw UsageError(e.what());
+    }
+  }
 
   std::error_code error;
   if (!std::filesystem::is_regular_file(input, error)) {
@@ -62,20 +105,56 @@ int run_render(const std::vector<std::string>& args) {
   core::PluginRegistry registry(core::PluginRegistry::standard_folders());
   registry.rescan();
   core::Document document;
-  {
-    TerminalProgress progress;
+  try {
     if (render::is_model_file(input)) {
-      std::vector<std::string> warnings;
-      render::open_model(input, registry, document, progress, &warnings);
-      for (const std::string& w : warnings) std::cerr << "adit render: warning: " << w << "\n";
+      {
+        TerminalProgress progress;
+        std::vector<std::string> warnings;
+        render::open_model(input, registry, document, progress, &warnings);
+        progress.finish();
+        for (const std::string& w : warnings) std::cerr << "adit render: warning: " << w << "\n";
+      }
+      const bool wants_layers = !layer_specs.empty() || !document.ids(core::EntityKind::VisualLayer).empty();
+      if (wants_layers && !has_results(document)) solve_into(registry, document);
+    } else if (is_result_file(input)) {
+      const VisualInput result = core::read_vtk_result(input);
+      core::DatasetData dataset;
+      dataset.surfaces = result.surfaces;
+      dataset.grids = result.grids;
+      document.add(render::kResultsDatasetName, std::move(dataset));
     } else {
+      TerminalProgress progress;
       const ImportedData data = render::import_file(registry, input, "", progress);
+      progress.finish();
       for (auto& [name, entity] : render::entities_from_import(input, "", data))
         document.add(name, std::move(entity));
     }
-    progress.finish();
+    if (!layer_specs.empty()) {
+      // The layers asked for replace the model's own.
+      for (core::EntityId id : document.ids(core::EntityKind::VisualLayer)) document.remove(id);
+      for (const render::LayerSpec& spec : layer_specs)
+        document.add(document.unique_name(core::EntityKind::VisualLayer, spec.plugin), render::layer_data(registry, spec));
+    } else if (has_results(document) && document.ids(core::EntityKind::VisualLayer).empty()) {
+      add_default_layer(registry, document);
+    }
+  } catch (const core::InvalidModel& e) {
+    for (const std::string& line : e.errors()) std::cerr << "adit render: " << line << "\n";
+    return kExitInvalidInput;
+  } catch (const core::UnreadableModel& e) {
+    std::cerr << "adit render: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const Cancelled&) {
+    throw;
+  } catch (const Error& e) {
+    std::cerr << "adit render: " << e.what() << "\n";
+    return kExitInvalidInput;
   }
-  const render::Scene scene = render::scene_from_document(document, scene_options);
+
+  render::VisualLayerBuilder builder(registry);
+  std::vector<std::string> layer_errors;
+  const render::Scene scene = render::scene_with_layers(document, builder, scene_options, layer_errors);
+  for (const std::string& e : layer_errors) std::cerr << "adit render: " << e << "\n";
+  if (!layer_errors.empty()) return kExitInvalidInput;
   if (scene.empty()) {
     std::cerr << "adit render: " << input << " holds nothing to draw\n";
     return kExitInvalidInput;
@@ -87,21 +166,29 @@ int run_render(const std::vector<std::string>& args) {
 }
 
 CommandRegistration registration(
-    {"render", "draw a model or surface file into a PNG, without a display",
-     "usage: adit render MODEL|SURFACE_FILE -o PIC.png [--view NAME] [--width W --height H]\n"
-     "                   [--wireframe] [--colour-map NAME]\n\n"
-     "Draws the excavations, polylines and datasets of a model (.adit), or what an\n"
-     "importer reads from a file (OBJ, STL, OFF, ...), and writes a PNG. Uses EGL\n"
-     "surfaceless rendering, so it needs no X display.\n\n"
+    {"render", "draw a model, its results or a surface file into a PNG, without a display",
+     "usage: adit render MODEL|RESULT|SURFACE_FILE -o PIC.png [--view NAME] [--width W --height H]\n"
+     "                   [--layer PLUGIN[:name=value,...]]... [--wireframe] [--colour-map NAME]\n\n"
+     "Draws the excavations, polylines and datasets of a model (.adit), a result file\n"
+     "of `adit solve` (walls.vtu, GRID.vti), or what an importer reads from a file\n"
+     "(OBJ, STL, OFF, ...), with visual layers and their colour bar, and writes a\n"
+     "PNG. Uses EGL surfaceless rendering, so it needs no X display.\n\n"
      "  -o, --out FILE      the picture to write\n"
+     "  --layer SPEC        a visualizer and its parameters (repeatable), e.g.\n"
+     "                        --layer wall-contours:field=sigma1,count=12\n"
+     "                        --layer cutting-plane:orientation=east-west,positions=0,10\n"
+     "                        --layer isosurface:field=sigma1,values=20\n"
+     "                      A model is solved first (bem-solver or the model's solver)\n"
+     "                      when layers are drawn. Without --layer: the model's own\n"
+     "                      layers, or wall contours of sigma1 for a result file.\n"
      "  --view NAME         plan (looking down, north up), north, east, south, west\n"
      "                      (looking towards that direction) or iso (default)\n"
      "  --width W           picture size in pixels (default 1280 x 800)\n"
      "  --height H\n"
      "  --wireframe         draw triangle edges over the surfaces\n"
      "  --colour-map NAME   viridis (default), plasma, inferno, coolwarm, jet\n\n"
-     "Exit code 0 on success, 1 when there is nothing to draw, 2 on bad usage or\n"
-     "unreadable input.\n",
+     "Ctrl+C stops a solve cleanly. Exit code 0 on success, 1 when there is nothing\n"
+     "to draw, the model is invalid or a layer fails, 2 on bad usage or unreadable input.\n",
      run_render});
 
 }  // namespace

@@ -30,7 +30,7 @@ App::App(const AppOptions& options)
       recent((std::filesystem::path(config_folder()) / "recent-files.txt").string()),
       recovery(state_folder()) {
   rescan_plugins();
-  document_token_ = document.subscribe([this](const core::DocumentChange&) { viewport.scene_changed(); });
+  document_token_ = document.subscribe([this](const core::DocumentChange& change) { on_document_change(change); });
   if (options.demo_mesh) {
     // A sphere with a height field: shows lighting, bands and the colour bar
     // without any plugin or file.
@@ -80,6 +80,7 @@ void App::unless_unsaved(std::function<void()> action) {
 }
 
 void App::new_document() {
+  forget_solution();
   document.clear();
   undo_stack.clear();
   path.clear();
@@ -98,6 +99,7 @@ void App::open(const std::string& model_path) {
         *contents = render::read_model(model_path, registry, progress);
       },
       [this, model_path, contents, from_recovery] {
+        forget_solution();
         render::fill_document(*contents, document);
         undo_stack.clear();
         selected = core::kNoEntity;
@@ -188,6 +190,7 @@ void App::request_quit() {
 
 void App::tick() {
   worker.poll();
+  follow_field_stress();
   autosave();
 }
 

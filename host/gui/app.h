@@ -12,6 +12,8 @@
 #include "gui/recovery.h"
 #include "gui/viewport.h"
 #include "gui/worker.h"
+#include "render/analysis.h"
+#include "render/visual_layers.h"
 
 #include <functional>
 #include <memory>
@@ -44,6 +46,16 @@ class App {
   void redo();
   void request_quit();
   void rescan_plugins();
+  // Analysis (app_analysis.cpp): solves on the worker, then the results
+  // replace the "results" dataset and wall contours of sigma1 become the
+  // first display. A far-field edit afterwards updates the results by
+  // superposition (Solution::set_field_stress), without a new solve.
+  void run_analysis();
+  void clear_results();
+  bool has_solution() const { return analysis_ != nullptr; }
+  // Adds a visual layer of that visualizer with its default parameters (one
+  // undo step) and selects it.
+  void add_visual_layer(const std::string& plugin_id);
   // Runs `action` now when there is nothing unsaved, otherwise after the
   // user chose Save or Discard in the confirmation popup.
   void unless_unsaved(std::function<void()> action);
@@ -64,6 +76,7 @@ class App {
   Worker worker{log};
   RecentFiles recent;
   Recovery recovery;
+  render::VisualLayerBuilder layers{registry};
   Viewport viewport;
   std::string path;  // "" for a new, unsaved document
   core::EntityId selected = core::kNoEntity;
@@ -74,6 +87,13 @@ class App {
 
  private:
   void autosave();
+  void on_document_change(const core::DocumentChange& change);
+  void follow_field_stress();  // per frame: superpose a changed far field
+  void forget_solution();
+  // Kept out of every undo command: it is a plugin object, only the worker
+  // touches it while a job runs.
+  std::shared_ptr<render::SolvedAnalysis> analysis_;
+  bool field_stress_pending_ = false;
   void mark_saved(const std::string& saved_path);
   bool quit_ = false;
   bool restored_unsaved_ = false;

@@ -37,13 +37,26 @@ AxisFrame axis_frame(const core::Axes& axes) {
   return frame;
 }
 
+bool has_result_walls(const core::Document& document) {
+  for (core::EntityId id : document.ids(core::EntityKind::Dataset)) {
+    const auto& data = std::get<core::DatasetData>(document.at(id).data);
+    if (data.source_file.empty() && !data.surfaces.empty()) return true;
+  }
+  return false;
+}
+
 Scene scene_from_document(const core::Document& document, const SceneOptions& options) {
   Scene scene;
+  const bool result_walls = has_result_walls(document);
   scene.axes = axis_frame(document.settings().axes);
   std::size_t excavation_index = 0;
   for (core::EntityId id : document.ids()) {
     const core::Entity& entity = document.at(id);
     if (const auto* excavation = std::get_if<core::ExcavationData>(&entity.data)) {
+      if (result_walls && !excavation->mesh.triangles.empty()) {
+        ++excavation_index;
+        continue;
+      }
       const glm::vec3 colour = excavation_colour(excavation_index++);
       std::vector<const TriangleSurface*> surfaces;
       if (!excavation->mesh.triangles.empty()) {
@@ -64,8 +77,11 @@ Scene scene_from_document(const core::Document& document, const SceneOptions& op
     } else if (const auto* lines = std::get_if<core::PolylineSetData>(&entity.data)) {
       if (!lines->polylines.empty()) scene.add_polylines(lines->polylines, entity.name);
     } else if (const auto* dataset = std::get_if<core::DatasetData>(&entity.data)) {
+      const bool results = dataset->source_file.empty();
       for (const TriangleSurface& surface : dataset->surfaces) {
-        const Field* field = first_scalar(surface);
+        if (results && options.hide_result_walls) continue;
+        const Field* field = results && surface.point_fields.find("sigma1") ? surface.point_fields.find("sigma1")
+                                                                             : first_scalar(surface);
         SceneLayer& layer = scene.add_surface(surface, field ? field->name : "");
         layer.name = entity.name;
         layer.style.wireframe = options.wireframe;

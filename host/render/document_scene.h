@@ -1,7 +1,9 @@
 // What the viewport and `adit render` show of a document: excavation meshes
 // (or their parts while unassembled) lit in a rock-like colour, polyline
 // sets as lines, dataset surfaces coloured by their first scalar field,
-// point sets as small cubes; the triad follows the model's axes.
+// point sets as small cubes; the triad follows the model's axes. Once an
+// analysis has results (a dataset without a source file, with surfaces), the
+// plain excavation meshes are left out: the result walls lie on them.
 #pragma once
 
 #include "core/document/document.h"
@@ -13,6 +15,8 @@ struct SceneOptions {
   bool wireframe = false;
   ColourMapId colour_map = ColourMapId::Viridis;
   int colour_bands = 10;
+  // Leave out the analysis results' wall surfaces (a visual layer draws them).
+  bool hide_result_walls = false;
 };
 
 Scene scene_from_document(const core::Document& document, const SceneOptions& options = {});

@@ -72,5 +72,22 @@ TEST_CASE("sphere: wall and interior errors fall with refinement") {
   }
 }
 
+TEST_CASE("sphere: stresses close to the wall blend smoothly into the wall values") {
+  const Sym far = {0, 0, -10, 0, 0, 0};
+  auto exact = [&](Vec3 x) { return sphere_general(kRadius, far, kE, kNu, x); };
+  const auto solution = run_solver({icosphere(kRadius, 3)}, constant_field_from_tension(far), {kE, kNu});
+  // 642 nodes, h ~ 0.15 a: 1.02 a and 1.05 a lie inside the blend zone
+  // (half an element), 1.1 a just outside it. Errors there stay at the wall
+  // level (4.5% of the far field, see above), not the blow-up of the bare
+  // identity near its singular kernels.
+  for (double ratio : {1.02, 1.05, 1.1}) {
+    const ErrorSummary e = interior_error(*solution, shell_points(ratio * kRadius, 40), exact, 10.0);
+    std::printf("sphere uniaxial near wall R = %.2f a: stress max %.4f, u max %.4f\n", ratio, e.max_stress,
+                e.max_displacement);
+    CHECK(e.max_stress < 0.05);
+    CHECK(e.max_displacement < 0.03);
+  }
+}
+
 }  // namespace
 }  // namespace adit::bem::test

@@ -1,2 +1,6 @@
 adit_add_test(test_extrusion_mesher SOURCES extrusion_mesher_test.cpp
   LIBRARIES adit_extrusion_mesher adit_mesh_invariants)
+
+# The mesher conformance battery (host/core/conformance/mesher_battery.cpp)
+# run on the built plugin through `adit conformance`.
+add_test(NAME "conformance: extrusion_mesher" COMMAND adit conformance $<TARGET_FILE:extrusion_mesher>)

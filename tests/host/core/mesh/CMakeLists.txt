@@ -16,3 +16,13 @@ if(TARGET adit_meshcheck)
 endif()
 # The plugins must be built for the registry test.
 add_dependencies(test_mesh_assembly extrusion_mesher skin_mesher quadtree_facer)
+
+# `adit mesh` (host/cli/mesh_command.cpp) end to end on each example, in
+# each output format.
+foreach(example tunnel_ramp:obj stope:vtu powerhouse:stl)
+  string(REPLACE ":" ";" pair ${example})
+  list(GET pair 0 name)
+  list(GET pair 1 format)
+  add_test(NAME "adit mesh: ${name}.${format}"
+    COMMAND adit mesh ${PROJECT_SOURCE_DIR}/assets/examples/${name}.adit -o ${PROJECT_BINARY_DIR}/tests/${name}.${format})
+endforeach()

@@ -1,0 +1,134 @@
+#include "render/visual_layers.h"
+
+#include "core/plugins/parameter_parsing.h"
+#include "core/plugins/plugin_boundary.h"
+
+#include <adit/error.h>
+
+namespace adit::render {
+namespace {
+
+bool same(const core::VisualLayerData& a, const core::VisualLayerData& b) {
+  return a.plugin == b.plugin && a.parameters.all() == b.parameters.all();
+}
+
+// The colour bar's interval count: the layer's own when it draws bands.
+int bar_bands(const ParamValues& params) {
+  if (params.has("mode")) {
+    const ParamValue& mode = params.all().at("mode");
+    if (const auto* text = std::get_if<std::string>(&mode); text && *text != "bands") return 0;
+  }
+  if (!params.has("count")) return 0;
+  try {
+    return static_cast<int>(params.integer("count"));
+  } catch (const Error&) {
+    return 0;
+  }
+}
+
+}  // namespace
+
+VisualInput visual_input(const core::Document& document) {
+  VisualInput input;
+  for (core::EntityId id : document.ids(core::EntityKind::Dataset)) {
+    const auto& data = std::get<core::DatasetData>(document.at(id).data);
+    input.surfaces.insert(input.surfaces.end(), data.surfaces.begin(), data.surfaces.end());
+    input.grids.insert(input.grids.end(), data.grids.begin(), data.grids.end());
+    input.point_sets.insert(input.point_sets.end(), data.point_sets.begin(), data.point_sets.end());
+  }
+  return input;
+}
+
+LayerSpec parse_layer_spec(const std::string& text) {
+  LayerSpec spec;
+  const std::size_t colon = text.find(':');
+  spec.plugin = text.substr(0, colon);
+  if (spec.plugin.empty()) throw Error("layer '" + text + "': expected PLUGIN or PLUGIN:name=value,...");
+  if (colon == std::string::npos) return spec;
+  const std::string rest = text.substr(colon + 1);
+  std::size_t start = 0;
+  while (start <= rest.size()) {
+    std::size_t comma = rest.find(',', start);
+    if (comma == std::string::npos) comma = rest.size();
+    const std::string piece = rest.substr(start, comma - start);
+    if (piece.find('=') != std::string::npos) {
+      spec.assignments.push_back(piece);
+    } else if (!spec.assignments.empty()) {
+      spec.assignments.back() += "," + piece;
+    } else if (!piece.empty()) {
+      throw Error("layer '" + text + "': '" + piece + "' is not name=value");
+    }
+    start = comma + 1;
+  }
+  return spec;
+}
+
+core::VisualLayerData layer_data(const core::PluginRegistry& registry, const LayerSpec& spec) {
+  const auto visualizer = registry.create<Visualizer>(spec.plugin);
+  const std::vector<ParamDesc> descs = core::call_plugin(spec.plugin, [&] { return visualizer->parameters(); });
+  core::VisualLayerData data;
+  data.plugin = spec.plugin;
+  data.parameters = core::values_from_assignments(descs, spec.assignments);
+  return data;
+}
+
+bool layers_draw_walls(const core::Document& document) {
+  for (core::EntityId id : document.ids(core::EntityKind::VisualLayer)) {
+    const auto& layer = std::get<core::VisualLayerData>(document.at(id).data);
+    if (layer.visible && layer.plugin == "wall-contours") return true;
+  }
+  return false;
+}
+
+void VisualLayerBuilder::add_layers(Scene& scene, const core::Document& document,
+                                    std::vector<std::string>& errors) {
+  std::map<core::EntityId, Built> kept;
+  bool input_made = false;
+  VisualInput input;
+  for (core::EntityId id : document.ids(core::EntityKind::VisualLayer)) {
+    const core::Entity& entity = document.at(id);
+    const auto& layer = std::get<core::VisualLayerData>(entity.data);
+    auto cached = cache_.find(id);
+    bool fresh = false;
+    if (cached != cache_.end() && same(cached->second.data, layer)) {
+      kept[id] = std::move(cached->second);
+    } else {
+      fresh = true;
+      if (!input_made) {
+        input = visual_input(document);
+        input_made = true;
+      }
+      Built built;
+      built.data = layer;
+      try {
+        const auto visualizer = registry_.create<Visualizer>(layer.plugin);
+        SilentProgress progress;
+        built.geometry = core::call_plugin(layer.plugin, [&] { return visualizer->build(input, layer.parameters, progress); });
+      } catch (const std::exception& e) {
+        built.error = "layer '" + entity.name + "' (" + layer.plugin + "): " + e.what();
+      }
+      kept[id] = std::move(built);
+    }
+    const Built& built = kept[id];
+    if (!built.error.empty()) {
+      if (fresh) errors.push_back(built.error);  // once, not on every rebuild
+      continue;
+    }
+    if (!layer.visible) continue;
+    scene.add_geometry(built.geometry, entity.name);
+    if (!built.geometry.scalar_name.empty() && scene.colour_bar)
+      scene.colour_bar->mapping.bands = bar_bands(layer.parameters);
+  }
+  cache_ = std::move(kept);
+}
+
+Scene scene_with_layers(const core::Document& document, VisualLayerBuilder& builder,
+                        const SceneOptions& options, std::vector<std::string>& errors) {
+  SceneOptions base = options;
+  base.hide_result_walls = layers_draw_walls(document);
+  Scene scene = scene_from_document(document, base);
+  builder.add_layers(scene, document, errors);
+  return scene;
+}
+
+}  // namespace adit::render

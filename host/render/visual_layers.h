@@ -1,0 +1,69 @@
+// The document's visual layers (a visualizer plugin id and its parameters)
+// turned into scene layers: each visible layer's Visualizer::build runs on
+// every dataset of the document, and its RenderGeometry joins the scene.
+// Built geometry is kept per layer until its parameters or the datasets
+// change, so sweeping one cutting plane rebuilds only that plane.
+#pragma once
+
+#include "core/document/document.h"
+#include "core/plugins/plugin_registry.h"
+#include "render/document_scene.h"
+#include "render/scene.h"
+
+#include <adit/visualizer.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace adit::render {
+
+// Every dataset's surfaces, grids and point sets.
+VisualInput visual_input(const core::Document& document);
+
+// "wall-contours:field=sigma1,count=8": the plugin id and its assignments.
+// A comma-separated piece without '=' continues the previous value, so
+// "cutting-plane:positions=0,10,20" gives positions=0,10,20. Throws
+// adit::Error naming the text when the plugin id is missing.
+struct LayerSpec {
+  std::string plugin;
+  std::vector<std::string> assignments;  // "name=value"
+};
+LayerSpec parse_layer_spec(const std::string& text);
+
+// The plugin's default parameters with the assignments applied; throws
+// adit::Error naming the parameter (or the unknown plugin).
+core::VisualLayerData layer_data(const core::PluginRegistry& registry, const LayerSpec& spec);
+
+// True when a visible layer of this document draws the walls itself, so the
+// results' raw wall surfaces need not be drawn as well.
+bool layers_draw_walls(const core::Document& document);
+
+class VisualLayerBuilder {
+ public:
+  explicit VisualLayerBuilder(const core::PluginRegistry& registry) : registry_(registry) {}
+
+  // Call when datasets changed: every layer builds again.
+  void inputs_changed() { cache_.clear(); }
+  // Adds each visible layer's geometry to the scene, in document order.
+  // A layer that fails adds nothing; its message ("layer 'x' (plugin):
+  // ...") is appended to errors when it was built, not again from cache. The last layer with scalars sets the
+  // colour bar (with the layer's 'count' intervals when in bands mode).
+  void add_layers(Scene& scene, const core::Document& document, std::vector<std::string>& errors);
+
+ private:
+  struct Built {
+    core::VisualLayerData data;
+    RenderGeometry geometry;
+    std::string error;
+  };
+  const core::PluginRegistry& registry_;
+  std::map<core::EntityId, Built> cache_;
+};
+
+// The whole picture of a document: scene_from_document with the results'
+// walls left out when a layer draws them, then the visual layers.
+Scene scene_with_layers(const core::Document& document, VisualLayerBuilder& builder,
+                        const SceneOptions& options, std::vector<std::string>& errors);
+
+}  // namespace adit::render
