@@ -1,7 +1,7 @@
 // Sphere sequence: assembly and solve times, GMRES iterations, peak memory
 // and error against the analytic solution; then a 50^3 grid around the
 // ~5,000-node sphere.
-//   usage: bench_bem_sphere [max_nodes=11000] [threads=0] [grid_side=50]
+//   usage: bench_bem_sphere [max_nodes=11000] [threads=0] [grid_side=50] [min_nodes=0]
 #include "analytic_solutions.h"
 #include "solve_helpers.h"
 #include "test_meshes.h"
@@ -82,6 +82,7 @@ int main(int argc, char** argv) {
   const long max_nodes = argc > 1 ? std::atol(argv[1]) : 11000;
   const long threads = argc > 2 ? std::atol(argv[2]) : 0;
   const int grid_side = argc > 3 ? std::atoi(argv[3]) : 50;
+  const long min_nodes = argc > 4 ? std::atol(argv[4]) : 0;
   const double a = 5.0, E = 40000.0, nu = 0.25;
   const Sym far = {0, 0, -10, 0, 0, 0};  // 10 MPa vertical compression
   auto exact = [&](Vec3 x) { return sphere_general(a, far, E, nu, x); };
@@ -94,6 +95,7 @@ int main(int argc, char** argv) {
   for (int frequency : {7, 10, 14, 16, 20, 22, 26, 32}) {
     const long nodes = 10L * frequency * frequency + 2;
     if (nodes > max_nodes) break;
+    if (nodes < min_nodes) continue;
     const double cpu0 = cpu_seconds();
     auto solution = run_solver({geodesic_sphere(a, frequency)}, constant_field_from_tension(far), {E, nu}, params);
     const SolveStats st = solution->stats();

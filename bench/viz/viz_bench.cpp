@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -23,13 +24,25 @@ namespace {
 
 constexpr int kN = 128;
 
-double best_ms(int runs, const std::function<void()>& work) {
-  double best = 1e300;
+// CPU time of this thread: on a shared, loaded machine wall-clock time
+// measures the neighbours as much as the code.
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+// Best of `runs` in thread CPU time; wall-clock best in `wall`.
+double best_ms(int runs, const std::function<void()>& work, double* wall = nullptr) {
+  double best = 1e300, best_wall = 1e300;
   for (int r = 0; r < runs; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = thread_cpu_ms();
     work();
-    best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    best = std::min(best, thread_cpu_ms() - c0);
+    best_wall = std::min(best_wall, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
+  if (wall) *wall = best_wall;
   return best;
 }
 
@@ -75,13 +88,15 @@ int main() {
   volume.values = values.data();
   SilentProgress progress;
   std::size_t triangles = 0;
-  const double mc_ms = best_ms(5, [&] { triangles = marching_cubes::extract_isosurface(volume, 0.0, progress).indices.size() / 3; });
-  std::printf("marching cubes 128^3 (single thread): %.1f ms, %zu triangles (target < 100 ms)\n", mc_ms, triangles);
+  double mc_wall = 0;
+  const double mc_ms = best_ms(5, [&] { triangles = marching_cubes::extract_isosurface(volume, 0.0, progress).indices.size() / 3; }, &mc_wall);
+  std::printf("marching cubes 128^3 (single thread): %.1f ms CPU (%.1f ms wall), %zu triangles (target < 100 ms)\n",
+              mc_ms, mc_wall, triangles);
   double vtk_ms = 0;
   long vtk_triangles = 0;
   if (time_flying_edges(as_float, vtk_ms, vtk_triangles))
-    std::printf("VTK vtkFlyingEdges3D, same volume (sequential): %.1f ms, %ld triangles; ours / VTK = %.2f\n", vtk_ms,
-                vtk_triangles, mc_ms / vtk_ms);
+    std::printf("VTK vtkFlyingEdges3D, same volume (sequential): %.1f ms wall, %ld triangles; ours / VTK (wall) = %.2f\n",
+                vtk_ms, vtk_triangles, mc_wall / vtk_ms);
   else
     std::printf("VTK flying edges: python3-vtk9 not available (apt-get install python3-vtk9), no ratio\n");
 
@@ -98,9 +113,10 @@ int main() {
       params.set("normal_z", 0.3);
       params.set("positions", std::string("3.3"));
       std::size_t plane_triangles = 0;
-      const double ms = best_ms(10, [&] { plane_triangles = planes.build(input, params, progress).triangle_meshes[0].indices.size() / 3; });
-      std::printf("cutting plane 128^3, %s, %s: %.2f ms, %zu triangles (target < 5 ms)\n", field,
-                  std::string(orientation) == "plan" ? "plan" : "oblique", ms, plane_triangles);
+      double wall = 0;
+      const double ms = best_ms(10, [&] { plane_triangles = planes.build(input, params, progress).triangle_meshes[0].indices.size() / 3; }, &wall);
+      std::printf("cutting plane 128^3, %s, %s: %.2f ms CPU (%.2f ms wall), %zu triangles (target < 5 ms)\n", field,
+                  std::string(orientation) == "plan" ? "plan" : "oblique", ms, wall, plane_triangles);
     }
   }
 

@@ -94,6 +94,7 @@ class App {
   // touches it while a job runs.
   std::shared_ptr<render::SolvedAnalysis> analysis_;
   bool field_stress_pending_ = false;
+  int analysis_generation_ = 0;
   void mark_saved(const std::string& saved_path);
   bool quit_ = false;
   bool restored_unsaved_ = false;

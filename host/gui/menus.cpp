@@ -2,6 +2,7 @@
 #include "gui/app.h"
 #include "gui/panels.h"
 
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include <filesystem>
@@ -73,6 +74,15 @@ void view_menu(App& app) {
   ImGui::EndMenu();
 }
 
+void analysis_menu(App& app) {
+  if (!ImGui::BeginMenu("Analysis")) return;
+  const bool busy = app.worker.busy();
+  if (ImGui::MenuItem("Run", "F5", false, !busy)) app.run_analysis();
+  if (ImGui::MenuItem("Cancel", nullptr, false, busy)) app.worker.cancel();
+  if (ImGui::MenuItem("Clear results", nullptr, false, !busy && app.has_solution())) app.clear_results();
+  ImGui::EndMenu();
+}
+
 void plugins_menu(App& app) {
   if (!ImGui::BeginMenu("Plugins")) return;
   if (ImGui::MenuItem("List...")) plugins_window_open = true;
@@ -87,6 +97,7 @@ void draw_main_menu(App& app) {
     file_menu(app);
     edit_menu(app);
     view_menu(app);
+    analysis_menu(app);
     plugins_menu(app);
     ImGui::EndMainMenuBar();
   }
@@ -113,6 +124,7 @@ void handle_shortcuts(App& app) {
     }
     if (pressed('Q')) app.request_quit();
   }
+  if (ImGui::IsKeyPressed(GLFW_KEY_F5, false) && !app.worker.busy()) app.run_analysis();
   if (!ctrl && !io.WantTextInput && pressed('W'))
     app.viewport.set_wireframe(!app.viewport.wireframe());
 }

@@ -14,5 +14,7 @@ void draw_properties(App& app);      // properties_panel.cpp
 void draw_log_panel(App& app);       // log_panel.cpp
 void draw_dialogs(App& app);         // dialogs.cpp
 void draw_plugins_window(App& app, bool* open);  // plugins_window.cpp
+void draw_visuals_panel(App& app);   // visuals_panel.cpp
+void draw_pick_panel(App& app);      // visuals_panel.cpp: values at the picked point
 
 }  // namespace adit::gui

@@ -28,9 +28,11 @@ void Viewport::set_wireframe(bool on) {
   scene_dirty_ = true;
 }
 
-void Viewport::rebuild(const core::Document& document, Log& log) {
+void Viewport::rebuild(const core::Document& document, render::VisualLayerBuilder& layers, Log& log) {
   try {
-    scene_ = render::scene_from_document(document, options_);
+    std::vector<std::string> errors;
+    scene_ = render::scene_with_layers(document, layers, options_, errors);
+    for (const std::string& e : errors) log.error(e);
   } catch (const std::exception& e) {
     log.error(std::string("cannot show the document: ") + e.what());
     scene_ = {};
@@ -50,8 +52,10 @@ void Viewport::handle_mouse(float width, float height) {
     if (io.MouseWheel != 0.0f) camera_.zoom(std::pow(1.15f, io.MouseWheel));
     if (ImGui::IsKeyPressed('F', false) && !io.WantTextInput) fit_pending_ = true;
   }
+  if (ImGui::IsItemActivated()) dragged_ = 0.0f;
   if (ImGui::IsItemActive()) {
     const ImVec2 d = io.MouseDelta;
+    dragged_ += std::fabs(d.x) + std::fabs(d.y);
     if (ImGui::IsMouseDown(ImGuiMouseButton_Left))
       camera_.orbit(d.x * 0.008f, d.y * 0.008f);
     else if (ImGui::IsMouseDown(ImGuiMouseButton_Right) || ImGui::IsMouseDown(ImGuiMouseButton_Middle))
@@ -60,13 +64,21 @@ void Viewport::handle_mouse(float width, float height) {
   (void)width;
 }
 
-void Viewport::draw(const core::Document& document, Log& log) {
+void Viewport::pick_at(const core::Document& document, float x, float y, float width, float height) {
+  const float ndc_x = 2.0f * x / width - 1.0f, ndc_y = 1.0f - 2.0f * y / height;
+  const render::Ray ray = render::pick_ray(camera_, engine_->origin(), ndc_x, ndc_y, width / height);
+  picked_ = render::pick(scene_, ray);
+  picked_values_.reset();
+  if (picked_) picked_values_ = render::values_near(document, picked_->position);
+}
+
+void Viewport::draw(const core::Document& document, render::VisualLayerBuilder& layers, Log& log) {
   if (!engine_) {
     engine_ = std::make_unique<render::GlEngine>();
     renderer_ = std::make_unique<render::SceneRenderer>(*engine_);
     log.info("OpenGL: " + render::GlEngine::driver_description());
   }
-  if (scene_dirty_) rebuild(document, log);
+  if (scene_dirty_) rebuild(document, layers, log);
 
   const ImVec2 size = ImGui::GetContentRegionAvail();
   const int width = std::max(16, int(size.x)), height = std::max(16, int(size.y));
@@ -89,6 +101,11 @@ void Viewport::draw(const core::Document& document, Log& log) {
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                              ImGuiButtonFlags_MouseButtonMiddle);
   handle_mouse(float(width), float(height));
+  // A click, not the end of an orbit drag.
+  if (ImGui::IsItemDeactivated() && ImGui::IsMouseReleased(ImGuiMouseButton_Left) && dragged_ < 3.0f) {
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    pick_at(document, mouse.x - origin.x, mouse.y - origin.y, float(width), float(height));
+  }
   ImGui::GetWindowDrawList()->AddImage(texture, origin, ImVec2(origin.x + width, origin.y + height),
                                        ImVec2(0, 1), ImVec2(1, 0));
   if (scene_.empty()) {

@@ -1,13 +1,16 @@
 // The 3D viewport panel: the document's scene drawn by the OpenGL render
 // engine into a texture shown as an ImGui image. Mouse: left drag orbits,
-// right or middle drag pans, wheel zooms; F fits. The scene is rebuilt
-// from the document when it changes.
+// right or middle drag pans, wheel zooms; F fits; a click (press and
+// release without dragging) picks the point under the mouse. The scene is
+// rebuilt from the document and its visual layers when it changes.
 #pragma once
 
 #include "core/document/document.h"
 #include "render/camera.h"
 #include "render/document_scene.h"
 #include "render/gl_engine.h"
+#include "render/picking.h"
+#include "render/visual_layers.h"
 #include "render/scene.h"
 
 #include <memory>
@@ -29,13 +32,21 @@ class Viewport {
   render::SceneOptions& options() { return options_; }
 
   // Draws into the current ImGui window's remaining content region.
-  void draw(const core::Document& document, Log& log);
+  void draw(const core::Document& document, render::VisualLayerBuilder& layers, Log& log);
+  // The last picked point and the values there (nullopt: none or missed).
+  const std::optional<render::PickHit>& picked() const { return picked_; }
+  const std::optional<render::PointValues>& picked_values() const { return picked_values_; }
+  void clear_pick() {
+    picked_.reset();
+    picked_values_.reset();
+  }
   // Releases GL objects while the context is still current.
   void release_gl();
 
  private:
-  void rebuild(const core::Document& document, Log& log);
+  void rebuild(const core::Document& document, render::VisualLayerBuilder& layers, Log& log);
   void handle_mouse(float width, float height);
+  void pick_at(const core::Document& document, float x, float y, float width, float height);
 
   render::SceneOptions options_;
   std::unique_ptr<render::GlEngine> engine_;
@@ -44,6 +55,9 @@ class Viewport {
   render::Camera camera_;
   bool scene_dirty_ = true, fit_pending_ = true;
   float aspect_ = 1.5f;
+  float dragged_ = 0.0f;  // mouse travel since the left button went down
+  std::optional<render::PickHit> picked_;
+  std::optional<render::PointValues> picked_values_;
 };
 
 }  // namespace adit::gui

@@ -5,6 +5,10 @@
 
 #include <adit/error.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace adit::render {
 namespace {
 
@@ -70,6 +74,47 @@ core::VisualLayerData layer_data(const core::PluginRegistry& registry, const Lay
   data.plugin = spec.plugin;
   data.parameters = core::values_from_assignments(descs, spec.assignments);
   return data;
+}
+
+std::optional<std::pair<double, double>> plane_sweep_range(const core::Document& document,
+                                                           const ParamValues& params) {
+  auto text = [&](const char* name, const char* fallback) {
+    if (!params.has(name)) return std::string(fallback);
+    const auto* value = std::get_if<std::string>(&params.all().at(name));
+    return value ? *value : std::string(fallback);
+  };
+  auto real = [&](const char* name, double fallback) {
+    try {
+      return params.has(name) ? params.real(name) : fallback;
+    } catch (const Error&) {
+      return fallback;
+    }
+  };
+  const std::string orientation = text("orientation", "plan");
+  Vec3 normal{0, 0, 1};
+  if (orientation == "north-south") normal = {1, 0, 0};
+  else if (orientation == "east-west") normal = {0, 1, 0};
+  else if (orientation == "normal") normal = {real("normal_x", 0), real("normal_y", 0), real("normal_z", 1)};
+  else if (orientation != "plan") return std::nullopt;
+  const double length = std::sqrt(dot(normal, normal));
+  if (!(length > 0) || !std::isfinite(length)) return std::nullopt;
+  normal = (1.0 / length) * normal;
+
+  const VisualInput input = visual_input(document);
+  const std::string wanted = text("grid", "");
+  for (const Grid3D& grid : input.grids) {
+    if (!wanted.empty() && grid.name != wanted) continue;
+    if (grid.point_count() == 0) continue;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3 p = grid.point((corner & 1) ? grid.dims[0] - 1 : 0, (corner & 2) ? grid.dims[1] - 1 : 0,
+                                (corner & 4) ? grid.dims[2] - 1 : 0);
+      lo = std::min(lo, dot(normal, p));
+      hi = std::max(hi, dot(normal, p));
+    }
+    return std::make_pair(lo, hi);
+  }
+  return std::nullopt;
 }
 
 bool layers_draw_walls(const core::Document& document) {

@@ -13,6 +13,8 @@
 #include <adit/visualizer.h>
 
 #include <map>
+#include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -34,6 +36,13 @@ LayerSpec parse_layer_spec(const std::string& text);
 // The plugin's default parameters with the assignments applied; throws
 // adit::Error naming the parameter (or the unknown plugin).
 core::VisualLayerData layer_data(const core::PluginRegistry& registry, const LayerSpec& spec);
+
+// The range of plane positions (dot of the unit plane normal with a point,
+// as the cutting-plane plugin measures them) that cross the layer's grid:
+// the sweep slider's ends. nullopt when the document has no such grid or
+// the orientation parameters make no plane.
+std::optional<std::pair<double, double>> plane_sweep_range(const core::Document& document,
+                                                           const ParamValues& params);
 
 // True when a visible layer of this document draws the walls itself, so the
 // results' raw wall surfaces need not be drawn as well.

@@ -107,10 +107,12 @@ RenderGeometry CuttingPlaneVisualizer::build(const VisualInput& input, const Par
       mesh.scalars.reserve(s.values.size());
       for (double v : s.values) mesh.scalars.push_back(static_cast<float>(v));
     } else {
-      mesh.positions.reserve(2 * s.positions.size());
-      mesh.normals.reserve(2 * s.positions.size());
-      mesh.scalars.reserve(2 * s.positions.size());
-      mesh.indices.reserve(2 * s.triangles.size());
+      // Pieces own their corners: about 3.5 per triangle, a few more indices.
+      const std::size_t corners = s.triangles.size() + s.triangles.size() / 6;
+      mesh.positions.reserve(corners);
+      mesh.normals.reserve(corners);
+      mesh.scalars.reserve(corners);
+      mesh.indices.reserve(s.triangles.size() + s.triangles.size() / 4);
     }
     for (std::size_t t = 0; t + 2 < s.triangles.size(); t += 3) {
       core::ContourVertex corner[3];

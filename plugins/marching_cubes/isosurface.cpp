@@ -18,6 +18,11 @@ class Extractor {
   Extractor(const ScalarVolume& volume, double iso)
       : vol_(volume), iso_(iso), nx_(volume.dims[0]), ny_(volume.dims[1]), nz_(volume.dims[2]),
         nxy_(static_cast<std::size_t>(nx_) * ny_) {
+    // A smooth surface crosses about one voxel column in ten: a first guess.
+    const std::size_t guess = 2 * nxy_;
+    mesh_.positions.reserve(guess);
+    mesh_.normals.reserve(guess);
+    mesh_.indices.reserve(6 * guess);
     for (auto& layer : x_edges_) layer.assign(nxy_, kNoVertex);
     for (auto& layer : y_edges_) layer.assign(nxy_, kNoVertex);
     z_edges_.assign(nxy_, kNoVertex);

@@ -69,6 +69,18 @@ void append_banded_triangle(const ContourVertex (&corner)[3], const ContourLevel
   }
   if (!std::isfinite(lo) || !std::isfinite(hi)) return;
   const int first = levels.band_of(lo), last = levels.band_of(hi);
+  if (first == last) {
+    // Wholly inside one band, as most triangles of a smooth field are.
+    const auto base = static_cast<std::uint32_t>(out.positions.size());
+    const float value = static_cast<float>(levels.band_value(first));
+    for (const ContourVertex& c : corner) {
+      out.positions.push_back(c.position);
+      out.normals.push_back(unit(c.normal));
+      out.scalars.push_back(value);
+    }
+    out.indices.insert(out.indices.end(), {base, base + 1, base + 2});
+    return;
+  }
   const auto& level = levels.levels();
   for (int band = first; band <= last; ++band) {
     Polygon piece;

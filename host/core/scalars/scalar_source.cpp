@@ -4,6 +4,7 @@
 
 #include <adit/error.h>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -110,19 +111,23 @@ double ScalarSource::at(std::size_t item) const {
 
 std::vector<std::string> scalar_names(const FieldSet& fields) {
   std::vector<std::string> names;
+  // A stored scalar field shadows the derived quantity of the same name.
+  auto push = [&](std::string n) {
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(std::move(n));
+  };
   for (const Field& f : fields.fields)
     if (f.kind == FieldKind::Scalar) names.push_back(f.name);
   if (stress_field(fields))
     for (const char* n : {"sxx", "syy", "szz", "sxy", "syz", "szx", "sigma1", "sigma2", "sigma3", "max_shear", "mean_stress"})
-      names.push_back(n);
+      push(n);
   if (displacement_field(fields))
-    for (const char* n : {"ux", "uy", "uz", "displacement_magnitude"}) names.push_back(n);
+    for (const char* n : {"ux", "uy", "uz", "displacement_magnitude"}) push(n);
   for (const Field& f : fields.fields) {
     if (f.kind == FieldKind::SymTensor)
       for (const char* q : {"xx", "yy", "zz", "xy", "yz", "zx", "sigma1", "sigma2", "sigma3", "max_shear", "mean_stress"})
-        names.push_back(f.name + "." + q);
+        push(f.name + "." + q);
     if (f.kind == FieldKind::Vector)
-      for (const char* q : {"x", "y", "z", "magnitude"}) names.push_back(f.name + "." + q);
+      for (const char* q : {"x", "y", "z", "magnitude"}) push(f.name + "." + q);
   }
   return names;
 }

@@ -35,7 +35,7 @@ set_tests_properties(gui_screenshot PROPERTIES
 
 # The App's actions (no window: the viewport is never drawn).
 adit_add_test(gui_app_test
-  SOURCES app_test.cpp ${gui_dir}/app.cpp ${gui_dir}/viewport.cpp ${gui_dir}/log.cpp
+  SOURCES app_test.cpp ${gui_dir}/app.cpp ${gui_dir}/app_analysis.cpp ${gui_dir}/viewport.cpp ${gui_dir}/log.cpp
           ${gui_dir}/recent_files.cpp ${gui_dir}/recovery.cpp ${gui_dir}/worker.cpp
           ${gui_dir}/settings_paths.cpp
   LIBRARIES adit_render adit_core ImGui::ImGui Threads::Threads)

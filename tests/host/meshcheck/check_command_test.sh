@@ -43,14 +43,23 @@ expect 2 "$work/bad.obj"
 grep -q "bad.obj:2: face index 2 out of range (1 vertices)" "$work/err.txt" || { echo "FAIL: message lacks file:line"; cat "$work/err.txt"; failures=$((failures + 1)); }
 expect 2 "$surfaces/box.obj" --fix-orientation
 
-# a model whose excavation is a surface file
-cat > "$work/model.adit" <<MODEL
+# models whose excavations are surface files: one alone is valid; with the
+# box that cuts through the sphere, the intersections between them are found
+model() {  # model FILE EXCAVATIONS_JSON
+  cat > "$1" <<MODEL
 {"format": "adit-model", "version": 1,
- "excavations": [{"name": "chamber", "surface": "$surfaces/icosphere_1.obj"},
-                 {"name": "box", "surface": "$surfaces/box.off"}]}
+ "material": {"E": 50000.0, "nu": 0.25},
+ "field_stress": {"sxx": 10, "syy": 10, "szz": 10, "sxy": 0, "syz": 0, "szx": 0},
+ "excavations": [$2]}
 MODEL
-expect 0 "$work/model.adit"
+}
+model "$work/one.adit" "{\"name\": \"chamber\", \"surface\": \"$surfaces/icosphere_1.obj\"}"
+expect 0 "$work/one.adit"
+model "$work/two.adit" "{\"name\": \"chamber\", \"surface\": \"$surfaces/icosphere_1.obj\"},
+                 {\"name\": \"box\", \"surface\": \"$surfaces/box.off\"}"
+expect 1 "$work/two.adit"
 grep -q "2 surfaces" "$work/out.txt" || { echo "FAIL: model surfaces"; cat "$work/out.txt"; failures=$((failures + 1)); }
+grep -q "'chamber' triangle [0-9]* x 'box' triangle" "$work/out.txt" || { echo "FAIL: no chamber x box pair"; failures=$((failures + 1)); }
 
 echo "$failures failure(s)"
 [ "$failures" -eq 0 ]

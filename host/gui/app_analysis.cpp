@@ -1,0 +1,128 @@
+// The App's analysis actions: solving on the worker, storing results as
+// the "results" dataset, the first display, and far-field superposition.
+#include "gui/app.h"
+
+#include "core/document/commands.h"
+#include "core/plugins/parameter_parsing.h"
+
+#include <adit/error.h>
+
+namespace adit::gui {
+namespace {
+
+bool same_field(const FieldStress& a, const FieldStress& b) {
+  return a.stress == b.stress && a.gravitational == b.gravitational &&
+         a.reference_elevation == b.reference_elevation && a.gradient == b.gradient;
+}
+
+}  // namespace
+
+void App::on_document_change(const core::DocumentChange& change) {
+  viewport.scene_changed();
+  using Kind = core::DocumentChange::Kind;
+  if (change.kind == Kind::SettingsChanged) {
+    field_stress_pending_ = analysis_ != nullptr;
+    return;
+  }
+  // Visual layers read datasets: rebuild them when one changes. Added and
+  // changed entities can be looked at; removed ones are gone, so rebuild.
+  const core::Entity* entity = document.find(change.id);
+  if (change.kind == Kind::Removed || change.kind == Kind::Reset || change.kind == Kind::Renamed ||
+      (entity && entity->kind() == core::EntityKind::Dataset))
+    layers.inputs_changed();
+}
+
+void App::forget_solution() {
+  // A running analysis job holds its own reference; its finish sees the
+  // generation changed and drops the result.
+  ++analysis_generation_;
+  analysis_.reset();
+  field_stress_pending_ = false;
+}
+
+void App::run_analysis() {
+  if (worker.busy()) {
+    log.warning("busy: wait for '" + worker.label() + "' or cancel it");
+    return;
+  }
+  SolveProblem problem;
+  try {
+    problem = render::solve_problem(document);
+  } catch (const std::exception& e) {
+    log.error(std::string("cannot run the analysis: ") + e.what());
+    return;
+  }
+  auto solved = std::make_shared<render::SolvedAnalysis>();
+  auto results = std::make_shared<core::DatasetData>();
+  const core::DocumentSettings settings = document.settings();
+  std::vector<Grid3D> grids = render::document_grids(document);
+  const int generation = analysis_generation_;
+  worker.start(
+      "Analysis",
+      [this, solved, results, settings, problem = std::move(problem), grids = std::move(grids)](Progress& progress) mutable {
+        *solved = render::run_analysis(registry, settings, problem, progress);
+        *results = render::results_dataset(*solved->solution, std::move(grids), progress);
+      },
+      [this, solved, results, generation] {
+        if (generation != analysis_generation_) return;  // the document was replaced meanwhile
+        analysis_ = solved;
+        render::store_results(document, std::move(*results));
+        const SolveStats stats = analysis_->solution->stats();
+        log.info("analysis: " + std::to_string(stats.nodes) + " nodes, " + stats.method + ", " +
+                 std::to_string(stats.iterations) + " iterations, " +
+                 std::to_string(stats.assembly_seconds + stats.solve_seconds) + " s");
+        if (document.ids(core::EntityKind::VisualLayer).empty() && registry.find("wall-contours"))
+          add_visual_layer("wall-contours");
+        // A far-field edit made while solving.
+        field_stress_pending_ = true;
+      });
+}
+
+void App::clear_results() {
+  forget_solution();
+  const core::EntityId id = document.find_by_name(core::EntityKind::Dataset, render::kResultsDatasetName);
+  if (id != core::kNoEntity) document.remove(id);
+}
+
+void App::follow_field_stress() {
+  if (!field_stress_pending_ || !analysis_ || worker.busy()) return;
+  field_stress_pending_ = false;
+  FieldStress field;
+  try {
+    field = render::document_field_stress(document.settings());
+  } catch (const std::exception& e) {
+    log.error(std::string("results not updated: ") + e.what());
+    return;
+  }
+  if (same_field(field, analysis_->field_stress)) return;
+  auto analysis = analysis_;
+  auto results = std::make_shared<core::DatasetData>();
+  std::vector<Grid3D> grids = render::document_grids(document);
+  worker.start(
+      "Update results",
+      [analysis, results, field, grids = std::move(grids)](Progress& progress) mutable {
+        core::call_plugin(analysis->solver_id, [&] { analysis->solution->set_field_stress(field); });
+        analysis->field_stress = field;
+        *results = render::results_dataset(*analysis->solution, std::move(grids), progress);
+      },
+      [this, analysis, results] {
+        if (analysis != analysis_) return;  // a new solve or document since
+        render::store_results(document, std::move(*results));
+        field_stress_pending_ = true;  // edits made meanwhile
+      });
+}
+
+void App::add_visual_layer(const std::string& plugin_id) {
+  try {
+    core::VisualLayerData data = render::layer_data(registry, {plugin_id, {}});
+    auto command = std::make_unique<core::AddEntityCommand>(
+        document.unique_name(core::EntityKind::VisualLayer, plugin_id), std::move(data));
+    core::AddEntityCommand* added = command.get();
+    undo_stack.push(std::move(command));
+    selected = added->id();
+  } catch (const std::exception& e) {
+    log.error("cannot add a " + plugin_id + " layer: " + e.what());
+  }
+}
+
+}  // namespace adit::gui

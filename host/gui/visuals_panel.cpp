@@ -1,0 +1,113 @@
+// The Visuals panel: the document's visual layers with a visibility box
+// each (a click selects: the properties panel edits the parameters), a
+// menu to add a layer of any loaded visualizer, and for a selected cutting
+// plane an offset slider that sweeps it through the grid as it is dragged
+// (one undo step per drag).
+#include "gui/app.h"
+#include "gui/panels.h"
+
+#include "core/document/commands.h"
+
+#include <imgui.h>
+
+#include <cstdio>
+
+namespace adit::gui {
+namespace {
+
+void add_layer_menu(App& app) {
+  if (ImGui::Button("Add layer...")) ImGui::OpenPopup("add visual layer");
+  if (ImGui::BeginPopup("add visual layer")) {
+    const std::vector<core::ComponentEntry> visualizers = app.registry.components(Kind::Visualizer);
+    if (visualizers.empty()) ImGui::TextDisabled("no visualizer plugin is loaded");
+    for (const core::ComponentEntry& entry : visualizers) {
+      const std::string label = entry.name + " (" + entry.id + ")";
+      if (ImGui::MenuItem(label.c_str())) app.add_visual_layer(entry.id);
+    }
+    ImGui::EndPopup();
+  }
+}
+
+// The current first plane position, or the middle of the range.
+double current_offset(const ParamValues& params, std::pair<double, double> range) {
+  if (params.has("positions"))
+    if (const auto* text = std::get_if<std::string>(&params.all().at("positions")); text && !text->empty()) {
+      try {
+        return std::stod(*text);
+      } catch (const std::exception&) {
+      }
+    }
+  return 0.5 * (range.first + range.second);
+}
+
+void plane_sweep(App& app, const core::Entity& entity, const core::VisualLayerData& layer) {
+  const auto range = render::plane_sweep_range(app.document, layer.parameters);
+  if (!range) {
+    ImGui::TextDisabled("no grid results to sweep through (Analysis > Run)");
+    return;
+  }
+  double offset = current_offset(layer.parameters, *range);
+  ImGui::SetNextItemWidth(-1.0f);
+  if (ImGui::SliderScalar("##offset", ImGuiDataType_Double, &offset, &range->first, &range->second,
+                          "offset %.2f m")) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.6g", offset);
+    app.undo_stack.push(std::make_unique<core::SetParameterCommand>(entity.id, "positions", std::string(text)));
+  }
+  if (ImGui::IsItemDeactivatedAfterEdit()) app.undo_stack.break_merge();
+}
+
+}  // namespace
+
+void draw_visuals_panel(App& app) {
+  try {
+    add_layer_menu(app);
+    ImGui::SameLine();
+    if (ImGui::Button(app.worker.busy() ? "Solving..." : "Run analysis") && !app.worker.busy()) app.run_analysis();
+    ImGui::Separator();
+    const std::vector<core::EntityId> ids = app.document.ids(core::EntityKind::VisualLayer);
+    if (ids.empty()) ImGui::TextDisabled("no visual layers");
+    for (core::EntityId id : ids) {
+      const core::Entity& entity = app.document.at(id);
+      const auto& layer = std::get<core::VisualLayerData>(entity.data);
+      ImGui::PushID(static_cast<int>(id));
+      bool visible = layer.visible;
+      if (ImGui::Checkbox("##visible", &visible))
+        app.undo_stack.push(core::SetVisualLayerCommand::visible(id, visible));
+      ImGui::SameLine();
+      const std::string label = entity.name + "  (" + layer.plugin + ")";
+      if (ImGui::Selectable(label.c_str(), app.selected == id)) app.selected = id;
+      if (app.selected == id && layer.plugin == "cutting-plane") plane_sweep(app, entity, layer);
+      ImGui::PopID();
+    }
+  } catch (const std::exception& e) {
+    app.log.error(e.what());  // a command refused the edit: nothing changed
+  }
+}
+
+void draw_pick_panel(App& app) {
+  const auto& hit = app.viewport.picked();
+  if (!hit) return;
+  const ImGuiViewport* screen = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(screen->WorkPos.x + screen->WorkSize.x - 10.0f, screen->WorkPos.y + 10.0f),
+                          ImGuiCond_Always, ImVec2(1.0f, 0.0f));
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  bool open = true;
+  if (ImGui::Begin("Picked point", &open,
+                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove)) {
+    ImGui::Text("x %.3f  y %.3f  z %.3f", hit->position.x, hit->position.y, hit->position.z);
+    if (hit->scalar)
+      ImGui::Text("%s (interpolated): %.4g", hit->scalar_name.empty() ? "value" : hit->scalar_name.c_str(),
+                  double(*hit->scalar));
+    if (const auto& values = app.viewport.picked_values()) {
+      ImGui::Separator();
+      ImGui::TextDisabled("nearest vertex %zu of %s (%.3f m away)", values->vertex, values->surface.c_str(),
+                          values->distance);
+      for (const auto& [name, value] : values->values) ImGui::Text("%-20s %12.5g", name.c_str(), value);
+    }
+  }
+  ImGui::End();
+  if (!open) app.viewport.clear_pick();
+}
+
+}  // namespace adit::gui
