@@ -103,6 +103,8 @@ int main() {
   // Cutting planes on a 128^3 grid result of a scalar and of sigma1.
   const VisualInput input = bench::kirsch_input(kN, &values);
   const cutting_plane::CuttingPlaneVisualizer planes;
+  // Two passes: the first pays for fresh pages of each allocation size.
+  for (int pass = 0; pass < 2; ++pass)
   for (const char* field : {"value", "sigma1"}) {
     for (const char* orientation : {"plan", "normal"}) {
       ParamValues params;
@@ -115,8 +117,9 @@ int main() {
       std::size_t plane_triangles = 0;
       double wall = 0;
       const double ms = best_ms(10, [&] { plane_triangles = planes.build(input, params, progress).triangle_meshes[0].indices.size() / 3; }, &wall);
-      std::printf("cutting plane 128^3, %s, %s: %.2f ms CPU (%.2f ms wall), %zu triangles (target < 5 ms)\n", field,
-                  std::string(orientation) == "plan" ? "plan" : "oblique", ms, wall, plane_triangles);
+      if (pass == 1)
+        std::printf("cutting plane 128^3, %s, %s: %.2f ms CPU (%.2f ms wall), %zu triangles (target < 5 ms)\n", field,
+                    std::string(orientation) == "plan" ? "plan" : "oblique", ms, wall, plane_triangles);
     }
   }
 

@@ -7,6 +7,7 @@
 #include "terminal_progress.h"
 
 #include "core/io/vtk_reader.h"
+#include "core/model/model_file.h"
 #include "core/plugins/plugin_registry.h"
 #include "render/analysis.h"
 #include "render/document_loading.h"

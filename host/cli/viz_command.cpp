@@ -19,7 +19,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <iostream>
+#include <optional>
 
 namespace adit::core::conformance {
 void link_visualizer_battery();  // host/core/conformance/visualizer_battery.cpp

@@ -3,7 +3,7 @@
 #include "gui/app.h"
 
 #include "core/document/commands.h"
-#include "core/plugins/parameter_parsing.h"
+#include "core/plugins/plugin_boundary.h"
 
 #include <adit/error.h>
 

@@ -274,9 +274,4 @@ void run_failure_criterion_battery(const ComponentFactory& make, const BatteryCo
 BatteryRegistration registration(Kind::FailureCriterion, "failure-criterion", run_failure_criterion_battery);
 
 }  // namespace
-
-// Called from the runner so a program linking adit_core normally keeps this
-// file, and with it the registration above (see battery.h).
-void link_failure_criterion_battery() {}
-
 }  // namespace adit::core::conformance
