@@ -18,11 +18,10 @@ bool same(const core::VisualLayerData& a, const core::VisualLayerData& b) {
 
 // The colour bar's interval count: the layer's own when it draws bands.
 int bar_bands(const ParamValues& params) {
-  if (params.has("mode")) {
-    const ParamValue& mode = params.all().at("mode");
-    if (const auto* text = std::get_if<std::string>(&mode); text && *text != "bands") return 0;
-  }
-  if (!params.has("count")) return 0;
+  // Only layers with a bands / smooth mode count intervals ('count' of an
+  // isosurface is how many surfaces).
+  if (!params.has("mode") || !params.has("count")) return 0;
+  if (const auto* text = std::get_if<std::string>(&params.all().at("mode")); !text || *text != "bands") return 0;
   try {
     return static_cast<int>(params.integer("count"));
   } catch (const Error&) {
@@ -129,6 +128,7 @@ void VisualLayerBuilder::add_layers(Scene& scene, const core::Document& document
                                     std::vector<std::string>& errors) {
   std::map<core::EntityId, Built> kept;
   bool input_made = false;
+  bool bar_from_layer = false;  // the first layer with scalars owns the colour bar
   VisualInput input;
   for (core::EntityId id : document.ids(core::EntityKind::VisualLayer)) {
     const core::Entity& entity = document.at(id);
@@ -159,10 +159,18 @@ void VisualLayerBuilder::add_layers(Scene& scene, const core::Document& document
       if (fresh) errors.push_back(built.error);  // once, not on every rebuild
       continue;
     }
-    if (!layer.visible) continue;
+    const RenderGeometry& g = built.geometry;
+    // An empty result (a plane outside the grid) must not set the colour bar.
+    if (!layer.visible || (g.triangle_meshes.empty() && g.line_sets.empty() && g.glyph_sets.empty())) continue;
+    const bool bar_taken = bar_from_layer;
+    const std::optional<ColourBar> bar = scene.colour_bar;
     scene.add_geometry(built.geometry, entity.name);
-    if (!built.geometry.scalar_name.empty() && scene.colour_bar)
+    if (bar_taken) {
+      scene.colour_bar = bar;
+    } else if (!g.scalar_name.empty() && scene.colour_bar) {
       scene.colour_bar->mapping.bands = bar_bands(layer.parameters);
+      bar_from_layer = true;
+    }
   }
   cache_ = std::move(kept);
 }

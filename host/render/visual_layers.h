@@ -56,8 +56,9 @@ class VisualLayerBuilder {
   void inputs_changed() { cache_.clear(); }
   // Adds each visible layer's geometry to the scene, in document order.
   // A layer that fails adds nothing; its message ("layer 'x' (plugin):
-  // ...") is appended to errors when it was built, not again from cache. The last layer with scalars sets the
-  // colour bar (with the layer's 'count' intervals when in bands mode).
+  // ...") is appended to errors when it was built, not again from cache.
+  // The first layer with scalars sets the colour bar (with the layer's
+  // 'count' intervals when in bands mode).
   void add_layers(Scene& scene, const core::Document& document, std::vector<std::string>& errors);
 
  private:
