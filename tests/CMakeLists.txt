@@ -19,6 +19,12 @@ endfunction()
 file(GLOB_RECURSE test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 list(SORT test_lists)
 foreach(list_file ${test_lists})
+  # A folder whose CMakeLists.txt declares its own project() is a separate
+  # build that a test script configures (e.g. the clang fuzz build).
+  file(STRINGS ${list_file} own_project REGEX "^[ \t]*project\\(")
+  if(own_project)
+    continue()
+  endif()
   get_filename_component(dir ${list_file} DIRECTORY)
   add_subdirectory(${dir})
 endforeach()

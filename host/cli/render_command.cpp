@@ -107,6 +107,9 @@ int run_render(const std::vector<std::string>& args) {
   registry.rescan();
   core::Document document;
   try {
+    // Checked before any solve, so a typo costs nothing.
+    std::vector<core::VisualLayerData> layers;
+    for (const render::LayerSpec& spec : layer_specs) layers.push_back(render::layer_data(registry, spec));
     if (render::is_model_file(input)) {
       {
         TerminalProgress progress;
@@ -133,8 +136,8 @@ int run_render(const std::vector<std::string>& args) {
     if (!layer_specs.empty()) {
       // The layers asked for replace the model's own.
       for (core::EntityId id : document.ids(core::EntityKind::VisualLayer)) document.remove(id);
-      for (const render::LayerSpec& spec : layer_specs)
-        document.add(document.unique_name(core::EntityKind::VisualLayer, spec.plugin), render::layer_data(registry, spec));
+      for (core::VisualLayerData& layer : layers)
+        document.add(document.unique_name(core::EntityKind::VisualLayer, layer.plugin), std::move(layer));
     } else if (has_results(document) && document.ids(core::EntityKind::VisualLayer).empty()) {
       add_default_layer(registry, document);
     }

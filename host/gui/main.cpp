@@ -1,5 +1,6 @@
 // `adit-gui [MODEL]`: the desktop program. `--screenshot FILE.png
-// [--frames N]` draws N frames, writes the last one and exits.
+// [--frames N]` draws N frames, writes the last one and exits; with
+// `--analyse` the model's analysis runs first (Analysis > Run).
 #include "gui/app.h"
 #include "gui/panels.h"
 #include "gui/window.h"
@@ -16,13 +17,15 @@ struct CommandLine {
   adit::gui::AppOptions app;
   std::string screenshot;
   int frames = 5;
+  bool analyse = false;
 };
 
 constexpr const char* kUsage =
     "usage: adit-gui [MODEL] [--screenshot FILE.png [--frames N]]\n\n"
     "  MODEL                 a model file (.adit) to open\n"
     "  --screenshot FILE     draw N frames, write the window to FILE (PNG), exit\n"
-    "  --frames N            frames before the screenshot (default 5)\n";
+    "  --frames N            frames before the screenshot (default 5)\n"
+    "  --analyse             run the analysis once the model is open\n";
 
 bool parse(int argc, char** argv, CommandLine& line) {
   for (int i = 1; i < argc; ++i) {
@@ -39,6 +42,8 @@ bool parse(int argc, char** argv, CommandLine& line) {
     } else if (arg == "--frames") {
       line.frames = std::stoi(value("--frames"));
       if (line.frames < 1) throw adit::Error("--frames must be at least 1");
+    } else if (arg == "--analyse") {
+      line.analyse = true;
     } else if (arg == "--demo-mesh") {  // hidden: a built-in test surface
       line.app.demo_mesh = true;
     } else if (!arg.empty() && arg[0] == '-') {
@@ -59,7 +64,7 @@ int run(const CommandLine& line) {
   adit::gui::App app(line.app);
   const bool screenshot = !line.screenshot.empty();
   int frames = 0;
-  bool failed = false;
+  bool failed = false, analysis_started = false;
   while (!app.quit_requested()) {
     if (window.close_requested()) {
       window.cancel_close();
@@ -69,6 +74,10 @@ int run(const CommandLine& line) {
     if (screenshot) app.worker.wait();
     window.begin_frame(!screenshot && !app.worker.busy());
     app.tick();
+    if (line.analyse && !analysis_started && !app.worker.busy()) {
+      app.run_analysis();  // after the open job has filled the document
+      analysis_started = true;
+    }
     adit::gui::draw_layout(app);
     window.set_title(app.title());
     window.render();

@@ -550,6 +550,21 @@ void GlEngine::end_frame() {
   m.have_frame = true;
 }
 
+void GlEngine::set_samples(int samples) {
+  Impl& m = *impl_;
+  GLint max_samples = 4;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  const int wanted = std::clamp(samples, 1, std::max(1, int(max_samples)));
+  if (wanted == m.samples) return;
+  m.samples = wanted;
+  m.release_framebuffer();  // made again at the next frame's size
+  m.have_frame = false;
+}
+
+int GlEngine::samples() const { return impl_->samples; }
+
+void GlEngine::finish() { glFinish(); }
+
 Image GlEngine::read_pixels() {
   Impl& m = *impl_;
   if (!m.have_frame) throw Error("render engine: read_pixels before any frame");

@@ -35,6 +35,12 @@ class GlEngine final : public RenderEngine {
   // The finished frame as a GL texture name (for ImGui::Image); flipped:
   // row 0 is the bottom.
   unsigned int colour_texture() const;
+  // Multisampling: 1 turns it off (cheaper on software renderers), at most
+  // what the driver offers; takes effect at the next frame.
+  void set_samples(int samples);
+  int samples() const;
+  // Waits until every queued command has run (for timing frames).
+  void finish();
   // Problems met since the last call (bad meshes, GL errors), for the log.
   std::vector<std::string> take_errors();
   // "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa 22.3.6"

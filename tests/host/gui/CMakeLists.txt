@@ -33,9 +33,17 @@ add_test(NAME gui_screenshot
 set_tests_properties(gui_screenshot PROPERTIES
   ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 60)
 
+# The same after Analysis > Run on the sphere example: wall contours of
+# sigma1 with their colour bar.
+set(analysis_shot ${PROJECT_BINARY_DIR}/tests/gui_screenshot_analysis.png)
+add_test(NAME gui_screenshot_analysis
+  COMMAND sh -c "rm -f '${analysis_shot}' && xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>' --screenshot '${analysis_shot}' --frames 6 --analyse '${examples}/sphere.adit' && '$<TARGET_FILE:gui_screenshot_check>' '${analysis_shot}'")
+set_tests_properties(gui_screenshot_analysis PROPERTIES
+  ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 90)
+
 # The App's actions (no window: the viewport is never drawn).
 adit_add_test(gui_app_test
-  SOURCES app_test.cpp ${gui_dir}/app.cpp ${gui_dir}/app_analysis.cpp ${gui_dir}/viewport.cpp ${gui_dir}/log.cpp
+  SOURCES app_test.cpp app_analysis_test.cpp ${gui_dir}/app.cpp ${gui_dir}/app_analysis.cpp ${gui_dir}/viewport.cpp ${gui_dir}/log.cpp
           ${gui_dir}/recent_files.cpp ${gui_dir}/recovery.cpp ${gui_dir}/worker.cpp
           ${gui_dir}/settings_paths.cpp
   LIBRARIES adit_render adit_core ImGui::ImGui Threads::Threads)

@@ -25,3 +25,24 @@ set(model_out ${PROJECT_BINARY_DIR}/tests/adit_render_stope_plan.png)
 add_test(NAME adit_render_model_plan
   COMMAND sh -c "rm -f '${model_out}' && env -u DISPLAY '$<TARGET_FILE:adit>' render '${PROJECT_SOURCE_DIR}/assets/examples/stope.adit' -o '${model_out}' --view plan --width 640 --height 400 && '$<TARGET_FILE:gui_screenshot_check>' '${model_out}' 25 75 10 70")
 set_tests_properties(adit_render_model_plan PROPERTIES TIMEOUT 60)
+
+# `adit render` with visual layers on a model: solved first through the
+# solver plugin, then wall contours, a cutting plane and an isosurface,
+# with no X display. Checked not blank in the centre of the picture.
+set(layers_out ${PROJECT_BINARY_DIR}/tests/adit_render_sphere_layers.png)
+add_test(NAME adit_render_layers
+  COMMAND sh -c "rm -f '${layers_out}' && env -u DISPLAY '$<TARGET_FILE:adit>' render '${PROJECT_SOURCE_DIR}/assets/examples/sphere.adit' -o '${layers_out}' --width 640 --height 400 --layer wall-contours:field=sigma1,count=8 --layer cutting-plane:orientation=north-south,positions=0 --layer isosurface:field=sigma1,values=32,opacity=0.5 && '$<TARGET_FILE:gui_screenshot_check>' '${layers_out}' 25 75 10 70")
+set_tests_properties(adit_render_layers PROPERTIES TIMEOUT 90)
+
+# A result file of `adit solve` (walls.vtu) drawn with its default first
+# display (wall contours of sigma1).
+set(result_dir ${PROJECT_BINARY_DIR}/tests/adit_render_result)
+set(result_out ${PROJECT_BINARY_DIR}/tests/adit_render_walls_vtu.png)
+add_test(NAME adit_render_result_file
+  COMMAND sh -c "rm -rf '${result_dir}' '${result_out}' && env -u DISPLAY '$<TARGET_FILE:adit>' solve '${PROJECT_SOURCE_DIR}/assets/examples/sphere.adit' --out '${result_dir}' && env -u DISPLAY '$<TARGET_FILE:adit>' render '${result_dir}/walls.vtu' -o '${result_out}' --view north --width 640 --height 400 && '$<TARGET_FILE:gui_screenshot_check>' '${result_out}' 25 75 10 70")
+set_tests_properties(adit_render_result_file PROPERTIES TIMEOUT 90)
+
+# A layer naming an unknown parameter is refused with exit code 1.
+add_test(NAME adit_render_bad_layer
+  COMMAND sh -c "env -u DISPLAY '$<TARGET_FILE:adit>' render '${PROJECT_SOURCE_DIR}/assets/examples/sphere.adit' -o '${PROJECT_BINARY_DIR}/tests/never.png' --layer wall-contours:no_such=1; test $? -eq 1")
+set_tests_properties(adit_render_bad_layer PROPERTIES TIMEOUT 60)

@@ -1,0 +1,163 @@
+// Orbiting frame time of the powerhouse example on the software renderer
+// (Mesa llvmpipe through EGL surfaceless): wall contours of sigma1, two
+// cutting planes and an isosurface, drawn from 36 camera positions around
+// the model. Prints the figures; the target is under 33 ms a frame.
+//
+//   bench_render [MODEL] [--width W --height H] [--picture FILE.png]
+//
+// A 3D grid around the caverns is added for the planes and the isosurface
+// (the example itself only has a flat section).
+#include "render/analysis.h"
+#include "render/document_loading.h"
+#include "render/gl_engine.h"
+#include "render/offscreen_context.h"
+#include "render/visual_layers.h"
+
+#include "core/model/grid_lattice.h"
+
+#include <adit/error.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <numeric>
+#include <string>
+#include <vector>
+
+using namespace adit;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// A box grid 8 m beyond the excavations' bounds, about 3 m spacing.
+core::GridSpec grid_around(const core::Document& document) {
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (core::EntityId id : document.ids(core::EntityKind::Excavation))
+    for (Vec3 p : std::get<core::ExcavationData>(document.at(id).data).mesh.vertices) {
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+  const Vec3 margin{8, 8, 8};
+  core::GridSpec spec;
+  spec.name = "bench box";
+  spec.origin = lo - margin;
+  spec.size = hi - lo + 2.0 * margin;
+  spec.cells = {int(spec.size.x / 3.0), int(spec.size.y / 3.0), int(spec.size.z / 3.0)};
+  return spec;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string model = std::string(ADIT_SOURCE_DIR) + "/assets/examples/powerhouse.adit";
+  std::string picture;
+  int width = 1280, height = 800;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--width" && i + 1 < argc) width = std::stoi(argv[++i]);
+    else if (arg == "--height" && i + 1 < argc) height = std::stoi(argv[++i]);
+    else if (arg == "--picture" && i + 1 < argc) picture = argv[++i];
+    else model = arg;
+  }
+  try {
+    core::PluginRegistry registry(core::PluginRegistry::standard_folders());
+    registry.rescan();
+    core::Document document;
+    SilentProgress progress;
+    auto t0 = Clock::now();
+    render::open_model(model, registry, document, progress);
+    const core::GridSpec spec = grid_around(document);
+    document.add(spec.name, core::GridData{spec, core::make_grid(spec)});
+    const render::SolvedAnalysis analysis =
+        render::run_analysis(registry, document.settings(), render::solve_problem(document), progress);
+    const double solve_ms = ms_since(t0);
+    t0 = Clock::now();
+    render::store_results(document,
+                          render::results_dataset(*analysis.solution, render::document_grids(document), progress));
+    const double grid_ms = ms_since(t0);
+
+    const double mid_y = spec.origin.y + 0.5 * spec.size.y;
+    const double mid_x = spec.origin.x + 0.5 * spec.size.x;
+    const char* layers[] = {
+        "wall-contours:field=sigma1,count=10",
+        "cutting-plane:orientation=east-west,grid=bench box,positions=",
+        "cutting-plane:orientation=north-south,grid=bench box,positions=",
+        "isosurface:field=sigma1,grid=bench box,values=22,opacity=0.45",
+    };
+    for (int l = 0; l < 4; ++l) {
+      std::string text = layers[l];
+      if (l == 1) text += std::to_string(mid_y);
+      if (l == 2) text += std::to_string(mid_x);
+      document.add("layer " + std::to_string(l + 1), render::layer_data(registry, render::parse_layer_spec(text)));
+    }
+    t0 = Clock::now();
+    render::VisualLayerBuilder builder(registry);
+    std::vector<std::string> errors;
+    const render::Scene scene = render::scene_with_layers(document, builder, {}, errors);
+    const double build_ms = ms_since(t0);
+    for (const std::string& e : errors) std::cerr << "bench_render: " << e << "\n";
+    std::size_t triangles = 0;
+    for (const render::SceneLayer& layer : scene.layers) triangles += layer.mesh.indices.size() / 3;
+
+    auto context = render::create_egl_surfaceless_context();
+    render::GlEngine engine;
+    struct Run {
+      int width, height, samples;
+      double mean = 0, median = 0, worst = 0;
+    };
+    // The full picture size, and the desktop program's viewport in its
+    // default 1280 x 800 window; with and without 4x multisampling.
+    std::vector<Run> runs = {{width, height, 4}, {width, height, 1}, {970, 620, 4}, {970, 620, 1}};
+    {
+      render::SceneRenderer renderer(engine);
+      renderer.upload(scene);
+      for (Run& run : runs) {
+        engine.set_samples(run.samples);
+        run.samples = engine.samples();
+        render::FrameSettings frame;
+        frame.width = run.width;
+        frame.height = run.height;
+        frame.camera.set_axes(scene.axes);
+        frame.camera.set_view(render::ViewPreset::Iso);
+        frame.camera.fit(renderer.bounds(scene), float(run.width) / float(run.height));
+        renderer.draw(scene, frame);  // warm-up: framebuffer, shaders
+        engine.finish();
+        const int steps = 36;
+        std::vector<double> frame_ms;
+        for (int s = 0; s < steps; ++s) {
+          frame.camera.orbit(2.0f * 3.14159265f / steps, 0.0f);
+          const auto tf = Clock::now();
+          renderer.draw(scene, frame);
+          engine.finish();
+          frame_ms.push_back(ms_since(tf));
+          if (s == steps / 8 && &run == &runs.front() && !picture.empty())
+            render::write_png(engine.read_pixels(), picture);
+        }
+        std::sort(frame_ms.begin(), frame_ms.end());
+        run.mean = std::accumulate(frame_ms.begin(), frame_ms.end(), 0.0) / frame_ms.size();
+        run.median = frame_ms[frame_ms.size() / 2];
+        run.worst = frame_ms.back();
+      }
+    }
+    for (const std::string& e : engine.take_errors()) std::cerr << "bench_render: " << e << "\n";
+    std::printf("model              %s\n", model.c_str());
+    std::printf("renderer           %s\n", render::GlEngine::driver_description().c_str());
+    std::printf("solve              %.0f ms (%zu wall nodes)\n", solve_ms, analysis.solution->stats().nodes);
+    std::printf("grid results       %.0f ms (%d x %d x %d points)\n", grid_ms, spec.cells[0] + 1,
+                spec.cells[1] + 1, spec.cells[2] + 1);
+    std::printf("layers built       %.1f ms, %zu scene layers, %zu triangles\n", build_ms, scene.layers.size(),
+                triangles);
+    for (const Run& run : runs)
+      std::printf("orbit frame        %4dx%-4d MSAA %dx: mean %6.1f ms, median %6.1f ms, worst %6.1f ms (36 frames; target < 33 ms)\n",
+                  run.width, run.height, run.samples, run.mean, run.median, run.worst);
+    return errors.empty() ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "bench_render: " << e.what() << "\n";
+    return 1;
+  }
+}
