@@ -1,7 +1,9 @@
 // `adit probe MODEL --points P.csv -o OUT.csv [--set key=value]...`: stresses
-// and displacements at listed points (x,y,z columns, model coordinates).
+// and displacements at listed points (x,y,z columns, model coordinates), and
+// the strength factor when the material has a failure criterion.
 #include "arguments.h"
 #include "command.h"
+#include "model_solve.h"
 
 #include "core/model/model.h"
 #include "core/scalars/principal_stress.h"
@@ -9,8 +11,8 @@
 #include <adit/error.h>
 #include <adit/solver.h>
 
+#include <algorithm>
 #include <fstream>
-#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -18,17 +20,6 @@
 #include <sstream>
 
 namespace adit::cli {
-
-// Defined in solve_command.cpp.
-struct SolveRequest {
-  std::string model_path;
-  std::vector<std::string> overrides;
-  std::optional<std::string> plugin;
-  std::optional<std::string> threads;
-};
-using SolvedModelUse = std::function<void(const core::Model&, const Solution&, Progress&)>;
-void with_solved_model(const SolveRequest& request, const SolvedModelUse& use);
-int exit_code_of(const std::string& command, const std::function<int()>& body);
 
 namespace {
 
@@ -88,6 +79,16 @@ std::vector<Vec3> read_points(const std::string& path) {
   return points;
 }
 
+// The points' stresses as a field set (zero inside openings, never read).
+FieldSet stress_fields(const std::vector<PointResult>& results) {
+  Field stress{"stress", FieldKind::SymTensor, "MPa", std::vector<double>(6 * results.size(), 0.0)};
+  for (std::size_t i = 0; i < results.size(); ++i)
+    if (!results[i].inside) std::copy(results[i].stress.begin(), results[i].stress.end(), stress.values.begin() + 6 * i);
+  FieldSet fields;
+  fields.set(std::move(stress));
+  return fields;
+}
+
 int run_probe(const std::vector<std::string>& args) {
   Arguments arguments(args, {}, {"--points", "--out", "-o", "--plugin", "--threads"}, {"--set"});
   SolveRequest request;
@@ -104,22 +105,27 @@ int run_probe(const std::vector<std::string>& args) {
   const std::vector<Vec3> points = read_points(*points_path);
 
   return exit_code_of("probe", [&] {
-  with_solved_model(request, [&](const core::Model&, const Solution& solution, Progress& progress) {
-    const std::vector<PointResult> results = solution.evaluate(points, progress);
+  with_solved_model(request, [&](const SolvedModel& solved, Progress& progress) {
+    const std::vector<PointResult> results = solved.solution.evaluate(points, progress);
+    std::vector<double> factors;
+    if (solved.strength) factors = solved.strength->factors(stress_fields(results), *points_path);
     std::ostringstream out;
     out << std::setprecision(std::numeric_limits<double>::max_digits10);
-    out << "x,y,z,sxx,syy,szz,sxy,syz,szx,s1,s2,s3,ux,uy,uz,inside\n";
+    out << "x,y,z,sxx,syy,szz,sxy,syz,szx,s1,s2,s3,ux,uy,uz,inside" << (solved.strength ? ",strength_factor" : "")
+        << "\n";
     for (std::size_t i = 0; i < points.size(); ++i) {
       const PointResult& r = results[i];
       out << points[i].x << ',' << points[i].y << ',' << points[i].z;
       if (r.inside) {
-        out << ",,,,,,,,,,,,,1\n";  // no values inside an opening
+        out << ",,,,,,,,,,,,,1" << (solved.strength ? "," : "") << "\n";  // no values inside an opening
         continue;
       }
       const core::PrincipalStresses p = core::principal_stresses(r.stress);
       for (double s : r.stress) out << ',' << s;
       for (double s : p.values) out << ',' << s;
-      out << ',' << r.displacement.x << ',' << r.displacement.y << ',' << r.displacement.z << ",0\n";
+      out << ',' << r.displacement.x << ',' << r.displacement.y << ',' << r.displacement.z << ",0";
+      if (solved.strength) out << ',' << factors[i];
+      out << "\n";
     }
     std::ofstream file(*out_path, std::ios::trunc);
     if (!(file << out.str())) throw Error("cannot write '" + *out_path + "'");
@@ -135,7 +141,9 @@ CommandRegistration registration(
      "P.csv has x,y,z columns (model coordinates; a header line names them, other\n"
      "columns are ignored). OUT.csv has x,y,z,sxx,syy,szz,sxy,syz,szx,s1,s2,s3,\n"
      "ux,uy,uz,inside: stresses in MPa, compression positive, s1 >= s2 >= s3;\n"
-     "displacements in m; inside = 1 (and no values) for points in an opening.\n\n"
+     "displacements in m; inside = 1 (and no values) for points in an opening.\n"
+     "When the material assigns a failure criterion, a last column strength_factor\n"
+     "holds the strength factor by the model's method (see `adit solve --help`).\n\n"
      "  --set key=value   override a model value (repeatable)\n"
      "  --plugin ID       the solver component\n"
      "  --threads N       worker threads\n",

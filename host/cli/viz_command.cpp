@@ -4,6 +4,7 @@
 // render geometry as VTK polydata that ParaView opens.
 #include "arguments.h"
 #include "command.h"
+#include "model_solve.h"
 #include "terminal_progress.h"
 
 #include "core/io/vtk_reader.h"
@@ -19,7 +20,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <functional>
 #include <iostream>
 #include <optional>
 
@@ -28,16 +28,6 @@ void link_visualizer_battery();  // host/core/conformance/visualizer_battery.cpp
 }
 
 namespace adit::cli {
-
-// From solve_command.cpp: loads, meshes and solves a model.
-struct SolveRequest {
-  std::string model_path;
-  std::vector<std::string> overrides;
-  std::optional<std::string> plugin;
-  std::optional<std::string> threads;
-};
-using SolvedModelUse = std::function<void(const core::Model&, const Solution&, Progress&)>;
-void with_solved_model(const SolveRequest& request, const SolvedModelUse& use);
 
 namespace {
 
@@ -101,9 +91,10 @@ VisualInput read_input(const std::string& path, const std::vector<std::string>& 
   SolveRequest request;
   request.model_path = path;
   request.overrides = overrides;
-  with_solved_model(request, [&](const core::Model& model, const Solution& solution, Progress& progress) {
-    input.surfaces = solution.wall_results();
-    for (const core::GridSpec& spec : model.grids) input.grids.push_back(evaluated_grid(spec, solution, progress));
+  with_solved_model(request, [&](const SolvedModel& solved, Progress& progress) {
+    input.surfaces = solved.solution.wall_results();
+    for (const core::GridSpec& spec : solved.model.grids)
+      input.grids.push_back(evaluated_grid(spec, solved.solution, progress));
   });
   return input;
 }

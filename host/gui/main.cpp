@@ -1,12 +1,14 @@
 // `adit-gui [MODEL]`: the desktop program. `--screenshot FILE.png
 // [--frames N]` draws N frames, writes the last one and exits; with
-// `--analyse` the model's analysis runs first (Analysis > Run).
+// `--analyse` the model's analysis runs first (Analysis > Run), with
+// `--pick` the viewport's centre is picked (the values panel shows).
 #include "gui/app.h"
 #include "gui/panels.h"
 #include "gui/window.h"
 
 #include <adit/error.h>
 
+#include <algorithm>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -18,6 +20,7 @@ struct CommandLine {
   std::string screenshot;
   int frames = 5;
   bool analyse = false;
+  bool pick = false;
 };
 
 constexpr const char* kUsage =
@@ -25,7 +28,8 @@ constexpr const char* kUsage =
     "  MODEL                 a model file (.adit) to open\n"
     "  --screenshot FILE     draw N frames, write the window to FILE (PNG), exit\n"
     "  --frames N            frames before the screenshot (default 5)\n"
-    "  --analyse             run the analysis once the model is open\n";
+    "  --analyse             run the analysis once the model is open\n"
+    "  --pick                before the screenshot, pick the viewport's centre\n";
 
 bool parse(int argc, char** argv, CommandLine& line) {
   for (int i = 1; i < argc; ++i) {
@@ -42,6 +46,8 @@ bool parse(int argc, char** argv, CommandLine& line) {
     } else if (arg == "--frames") {
       line.frames = std::stoi(value("--frames"));
       if (line.frames < 1) throw adit::Error("--frames must be at least 1");
+    } else if (arg == "--pick") {
+      line.pick = true;
     } else if (arg == "--analyse") {
       line.analyse = true;
     } else if (arg == "--demo-mesh") {  // hidden: a built-in test surface
@@ -81,6 +87,8 @@ int run(const CommandLine& line) {
     adit::gui::draw_layout(app);
     window.set_title(app.title());
     window.render();
+    // A few frames before the picture: the values panel sizes itself first.
+    if (screenshot && line.pick && frames == std::max(0, line.frames - 4)) app.viewport.pick_centre(app.document);
     if (screenshot && ++frames >= line.frames) {
       try {
         adit::render::write_png(window.read_back_buffer(), line.screenshot);

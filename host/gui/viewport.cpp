@@ -72,6 +72,11 @@ void Viewport::pick_at(const core::Document& document, float x, float y, float w
   if (picked_) picked_values_ = render::values_near(document, picked_->position);
 }
 
+void Viewport::pick_centre(const core::Document& document) {
+  if (!engine_ || last_width_ <= 0.0f) return;
+  pick_at(document, 0.5f * last_width_, 0.5f * last_height_, last_width_, last_height_);
+}
+
 void Viewport::draw(const core::Document& document, render::VisualLayerBuilder& layers, Log& log) {
   if (!engine_) {
     engine_ = std::make_unique<render::GlEngine>();
@@ -83,6 +88,8 @@ void Viewport::draw(const core::Document& document, render::VisualLayerBuilder& 
   const ImVec2 size = ImGui::GetContentRegionAvail();
   const int width = std::max(16, int(size.x)), height = std::max(16, int(size.y));
   aspect_ = float(width) / float(height);
+  last_width_ = float(width);
+  last_height_ = float(height);
   if (fit_pending_) {
     camera_.fit(renderer_->bounds(scene_), aspect_);
     fit_pending_ = false;

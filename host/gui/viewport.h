@@ -36,6 +36,8 @@ class Viewport {
   // The last picked point and the values there (nullopt: none or missed).
   const std::optional<render::PickHit>& picked() const { return picked_; }
   const std::optional<render::PointValues>& picked_values() const { return picked_values_; }
+  // Picks the point at the centre of the last drawn frame (scripted runs).
+  void pick_centre(const core::Document& document);
   void clear_pick() {
     picked_.reset();
     picked_values_.reset();
@@ -55,7 +57,8 @@ class Viewport {
   render::Camera camera_;
   bool scene_dirty_ = true, fit_pending_ = true;
   float aspect_ = 1.5f;
-  float dragged_ = 0.0f;  // mouse travel since the left button went down
+  float dragged_ = 0.0f;
+  float last_width_ = 0.0f, last_height_ = 0.0f;  // mouse travel since the left button went down
   std::optional<render::PickHit> picked_;
   std::optional<render::PointValues> picked_values_;
 };

@@ -89,7 +89,9 @@ void draw_pick_panel(App& app) {
   const auto& hit = app.viewport.picked();
   if (!hit) return;
   const ImGuiViewport* screen = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(screen->WorkPos.x + screen->WorkSize.x - 10.0f, screen->WorkPos.y + 10.0f),
+  // Top right of the viewport, left of the colour bar.
+  ImGui::SetNextWindowPos(ImVec2(screen->WorkPos.x + screen->WorkSize.x - 10.0f * ImGui::GetFontSize(),
+                                 screen->WorkPos.y + 10.0f),
                           ImGuiCond_Always, ImVec2(1.0f, 0.0f));
   ImGui::SetNextWindowBgAlpha(0.85f);
   bool open = true;
@@ -103,7 +105,9 @@ void draw_pick_panel(App& app) {
       ImGui::Separator();
       ImGui::TextDisabled("nearest vertex %zu of %s (%.3f m away)", values->vertex, values->surface.c_str(),
                           values->distance);
-      for (const auto& [name, value] : values->values) ImGui::Text("%-20s %12.5g", name.c_str(), value);
+      for (const auto& [name, value] : values->values)
+        if (name.find("_direction.") == std::string::npos)  // trend and plunge say it shorter
+          ImGui::Text("%-16s %12.5g", name.c_str(), value);
     }
   }
   ImGui::End();

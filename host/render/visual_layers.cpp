@@ -130,6 +130,16 @@ void VisualLayerBuilder::add_layers(Scene& scene, const core::Document& document
   bool input_made = false;
   bool bar_from_layer = false;  // the first layer with scalars owns the colour bar
   VisualInput input;
+  // Layers wait quietly for data (a model opened before its analysis).
+  bool no_data = true;
+  for (core::EntityId id : document.ids(core::EntityKind::Dataset)) {
+    const auto& data = std::get<core::DatasetData>(document.at(id).data);
+    no_data = no_data && data.surfaces.empty() && data.grids.empty() && data.point_sets.empty();
+  }
+  if (no_data) {
+    cache_.clear();
+    return;
+  }
   for (core::EntityId id : document.ids(core::EntityKind::VisualLayer)) {
     const core::Entity& entity = document.at(id);
     const auto& layer = std::get<core::VisualLayerData>(entity.data);

@@ -54,7 +54,8 @@ class VisualLayerBuilder {
 
   // Call when datasets changed: every layer builds again.
   void inputs_changed() { cache_.clear(); }
-  // Adds each visible layer's geometry to the scene, in document order.
+  // Adds each visible layer's geometry to the scene, in document order;
+  // nothing (and no error) while the document has no dataset to show.
   // A layer that fails adds nothing; its message ("layer 'x' (plugin):
   // ...") is appended to errors when it was built, not again from cache.
   // The first layer with scalars sets the colour bar (with the layer's

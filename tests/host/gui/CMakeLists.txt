@@ -34,10 +34,10 @@ set_tests_properties(gui_screenshot PROPERTIES
   ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 60)
 
 # The same after Analysis > Run on the sphere example: wall contours of
-# sigma1 with their colour bar.
+# sigma1 with their colour bar, and the values at the picked centre.
 set(analysis_shot ${PROJECT_BINARY_DIR}/tests/gui_screenshot_analysis.png)
 add_test(NAME gui_screenshot_analysis
-  COMMAND sh -c "rm -f '${analysis_shot}' && xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>' --screenshot '${analysis_shot}' --frames 6 --analyse '${examples}/sphere.adit' && '$<TARGET_FILE:gui_screenshot_check>' '${analysis_shot}'")
+  COMMAND sh -c "rm -f '${analysis_shot}' && xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>' --screenshot '${analysis_shot}' --frames 8 --analyse --pick '${examples}/sphere.adit' && '$<TARGET_FILE:gui_screenshot_check>' '${analysis_shot}'")
 set_tests_properties(gui_screenshot_analysis PROPERTIES
   ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 90)
 

@@ -99,6 +99,26 @@ TEST_CASE("Analysis > Run makes results; a far-field edit superposes without a n
   const std::vector<double> restored = wall_sigma1(app);
   for (std::size_t i = 0; i < before.size(); ++i) CHECK(restored[i] == Approx(before[i]).epsilon(1e-9).margin(1e-9));
 
+  // A cutting plane swept by the offset slider: each drag frame pushes a
+  // SetParameterCommand; they merge into one undo step until the drag ends.
+  if (app.registry.find("cutting-plane")) {
+    app.add_visual_layer("cutting-plane");
+    const core::EntityId plane = app.selected;
+    REQUIRE(app.document.contains(plane));
+    const auto range = render::plane_sweep_range(
+        app.document, std::get<core::VisualLayerData>(app.document.at(plane).data).parameters);
+    REQUIRE(range);  // the plan grid, at z = 0
+    CHECK(range->first == Approx(0.0).margin(1e-12));
+    const int steps = app.undo_stack.count();
+    for (const char* offset : {"0.1", "0.2", "0.3"})
+      app.undo_stack.push(std::make_unique<core::SetParameterCommand>(plane, "positions", std::string(offset)));
+    app.undo_stack.break_merge();
+    CHECK(app.undo_stack.count() == steps + 1);
+    CHECK(std::get<core::VisualLayerData>(app.document.at(plane).data).parameters.text("positions") == "0.3");
+    app.undo();
+    CHECK(std::get<core::VisualLayerData>(app.document.at(plane).data).parameters.text("positions").empty());
+  }
+
   app.clear_results();
   CHECK_FALSE(app.has_solution());
   CHECK_FALSE(results_of(app));

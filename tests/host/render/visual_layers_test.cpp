@@ -140,16 +140,21 @@ TEST_CASE("wall-contours layers build through the plugin and follow their parame
     return;
   }
   core::Document document;
-  core::DatasetData results;
-  results.surfaces.push_back(sphere_with_height({0, 0, 0}, 10.0));
-  const core::EntityId data_id = document.add("results", results);
   const core::EntityId layer_id =
       document.add("walls", layer_data(registry, parse_layer_spec("wall-contours:field=sigma1,count=5")));
   CHECK(layers_draw_walls(document));
-
   VisualLayerBuilder builder(registry);
   std::vector<std::string> errors;
+  // Before any results: nothing drawn, nothing reported.
   Scene scene = scene_with_layers(document, builder, {}, errors);
+  CHECK(scene.empty());
+  CHECK(errors.empty());
+
+  core::DatasetData results;
+  results.surfaces.push_back(sphere_with_height({0, 0, 0}, 10.0));
+  const core::EntityId data_id = document.add("results", results);
+  builder.inputs_changed();
+  scene = scene_with_layers(document, builder, {}, errors);
   CHECK(errors.empty());
   REQUIRE(scene.colour_bar);
   CHECK(scene.colour_bar->title == "sigma1");

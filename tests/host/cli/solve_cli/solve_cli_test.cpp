@@ -89,9 +89,13 @@ TEST_CASE("adit solve writes walls.vtu, one .vti per grid and summary.json") {
   const std::string walls = slurp(dir / "out" / "walls.vtu");
   for (const char* name : {"displacement", "stress", "sigma1", "sigma2", "sigma3", "sigma1_direction"})
     CHECK(walls.find(std::string("Name=\"") + name + "\"") != std::string::npos);
+  // No failure criterion in the model: no strength factor anywhere.
+  CHECK(summary.at("strength_factor").is_null());
+  CHECK(walls.find("strength_factor") == std::string::npos);
   const std::string grid = slurp(dir / "out" / "box.vti");
   CHECK(grid.find("WholeExtent=\"0 4 0 4 0 4\"") != std::string::npos);
   CHECK(grid.find("Name=\"mask\"") != std::string::npos);
+  CHECK(grid.find("strength_factor") == std::string::npos);
 }
 
 TEST_CASE("adit probe writes the stress at listed points, compression positive") {
