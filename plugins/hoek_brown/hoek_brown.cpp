@@ -1,6 +1,6 @@
 #include "hoek_brown.h"
 
-#include "checked_parameters.h"
+#include <adit/checked_parameters.h>
 
 #include <algorithm>
 #include <cmath>

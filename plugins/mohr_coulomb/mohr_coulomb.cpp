@@ -1,6 +1,6 @@
 #include "mohr_coulomb.h"
 
-#include "checked_parameters.h"
+#include <adit/checked_parameters.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// Reads a criterion's parameters against their descriptions: a missing value
+// Reads a component's parameters against their descriptions: a missing value
 // takes its default, an unknown name or an out-of-range value is refused with
 // an adit::Error naming the parameter, so a typo in --set never passes
 // silently.
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace adit::generalized_hoek_brown {
+namespace adit {
 
 inline std::string format_number(double value) {
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
@@ -53,4 +53,4 @@ inline bool checked_boolean(const std::vector<ParamDesc>& descs, const ParamValu
   return values.has(name) ? values.boolean(name) : std::get<bool>(desc.default_value);
 }
 
-}  // namespace adit::generalized_hoek_brown
+}  // namespace adit
