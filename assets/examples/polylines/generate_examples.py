@@ -243,7 +243,15 @@ def powerhouse():
         },
         "polyline_sets": sets,
         "excavations": [{"name": "powerhouse", "recipe": parts}],
-        "grids": [{"name": "section", "origin": [-20.0, 0.0, -20.0], "size": [100.0, 0.0, 70.0], "cells": [50, 0, 35]}],
+        # A rock mass of fair quality, so that the strength factor shows zones
+        # below 1 on the high walls.
+        "material": {"E": 40000.0, "nu": 0.25,
+                     "criterion": {"plugin": "generalized-hoek-brown",
+                                   "parameters": {"sigma_ci": 60.0, "gsi": 55.0, "m_i": 10.0, "disturbance": 0.0}}},
+        # A section across both caverns, and a volume around the complex for
+        # isosurfaces and stress trajectories.
+        "grids": [{"name": "section", "origin": [-20.0, 0.0, -20.0], "size": [100.0, 0.0, 70.0], "cells": [50, 0, 35]},
+                  {"name": "volume", "origin": [-15.0, -25.0, -15.0], "size": [90.0, 84.0, 60.0], "cells": [30, 28, 20]}],
         "analysis": {"strength_factor": "stress_ratio"},
     })
 

@@ -23,8 +23,8 @@ namespace fs = std::filesystem;
 const std::string kAdit = std::string(ADIT_BINARY_DIR) + "/bin/adit";
 constexpr double kPi = 3.14159265358979323846;
 
-// The model's criterion: Mohr-Coulomb, c = 5 MPa, phi = 30 degrees.
-constexpr double kCohesion = 5.0, kFriction = 30.0;
+// The model's criterion: Mohr-Coulomb, c = 10 MPa, phi = 30 degrees.
+constexpr double kCohesion = 10.0, kFriction = 30.0;
 
 // Closed-form Mohr-Coulomb in principal stresses (compression positive),
 // written with sin(phi) rather than the plugin's tan(45 + phi/2):
@@ -69,7 +69,7 @@ fs::path make_model_folder(const std::string& leaf) {
   "format": "adit-model", "version": 1,
   "material": {"E": 50000.0, "nu": 0.25,
     "criterion": {"plugin": "adit.mohr-coulomb",
-                  "parameters": {"cohesion": 5.0, "friction_angle": 30.0}}},
+                  "parameters": {"cohesion": 10.0, "friction_angle": 30.0}}},
   "field_stress": {"sxx": 30, "syy": 20, "szz": 15, "sxy": 0, "syz": 0, "szx": 0},
   "excavations": [{"name": "sphere", "surface": ")" + sphere + R"("}],
   "grids": [{"name": "box", "origin": [-2.5, -2.5, -2.5], "size": [5, 5, 5], "cells": [4, 4, 4]}],
@@ -149,7 +149,7 @@ TEST_CASE("adit solve writes the Mohr-Coulomb strength factor on the walls, by t
   CHECK(sf.at("criterion") == "mohr-coulomb");  // named by its plugin id in the model
   CHECK(sf.at("plugin") == "adit.mohr-coulomb");
   CHECK(sf.at("method") == "stress_ratio");
-  CHECK(sf.at("parameters").at("cohesion") == 5.0);
+  CHECK(sf.at("parameters").at("cohesion") == 10.0);
   CHECK(sf.at("lowest_on_walls").get<double>() == Approx(lowest).epsilon(1e-12));
 
   SECTION("and on every grid point outside the opening, NaN inside") {
@@ -182,20 +182,20 @@ TEST_CASE("adit solve --set changes the criterion's parameters and the method") 
   const WallValues base = wall_values(dir / "base");
 
   SECTION("cohesion: the stress ratio grows by 2 (c' - c) cos(phi) / ((1 - sin phi) sigma1)") {
-    // 8 without a decimal point is an integer in the model file: a real
+    // 14 without a decimal point is an integer in the model file: a real
     // parameter takes it.
-    REQUIRE(run(solve_command(dir, "c8", " --set material.criterion.parameters.cohesion=8")) == 0);
-    const WallValues v = wall_values(dir / "c8");
-    const MohrCoulomb mc{8.0, kFriction};
+    REQUIRE(run(solve_command(dir, "c14", " --set material.criterion.parameters.cohesion=14")) == 0);
+    const WallValues v = wall_values(dir / "c14");
+    const MohrCoulomb mc{14.0, kFriction};
     check_stress_ratio(v, mc);
     for (std::size_t i = 0; i < v.factor.size(); ++i) {
       INFO("wall node " << i);
       CHECK(v.sigma1[i] == base.sigma1[i]);  // the criterion does not touch the stresses
-      const double growth = 2 * (8.0 - kCohesion) * mc.cos_phi() / ((1 - mc.sin_phi()) * v.sigma1[i]);
+      const double growth = 2 * (14.0 - kCohesion) * mc.cos_phi() / ((1 - mc.sin_phi()) * v.sigma1[i]);
       CHECK(v.factor[i] - base.factor[i] == Approx(growth).epsilon(1e-7));
     }
-    const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "c8" / "summary.json"));
-    CHECK(summary.at("strength_factor").at("parameters").at("cohesion") == 8);
+    const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "c14" / "summary.json"));
+    CHECK(summary.at("strength_factor").at("parameters").at("cohesion") == 14);
   }
 
   SECTION("method: shear_ratio gives (c cos phi + p sin phi) / S") {

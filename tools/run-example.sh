@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Sets up Adit and runs the main job on the bundled example, the underground
+# powerhouse complex (assets/examples/powerhouse.adit).
+#
+# With a display (and not under CI), opens it in the desktop program.
+# Otherwise (or with ADIT_BATCH=1) runs the batch pipeline: mesh, check,
+# solve (walls and a grid), visualizations as VTK polydata, and pictures,
+# all written to out/example/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tools/setup.sh
+
+model=assets/examples/powerhouse.adit
+bin=${ADIT_BUILD_DIR:-build}/bin
+
+if [ -n "${DISPLAY:-}" ] && [ -z "${CI:-}" ] && [ -z "${ADIT_BATCH:-}" ]; then
+  echo "run-example: opening $model in the desktop program"
+  exec "$bin/adit-gui" "$model"
+fi
+
+out=out/example
+rm -rf "$out"
+mkdir -p "$out"
+step() { echo; echo "== $*"; }
+
+step "mesh the openings from the model's recipes"
+"$bin/adit" mesh "$model" -o "$out/mesh.vtu"
+step "check the mesh (closed, oriented, no intersections, quality)"
+"$bin/adit" check "$model" --json > "$out/check.json"
+"$bin/adit" check "$model" | tail -n 1
+step "solve: BEM stresses on the walls and on the model's grids"
+"$bin/adit" solve "$model" --out "$out/results"
+
+step "visualizations as VTK polydata (open in ParaView)"
+"$bin/adit" viz wall-contours --input "$out/results/walls.vtu" \
+  --param field=sigma1 --param count=10 -o "$out/wall_contours.vtp"
+"$bin/adit" viz cutting-plane --input "$out/results" \
+  --param field=sigma1 --param orientation=east-west --param positions=0 -o "$out/cutting_plane.vtp"
+"$bin/adit" viz isosurface --input "$out/results" \
+  --param field=sigma1 --param values=25 -o "$out/isosurface.vtp"
+"$bin/adit" viz stress-ribbons --input "$out/results" \
+  --param field=sigma1 -o "$out/ribbons.vtp"
+
+step "pictures"
+"$bin/adit" render "$model" -o "$out/wall_contours.png" \
+  --layer wall-contours:field=sigma1,count=10
+"$bin/adit" render "$model" -o "$out/cutting_plane.png" \
+  --layer cutting-plane:field=sigma1,orientation=east-west,positions=0
+"$bin/adit" render "$model" -o "$out/isosurface.png" \
+  --layer isosurface:field=sigma1,values=25
+"$bin/adit" render "$model" -o "$out/ribbons.png" --layer stress-ribbons:field=sigma1
+
+echo
+echo "run-example: results in $out/"
+echo "  mesh.vtu, check.json, results/ (walls.vtu, *.vti, summary.json),"
+echo "  *.vtp (ParaView), *.png (pictures)"
