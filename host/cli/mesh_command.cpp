@@ -6,7 +6,7 @@
 #include "terminal_progress.h"
 
 #include "core/io/vtk_writer.h"
-#include "core/mesh/excavation_builder.h"
+#include "core/mesh/model_excavations.h"
 #include "core/model/model_file.h"
 #include "core/plugins/plugin_boundary.h"
 #include "core/plugins/plugin_registry.h"
@@ -26,23 +26,6 @@ std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   return ext;
-}
-
-std::vector<TriangleSurface> imported(core::PluginRegistry& registry, const core::ExcavationSpec& ex) {
-  const core::ComponentEntry& entry = ex.importer.empty() ? registry.importer_for_file(ex.surface)
-                                                          : *[&] {
-                                                              const auto* e = registry.find(ex.importer);
-                                                              if (!e) registry.create<Importer>(ex.importer);  // throws
-                                                              return e;
-                                                            }();
-  std::shared_ptr<Importer> importer = registry.create<Importer>(entry.id);
-  SilentProgress quiet;
-  ImportedData data = core::call_plugin(entry.id, [&] { return importer->read(ex.surface, {}, quiet); });
-  if (data.surfaces.empty()) throw Error(ex.surface + ": holds no triangle surfaces");
-  for (auto& s : data.surfaces) {
-    if (s.name.empty() || data.surfaces.size() == 1) s.name = ex.name;
-  }
-  return std::move(data.surfaces);
 }
 
 int run_mesh(const std::vector<std::string>& args) {
@@ -66,29 +49,27 @@ int run_mesh(const std::vector<std::string>& args) {
   }
   core::PluginRegistry registry(core::PluginRegistry::standard_folders());
   registry.rescan();
-  const core::MesherFactory meshers = [&](const std::string& id) -> std::shared_ptr<const Mesher> {
-    return registry.create<Mesher>(id);
-  };
-
   std::vector<TriangleSurface> surfaces;
   try {
     for (const core::ExcavationSpec& ex : model.excavations) {
       if (a.option("--only") && ex.name != *a.option("--only")) continue;
-      if (!ex.surface.empty()) {
-        for (auto& s : imported(registry, ex)) surfaces.push_back(std::move(s));
-        std::cout << ex.name << ": imported from " << ex.surface << "\n";
-        continue;
-      }
       const auto start = std::chrono::steady_clock::now();
       TerminalProgress progress;
-      core::ExcavationMesh built = core::build_excavation(model, ex, meshers, progress);
+      core::ModelExcavation built = core::model_excavation(model, ex, registry, progress);
       progress.finish();
-      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      std::cout << ex.name << ": " << built.surface.triangles.size() << " triangles, " << built.surface.vertices.size()
-                << " nodes from " << ex.recipe.size() << " parts (" << built.merged_nodes << " nodes welded, "
-                << built.split_triangles << " T-junctions repaired) in " << static_cast<long>(ms) << " ms\n";
-      for (const std::string& note : built.notes) std::cout << "  note: " << note << "\n";
-      surfaces.push_back(std::move(built.surface));
+      if (!built.from_recipe) {
+        std::cout << ex.name << ": imported from " << ex.surface << "\n";
+      } else {
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        const core::ExcavationMesh& mesh = built.build;
+        std::cout << ex.name << ": " << mesh.surface.triangles.size() << " triangles, "
+                  << mesh.surface.vertices.size() << " nodes from " << ex.recipe.size() << " parts ("
+                  << mesh.merged_nodes << " nodes welded, " << mesh.split_triangles
+                  << " T-junctions repaired) in " << static_cast<long>(ms) << " ms\n";
+        for (const std::string& note : mesh.notes) std::cout << "  note: " << note << "\n";
+      }
+      for (TriangleSurface& s : built.surfaces) surfaces.push_back(std::move(s));
     }
   } catch (const Cancelled&) {
     std::cerr << "mesh: cancelled\n";

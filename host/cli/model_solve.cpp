@@ -3,6 +3,7 @@
 #include "command.h"
 #include "terminal_progress.h"
 
+#include "core/mesh/model_excavations.h"
 #include "core/model/field_stress.h"
 #include "core/model/model_file.h"
 #include "core/plugins/parameter_parsing.h"
@@ -31,71 +32,6 @@ std::vector<double> MaterialStrength::factors(const FieldSet& fields, const std:
 }
 
 namespace {
-
-// Joins the parts of one opening, merging vertices at identical positions
-// (parts of a recipe share their boundary polylines exactly).
-TriangleSurface weld(const std::string& name, const std::vector<TriangleSurface>& parts) {
-  TriangleSurface out;
-  out.name = name;
-  std::map<std::tuple<double, double, double>, std::uint32_t> index;
-  for (const TriangleSurface& part : parts) {
-    std::vector<std::uint32_t> map(part.vertices.size());
-    for (std::size_t v = 0; v < part.vertices.size(); ++v) {
-      const Vec3 p = part.vertices[v];
-      auto [it, added] = index.emplace(std::make_tuple(p.x, p.y, p.z), static_cast<std::uint32_t>(out.vertices.size()));
-      if (added) out.vertices.push_back(p);
-      map[v] = it->second;
-    }
-    for (const Triangle& t : part.triangles) out.triangles.push_back({map.at(t[0]), map.at(t[1]), map.at(t[2])});
-  }
-  return out;
-}
-
-std::vector<Polyline> recipe_inputs(const core::Model& model, const core::RecipePart& part, const std::string& where) {
-  std::vector<Polyline> inputs;
-  for (const core::PartInput& input : part.inputs) {
-    if (input.polyline) {
-      inputs.push_back(*input.polyline);
-      continue;
-    }
-    bool found = false;
-    for (const core::PolylineSetSpec& set : model.polyline_sets)
-      if (set.name == input.polyline_set) {
-        inputs.insert(inputs.end(), set.polylines.begin(), set.polylines.end());
-        found = true;
-      }
-    if (!found) throw Error(where + ": no polyline set named '" + input.polyline_set + "'");
-  }
-  return inputs;
-}
-
-std::vector<TriangleSurface> excavation_surfaces(const core::Model& model, const core::PluginRegistry& registry,
-                                                 Progress& progress) {
-  std::vector<TriangleSurface> surfaces;
-  for (std::size_t e = 0; e < model.excavations.size(); ++e) {
-    const core::ExcavationSpec& spec = model.excavations[e];
-    const std::string where = "excavations[" + std::to_string(e) + "] ('" + spec.name + "')";
-    std::vector<TriangleSurface> parts;
-    if (!spec.surface.empty()) {
-      const std::string id = spec.importer.empty() ? registry.importer_for_file(spec.surface).id : spec.importer;
-      const std::shared_ptr<Importer> importer = registry.create<Importer>(id);
-      const ImportedData data = core::call_plugin(id, [&] { return importer->read(spec.surface, {}, progress); });
-      parts = data.surfaces;
-      if (parts.empty()) throw Error(where + ": " + spec.surface + " holds no triangle surface");
-    } else {
-      for (std::size_t p = 0; p < spec.recipe.size(); ++p) {
-        const core::RecipePart& part = spec.recipe[p];
-        const std::shared_ptr<Mesher> mesher = registry.create<Mesher>(part.plugin);
-        const std::vector<Polyline> inputs = recipe_inputs(model, part, where + ".recipe[" + std::to_string(p) + "]");
-        parts.push_back(core::call_plugin(part.plugin, [&] { return mesher->mesh(inputs, part.parameters, progress); }));
-      }
-    }
-    if (parts.empty()) throw Error(where + ": neither a surface file nor a recipe");
-    surfaces.push_back(weld(spec.name, parts));
-  }
-  if (surfaces.empty()) throw Error("the model has no excavations to analyse");
-  return surfaces;
-}
 
 // The criterion by component id ("mohr-coulomb"), or by the id of a plugin
 // with exactly one criterion ("adit.mohr-coulomb"): model files name either.
@@ -166,7 +102,7 @@ void with_solved_model(const SolveRequest& request, const SolvedModelUse& use) {
   }
   TerminalProgress progress;
   SolveProblem problem;
-  problem.excavations = excavation_surfaces(model, registry, progress);
+  problem.excavations = core::model_excavation_surfaces(model, registry, progress);
   problem.material = {model.material.E, model.material.nu};
   problem.field_stress = core::to_field_stress(model.field_stress, model.axes);
   std::unique_ptr<Solution> solution =
