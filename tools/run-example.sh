@@ -35,20 +35,20 @@ step "visualizations as VTK polydata (open in ParaView)"
 "$bin/adit" viz wall-contours --input "$out/results/walls.vtu" \
   --param field=sigma1 --param count=10 -o "$out/wall_contours.vtp"
 "$bin/adit" viz cutting-plane --input "$out/results" \
-  --param field=sigma1 --param orientation=east-west --param positions=0 -o "$out/cutting_plane.vtp"
+  --param field=sigma1 --param grid=volume --param orientation=north-south --param positions=30 -o "$out/cutting_plane.vtp"
 "$bin/adit" viz isosurface --input "$out/results" \
-  --param field=sigma1 --param values=25 -o "$out/isosurface.vtp"
+  --param field=sigma1 --param grid=volume --param values=20 -o "$out/isosurface.vtp"
 "$bin/adit" viz stress-ribbons --input "$out/results" \
-  --param field=sigma1 -o "$out/ribbons.vtp"
+  --param grid=volume --param start=-10,20,12 --param end=70,20,12 --param count=12 -o "$out/ribbons.vtp"
 
 step "pictures"
 "$bin/adit" render "$model" -o "$out/wall_contours.png" \
   --layer wall-contours:field=sigma1,count=10
 "$bin/adit" render "$model" -o "$out/cutting_plane.png" \
-  --layer cutting-plane:field=sigma1,orientation=east-west,positions=0
+  --layer cutting-plane:field=sigma1,grid=volume,orientation=north-south,positions=30
 "$bin/adit" render "$model" -o "$out/isosurface.png" \
-  --layer isosurface:field=sigma1,values=25
-"$bin/adit" render "$model" -o "$out/ribbons.png" --layer stress-ribbons:field=sigma1
+  --layer isosurface:field=sigma1,grid=volume,values=20
+"$bin/adit" render "$model" -o "$out/ribbons.png" --layer stress-ribbons:grid=volume,start=-10,20,12,end=70,20,12,count=12
 
 echo
 echo "run-example: results in $out/"
