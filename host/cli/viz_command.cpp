@@ -95,6 +95,11 @@ VisualInput read_input(const std::string& path, const std::vector<std::string>& 
     input.surfaces = solved.solution.wall_results();
     for (const core::GridSpec& spec : solved.model.grids)
       input.grids.push_back(evaluated_grid(spec, solved.solution, progress));
+    // The same strength factor fields `adit solve` writes.
+    if (solved.strength) {
+      for (TriangleSurface& wall : input.surfaces) solved.strength->add_to(wall);
+      for (Grid3D& grid : input.grids) solved.strength->add_to(grid);
+    }
   });
   return input;
 }
