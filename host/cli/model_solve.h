@@ -11,6 +11,7 @@
 #pragma once
 
 #include "core/model/model.h"
+#include "core/strength/material_strength.h"
 #include "core/strength/strength_fields.h"
 
 #include <adit/failure_criterion.h>
@@ -39,22 +40,7 @@ struct SolveRequest {
 // The failure criterion the model's material assigns, configured with the
 // model's parameters (after --set), and the analysis' strength factor method.
 // Every call into the criterion goes through the plugin boundary.
-struct MaterialStrength {
-  std::string criterion;  // component id, "mohr-coulomb"
-  std::string plugin;     // the library's plugin id, "adit.mohr-coulomb"
-  ParamValues parameters;
-  core::StrengthOptions options;
-  // Declared before the envelope so it is destroyed after it: the component
-  // keeps the plugin library loaded while the envelope's code may run.
-  std::shared_ptr<FailureCriterion> component;
-  std::unique_ptr<FailureEnvelope> envelope;
-
-  // Adds the "strength_factor" field (docs/strength-factor.md).
-  void add_to(TriangleSurface& wall) const;
-  void add_to(Grid3D& grid) const;
-  // One factor per item of a field set with a "stress" field.
-  std::vector<double> factors(const FieldSet& fields, const std::string& owner) const;
-};
+using MaterialStrength = core::MaterialStrength;
 
 struct SolvedModel {
   const core::Model& model;

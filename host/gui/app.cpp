@@ -191,6 +191,7 @@ void App::request_quit() {
 void App::tick() {
   worker.poll();
   follow_field_stress();
+  follow_criterion();
   autosave();
 }
 

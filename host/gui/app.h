@@ -90,10 +90,18 @@ class App {
   void on_document_change(const core::DocumentChange& change);
   void follow_field_stress();  // per frame: superpose a changed far field
   void forget_solution();
+  // The material's criterion configured, or nullptr when it has none or it
+  // cannot be configured (the reason goes to the log: stresses still show).
+  std::shared_ptr<const render::MaterialStrength> configured_strength();
+  // Per frame: strength factors of the stored results follow criterion edits.
+  void follow_criterion();
   // Kept out of every undo command: it is a plugin object, only the worker
   // touches it while a job runs.
   std::shared_ptr<render::SolvedAnalysis> analysis_;
   bool field_stress_pending_ = false;
+  // The criterion and method the stored results' strength factors reflect.
+  std::optional<core::PluginChoice> results_criterion_;
+  core::StrengthFactorMethod results_method_ = core::StrengthFactorMethod::StressRatio;
   int analysis_generation_ = 0;
   void mark_saved(const std::string& saved_path);
   bool quit_ = false;

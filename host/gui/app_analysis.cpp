@@ -7,8 +7,15 @@
 
 #include <adit/error.h>
 
+#include <algorithm>
+
 namespace adit::gui {
 namespace {
+
+void drop_field(FieldSet& set, const std::string& name) {
+  auto& f = set.fields;
+  f.erase(std::remove_if(f.begin(), f.end(), [&](const Field& x) { return x.name == name; }), f.end());
+}
 
 bool same_field(const FieldStress& a, const FieldStress& b) {
   return a.stress == b.stress && a.gravitational == b.gravitational &&
@@ -40,6 +47,43 @@ void App::forget_solution() {
   field_stress_pending_ = false;
 }
 
+std::shared_ptr<const render::MaterialStrength> App::configured_strength() {
+  const core::DocumentSettings& settings = document.settings();
+  results_criterion_ = settings.material.criterion;
+  results_method_ = settings.analysis.strength_factor;
+  try {
+    return render::material_strength(registry, settings);
+  } catch (const std::exception& e) {
+    log.error(std::string("no strength factor: ") + e.what());
+    return nullptr;
+  }
+}
+
+void App::follow_criterion() {
+  const core::DocumentSettings& settings = document.settings();
+  if (!analysis_ || worker.busy() || (settings.material.criterion == results_criterion_ &&
+                     settings.analysis.strength_factor == results_method_))
+    return;
+  const core::EntityId id = document.find_by_name(core::EntityKind::Dataset, render::kResultsDatasetName);
+  if (id == core::kNoEntity) return;
+  // Cheap next to a solve: done at once on this thread, from the stresses
+  // already in the results.
+  core::DatasetData results = std::get<core::DatasetData>(document.at(id).data);
+  for (TriangleSurface& wall : results.surfaces) {
+    drop_field(wall.point_fields, core::kStrengthFactorField);
+    drop_field(wall.cell_fields, core::kStrengthFactorField);
+  }
+  for (Grid3D& grid : results.grids) drop_field(grid.fields, core::kStrengthFactorField);
+  if (const auto strength = configured_strength()) {
+    try {
+      render::add_strength_factor(results, *strength);
+    } catch (const std::exception& e) {
+      log.error(std::string("no strength factor: ") + e.what());
+    }
+  }
+  render::store_results(document, std::move(results));
+}
+
 void App::run_analysis() {
   if (worker.busy()) {
     log.warning("busy: wait for '" + worker.label() + "' or cancel it");
@@ -57,11 +101,15 @@ void App::run_analysis() {
   const core::DocumentSettings settings = document.settings();
   std::vector<Grid3D> grids = render::document_grids(document);
   const int generation = analysis_generation_;
+  // Configured before the solve, so a bad parameter shows at once.
+  std::shared_ptr<const render::MaterialStrength> strength = configured_strength();
   worker.start(
       "Analysis",
-      [this, solved, results, settings, problem = std::move(problem), grids = std::move(grids)](Progress& progress) mutable {
+      [this, solved, results, settings, strength, problem = std::move(problem),
+       grids = std::move(grids)](Progress& progress) mutable {
         *solved = render::run_analysis(registry, settings, problem, progress);
         *results = render::results_dataset(*solved->solution, std::move(grids), progress);
+        if (strength) render::add_strength_factor(*results, *strength);
       },
       [this, solved, results, generation] {
         if (generation != analysis_generation_) return;  // the document was replaced meanwhile
@@ -98,12 +146,14 @@ void App::follow_field_stress() {
   auto analysis = analysis_;
   auto results = std::make_shared<core::DatasetData>();
   std::vector<Grid3D> grids = render::document_grids(document);
+  std::shared_ptr<const render::MaterialStrength> strength = configured_strength();
   worker.start(
       "Update results",
-      [analysis, results, field, grids = std::move(grids)](Progress& progress) mutable {
+      [analysis, results, field, strength, grids = std::move(grids)](Progress& progress) mutable {
         core::call_plugin(analysis->solver_id, [&] { analysis->solution->set_field_stress(field); });
         analysis->field_stress = field;
         *results = render::results_dataset(*analysis->solution, std::move(grids), progress);
+        if (strength) render::add_strength_factor(*results, *strength);
       },
       [this, analysis, results] {
         if (analysis != analysis_) return;  // a new solve or document since

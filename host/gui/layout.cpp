@@ -55,6 +55,7 @@ void draw_layout(App& app) {
   ImGui::PopStyleVar(2);
 
   draw_pick_panel(app);
+  draw_envelope_window(app);
   draw_dialogs(app);
 }
 

@@ -16,5 +16,7 @@ void draw_dialogs(App& app);         // dialogs.cpp
 void draw_plugins_window(App& app, bool* open);  // plugins_window.cpp
 void draw_visuals_panel(App& app);   // visuals_panel.cpp
 void draw_pick_panel(App& app);      // visuals_panel.cpp: values at the picked point
+void draw_criterion_settings(App& app);  // criterion_panel.cpp: the material's failure criterion
+void draw_envelope_window(App& app);     // criterion_panel.cpp: its envelope and the picked Mohr circle
 
 }  // namespace adit::gui

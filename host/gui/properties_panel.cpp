@@ -59,6 +59,11 @@ void model_settings(App& app) {
     if (changed) app.undo_stack.push(std::make_unique<core::SetMaterialCommand>(material));
     if (finished) app.undo_stack.break_merge();
   }
+  if (ImGui::CollapsingHeader("Failure criterion", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::PushID("criterion");
+    draw_criterion_settings(app);
+    ImGui::PopID();
+  }
   if (ImGui::CollapsingHeader("Field stress", ImGuiTreeNodeFlags_DefaultOpen)) {
     core::FieldStressSpec stress = settings.field_stress;
     if (stress.form == core::FieldStressSpec::Form::Components) {

@@ -2,6 +2,7 @@
 
 #include "core/model/field_stress.h"
 #include "core/model/grid_lattice.h"
+#include "core/plugins/parameter_parsing.h"
 #include "core/plugins/plugin_boundary.h"
 #include "core/scalars/principal_stress.h"
 
@@ -118,6 +119,19 @@ core::DatasetData results_dataset(const Solution& solution, std::vector<Grid3D> 
     results.grids.push_back(std::move(grid));
   }
   return results;
+}
+
+std::shared_ptr<const MaterialStrength> material_strength(const core::PluginRegistry& registry,
+                                                          const core::DocumentSettings& settings) {
+  return core::configure_material_strength(registry, settings.material.criterion,
+                                           settings.analysis.strength_factor);
+}
+
+void add_strength_factor(core::DatasetData& results, const MaterialStrength& strength) {
+  core::call_plugin(strength.criterion, [&] {
+    for (TriangleSurface& wall : results.surfaces) core::add_strength_factor(wall, *strength.envelope, strength.options);
+    for (Grid3D& grid : results.grids) core::add_strength_factor(grid, *strength.envelope, strength.options);
+  });
 }
 
 core::EntityId store_results(core::Document& document, core::DatasetData results) {

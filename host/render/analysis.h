@@ -7,7 +7,10 @@
 
 #include "core/document/document.h"
 #include "core/plugins/plugin_registry.h"
+#include "core/strength/material_strength.h"
+#include "core/strength/strength_fields.h"
 
+#include <adit/failure_criterion.h>
 #include <adit/progress.h>
 #include <adit/solver.h>
 
@@ -52,6 +55,16 @@ std::vector<Grid3D> document_grids(const core::Document& document);
 // Wall results and the grids evaluated by the solution: stress, sigma1-3
 // with directions and displacement; mask 1 (and fields 0) inside openings.
 core::DatasetData results_dataset(const Solution& solution, std::vector<Grid3D> grids, Progress& progress);
+
+using MaterialStrength = core::MaterialStrength;
+
+// nullptr when the material has no criterion; throws adit::Error naming
+// material.criterion and the criterion's own message for a bad parameter.
+std::shared_ptr<const MaterialStrength> material_strength(const core::PluginRegistry& registry,
+                                                          const core::DocumentSettings& settings);
+
+// Adds "strength_factor" to every wall and grid of the results.
+void add_strength_factor(core::DatasetData& results, const MaterialStrength& strength);
 
 // Puts the dataset into the document under kResultsDatasetName, replacing an
 // earlier one (not an undo step: results are derived, never saved).

@@ -43,8 +43,19 @@ set_tests_properties(gui_screenshot_analysis PROPERTIES
 
 # The App's actions (no window: the viewport is never drawn).
 adit_add_test(gui_app_test
-  SOURCES app_test.cpp app_analysis_test.cpp ${gui_dir}/app.cpp ${gui_dir}/app_analysis.cpp ${gui_dir}/viewport.cpp ${gui_dir}/log.cpp
+  SOURCES app_test.cpp app_analysis_test.cpp app_strength_test.cpp ${gui_dir}/app.cpp ${gui_dir}/app_analysis.cpp ${gui_dir}/viewport.cpp ${gui_dir}/log.cpp
           ${gui_dir}/recent_files.cpp ${gui_dir}/recovery.cpp ${gui_dir}/worker.cpp
           ${gui_dir}/settings_paths.cpp
   LIBRARIES adit_render adit_core ImGui::ImGui Threads::Threads)
 target_include_directories(gui_app_test PRIVATE ${PROJECT_SOURCE_DIR}/host)
+
+# A Mohr-Coulomb material (cohesion 5 MPa, friction 30 deg) after Analysis >
+# Run and a pick: the failure-envelope window with the picked state and its
+# Mohr circle.
+if(EXISTS ${examples}/surfaces/sphere.obj)
+  set(envelope_shot ${PROJECT_BINARY_DIR}/tests/gui_screenshot_envelope.png)
+  add_test(NAME gui_screenshot_envelope
+    COMMAND sh -c "rm -f '${envelope_shot}' && xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>' --screenshot '${envelope_shot}' --frames 8 --analyse --pick '${CMAKE_CURRENT_SOURCE_DIR}/sphere_mohr_coulomb.adit' && '$<TARGET_FILE:gui_screenshot_check>' '${envelope_shot}'")
+  set_tests_properties(gui_screenshot_envelope PROPERTIES
+    ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 90)
+endif()
