@@ -7,6 +7,7 @@
 #include "model_solve.h"
 #include "terminal_progress.h"
 
+#include "core/analysis/grid_evaluation.h"
 #include "core/io/vtk_reader.h"
 #include "core/io/vtp_writer.h"
 #include "core/model/grid_lattice.h"
@@ -46,27 +47,7 @@ void append(VisualInput& to, VisualInput&& from) {
 // The stress and displacement the visualizers derive everything from.
 Grid3D evaluated_grid(const core::GridSpec& spec, const Solution& solution, Progress& progress) {
   Grid3D grid = core::make_grid(spec);
-  std::vector<Vec3> points;
-  points.reserve(grid.point_count());
-  for (int k = 0; k < grid.dims[2]; ++k)
-    for (int j = 0; j < grid.dims[1]; ++j)
-      for (int i = 0; i < grid.dims[0]; ++i) points.push_back(grid.point(i, j, k));
-  const std::vector<PointResult> results = solution.evaluate(points, progress);
-  Field stress{"stress", FieldKind::SymTensor, "MPa", std::vector<double>(6 * points.size(), 0.0)};
-  Field disp{"displacement", FieldKind::Vector, "m", std::vector<double>(3 * points.size(), 0.0)};
-  grid.mask.assign(points.size(), 0);
-  for (std::size_t n = 0; n < results.size() && n < points.size(); ++n) {
-    if (results[n].inside) {
-      grid.mask[n] = 1;
-      continue;
-    }
-    std::copy(results[n].stress.begin(), results[n].stress.end(), stress.values.begin() + 6 * n);
-    disp.values[3 * n] = results[n].displacement.x;
-    disp.values[3 * n + 1] = results[n].displacement.y;
-    disp.values[3 * n + 2] = results[n].displacement.z;
-  }
-  grid.fields.set(std::move(stress));
-  grid.fields.set(std::move(disp));
+  core::evaluate_grid(grid, solution, progress);
   return grid;
 }
 
