@@ -246,6 +246,40 @@ class Collector final : public DL_CreationAdapter {
   bool open_ = false;
 };
 
+// dxflib allocates an LWPOLYLINE's vertex arrays from its declared count
+// (group 90) before reading any vertex, so a forged count would ask for
+// gigabytes. A vertex takes at least 8 bytes of text (two "10"/"20" pairs),
+// so a count beyond the file's size / 8 cannot be true: refuse it here.
+void refuse_impossible_vertex_counts(const std::string& label, const std::string& text) {
+  const long long limit = static_cast<long long>(text.size() / 8) + 1;
+  std::size_t pos = 0, line = 0;
+  std::string entity;
+  auto next_line = [&](std::string& out) {
+    if (pos >= text.size()) return false;
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    out.assign(text, pos, end - pos);
+    pos = end + 1;
+    ++line;
+    return true;
+  };
+  std::string code_text, value;
+  while (next_line(code_text) && next_line(value)) {
+    const long code = std::strtol(code_text.c_str(), nullptr, 10);
+    std::size_t first = value.find_first_not_of(" \t\r");
+    std::size_t last = value.find_last_not_of(" \t\r");
+    const std::string trimmed = first == std::string::npos ? "" : value.substr(first, last - first + 1);
+    if (code == 0) {
+      entity = trimmed;
+    } else if (code == 90 && entity == "LWPOLYLINE") {
+      const long long count = std::strtoll(trimmed.c_str(), nullptr, 10);
+      if (count < 0 || count > limit)
+        throw Error(label + ":" + std::to_string(line) + ": LWPOLYLINE declares " + trimmed +
+                    " vertices, more than the file can hold");
+    }
+  }
+}
+
 }  // namespace
 
 DxfDrawing collect_drawing(const std::string& label, std::string_view bytes) {
@@ -256,6 +290,7 @@ DxfDrawing collect_drawing(const std::string& label, std::string_view bytes) {
   // need; fmemopen gives it the bytes without a temporary file.
   std::string text(bytes);
   if (text.empty()) throw Error(label + ": empty file");
+  refuse_impossible_vertex_counts(label, text);
   FILE* file = fmemopen(text.data(), text.size(), "r");
   if (!file) throw Error(label + ": cannot be read as DXF");
   DL_Dxf dxf;
