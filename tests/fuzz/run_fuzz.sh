@@ -12,6 +12,6 @@ cmake -S "$here/libfuzzer" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER="$clangxx" 
   -DCMAKE_BUILD_TYPE=RelWithDebInfo > "$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
 cmake --build "$build" --target "fuzz_$target" -j2
 mkdir -p "$build/corpus-$target" "$build/artifacts-$target"
-"$build/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+"$build/fuzz_$target" -seed=1 -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
   -print_final_stats=1 -artifact_prefix="$build/artifacts-$target/" \
   "$build/corpus-$target" "$here/corpus/$target" "$here/crashes/$target"
