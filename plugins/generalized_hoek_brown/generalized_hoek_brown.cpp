@@ -10,18 +10,6 @@ namespace adit::generalized_hoek_brown {
 
 namespace {
 constexpr const char* kName = "Generalized Hoek-Brown";
-
-ParamDesc real_parameter(const char* name, double value, double min, double max, const char* unit,
-                         const char* help) {
-  ParamDesc desc;
-  desc.name = name;
-  desc.default_value = value;
-  desc.min = min;
-  desc.max = max;
-  desc.unit = unit;
-  desc.help = help;
-  return desc;
-}
 }  // namespace
 
 RockMassConstants rock_mass_constants(double gsi, double m_i, double disturbance) {

@@ -10,18 +10,6 @@ namespace adit::hoek_brown {
 
 namespace {
 constexpr const char* kName = "Hoek-Brown";
-
-ParamDesc real_parameter(const char* name, double value, double min, double max, const char* unit,
-                         const char* help) {
-  ParamDesc desc;
-  desc.name = name;
-  desc.default_value = value;
-  desc.min = min;
-  desc.max = max;
-  desc.unit = unit;
-  desc.help = help;
-  return desc;
-}
 }  // namespace
 
 HoekBrownEnvelope::HoekBrownEnvelope(double sigma_c, double m, double s)

@@ -14,6 +14,19 @@
 
 namespace adit {
 
+// The description of a Real parameter in one call.
+inline ParamDesc real_parameter(const char* name, double value, double min, double max,
+                                const char* unit, const char* help) {
+  ParamDesc desc;
+  desc.name = name;
+  desc.default_value = value;
+  desc.min = min;
+  desc.max = max;
+  desc.unit = unit;
+  desc.help = help;
+  return desc;
+}
+
 inline std::string format_number(double value) {
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
   char text[32];
