@@ -1,6 +1,7 @@
 // `adit mesh MODEL -o OUT.{obj,stl,vtu}`: builds every excavation's surface
 // from its recipe (core/mesh/excavation_builder.h) and writes them all;
 // excavations given as surface files are imported and written along.
+// --file-axes writes them in another axis convention (core/model/axes.h).
 #include "arguments.h"
 #include "command.h"
 #include "terminal_progress.h"
@@ -10,6 +11,7 @@
 #include "core/model/model_file.h"
 #include "core/plugins/plugin_boundary.h"
 #include "core/plugins/plugin_registry.h"
+#include "core/surface_writers/file_axes.h"
 #include "core/surface_writers/surface_writers.h"
 
 #include <adit/importer.h>
@@ -29,7 +31,7 @@ std::string lower_extension(const std::string& path) {
 }
 
 int run_mesh(const std::vector<std::string>& args) {
-  Arguments a(args, {}, {"--out", "-o", "--only"});
+  Arguments a(args, {}, {"--out", "-o", "--only", "--file-axes"});
   const std::string model_path = a.required_positional(0, "MODEL");
   const auto out = a.option("--out") ? a.option("--out") : a.option("-o");
   if (!out) throw UsageError("mesh: give the output file with -o OUT.obj|.stl|.vtu");
@@ -46,6 +48,12 @@ int run_mesh(const std::vector<std::string>& args) {
   } catch (const Error& e) {
     std::cerr << e.what() << "\n";
     return kExitUsage;
+  }
+  core::FileAxisMapping file_axes;
+  try {
+    if (a.option("--file-axes")) file_axes = core::parse_file_axis_mapping(*a.option("--file-axes"), model.axes);
+  } catch (const Error& e) {
+    throw UsageError(std::string("mesh: --file-axes: ") + e.what());
   }
   core::PluginRegistry registry(core::PluginRegistry::standard_folders());
   registry.rescan();
@@ -84,23 +92,35 @@ int run_mesh(const std::vector<std::string>& args) {
   }
   try {
     if (ext == ".vtu") {
-      core::write_vtu(*out, surfaces);
+      core::write_vtu(*out, core::in_file_axes(std::move(surfaces), file_axes));
     } else {
-      core::write_surface_file(*out, surfaces);
+      core::write_surface_file(*out, surfaces, file_axes);
     }
   } catch (const Error& e) {
     std::cerr << e.what() << "\n";
     return kExitUsage;
   }
   std::cout << "wrote " << *out << "\n";
+  if (!core::is_identity(file_axes))
+    std::cout << "file axes: " << core::mapping_text(file_axes) << " (read it back with --param axes='"
+              << core::mapping_text(file_axes) << "')\n";
   return kExitOk;
 }
 
 CommandRegistration reg({"mesh", "build every excavation's surface from its recipe",
-                         "usage: adit mesh MODEL -o OUT.{obj,stl,vtu} [--only NAME]\n"
+                         "usage: adit mesh MODEL -o OUT.{obj,stl,vtu} [--only NAME] [--file-axes AXES]\n"
                          "Runs each excavation's recipe (extrusions, skins, faces), welds the parts\n"
                          "into one closed surface per excavation, oriented into the rock, and\n"
-                         "writes them all. --only meshes one excavation.\n"
+                         "writes them all.\n\n"
+                         "  --only NAME        mesh one excavation\n"
+                         "  --file-axes AXES   write in another axis convention: either the world\n"
+                         "                     direction of the file's x, y, z (\"north,east,down\")\n"
+                         "                     or, as the importers' axes parameter takes it, the\n"
+                         "                     file axis that becomes each model axis (\"y x -z\").\n"
+                         "                     A mapping that mirrors reverses the triangle windings,\n"
+                         "                     so normals still point into the rock. Importing the\n"
+                         "                     file with --param axes='<the printed mapping>' gives\n"
+                         "                     back the model coordinates.\n\n"
                          "Exit codes: 0 written, 1 invalid model or meshing failed, 2 usage/unreadable.\n",
                          run_mesh});
 

@@ -1,4 +1,5 @@
 # DXF drawings on dxflib: polylines (with bulges), LINE/ARC chains, circles,
+# ellipses and splines (B-spline / NURBS),
 # polyface and polygon meshes and 3DFACEs, blocks and inserts, entity
 # coordinate systems and $INSUNITS. The reader is a static library for the
 # tests and the fuzz target; the plugin is a thin Importer around it.
@@ -9,6 +10,9 @@ add_library(adit_dxf_formats STATIC
   dxf_units.cpp
   transform.cpp
   arcs.cpp
+  ellipse.cpp
+  nurbs.cpp
+  fit_interpolation.cpp
   line_chains.cpp
   dxf_flatten.cpp
   dxf_reader.cpp)

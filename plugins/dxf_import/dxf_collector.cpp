@@ -84,6 +84,7 @@ class Collector final : public DL_CreationAdapter {
 
   void addBlock(const DL_BlockData& data) override {
     close_polyline();
+    close_spline();
     DxfBlock block;
     block.name = data.name;
     block.base = checked({data.bpx, data.bpy, data.bpz}, tag("BLOCK"));
@@ -93,6 +94,7 @@ class Collector final : public DL_CreationAdapter {
   }
   void endBlock() override {
     close_polyline();
+    close_spline();
     block_ = nullptr;
   }
 
@@ -187,17 +189,63 @@ class Collector final : public DL_CreationAdapter {
     entities().inserts.push_back(i);
   }
 
+  void addEllipse(const DL_EllipseData& data) override {
+    close_polyline();
+    if (!keep()) return;
+    DxfEllipse e;
+    e.tag = tag("ELLIPSE");
+    e.centre = checked({data.cx, data.cy, data.cz}, e.tag);
+    e.major = checked({data.mx, data.my, data.mz}, e.tag);
+    e.ratio = data.ratio;
+    e.start = data.angle1;
+    e.end = data.angle2;
+    e.extrusion = extrusion(e.tag);
+    if (!std::isfinite(e.ratio) || !std::isfinite(e.start) || !std::isfinite(e.end))
+      fail(e.tag, "ratio or parameter is not a finite number");
+    entities().ellipses.push_back(e);
+  }
+  // dxflib reports a SPLINE's header, then its control points, fit points
+  // and knots, then endEntity().
+  void addSpline(const DL_SplineData& data) override {
+    close_polyline();
+    close_spline();
+    if (!keep()) return;
+    DxfSpline s;
+    s.tag = tag("SPLINE");
+    // dxflib reads group 71 as int and stores it unsigned: -3 comes back as -3.
+    s.degree = static_cast<int>(data.degree);
+    s.flags = data.flags;
+    s.start_tangent = checked({data.tangentStartX, data.tangentStartY, data.tangentStartZ}, s.tag);
+    s.end_tangent = checked({data.tangentEndX, data.tangentEndY, data.tangentEndZ}, s.tag);
+    spline_ = std::move(s);
+    spline_open_ = true;
+  }
+  void addControlPoint(const DL_ControlPointData& data) override {
+    if (!spline_open_) return;
+    spline_.control.push_back(checked({data.x, data.y, data.z}, spline_.tag));
+    if (!std::isfinite(data.w)) fail(spline_.tag, "weight is not a finite number");
+    spline_.weights.push_back(data.w);
+  }
+  void addFitPoint(const DL_FitPointData& data) override {
+    if (spline_open_) spline_.fit.push_back(checked({data.x, data.y, data.z}, spline_.tag));
+  }
+  void addKnot(const DL_KnotData& data) override {
+    if (spline_open_) spline_.knots.push_back(data.k);
+  }
+  void endEntity() override { close_spline(); }
+
   // Entities we do not turn into geometry, counted for the warnings.
   void addPoint(const DL_PointData&) override { skip("POINT"); }
-  void addEllipse(const DL_EllipseData&) override { skip("ELLIPSE"); }
-  void addSpline(const DL_SplineData&) override { skip("SPLINE"); }
   void addSolid(const DL_SolidData&) override { skip("SOLID"); }
   void addTrace(const DL_TraceData&) override { skip("TRACE"); }
   void addHatch(const DL_HatchData&) override { skip("HATCH"); }
   void addXLine(const DL_XLineData&) override { skip("XLINE"); }
   void addRay(const DL_RayData&) override { skip("RAY"); }
 
-  void finish() { close_polyline(); }
+  void finish() {
+    close_polyline();
+    close_spline();
+  }
 
  private:
   [[noreturn]] void fail(const EntityTag& t, const std::string& message) const {
@@ -237,6 +285,13 @@ class Collector final : public DL_CreationAdapter {
     polyline_ = DxfPolyline{};
   }
 
+  void close_spline() {
+    if (!spline_open_) return;
+    spline_open_ = false;
+    entities().splines.push_back(std::move(spline_));
+    spline_ = DxfSpline{};
+  }
+
   std::string label_;
   std::size_t pairs_ = 0;
   RawRecord current_, done_;
@@ -244,14 +299,19 @@ class Collector final : public DL_CreationAdapter {
   DxfBlock ignored_block_;
   DxfPolyline polyline_;
   bool open_ = false;
+  DxfSpline spline_;
+  bool spline_open_ = false;
 };
 
 // dxflib allocates an LWPOLYLINE's vertex arrays from its declared count
-// (group 90) before reading any vertex, so a forged count would ask for
-// gigabytes. A vertex takes at least 8 bytes of text (two "10"/"20" pairs),
-// so a count beyond the file's size / 8 cannot be true: refuse it here.
-void refuse_impossible_vertex_counts(const std::string& label, const std::string& text) {
-  const long long limit = static_cast<long long>(text.size() / 8) + 1;
+// (group 90), and a SPLINE's knot, control and fit point arrays from theirs
+// (72, 73, 74), before reading any of them, so a forged count would ask for
+// gigabytes. A vertex or point takes at least 8 bytes of text (two "10"/"20"
+// pairs), a knot at least 4 (one "40" pair), so a count beyond the file's
+// size / 8 (or / 4) cannot be true: refuse it here.
+void refuse_impossible_counts(const std::string& label, const std::string& text) {
+  const long long point_limit = static_cast<long long>(text.size() / 8) + 1;
+  const long long knot_limit = static_cast<long long>(text.size() / 4) + 1;
   std::size_t pos = 0, line = 0;
   std::string entity;
   auto next_line = [&](std::string& out) {
@@ -273,9 +333,15 @@ void refuse_impossible_vertex_counts(const std::string& label, const std::string
       entity = trimmed;
     } else if (code == 90 && entity == "LWPOLYLINE") {
       const long long count = std::strtoll(trimmed.c_str(), nullptr, 10);
-      if (count < 0 || count > limit)
+      if (count < 0 || count > point_limit)
         throw Error(label + ":" + std::to_string(line) + ": LWPOLYLINE declares " + trimmed +
                     " vertices, more than the file can hold");
+    } else if (entity == "SPLINE" && (code == 72 || code == 73 || code == 74)) {
+      const long long count = std::strtoll(trimmed.c_str(), nullptr, 10);
+      const char* what = code == 72 ? " knots" : code == 73 ? " control points" : " fit points";
+      if (count < 0 || count > (code == 72 ? knot_limit : point_limit))
+        throw Error(label + ":" + std::to_string(line) + ": SPLINE declares " + trimmed + what +
+                    ", more than the file can hold");
     }
   }
 }
@@ -290,7 +356,7 @@ DxfDrawing collect_drawing(const std::string& label, std::string_view bytes) {
   // need; fmemopen gives it the bytes without a temporary file.
   std::string text(bytes);
   if (text.empty()) throw Error(label + ": empty file");
-  refuse_impossible_vertex_counts(label, text);
+  refuse_impossible_counts(label, text);
   FILE* file = fmemopen(text.data(), text.size(), "r");
   if (!file) throw Error(label + ": cannot be read as DXF");
   DL_Dxf dxf;

@@ -53,6 +53,29 @@ struct DxfArc {
   Vec3 extrusion{0, 0, 1};
 };
 
+// ELLIPSE: centre and major-axis end (relative to the centre) in WCS; the
+// extrusion is the plane normal (see ellipse.h).
+struct DxfEllipse {
+  EntityTag tag;
+  Vec3 centre, major;
+  double ratio = 1;
+  double start = 0, end = 0;  // parameters, radians
+  Vec3 extrusion{0, 0, 1};
+};
+
+// SPLINE: control and fit points in WCS (the extrusion is only the normal
+// of a planar spline and moves no point).
+struct DxfSpline {
+  EntityTag tag;
+  int degree = 3;
+  int flags = 0;  // 1 closed, 2 periodic, 4 rational, 8 planar, 16 linear
+  std::vector<double> knots;
+  std::vector<Vec3> control;
+  std::vector<double> weights;  // one per control point
+  std::vector<Vec3> fit;
+  Vec3 start_tangent, end_tangent;  // zero when absent
+};
+
 // 3DFACE: corners in WCS; the fourth equals the third for a triangle.
 struct DxfFace {
   EntityTag tag;
@@ -74,6 +97,8 @@ struct DxfEntities {
   std::vector<DxfPolyline> polylines;
   std::vector<DxfLine> lines;
   std::vector<DxfArc> arcs;
+  std::vector<DxfEllipse> ellipses;
+  std::vector<DxfSpline> splines;
   std::vector<DxfFace> faces;
   std::vector<DxfInsert> inserts;
 };

@@ -1,6 +1,9 @@
 #include "dxf_flatten.h"
 
+#include "ellipse.h"
+#include "fit_interpolation.h"
 #include "line_chains.h"
+#include "nurbs.h"
 #include "transform.h"
 #include "vertex_welder.h"
 
@@ -95,6 +98,8 @@ class Flattener {
       if (!(piece.points[0] == piece.points[1])) pieces_.push_back(std::move(piece));
     }
     for (const DxfArc& a : entities.arcs) place_arc(a, at);
+    for (const DxfEllipse& e : entities.ellipses) place_ellipse(e, at);
+    for (const DxfSpline& s : entities.splines) place_spline(s, at);
     for (const DxfFace& f : entities.faces) place_face(f, at);
     for (const DxfInsert& i : entities.inserts) place_insert(i, at, depth);
   }
@@ -154,6 +159,65 @@ class Flattener {
     } else {
       pieces_.push_back(Piece{layer_of(a.tag, at), name_of(a.tag), std::move(placed)});
     }
+  }
+
+  // A sampled curve lands like an ARC or CIRCLE: closed, a polyline of its
+  // own; open, a piece that joins LINE / ARC chains end to end.
+  void place_curve(const EntityTag& tag, const std::vector<Vec3>& points, bool closed, const Placement& at) {
+    std::vector<Vec3> placed;
+    placed.reserve(points.size());
+    for (const Vec3& q : points)
+      if (Vec3 w = world(at, Affine{}, q, tag); placed.empty() || !(placed.back() == w)) placed.push_back(w);
+    if (placed.size() > 2 && placed.front() == placed.back()) {
+      placed.pop_back();
+      closed = true;
+    }
+    if (placed.size() < 2) return;
+    if (closed && placed.size() > 2)
+      polylines_.push_back(Polyline{name_of(tag), layer_of(tag, at), std::move(placed), true});
+    else
+      pieces_.push_back(Piece{layer_of(tag, at), name_of(tag), std::move(placed)});
+  }
+
+  void place_ellipse(const DxfEllipse& e, const Placement& at) {
+    EllipseGeometry g{e.centre, e.major, e.ratio, e.start, e.end, false, e.extrusion};
+    // DXF writes a whole ellipse as parameters 0 to 2 pi.
+    const double turn = 2 * std::acos(-1.0);
+    g.full = std::abs(std::remainder(e.end - e.start, turn)) < 1e-9;
+    const std::string problem = ellipse_problem(g);
+    if (!problem.empty()) fail(e.tag, problem);
+    place_curve(e.tag, ellipse_points(g, sampling_at(at)), g.full, at);
+  }
+
+  void place_spline(const DxfSpline& s, const Placement& at) {
+    NurbsCurve c{s.degree, s.knots, s.control, s.weights};
+    if (c.control.empty() && !s.fit.empty()) {
+      const std::string problem = fit_problem(s.fit, s.degree);
+      if (!problem.empty()) fail(s.tag, problem);
+      c = interpolate_fit_points(s.fit, s.degree);
+      warnings_.push_back(label_ + ": " + s.tag.describe() + ": no control points; interpolated through its " +
+                          std::to_string(s.fit.size()) +
+                          " fit points (between them it may differ slightly from the CAD program's curve)");
+    }
+    // A closed or periodic spline may list its control points once, with
+    // knots for the curve wrapped around: repeat the first p points.
+    const std::size_t p = static_cast<std::size_t>(std::max(0, c.degree));
+    if ((s.flags & 3) && c.degree >= 1 && c.degree <= kMaxSplineDegree && c.control.size() >= p &&
+        c.knots.size() == c.control.size() + 2 * p + 1) {
+      for (std::size_t i = 0; i < p; ++i) {
+        c.control.push_back(c.control[i]);
+        if (!c.weights.empty()) c.weights.push_back(c.weights[i]);
+      }
+    }
+    const std::string problem = nurbs_problem(c);
+    if (!problem.empty()) fail(s.tag, problem);
+    std::vector<Vec3> points;
+    try {
+      points = nurbs_points(c, sampling_at(at), options_.max_points - std::min(points_, options_.max_points));
+    } catch (const Error& e) {
+      fail(s.tag, e.what());
+    }
+    place_curve(s.tag, points, (s.flags & 1) != 0, at);
   }
 
   LayerMesh& mesh(const std::string& layer) {

@@ -1,6 +1,7 @@
 // Turns a collected drawing into SDK data in drawing units (WCS): block
 // inserts expanded (nested, scaled, rotated, arrays), entity coordinate
-// systems applied, bulges and arcs sampled, LINE/ARC chains joined, and
+// systems applied, bulges, arcs, ellipses and splines sampled (open ones
+// join LINE/ARC chains like arcs), LINE/ARC chains joined, and
 // 3DFACEs and polyface / polygon meshes gathered into one surface per layer.
 #pragma once
 

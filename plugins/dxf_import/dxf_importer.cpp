@@ -23,19 +23,21 @@ class DxfImporter final : public Importer {
   std::string name() const override { return "DXF drawings"; }
   std::string description() const override {
     return "Reads ASCII DXF with dxflib: LWPOLYLINE and 2-D / 3-D POLYLINE (bulges sampled at the "
-           "chord tolerance), LINE and ARC chains joined into polylines, CIRCLE, block INSERTs "
+           "chord tolerance), LINE and ARC chains joined into polylines, CIRCLE, ELLIPSE, SPLINE "
+           "(B-spline / NURBS from control points and knots), block INSERTs "
            "(nested, scaled, rotated, arrays), entity coordinate systems; 3DFACE, polyface and "
            "polygon meshes become one surface per layer. Layers are kept; $INSUNITS converts to metres.";
   }
   std::vector<ParamDesc> parameters() const override {
     ParamDesc tolerance = param("chord_tolerance", ParamType::Real, 0.01, "m",
-                                "Largest distance between an arc and the chords that replace it.");
+                                "Largest distance between an arc, ellipse or spline and the chords that replace it.");
     tolerance.min = 1e-9;
     ParamDesc unit = param("unit", ParamType::Choice, std::string("auto"), "",
                            "Drawing unit; auto reads $INSUNITS (metres when absent).");
     unit.choices = {"auto", "m", "mm", "cm", "km", "in", "ft", "us-ft"};
     ParamDesc axes = param("axes", ParamType::Text, std::string("x y z"), "",
-                           "File axis that becomes model east, north, up; e.g. 'y x -z'.");
+                           "File axis that becomes model east, north, up, e.g. 'y x -z'; or the world "
+                           "direction of the file's x, y, z, e.g. 'north,east,down'.");
     return {tolerance, unit, axes};
   }
   std::vector<std::string> extensions() const override { return {".dxf"}; }

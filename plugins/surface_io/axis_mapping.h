@@ -1,8 +1,12 @@
 // Axis mapping and unit scale between a file's frame and the model frame
 // (model: x = east, y = north, z = up, metres). A mapping is written as the
 // file axis that becomes each model axis, e.g. "y x -z" for a file with
-// x = north, y = east, z = down.
+// x = north, y = east, z = down, or as the world direction of each file axis,
+// "north,east,down". The text is parsed by core/model/axes.h, the same code
+// the exporters use, so an export and an import with one text round-trip.
 #pragma once
+
+#include "core/model/axes.h"
 
 #include <adit/geometry.h>
 
@@ -14,7 +18,8 @@ namespace adit::surface_io {
 class AxisMapping {
  public:
   AxisMapping() = default;  // identity, scale 1
-  // Parses "x y z", "y,x,-z", "+y -x z"; throws adit::Error naming the text.
+  // Parses "x y z", "y,x,-z", "+y -x z" or "north,east,down"; throws
+  // adit::Error naming the text.
   static AxisMapping parse(const std::string& text, double scale = 1.0);
 
   Vec3 to_model(Vec3 file_point) const;
@@ -25,8 +30,7 @@ class AxisMapping {
   bool is_identity() const;
 
  private:
-  std::array<int, 3> source_{0, 1, 2};     // file axis for each model axis
-  std::array<double, 3> sign_{1, 1, 1};
+  core::FileAxisMapping axes_;
   double scale_ = 1.0;
 };
 

@@ -21,7 +21,8 @@ class SurfaceImporter final : public Importer {
     axes.type = ParamType::Text;
     axes.default_value = std::string("x y z");
     axes.help = "File axis that becomes model east, north, up; e.g. 'y x -z' for a file with "
-                "x = north, y = east, z = down.";
+                "x = north, y = east, z = down, which may also be written 'north,east,down' "
+                "(as `adit mesh --file-axes` takes it).";
     ParamDesc unit;
     unit.name = "unit";
     unit.type = ParamType::Choice;

@@ -49,4 +49,32 @@ struct VerticalAxis {
 };
 VerticalAxis vertical_axis(const Axes& axes);
 
+// A file's axis convention relative to the model frame, as the importers'
+// `axes` parameter writes it: for each model axis, the file axis it comes
+// from and a sign ("y x -z": model x = file y, model y = file x, model
+// z = -file z; a file with x = north, y = east, z = down read into an
+// east-north-up model). Importers apply to_model, exporters to_file, so the
+// same text round-trips.
+struct FileAxisMapping {
+  std::array<int, 3> source{0, 1, 2};  // file axis (0 x, 1 y, 2 z) of each model axis
+  std::array<int, 3> sign{1, 1, 1};    // +1 or -1
+};
+bool operator==(const FileAxisMapping& a, const FileAxisMapping& b);
+
+// "x y z", "y,x,-z", "+y -x z"; or the world direction of each file axis,
+// "north,east,down", taken relative to model_axes. Throws adit::Error
+// quoting the text.
+FileAxisMapping parse_file_axis_mapping(const std::string& text, const Axes& model_axes = Axes{});
+// The mapping between a file in frame file_axes and the model frame.
+FileAxisMapping file_axis_mapping(const Axes& file_axes, const Axes& model_axes);
+// "y x -z": the text parse_file_axis_mapping reads back to the same mapping.
+std::string mapping_text(const FileAxisMapping& mapping);
+
+Vec3 to_model(const FileAxisMapping& mapping, Vec3 file_point);
+Vec3 to_file(const FileAxisMapping& mapping, Vec3 model_point);
+// True for a reflection (determinant -1): triangle windings must be reversed
+// so normals keep pointing the same physical way.
+bool mirrors(const FileAxisMapping& mapping);
+bool is_identity(const FileAxisMapping& mapping);
+
 }  // namespace adit::core

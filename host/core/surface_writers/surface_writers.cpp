@@ -1,4 +1,5 @@
 #include "surface_writers.h"
+#include "core/surface_writers/file_axes.h"
 
 #include <adit/error.h>
 
@@ -161,6 +162,11 @@ void write_surface_file(const std::string& path, const std::vector<TriangleSurfa
   }
   out.flush();
   if (!out) throw Error(path + ": write failed");
+}
+
+void write_surface_file(const std::string& path, const std::vector<TriangleSurface>& surfaces,
+                        const FileAxisMapping& file_axes) {
+  write_surface_file(path, in_file_axes(surfaces, file_axes));
 }
 
 }  // namespace adit::core

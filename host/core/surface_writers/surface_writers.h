@@ -5,6 +5,8 @@
 // floats (about 7 digits: 0.1 m at mine coordinates of 1e6 m).
 #pragma once
 
+#include "core/model/axes.h"
+
 #include <adit/geometry.h>
 
 #include <ostream>
@@ -21,5 +23,9 @@ void write_off(std::ostream& out, const std::vector<TriangleSurface>& surfaces);
 // By extension: .obj, .stl (ASCII, exact) or .off. Throws adit::Error naming
 // the path for another extension, an index out of range or a write failure.
 void write_surface_file(const std::string& path, const std::vector<TriangleSurface>& surfaces);
+// The same, written in a file axis convention (file_axes.h): reading the file
+// back with the same mapping gives the model coordinates and windings again.
+void write_surface_file(const std::string& path, const std::vector<TriangleSurface>& surfaces,
+                        const FileAxisMapping& file_axes);
 
 }  // namespace adit::core

@@ -38,6 +38,11 @@ struct Record {
       if (c == code) return std::stod(v);
     return fallback;
   }
+  std::string text(int code) const {
+    for (const auto& [c, v] : pairs)
+      if (c == code) return v;
+    return "";
+  }
   std::vector<double> reals(int code) const {
     std::vector<double> out;
     for (const auto& [c, v] : pairs)
@@ -69,6 +74,13 @@ inline std::size_t count(const std::vector<Record>& rs, const std::string& type)
   std::size_t n = 0;
   for (const Record& r : rs) n += r.type == type;
   return n;
+}
+
+// The polyline the importer named `name` ("ELLIPSE 1F"), or nullptr.
+inline const Polyline* named(const ImportedData& data, const std::string& name) {
+  for (const Polyline& p : data.polylines)
+    if (p.name == name) return &p;
+  return nullptr;
 }
 
 // Builds DXF text from pairs.

@@ -2,6 +2,7 @@
 #include "readers.h"
 #include "surface_reader.h"
 #include "surface_test_util.h"
+#include "text_source.h"
 
 #include <catch2/catch.hpp>
 
@@ -69,4 +70,46 @@ TEST_CASE("writers refuse an unknown extension and bad indices") {
   surfaces[1].triangles.push_back({0, 1, 9999});
   std::ostringstream out;
   CHECK_THROWS_WITH(core::write_obj(out, surfaces), Catch::Contains("index 9999 out of range"));
+}
+
+TEST_CASE("surfaces written in a file axis convention read back with the same mapping exactly") {
+  const auto surfaces = sample();
+  SilentProgress progress;
+  // Two rotations and two reflections (the latter reverse the winding).
+  for (const char* text : {"y x -z", "north,east,down", "x y -z", "-x z y", "east,north,down"}) {
+    INFO(text);
+    const core::FileAxisMapping mapping = core::parse_file_axis_mapping(text);
+    for (const char* ext : {".obj", ".stl"}) {
+      TempFile file(std::string("mapped") + ext, "");
+      core::write_surface_file(file.path(), surfaces, mapping);
+      const auto back = read_surface_file(file.path(), AxisMapping::parse(text), progress).surfaces;
+      REQUIRE(back.size() == surfaces.size());
+      // In the file's own frame the mesh keeps its orientation: read as is,
+      // its signed volume has the sign of the original's, so normals still
+      // point the same way relative to the rock.
+      const auto raw = read_surface_file(file.path(), AxisMapping(), progress).surfaces;
+      for (std::size_t i = 0; i < surfaces.size(); ++i) {
+        CHECK(back[i].vertices.size() == surfaces[i].vertices.size());
+        REQUIRE(back[i].triangles.size() == surfaces[i].triangles.size());
+        bool same = true;  // every triangle with the same corners in the same order
+        for (std::size_t t = 0; t < back[i].triangles.size(); ++t)
+          for (int k = 0; k < 3; ++k)
+            same = same && back[i].vertices[back[i].triangles[t][k]] ==
+                               surfaces[i].vertices[surfaces[i].triangles[t][k]];
+        CHECK(same);
+        CHECK((signed_volume(raw[i]) > 0) == (signed_volume(surfaces[i]) > 0));
+        // and the raw coordinates are the mapped ones
+        CHECK(raw[i].vertices[0] == core::to_file(mapping, surfaces[i].vertices[0]));
+      }
+      CHECK(core::mirrors(mapping) == AxisMapping::parse(text).mirrors());
+    }
+  }
+}
+
+TEST_CASE("the identity mapping writes the same bytes as no mapping") {
+  const auto surfaces = sample();
+  TempFile plain("plain.obj", ""), mapped("identity.obj", "");
+  core::write_surface_file(plain.path(), surfaces);
+  core::write_surface_file(mapped.path(), surfaces, core::FileAxisMapping{});
+  CHECK(surface_io::read_file_bytes(plain.path()) == surface_io::read_file_bytes(mapped.path()));
 }
