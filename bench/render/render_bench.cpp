@@ -3,7 +3,13 @@
 // cutting planes and an isosurface, drawn from 36 camera positions around
 // the model. Prints the figures; the target is under 33 ms a frame.
 //
-//   bench_render [MODEL] [--width W --height H] [--picture FILE.png]
+//   bench_render [MODEL] [--width W --height H] [--picture FILE.png] [--spacing S]
+//
+// Besides wall-clock frame times it prints the process CPU time per frame
+// (all threads, llvmpipe's rasteriser threads included): on a machine
+// shared with other work the wall clock measures the neighbours too.
+// --spacing (default 3 m) sets the added grid's spacing; coarser is quicker
+// to solve when profiling.
 //
 // A 3D grid around the caverns is added for the planes and the isosurface
 // (the example itself only has a flat section).
@@ -20,6 +26,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <numeric>
 #include <string>
@@ -34,8 +41,14 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// A box grid 8 m beyond the excavations' bounds, about 3 m spacing.
-core::GridSpec grid_around(const core::Document& document) {
+double process_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+// A box grid 8 m beyond the excavations' bounds, about `spacing` apart.
+core::GridSpec grid_around(const core::Document& document, double spacing) {
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
   for (core::EntityId id : document.ids(core::EntityKind::Excavation))
     for (Vec3 p : std::get<core::ExcavationData>(document.at(id).data).mesh.vertices) {
@@ -47,7 +60,7 @@ core::GridSpec grid_around(const core::Document& document) {
   spec.name = "bench box";
   spec.origin = lo - margin;
   spec.size = hi - lo + 2.0 * margin;
-  spec.cells = {int(spec.size.x / 3.0), int(spec.size.y / 3.0), int(spec.size.z / 3.0)};
+  spec.cells = {int(spec.size.x / spacing), int(spec.size.y / spacing), int(spec.size.z / spacing)};
   return spec;
 }
 
@@ -57,11 +70,13 @@ int main(int argc, char** argv) {
   std::string model = std::string(ADIT_SOURCE_DIR) + "/assets/examples/powerhouse.adit";
   std::string picture;
   int width = 1280, height = 800;
+  double spacing = 3.0;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--width" && i + 1 < argc) width = std::stoi(argv[++i]);
     else if (arg == "--height" && i + 1 < argc) height = std::stoi(argv[++i]);
     else if (arg == "--picture" && i + 1 < argc) picture = argv[++i];
+    else if (arg == "--spacing" && i + 1 < argc) spacing = std::stod(argv[++i]);
     else model = arg;
   }
   try {
@@ -71,7 +86,7 @@ int main(int argc, char** argv) {
     SilentProgress progress;
     auto t0 = Clock::now();
     render::open_model(model, registry, document, progress);
-    const core::GridSpec spec = grid_around(document);
+    const core::GridSpec spec = grid_around(document, spacing);
     document.add(spec.name, core::GridData{spec, core::make_grid(spec)});
     const render::SolvedAnalysis analysis =
         render::run_analysis(registry, document.settings(), render::solve_problem(document), progress);
@@ -108,7 +123,7 @@ int main(int argc, char** argv) {
     render::GlEngine engine;
     struct Run {
       int width, height, samples;
-      double mean = 0, median = 0, worst = 0;
+      double mean = 0, median = 0, worst = 0, cpu = 0;
     };
     // The full picture size, and the desktop program's viewport in its
     // default 1280 x 800 window; with and without 4x multisampling.
@@ -129,12 +144,15 @@ int main(int argc, char** argv) {
         engine.finish();
         const int steps = 36;
         std::vector<double> frame_ms;
+        double cpu_ms = 0;
         for (int s = 0; s < steps; ++s) {
           frame.camera.orbit(2.0f * 3.14159265f / steps, 0.0f);
           const auto tf = Clock::now();
+          const double cf = process_cpu_ms();
           renderer.draw(scene, frame);
           engine.finish();
           frame_ms.push_back(ms_since(tf));
+          cpu_ms += process_cpu_ms() - cf;
           if (s == steps / 8 && &run == &runs.front() && !picture.empty())
             render::write_png(engine.read_pixels(), picture);
         }
@@ -142,6 +160,7 @@ int main(int argc, char** argv) {
         run.mean = std::accumulate(frame_ms.begin(), frame_ms.end(), 0.0) / frame_ms.size();
         run.median = frame_ms[frame_ms.size() / 2];
         run.worst = frame_ms.back();
+        run.cpu = cpu_ms / steps;
       }
     }
     for (const std::string& e : engine.take_errors()) std::cerr << "bench_render: " << e << "\n";
@@ -153,8 +172,9 @@ int main(int argc, char** argv) {
     std::printf("layers built       %.1f ms, %zu scene layers, %zu triangles\n", build_ms, scene.layers.size(),
                 triangles);
     for (const Run& run : runs)
-      std::printf("orbit frame        %4dx%-4d MSAA %dx: mean %6.1f ms, median %6.1f ms, worst %6.1f ms (36 frames; target < 33 ms)\n",
-                  run.width, run.height, run.samples, run.mean, run.median, run.worst);
+      std::printf("orbit frame        %4dx%-4d MSAA %dx: mean %6.1f ms, median %6.1f ms, worst %6.1f ms, CPU %6.1f ms "
+                  "(36 frames; target < 33 ms)\n",
+                  run.width, run.height, run.samples, run.mean, run.median, run.worst, run.cpu);
     return errors.empty() ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "bench_render: " << e.what() << "\n";

@@ -7,6 +7,8 @@
 #include "isosurface.h"
 #include "kirsch_grid.h"
 
+#include "core/scalars/stored_scalar.h"
+
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -15,6 +17,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <malloc.h>
 #include <string>
 #include <vector>
 
@@ -71,7 +74,11 @@ bool time_flying_edges(const std::vector<float>& volume, double& ms, long& trian
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  // "bench_viz planes [WORD]": only the cutting planes whose label or
+  // orientation contains WORD (for profiling).
+  const bool planes_only = argc > 1 && std::string(argv[1]) == "planes";
+  const std::string only = argc > 2 ? argv[2] : "";
   const double h = 1.0 / (kN - 1);
   std::vector<double> values(static_cast<std::size_t>(kN) * kN * kN);
   std::vector<float> as_float(values.size());
@@ -89,6 +96,7 @@ int main() {
   SilentProgress progress;
   std::size_t triangles = 0;
   double mc_wall = 0;
+  if (!planes_only) {
   const double mc_ms = best_ms(5, [&] { triangles = marching_cubes::extract_isosurface(volume, 0.0, progress).indices.size() / 3; }, &mc_wall);
   std::printf("marching cubes 128^3 (single thread): %.1f ms CPU (%.1f ms wall), %zu triangles (target < 100 ms)\n",
               mc_ms, mc_wall, triangles);
@@ -99,28 +107,57 @@ int main() {
                 vtk_ms, vtk_triangles, mc_wall / vtk_ms);
   else
     std::printf("VTK flying edges: python3-vtk9 not available (apt-get install python3-vtk9), no ratio\n");
+  }
 
-  // Cutting planes on a 128^3 grid result of a scalar and of sigma1.
+  // Cutting planes on a 128^3 grid result of a scalar and of sigma1: the
+  // latter derived per sample, and stored once per dataset as the desktop's
+  // layer builder does (core::store_derived_scalar), which is the refresh a
+  // slider sweep pays for.
   const VisualInput input = bench::kirsch_input(kN, &values);
+  VisualInput stored = input;
+  Grid3D& stored_grid = stored.grids.front();
+  const double store_ms = best_ms(1, [&] {
+    core::store_derived_scalar(stored_grid.fields, "sigma1", stored_grid.point_count());
+  });
+  std::printf("sigma1 stored once for the 128^3 grid: %.1f ms CPU (per dataset, not per refresh)\n", store_ms);
   const cutting_plane::CuttingPlaneVisualizer planes;
-  // Two passes: the first pays for fresh pages of each allocation size.
-  for (int pass = 0; pass < 2; ++pass)
-  for (const char* field : {"value", "sigma1"}) {
-    for (const char* orientation : {"plan", "normal"}) {
-      ParamValues params;
-      params.set("field", std::string(field));
-      params.set("orientation", std::string(orientation));
-      params.set("normal_x", 1.0);
-      params.set("normal_y", 0.5);
-      params.set("normal_z", 0.3);
-      params.set("positions", std::string("3.3"));
-      std::size_t plane_triangles = 0;
-      double wall = 0;
-      const double ms = best_ms(10, [&] { plane_triangles = planes.build(input, params, progress).triangle_meshes[0].indices.size() / 3; }, &wall);
-      if (pass == 1)
-        std::printf("cutting plane 128^3, %s, %s: %.2f ms CPU (%.2f ms wall), %zu triangles (target < 5 ms)\n", field,
-                    std::string(orientation) == "plan" ? "plan" : "oblique", ms, wall, plane_triangles);
+  struct Case {
+    const char* label;
+    const char* field;
+    const VisualInput* input;
+  };
+  const Case cases[] = {{"value", "value", &input},
+                        {"sigma1 derived per sample", "sigma1", &input},
+                        {"sigma1 stored", "sigma1", &stored}};
+  // Each case twice: with glibc's default trimming, which hands the freed
+  // geometry of one refresh back to the kernel so the next one first-touches
+  // fresh pages (costly in this VM), and with the heap kept (mallopt), as a
+  // long-running desktop can choose. The first pass of each warms up.
+  for (bool keep_heap : {false, true}) {
+    if (keep_heap) {
+      mallopt(M_TRIM_THRESHOLD, 1 << 30);
+      mallopt(M_MMAP_THRESHOLD, 1 << 30);
     }
+    for (int pass = 0; pass < 2; ++pass)
+      for (const Case& c : cases) {
+        for (const char* orientation : {"plan", "normal"}) {
+          if (!only.empty() && (std::string(c.label) + " " + orientation).find(only) == std::string::npos) continue;
+          ParamValues params;
+          params.set("field", std::string(c.field));
+          params.set("orientation", std::string(orientation));
+          params.set("normal_x", 1.0);
+          params.set("normal_y", 0.5);
+          params.set("normal_z", 0.3);
+          params.set("positions", std::string("3.3"));
+          std::size_t plane_triangles = 0;
+          double wall = 0;
+          const double ms = best_ms(10, [&] { plane_triangles = planes.build(*c.input, params, progress).triangle_meshes[0].indices.size() / 3; }, &wall);
+          if (pass == 1)
+            std::printf("cutting plane 128^3, %s, %s, %s: %.2f ms CPU (%.2f ms wall), %zu triangles (target < 5 ms)\n",
+                        c.label, std::string(orientation) == "plan" ? "plan" : "oblique",
+                        keep_heap ? "heap kept" : "default malloc", ms, wall, plane_triangles);
+        }
+      }
   }
 
   return 0;

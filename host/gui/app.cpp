@@ -3,6 +3,7 @@
 #include "core/document/commands.h"
 #include "core/document/document_model.h"
 #include "core/model/model_file.h"
+#include "gui/panels.h"
 #include "gui/settings_paths.h"
 #include "render/document_loading.h"
 #include "render/shapes.h"
@@ -31,6 +32,8 @@ App::App(const AppOptions& options)
       recovery(state_folder()) {
   rescan_plugins();
   document_token_ = document.subscribe([this](const core::DocumentChange& change) { on_document_change(change); });
+  viewport.set_overlay([this](Viewport& v) { draw_modelling_overlay(*this, v); });
+  mesh_check_token_ = document.subscribe([this](const core::DocumentChange& change) { on_mesh_check_change(change); });
   if (options.demo_mesh) {
     // A sphere with a height field: shows lighting, bands and the colour bar
     // without any plugin or file.
@@ -50,7 +53,10 @@ App::App(const AppOptions& options)
   }
 }
 
-App::~App() { document.unsubscribe(document_token_); }
+App::~App() {
+  document.unsubscribe(document_token_);
+  document.unsubscribe(mesh_check_token_);
+}
 
 void App::rescan_plugins() {
   if (worker.busy()) {
@@ -101,6 +107,7 @@ void App::open(const std::string& model_path) {
       [this, model_path, contents, from_recovery] {
         forget_solution();
         render::fill_document(*contents, document);
+        modelling.forget_pending();  // its meshes were built by read_model
         undo_stack.clear();
         selected = core::kNoEntity;
         viewport.request_fit();
@@ -190,6 +197,7 @@ void App::request_quit() {
 
 void App::tick() {
   worker.poll();
+  modelling.rebuild_meshes(worker);
   follow_field_stress();
   follow_criterion();
   autosave();

@@ -8,6 +8,8 @@
 #include "core/document/undo_stack.h"
 #include "core/plugins/plugin_registry.h"
 #include "gui/log.h"
+#include "gui/modelling.h"
+#include "gui/mesh_check_state.h"
 #include "gui/recent_files.h"
 #include "gui/recovery.h"
 #include "gui/viewport.h"
@@ -56,6 +58,16 @@ class App {
   // Adds a visual layer of that visualizer with its default parameters (one
   // undo step) and selects it.
   void add_visual_layer(const std::string& plugin_id);
+  // Mesh checks (app_mesh_check.cpp): Geometry > Check meshes runs the
+  // checks on the worker over every excavation mesh; the panel lists the
+  // rows; selecting one frames and highlights it. Results go stale when an
+  // excavation changes. Reorient normals is one undo step (a surface file's
+  // fix is written beside it and read from there); returns the flips.
+  void run_mesh_check();
+  void select_defect(std::size_t row);
+  void clear_mesh_check();
+  std::size_t reorient_normals();
+  MeshCheckState mesh_check;
   // Runs `action` now when there is nothing unsaved, otherwise after the
   // user chose Save or Discard in the confirmation popup.
   void unless_unsaved(std::function<void()> action);
@@ -78,6 +90,8 @@ class App {
   Recovery recovery;
   render::VisualLayerBuilder layers{registry};
   Viewport viewport;
+  // Geometry menu tools and the recipe follower (modelling.h).
+  Modelling modelling{document, undo_stack, registry, log};
   std::string path;  // "" for a new, unsaved document
   core::EntityId selected = core::kNoEntity;
 
@@ -104,6 +118,10 @@ class App {
   core::StrengthFactorMethod results_method_ = core::StrengthFactorMethod::StressRatio;
   int analysis_generation_ = 0;
   void mark_saved(const std::string& saved_path);
+  void on_mesh_check_change(const core::DocumentChange& change);
+  void show_mesh_check_highlights();
+  int mesh_check_token_ = 0;
+  int mesh_check_edits_ = 0, mesh_check_resets_ = 0;
   bool quit_ = false;
   bool restored_unsaved_ = false;
   int document_token_ = 0;

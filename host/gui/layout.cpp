@@ -55,6 +55,8 @@ void draw_layout(App& app) {
   ImGui::PopStyleVar(2);
 
   draw_pick_panel(app);
+  draw_check_panel(app);
+  draw_modelling_windows(app);
   draw_envelope_window(app);
   draw_dialogs(app);
 }

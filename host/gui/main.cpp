@@ -1,9 +1,13 @@
 // `adit-gui [MODEL]`: the desktop program. `--screenshot FILE.png
 // [--frames N]` draws N frames, writes the last one and exits; with
 // `--analyse` the model's analysis runs first (Analysis > Run), with
-// `--pick` the viewport's centre is picked (the values panel shows).
+// `--pick` the viewport's centre is picked (the values panel shows); with
+// `--check` Geometry > Check meshes runs (`--select N` then frames defect
+// row N), with `--quality` the meshes are coloured by aspect ratio;
+// `--script FILE` runs modelling actions (gui/script.h).
 #include "gui/app.h"
 #include "gui/panels.h"
+#include "gui/script.h"
 #include "gui/window.h"
 
 #include <adit/error.h>
@@ -21,6 +25,10 @@ struct CommandLine {
   int frames = 5;
   bool analyse = false;
   bool pick = false;
+  bool check = false;
+  int select_defect = -1;
+  bool quality = false;
+  std::string script;  // modelling actions (gui/script.h)
 };
 
 constexpr const char* kUsage =
@@ -29,7 +37,11 @@ constexpr const char* kUsage =
     "  --screenshot FILE     draw N frames, write the window to FILE (PNG), exit\n"
     "  --frames N            frames before the screenshot (default 5)\n"
     "  --analyse             run the analysis once the model is open\n"
-    "  --pick                before the screenshot, pick the viewport's centre\n";
+    "  --pick                before the screenshot, pick the viewport's centre\n"
+    "  --check               check the meshes once the model is open (Geometry menu)\n"
+    "  --select N            after --check, frame and highlight defect row N (from 0)\n"
+    "  --quality             colour the meshes by aspect ratio (View menu)\n"
+    "  --script FILE         run modelling actions from FILE once the model is open\n";
 
 bool parse(int argc, char** argv, CommandLine& line) {
   for (int i = 1; i < argc; ++i) {
@@ -50,6 +62,15 @@ bool parse(int argc, char** argv, CommandLine& line) {
       line.pick = true;
     } else if (arg == "--analyse") {
       line.analyse = true;
+    } else if (arg == "--check") {
+      line.check = true;
+    } else if (arg == "--select") {
+      line.select_defect = std::stoi(value("--select"));
+      if (line.select_defect < 0) throw adit::Error("--select needs a row number from 0");
+    } else if (arg == "--script") {
+      line.script = value("--script");
+    } else if (arg == "--quality") {
+      line.quality = true;
     } else if (arg == "--demo-mesh") {  // hidden: a built-in test surface
       line.app.demo_mesh = true;
     } else if (!arg.empty() && arg[0] == '-') {
@@ -70,7 +91,9 @@ int run(const CommandLine& line) {
   adit::gui::App app(line.app);
   const bool screenshot = !line.screenshot.empty();
   int frames = 0;
-  bool failed = false, analysis_started = false;
+  bool failed = false, analysis_started = false, check_started = false, defect_selected = false;
+  bool script_done = false;
+  if (line.quality) app.viewport.set_quality(adit::render::QualityMeasure::AspectRatio);
   while (!app.quit_requested()) {
     if (window.close_requested()) {
       window.cancel_close();
@@ -83,6 +106,23 @@ int run(const CommandLine& line) {
     if (line.analyse && !analysis_started && !app.worker.busy()) {
       app.run_analysis();  // after the open job has filled the document
       analysis_started = true;
+    }
+    if (!line.script.empty() && !script_done && !app.worker.busy()) {
+      script_done = true;  // after the open job, like --analyse
+      try {
+        adit::gui::run_script(app, line.script);
+      } catch (const std::exception& e) {
+        app.log.error(e.what());
+      }
+      app.tick();  // the meshes its edits call for
+    }
+    if (line.check && !check_started && !app.worker.busy()) {
+      app.run_mesh_check();  // after the open job, like --analyse
+      check_started = true;
+    }
+    if (check_started && !defect_selected && line.select_defect >= 0 && app.mesh_check.ran) {
+      app.select_defect(std::size_t(line.select_defect));
+      defect_selected = true;
     }
     adit::gui::draw_layout(app);
     window.set_title(app.title());

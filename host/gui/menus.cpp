@@ -71,6 +71,16 @@ void view_menu(App& app) {
     }
     ImGui::EndMenu();
   }
+  draw_quality_menu(app);
+  ImGui::EndMenu();
+}
+
+// Mesh checks (check_panel.cpp); other Geometry items may join this menu.
+void geometry_check_menu(App& app) {
+  if (!ImGui::BeginMenu("Geometry")) return;
+  draw_modelling_menu_items(app);  // modelling_panel.cpp
+  ImGui::Separator();
+  draw_check_menu_items(app);
   ImGui::EndMenu();
 }
 
@@ -97,6 +107,7 @@ void draw_main_menu(App& app) {
     file_menu(app);
     edit_menu(app);
     view_menu(app);
+    geometry_check_menu(app);
     analysis_menu(app);
     plugins_menu(app);
     ImGui::EndMainMenuBar();
@@ -125,6 +136,7 @@ void handle_shortcuts(App& app) {
     if (pressed('Q')) app.request_quit();
   }
   if (ImGui::IsKeyPressed(GLFW_KEY_F5, false) && !app.worker.busy()) app.run_analysis();
+  if (ctrl && pressed('K') && !app.worker.busy()) app.run_mesh_check();
   if (!ctrl && !io.WantTextInput && pressed('W'))
     app.viewport.set_wireframe(!app.viewport.wireframe());
 }

@@ -2,9 +2,14 @@
 // and draw into the current frame.
 #pragma once
 
+namespace adit::core {
+struct Entity;
+}
+
 namespace adit::gui {
 
 class App;
+class Viewport;
 
 void draw_layout(App& app);          // layout.cpp: places every panel
 void draw_main_menu(App& app);       // menus.cpp
@@ -18,5 +23,12 @@ void draw_visuals_panel(App& app);   // visuals_panel.cpp
 void draw_pick_panel(App& app);      // visuals_panel.cpp: values at the picked point
 void draw_criterion_settings(App& app);  // criterion_panel.cpp: the material's failure criterion
 void draw_envelope_window(App& app);     // criterion_panel.cpp: its envelope and the picked Mohr circle
+void draw_check_panel(App& app);         // check_panel.cpp: the last mesh check and its defects
+void draw_check_menu_items(App& app);    // check_panel.cpp: Geometry > Check meshes, Reorient normals
+void draw_quality_menu(App& app);        // check_panel.cpp: View > Colour by quality
+void draw_modelling_menu_items(App& app);  // modelling_panel.cpp: Geometry > New polyline, Draw, Extrude...
+void draw_modelling_windows(App& app);     // modelling_panel.cpp: their forms
+void draw_polyline_editor(App& app, const core::Entity& set);  // polyline_editor.cpp: vertices of a set
+void draw_modelling_overlay(App& app, Viewport& viewport);     // viewport_overlay.cpp: work plane, handles
 
 }  // namespace adit::gui

@@ -109,6 +109,7 @@ void entity_properties(App& app, const core::Entity& entity) {
     std::size_t points = 0;
     for (const Polyline& p : lines->polylines) points += p.points.size();
     ImGui::Text("%zu polylines, %zu points", lines->polylines.size(), points);
+    draw_polyline_editor(app, entity);  // polyline_editor.cpp
   } else if (const auto* grid = std::get_if<core::GridData>(&entity.data)) {
     const core::GridSpec& g = grid->spec;
     ImGui::Text("origin %.2f, %.2f, %.2f", g.origin.x, g.origin.y, g.origin.z);

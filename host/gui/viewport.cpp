@@ -28,15 +28,58 @@ void Viewport::set_wireframe(bool on) {
   scene_dirty_ = true;
 }
 
+void Viewport::set_quality(std::optional<render::QualityMeasure> measure) {
+  options_.quality = measure;
+  scene_dirty_ = true;
+}
+
+void Viewport::set_extra_layers(std::vector<render::SceneLayer> layers) {
+  extra_layers_ = std::move(layers);
+  scene_dirty_ = true;
+}
+
+void Viewport::set_xray(bool on) {
+  xray_ = on;
+  scene_dirty_ = true;
+}
+
+Vec3 Viewport::target() const {
+  const glm::vec3 t = camera_.target();
+  const Vec3 origin = engine_ ? engine_->origin() : Vec3{};
+  return origin + Vec3{t.x, t.y, t.z};
+}
+
+void Viewport::focus(Vec3 centre, double radius) {
+  focus_ = Focus{centre, radius};
+  fit_pending_ = false;
+  apply_focus();
+}
+
+void Viewport::apply_focus() {
+  if (!focus_) return;
+  const Vec3 origin = engine_ ? engine_->origin() : Vec3{};
+  const Vec3 c = focus_->centre - origin;
+  const float r = float(std::max(focus_->radius, 1e-9));
+  render::Bounds box;
+  box.add(glm::vec3(float(c.x) - r, float(c.y) - r, float(c.z) - r));
+  box.add(glm::vec3(float(c.x) + r, float(c.y) + r, float(c.z) + r));
+  camera_.fit(box, aspect_);
+}
+
 void Viewport::rebuild(const core::Document& document, render::VisualLayerBuilder& layers, Log& log) {
   try {
     std::vector<std::string> errors;
-    scene_ = render::scene_with_layers(document, layers, options_, errors);
+    // Quality colours the meshes themselves: no visual layers over them.
+    scene_ = options_.quality ? render::scene_from_document(document, options_)
+                              : render::scene_with_layers(document, layers, options_, errors);
     for (const std::string& e : errors) log.error(e);
   } catch (const std::exception& e) {
     log.error(std::string("cannot show the document: ") + e.what());
     scene_ = {};
   }
+  if (xray_ && !extra_layers_.empty())
+    for (render::SceneLayer& layer : scene_.layers) layer.style.opacity = std::min(layer.style.opacity, 0.4f);
+  for (const render::SceneLayer& layer : extra_layers_) scene_.layers.push_back(layer);
   const render::AxisFrame& old_axes = camera_.axes();
   const render::AxisFrame& new_axes = scene_.axes;
   if (old_axes.east != new_axes.east || old_axes.north != new_axes.north || old_axes.up != new_axes.up)
@@ -56,7 +99,7 @@ void Viewport::handle_mouse(float width, float height) {
   if (ImGui::IsItemActive()) {
     const ImVec2 d = io.MouseDelta;
     dragged_ += std::fabs(d.x) + std::fabs(d.y);
-    if (ImGui::IsMouseDown(ImGuiMouseButton_Left))
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && !left_captured_)
       camera_.orbit(d.x * 0.008f, d.y * 0.008f);
     else if (ImGui::IsMouseDown(ImGuiMouseButton_Right) || ImGui::IsMouseDown(ImGuiMouseButton_Middle))
       camera_.pan(d.x / std::max(height, 1.0f), -d.y / std::max(height, 1.0f));
@@ -93,6 +136,12 @@ void Viewport::draw(const core::Document& document, render::VisualLayerBuilder& 
   if (fit_pending_) {
     camera_.fit(renderer_->bounds(scene_), aspect_);
     fit_pending_ = false;
+    focus_.reset();
+  }
+  // Now that the origin of the uploaded scene is known.
+  if (focus_) {
+    apply_focus();
+    focus_.reset();
   }
   render::FrameSettings frame;
   frame.width = width;
@@ -104,12 +153,15 @@ void Viewport::draw(const core::Document& document, render::VisualLayerBuilder& 
   // The texture's row 0 is the bottom: flip with the uv coordinates.
   const ImTextureID texture = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(engine_->colour_texture()));
   const ImVec2 origin = ImGui::GetCursorScreenPos();
+  image_x_ = origin.x;
+  image_y_ = origin.y;
   ImGui::InvisibleButton("##viewport", ImVec2(float(width), float(height)),
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                              ImGuiButtonFlags_MouseButtonMiddle);
   handle_mouse(float(width), float(height));
   // A click, not the end of an orbit drag.
-  if (ImGui::IsItemDeactivated() && ImGui::IsMouseReleased(ImGuiMouseButton_Left) && dragged_ < 3.0f) {
+  if (ImGui::IsItemDeactivated() && ImGui::IsMouseReleased(ImGuiMouseButton_Left) && dragged_ < 3.0f &&
+      !left_captured_) {
     const ImVec2 mouse = ImGui::GetIO().MousePos;
     pick_at(document, mouse.x - origin.x, mouse.y - origin.y, float(width), float(height));
   }
@@ -122,6 +174,7 @@ void Viewport::draw(const core::Document& document, render::VisualLayerBuilder& 
         ImVec2(origin.x + 0.5f * (width - text.x), origin.y + 0.5f * (height - text.y)),
         IM_COL32(220, 224, 230, 200), hint);
   }
+  if (overlay_) overlay_(*this);
 }
 
 }  // namespace adit::gui

@@ -13,6 +13,8 @@
 #include "render/visual_layers.h"
 #include "render/scene.h"
 
+#include <array>
+#include <functional>
 #include <memory>
 
 namespace adit::gui {
@@ -30,6 +32,31 @@ class Viewport {
   void set_wireframe(bool on);
   bool wireframe() const { return options_.wireframe; }
   render::SceneOptions& options() { return options_; }
+  // Colour by quality (nullopt: off); visual layers are left out meanwhile.
+  void set_quality(std::optional<render::QualityMeasure> measure);
+  std::optional<render::QualityMeasure> quality() const { return options_.quality; }
+  // Layers drawn over the document's scene (the mesh-check highlights).
+  void set_extra_layers(std::vector<render::SceneLayer> layers);
+  // X-ray: while there are extra layers, the document's own layers are drawn
+  // half transparent so highlights behind a surface still show.
+  void set_xray(bool on);
+  bool xray() const { return xray_; }
+  // Frames a sphere given in model coordinates: the camera targets its
+  // centre, keeps its direction and backs off until the sphere fits.
+  void focus(Vec3 centre, double radius);
+  // The camera's target in model coordinates.
+  Vec3 target() const;
+  float camera_distance() const { return camera_.distance(); }
+  // A modelling tool drawing over the picture (viewport_overlay.cpp): called
+  // at the end of each draw, the viewport's button being the last ImGui
+  // item. While the left button is captured, left drags do not orbit and
+  // clicks do not pick.
+  void set_overlay(std::function<void(Viewport&)> overlay) { overlay_ = std::move(overlay); }
+  void capture_left_button(bool captured) { left_captured_ = captured; }
+  const render::Camera& camera() const { return camera_; }
+  Vec3 scene_origin() const { return engine_ ? engine_->origin() : Vec3{}; }
+  // The last frame's picture in ImGui screen coordinates: x, y, width, height.
+  std::array<float, 4> image_rect() const { return {image_x_, image_y_, last_width_, last_height_}; }
 
   // Draws into the current ImGui window's remaining content region.
   void draw(const core::Document& document, render::VisualLayerBuilder& layers, Log& log);
@@ -61,6 +88,17 @@ class Viewport {
   float last_width_ = 0.0f, last_height_ = 0.0f;  // mouse travel since the left button went down
   std::optional<render::PickHit> picked_;
   std::optional<render::PointValues> picked_values_;
+  std::vector<render::SceneLayer> extra_layers_;
+  bool xray_ = true;
+  struct Focus {
+    Vec3 centre;
+    double radius;
+  };
+  void apply_focus();
+  std::optional<Focus> focus_;  // applied again once the scene origin is known
+  std::function<void(Viewport&)> overlay_;
+  bool left_captured_ = false;
+  float image_x_ = 0.0f, image_y_ = 0.0f;
 };
 
 }  // namespace adit::gui

@@ -13,7 +13,8 @@ add_library(adit_meshcheck STATIC
   intersections.cpp
   orientation_repair.cpp
   tetgen_opinion.cpp
-  report_json.cpp)
+  report_json.cpp
+  defect_list.cpp)
 target_include_directories(adit_meshcheck PUBLIC ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(adit_meshcheck
   PUBLIC Adit::sdk nlohmann_json::nlohmann_json

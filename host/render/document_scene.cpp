@@ -47,7 +47,9 @@ bool has_result_walls(const core::Document& document) {
 
 Scene scene_from_document(const core::Document& document, const SceneOptions& options) {
   Scene scene;
-  const bool result_walls = has_result_walls(document);
+  const bool quality = options.quality.has_value();
+  bool quality_shown = false;
+  const bool result_walls = !quality && has_result_walls(document);
   scene.axes = axis_frame(document.settings().axes);
   std::size_t excavation_index = 0;
   for (core::EntityId id : document.ids()) {
@@ -69,6 +71,13 @@ Scene scene_from_document(const core::Document& document, const SceneOptions& op
               if (!data->surface.triangles.empty()) surfaces.push_back(&data->surface);
       }
       for (const TriangleSurface* surface : surfaces) {
+        if (quality) {
+          SceneLayer& rated = add_quality_surface(scene, *surface, *options.quality, options.aspect_ratio_limit);
+          rated.name = entity.name;
+          rated.style.wireframe = options.wireframe;
+          quality_shown = true;
+          continue;
+        }
         SceneLayer& layer = scene.add_surface(*surface);
         layer.name = entity.name;
         layer.style.colour = colour;
@@ -79,7 +88,7 @@ Scene scene_from_document(const core::Document& document, const SceneOptions& op
     } else if (const auto* dataset = std::get_if<core::DatasetData>(&entity.data)) {
       const bool results = dataset->source_file.empty();
       for (const TriangleSurface& surface : dataset->surfaces) {
-        if (results && options.hide_result_walls) continue;
+        if (results && (options.hide_result_walls || quality)) continue;
         const Field* field = results && surface.point_fields.find("sigma1") ? surface.point_fields.find("sigma1")
                                                                              : first_scalar(surface);
         SceneLayer& layer = scene.add_surface(surface, field ? field->name : "");
@@ -114,6 +123,7 @@ Scene scene_from_document(const core::Document& document, const SceneOptions& op
       }
     }
   }
+  if (quality_shown) scene.colour_bar = quality_colour_bar(*options.quality, options.aspect_ratio_limit);
   return scene;
 }
 

@@ -7,7 +7,10 @@
 #pragma once
 
 #include "core/document/document.h"
+#include "render/quality_colouring.h"
 #include "render/scene.h"
+
+#include <optional>
 
 namespace adit::render {
 
@@ -17,6 +20,11 @@ struct SceneOptions {
   int colour_bands = 10;
   // Leave out the analysis results' wall surfaces (a visual layer draws them).
   bool hide_result_walls = false;
+  // Colour by quality: each excavation mesh coloured per triangle by this
+  // measure, with its colour bar; the meshes are shown even when results
+  // exist (the results' walls are left out then).
+  std::optional<QualityMeasure> quality;
+  double aspect_ratio_limit = 3.0;
 };
 
 Scene scene_from_document(const core::Document& document, const SceneOptions& options = {});

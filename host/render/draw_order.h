@@ -1,6 +1,8 @@
 // The order a frame is drawn in, shared by the backends: opaque meshes as
-// submitted, then transparent ones from far to near (by bounding-box centre)
-// so blending composes correctly between surfaces.
+// submitted, then transparent ones from far to near (by bounding-box centre).
+// The OpenGL backend composites the transparent ones order-independently
+// (weighted blended OIT, see gl_engine.cpp), so their order no longer
+// changes the picture; it only keeps the draw lists deterministic.
 #pragma once
 
 #include "render/bounds.h"

@@ -1,6 +1,6 @@
 // [SECTION] GPU meshes and upload
 // [SECTION] Framebuffer
-// [SECTION] Frame: background, meshes, axis triad, overlay
+// [SECTION] Frame: background, opaque meshes, transparent layers, axis triad, overlay
 #include "render/gl_engine.h"
 
 #include "render/draw_order.h"
@@ -19,6 +19,8 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <optional>
 
 namespace adit::render {
@@ -92,6 +94,18 @@ void destroy(GpuMesh& gpu) {
   gpu = GpuMesh{};
 }
 
+// A single-sample render target read texel by texel.
+GLuint make_texture(GLenum internal_format, GLenum format, GLenum type, int width, int height) {
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexImage2D(GL_TEXTURE_2D, 0, internal_format, width, height, 0, format, type, nullptr);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return texture;
+}
+
 GLuint make_texture_rgba(int width, int height, const void* pixels, GLenum filter) {
   GLuint texture = 0;
   glGenTextures(1, &texture);
@@ -103,6 +117,28 @@ GLuint make_texture_rgba(int width, int height, const void* pixels, GLenum filte
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
   return texture;
+}
+
+// The pixel rectangle (x, y, width, height; GL window coordinates) that
+// holds the bounds' projection, a pixel of margin around it; the whole
+// picture when a corner lies behind the eye.
+std::array<GLint, 4> screen_rectangle(const Bounds& b, const glm::mat4& view_projection, int width, int height) {
+  const std::array<GLint, 4> all{0, 0, width, height};
+  if (b.empty()) return {0, 0, 0, 0};
+  float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+  for (int c = 0; c < 8; ++c) {
+    const glm::vec4 p = view_projection * glm::vec4(c & 1 ? b.max.x : b.min.x, c & 2 ? b.max.y : b.min.y,
+                                                    c & 4 ? b.max.z : b.min.z, 1.0f);
+    if (!(p.w > 1e-6f)) return all;
+    const float x = (p.x / p.w * 0.5f + 0.5f) * width, y = (p.y / p.w * 0.5f + 0.5f) * height;
+    x0 = std::min(x0, x);
+    y0 = std::min(y0, y);
+    x1 = std::max(x1, x);
+    y1 = std::max(y1, y);
+  }
+  const GLint left = std::clamp(GLint(std::floor(x0)) - 1, 0, width), bottom = std::clamp(GLint(std::floor(y0)) - 1, 0, height);
+  const GLint right = std::clamp(GLint(std::ceil(x1)) + 1, 0, width), top = std::clamp(GLint(std::ceil(y1)) + 1, 0, height);
+  return {left, bottom, right - left, top - bottom};
 }
 
 const char* gl_error_name(GLenum error) {
@@ -119,7 +155,7 @@ const char* gl_error_name(GLenum error) {
 }  // namespace
 
 struct GlEngine::Impl {
-  GLuint mesh_program = 0, background_program = 0, overlay_program = 0;
+  GLuint mesh_program = 0, background_program = 0, overlay_program = 0, composite_program = 0;
   GLuint empty_vao = 0, overlay_vao = 0, overlay_vbo = 0;
   std::map<ColourMapId, GLuint> colour_maps;
   Font font{15.0f};
@@ -131,6 +167,11 @@ struct GlEngine::Impl {
 
   int fb_width = 0, fb_height = 0, samples = 4;
   GLuint ms_fbo = 0, ms_colour = 0, ms_depth = 0, resolve_fbo = 0, resolve_texture = 0;
+  // Transparent layers, at one sample per pixel (a software renderer pays
+  // for every sample of these float targets): accumulation (rgba16f: colour
+  // sums, revealage) and weight (r16f) targets with a copy of the opaque
+  // depth, composited onto ms_fbo.
+  GLuint oit_fbo = 0, oit_accumulation = 0, oit_weight = 0, oit_depth = 0;
 
   bool in_frame = false, have_frame = false;
   FrameSettings frame;
@@ -145,6 +186,8 @@ struct GlEngine::Impl {
   void draw_background();
   void draw_mesh(const GpuMesh& mesh, const DrawStyle& style, const glm::mat4& view,
                  const glm::mat4& view_projection, const glm::mat4& model = glm::mat4(1.0f));
+  void draw_transparent(const std::vector<std::size_t>& items, const glm::mat4& view,
+                        const glm::mat4& view_projection);
   void draw_triad(const TriadLabels& labels, Overlay& overlay);
   void draw_overlay(const Overlay& overlay);
 };
@@ -154,6 +197,7 @@ GlEngine::GlEngine() : impl_(std::make_unique<Impl>()) {
   m.mesh_program = gl::build_program(gl::kMeshVertex, gl::kMeshFragment, "mesh");
   m.background_program = gl::build_program(gl::kBackgroundVertex, gl::kBackgroundFragment, "background");
   m.overlay_program = gl::build_program(gl::kOverlayVertex, gl::kOverlayFragment, "overlay");
+  m.composite_program = gl::build_program(gl::kBackgroundVertex, gl::kCompositeFragment, "transparency composite");
   glGenVertexArrays(1, &m.empty_vao);
 
   for (ColourMapId id : all_colour_maps()) {
@@ -196,6 +240,7 @@ GlEngine::~GlEngine() {
   glDeleteProgram(m.mesh_program);
   glDeleteProgram(m.background_program);
   glDeleteProgram(m.overlay_program);
+  glDeleteProgram(m.composite_program);
 }
 
 void GlEngine::fail(const std::string& message) { impl_->errors.push_back("render engine: " + message); }
@@ -301,10 +346,13 @@ Bounds GlEngine::bounds(MeshId mesh) const {
 void GlEngine::Impl::release_framebuffer() {
   glDeleteFramebuffers(1, &ms_fbo);
   glDeleteFramebuffers(1, &resolve_fbo);
+  glDeleteFramebuffers(1, &oit_fbo);
   glDeleteRenderbuffers(1, &ms_colour);
   glDeleteRenderbuffers(1, &ms_depth);
-  glDeleteTextures(1, &resolve_texture);
-  ms_fbo = resolve_fbo = ms_colour = ms_depth = resolve_texture = 0;
+  const GLuint textures[] = {resolve_texture, oit_accumulation, oit_weight, oit_depth};
+  glDeleteTextures(4, textures);
+  ms_fbo = resolve_fbo = oit_fbo = ms_colour = ms_depth = resolve_texture = 0;
+  oit_accumulation = oit_weight = oit_depth = 0;
   fb_width = fb_height = 0;
 }
 
@@ -325,13 +373,26 @@ void GlEngine::Impl::resize(int width, int height) {
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, ms_depth);
   const GLenum ms_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
 
+  oit_accumulation = make_texture(GL_RGBA16F, GL_RGBA, GL_FLOAT, width, height);
+  oit_weight = make_texture(GL_R16F, GL_RED, GL_FLOAT, width, height);
+  oit_depth = make_texture(GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, width, height);
+  glGenFramebuffers(1, &oit_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, oit_fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, oit_accumulation, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, oit_weight, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, oit_depth, 0);
+  const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(2, both);
+  const GLenum oit_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+
   resolve_texture = make_texture_rgba(width, height, nullptr, GL_LINEAR);
   glGenFramebuffers(1, &resolve_fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolve_texture, 0);
   const GLenum resolve_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (ms_status != GL_FRAMEBUFFER_COMPLETE || resolve_status != GL_FRAMEBUFFER_COMPLETE)
+  if (ms_status != GL_FRAMEBUFFER_COMPLETE || resolve_status != GL_FRAMEBUFFER_COMPLETE ||
+      oit_status != GL_FRAMEBUFFER_COMPLETE)
     throw Error("render engine: cannot create a " + std::to_string(width) + "x" +
                 std::to_string(height) + " framebuffer");
 }
@@ -404,6 +465,7 @@ void GlEngine::Impl::draw_mesh(const GpuMesh& mesh, const DrawStyle& style, cons
   glUniform1i(uniform(p, "u_bands"), std::max(style.scalars.bands, 0));
   const float opacity = std::clamp(style.opacity, 0.0f, 1.0f);
   glUniform1f(uniform(p, "u_opacity"), opacity);
+  glUniform1i(uniform(p, "u_oit"), opacity < 1.0f);
   glBindVertexArray(mesh.vao);
   // Attributes a mesh lacks read these constants.
   if (!mesh.has_normals) glVertexAttrib3f(1, 0.0f, 0.0f, 0.0f);
@@ -421,17 +483,9 @@ void GlEngine::Impl::draw_mesh(const GpuMesh& mesh, const DrawStyle& style, cons
     return;
   }
   if (opacity < 1.0f) {
-    // Back faces first, then front faces, without writing depth: closed
-    // surfaces then blend in the right order; the meshes themselves are
-    // sorted far to near by the caller.
-    glDepthMask(GL_FALSE);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_FRONT);
+    // In the transparent pass (draw_transparent): every face once, in any
+    // order, without writing depth.
     submit(GL_TRIANGLES);
-    glCullFace(GL_BACK);
-    submit(GL_TRIANGLES);
-    glDisable(GL_CULL_FACE);
-    glDepthMask(GL_TRUE);
   } else {
     glEnable(GL_POLYGON_OFFSET_FILL);  // keeps wireframe edges on top
     glPolygonOffset(1.0f, 1.0f);
@@ -446,6 +500,63 @@ void GlEngine::Impl::draw_mesh(const GpuMesh& mesh, const DrawStyle& style, cons
     submit(GL_TRIANGLES);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   }
+}
+
+void GlEngine::Impl::draw_transparent(const std::vector<std::size_t>& items, const glm::mat4& view,
+                                      const glm::mat4& view_projection) {
+  // Accumulate every transparent layer against (a copy of) the opaque
+  // depth, order free: sums and products commute. Accumulating and
+  // compositing stay inside the layers' screen rectangle; the clears are
+  // whole (a software renderer clears whole targets fastest).
+  Bounds covered;
+  for (std::size_t i : items) covered.add(meshes.at(queue[i].first.value).bounds);
+  const std::array<GLint, 4> box = screen_rectangle(covered, view_projection, frame.width, frame.height);
+  if (box[2] <= 0 || box[3] <= 0) return;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, oit_fbo);
+  glBlitFramebuffer(0, 0, frame.width, frame.height, 0, 0, frame.width, frame.height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, oit_fbo);
+  const GLfloat no_colour[] = {0, 0, 0, 1}, no_weight[] = {0, 0, 0, 0};
+  glClearBufferfv(GL_COLOR, 0, no_colour);
+  glClearBufferfv(GL_COLOR, 1, no_weight);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(box[0], box[1], box[2], box[3]);
+  glDepthMask(GL_FALSE);
+  // rgb: sums (both targets); alpha: revealage *= (1 - alpha).
+  glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
+  // The weight's depth range: the scene's bounding sphere, as the
+  // projection's near and far planes.
+  const Camera& camera = frame.camera;
+  float near_depth = 0.0f, far_depth = 1.0f;
+  if (!frame.scene_bounds.empty()) {
+    const float depth = glm::dot(frame.scene_bounds.centre() - camera.eye(), camera.forward());
+    const float radius = frame.scene_bounds.radius() * 1.01f + 1e-6f;
+    near_depth = std::max(depth - radius, 0.0f);
+    far_depth = std::max(depth + radius, near_depth + 1e-6f);
+  }
+  glUseProgram(mesh_program);
+  glUniform1f(uniform(mesh_program, "u_depth_near"), near_depth);
+  glUniform1f(uniform(mesh_program, "u_depth_far"), far_depth);
+  for (std::size_t i : items) draw_mesh(meshes.at(queue[i].first.value), queue[i].second, view, view_projection);
+  glDepthMask(GL_TRUE);
+
+  glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo);
+  glDisable(GL_DEPTH_TEST);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glUseProgram(composite_program);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, oit_accumulation);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, oit_weight);
+  glUniform1i(uniform(composite_program, "u_accumulation"), 0);
+  glUniform1i(uniform(composite_program, "u_weight"), 1);
+  glBindVertexArray(empty_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glDisable(GL_SCISSOR_TEST);
+  glEnable(GL_DEPTH_TEST);
 }
 
 void GlEngine::Impl::draw_triad(const TriadLabels& labels, Overlay& overlay) {
@@ -514,9 +625,9 @@ void GlEngine::end_frame() {
   glViewport(0, 0, m.frame.width, m.frame.height);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_CULL_FACE);
-  glEnable(GL_BLEND);
-  // Colour blends over what is there; alpha stays opaque.
-  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  // The background and opaque meshes replace what is there: without
+  // blending a software renderer need not read the framebuffer back.
+  glDisable(GL_BLEND);
   glEnable(GL_MULTISAMPLE);
   m.draw_background();
 
@@ -529,8 +640,15 @@ void GlEngine::end_frame() {
   const glm::mat4 view_projection = m.frame.camera.projection_matrix(aspect, m.frame.scene_bounds) * view;
   std::vector<DrawItem> items;
   for (const auto& [id, style] : m.queue) items.push_back({m.meshes.at(id.value).bounds, style.opacity});
-  for (std::size_t i : draw_order(items, m.frame.camera))
-    m.draw_mesh(m.meshes.at(m.queue[i].first.value), m.queue[i].second, view, view_projection);
+  std::vector<std::size_t> transparent;
+  for (std::size_t i : draw_order(items, m.frame.camera)) {
+    if (m.queue[i].second.opacity < 1.0f) transparent.push_back(i);
+    else m.draw_mesh(m.meshes.at(m.queue[i].first.value), m.queue[i].second, view, view_projection);
+  }
+  // From here on colour blends over what is there; alpha stays opaque.
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  if (!transparent.empty()) m.draw_transparent(transparent, view, view_projection);
 
   Overlay overlay(m.font);
   if (m.triad) m.draw_triad(*m.triad, overlay);

@@ -63,7 +63,11 @@ uniform int u_bands;
 uniform float u_opacity;
 uniform bool u_lit;
 uniform bool u_has_normals;
-out vec4 frag_colour;
+uniform bool u_oit;
+uniform float u_depth_near;
+uniform float u_depth_far;
+layout(location = 0) out vec4 frag_colour;
+layout(location = 1) out vec4 frag_weight;
 void main() {
   vec3 base = u_colour;
   if (u_use_scalars) {
@@ -84,7 +88,37 @@ void main() {
     float specular = 0.16 * pow(max(dot(n, normalize(key + v)), 0.0), 40.0);
     colour = base * (ambient + diffuse) + vec3(specular);
   }
-  frag_colour = vec4(colour, u_opacity);
+  if (u_oit) {
+    // Weighted blended order-independent transparency (McGuire & Bavoil
+    // 2013): target 0 sums premultiplied colour * w in rgb and multiplies
+    // (1 - alpha) into a (the revealage); target 1 sums alpha * w. The
+    // weight falls with depth across the scene's depth range (0 nearest,
+    // 1 farthest) so nearer surfaces dominate, within half-float range.
+    float d = clamp((-v_view_position.z - u_depth_near) / max(u_depth_far - u_depth_near, 1e-6), 0.0, 1.0);
+    float w = u_opacity * max(1e-2, 3e3 * pow(1.0 - d, 3.0));
+    frag_colour = vec4(colour * u_opacity * w, u_opacity);
+    frag_weight = vec4(u_opacity * w);
+  } else {
+    frag_colour = vec4(colour, u_opacity);
+    frag_weight = vec4(0.0);
+  }
+}
+)";
+
+// The transparent layers composited over the opaque picture: colour =
+// sum(c a w) / sum(a w), coverage = 1 - revealage; blended with
+// (SRC_ALPHA, ONE_MINUS_SRC_ALPHA) onto every sample. Drawn with the
+// full-screen triangle of kBackgroundVertex.
+const char* const kCompositeFragment = R"(#version 330 core
+uniform sampler2D u_accumulation;
+uniform sampler2D u_weight;
+out vec4 frag_colour;
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec4 sum = texelFetch(u_accumulation, p, 0);
+  float weight = texelFetch(u_weight, p, 0).r;
+  if (sum.a >= 1.0) discard;  // nothing transparent here
+  frag_colour = vec4(sum.rgb / max(weight, 1e-5), 1.0 - sum.a);
 }
 )";
 

@@ -9,6 +9,7 @@ extern const char* const kMeshVertex;
 extern const char* const kMeshFragment;
 extern const char* const kBackgroundVertex;
 extern const char* const kBackgroundFragment;
+extern const char* const kCompositeFragment;
 extern const char* const kOverlayVertex;
 extern const char* const kOverlayFragment;
 

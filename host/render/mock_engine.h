@@ -43,7 +43,8 @@ class MockEngine final : public RenderEngine {
 
   const std::map<std::uint32_t, MeshRecord>& meshes() const { return meshes_; }
   // The draw list of the last finished frame, in the order it was drawn:
-  // opaque meshes, transparent meshes far to near, then overlays.
+  // opaque meshes, transparent meshes far to near (which the OpenGL backend
+  // composites order-independently, in one transparent pass), then overlays.
   const std::vector<Call>& last_frame() const { return finished_; }
   const FrameSettings& last_settings() const { return settings_; }
   int frames_finished() const { return frames_; }

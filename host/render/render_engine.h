@@ -7,7 +7,7 @@
 //   engine.draw(m, style);
 //   engine.draw_colour_bar(bar);
 //   engine.draw_axis_triad(labels);
-//   engine.end_frame();                           // opaque, then transparent
+//   engine.end_frame();                           // opaque, then transparent (order-independent)
 //   Image picture = engine.read_pixels();
 #pragma once
 
@@ -46,7 +46,7 @@ struct DrawStyle {
   glm::vec3 colour{0.75f, 0.76f, 0.78f};  // when scalars are absent or unused
   bool use_scalars = true;
   ScalarMapping scalars;
-  float opacity = 1.0f;  // < 1: drawn after all opaque objects, blended
+  float opacity = 1.0f;  // < 1: after all opaque objects, blended order-independently
   bool lit = true;
   bool wireframe = false;  // triangle edges over the fill
   glm::vec3 wire_colour{0.1f, 0.1f, 0.12f};

@@ -2,6 +2,7 @@
 
 #include "core/plugins/parameter_parsing.h"
 #include "core/plugins/plugin_boundary.h"
+#include "core/scalars/stored_scalar.h"
 
 #include <adit/error.h>
 
@@ -27,6 +28,29 @@ int bar_bands(const ParamValues& params) {
   } catch (const Error&) {
     return 0;
   }
+}
+
+// Where each dataset's arrays live: replaced data has new arrays.
+std::vector<const void*> dataset_key(const core::Document& document) {
+  std::vector<const void*> key;
+  auto add_fields = [&](const FieldSet& fields) {
+    for (const Field& f : fields.fields) key.push_back(f.values.data());
+  };
+  for (core::EntityId id : document.ids(core::EntityKind::Dataset)) {
+    const auto& data = std::get<core::DatasetData>(document.at(id).data);
+    key.push_back(&data);
+    for (const TriangleSurface& s : data.surfaces) {
+      key.push_back(s.vertices.data());
+      add_fields(s.point_fields);
+      add_fields(s.cell_fields);
+    }
+    for (const Grid3D& g : data.grids) add_fields(g.fields);
+    for (const PointSet& p : data.point_sets) {
+      key.push_back(p.positions.data());
+      add_fields(p.attributes);
+    }
+  }
+  return key;
 }
 
 }  // namespace
@@ -99,9 +123,14 @@ std::optional<std::pair<double, double>> plane_sweep_range(const core::Document&
   if (!(length > 0) || !std::isfinite(length)) return std::nullopt;
   normal = (1.0 / length) * normal;
 
-  const VisualInput input = visual_input(document);
+  // The grids read in place: the panel asks every frame, and copying them
+  // (a 128^3 tensor grid is 100 MB) would cost more than the frame.
+  std::vector<const Grid3D*> grids;
+  for (core::EntityId id : document.ids(core::EntityKind::Dataset))
+    for (const Grid3D& grid : std::get<core::DatasetData>(document.at(id).data).grids) grids.push_back(&grid);
   const std::string wanted = text("grid", "");
-  for (const Grid3D& grid : input.grids) {
+  for (const Grid3D* each : grids) {
+    const Grid3D& grid = *each;
     if (!wanted.empty() && grid.name != wanted) continue;
     if (grid.point_count() == 0) continue;
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -127,9 +156,7 @@ bool layers_draw_walls(const core::Document& document) {
 void VisualLayerBuilder::add_layers(Scene& scene, const core::Document& document,
                                     std::vector<std::string>& errors) {
   std::map<core::EntityId, Built> kept;
-  bool input_made = false;
   bool bar_from_layer = false;  // the first layer with scalars owns the colour bar
-  VisualInput input;
   // Layers wait quietly for data (a model opened before its analysis).
   bool no_data = true;
   for (core::EntityId id : document.ids(core::EntityKind::Dataset)) {
@@ -137,8 +164,12 @@ void VisualLayerBuilder::add_layers(Scene& scene, const core::Document& document
     no_data = no_data && data.surfaces.empty() && data.grids.empty() && data.point_sets.empty();
   }
   if (no_data) {
-    cache_.clear();
+    inputs_changed();
     return;
+  }
+  if (std::vector<const void*> key = dataset_key(document); key != input_key_) {
+    inputs_changed();
+    input_key_ = std::move(key);
   }
   for (core::EntityId id : document.ids(core::EntityKind::VisualLayer)) {
     const core::Entity& entity = document.at(id);
@@ -149,15 +180,12 @@ void VisualLayerBuilder::add_layers(Scene& scene, const core::Document& document
       kept[id] = std::move(cached->second);
     } else {
       fresh = true;
-      if (!input_made) {
-        input = visual_input(document);
-        input_made = true;
-      }
       Built built;
       built.data = layer;
       try {
         const auto visualizer = registry_.create<Visualizer>(layer.plugin);
         SilentProgress progress;
+        const VisualInput& input = input_for(document, layer.parameters);
         built.geometry = core::call_plugin(layer.plugin, [&] { return visualizer->build(input, layer.parameters, progress); });
       } catch (const std::exception& e) {
         built.error = "layer '" + entity.name + "' (" + layer.plugin + "): " + e.what();
@@ -183,6 +211,14 @@ void VisualLayerBuilder::add_layers(Scene& scene, const core::Document& document
     }
   }
   cache_ = std::move(kept);
+}
+
+const VisualInput& VisualLayerBuilder::input_for(const core::Document& document, const ParamValues& layer_parameters) {
+  if (!input_) input_ = visual_input(document);
+  if (layer_parameters.has("field"))
+    if (const auto* field = std::get_if<std::string>(&layer_parameters.all().at("field")))
+      for (Grid3D& grid : input_->grids) core::store_derived_scalar(grid.fields, *field, grid.point_count());
+  return *input_;
 }
 
 Scene scene_with_layers(const core::Document& document, VisualLayerBuilder& builder,

@@ -53,7 +53,10 @@ class VisualLayerBuilder {
   explicit VisualLayerBuilder(const core::PluginRegistry& registry) : registry_(registry) {}
 
   // Call when datasets changed: every layer builds again.
-  void inputs_changed() { cache_.clear(); }
+  void inputs_changed() {
+    cache_.clear();
+    input_.reset();
+  }
   // Adds each visible layer's geometry to the scene, in document order;
   // nothing (and no error) while the document has no dataset to show.
   // A layer that fails adds nothing; its message ("layer 'x' (plugin):
@@ -68,6 +71,16 @@ class VisualLayerBuilder {
     RenderGeometry geometry;
     std::string error;
   };
+  // The datasets as visualizers read them, copied once per change of data
+  // rather than once per rebuilt layer (a plane swept through a big grid
+  // rebuilds many times a second), with the derived scalars the layers ask
+  // for stored in it (core::store_derived_scalar). `input_key_` (where each
+  // dataset's arrays live) also notices datasets added, removed or replaced
+  // through Document::set_data without a call to inputs_changed().
+  const VisualInput& input_for(const core::Document& document, const ParamValues& layer_parameters);
+  std::optional<VisualInput> input_;
+  std::vector<const void*> input_key_;
+
   const core::PluginRegistry& registry_;
   std::map<core::EntityId, Built> cache_;
 };

@@ -2,7 +2,7 @@
 
 #include "plane_section.h"
 
-#include "core/scalars/contour_bands.h"
+#include "core/scalars/contour_display.h"
 #include "core/scalars/param_access.h"
 #include "core/scalars/value_list.h"
 
@@ -71,64 +71,42 @@ RenderGeometry CuttingPlaneVisualizer::build(const VisualInput& input, const Par
   }
   double step = core::real_or(params, "step", 0);
   if (!(step > 0)) step = std::min({grid.spacing.x, grid.spacing.y, grid.spacing.z});
-  const long long count = core::integer_or(params, "count", 10);
-  if (count < 1 || count > 256) throw Error("parameter 'count' must be between 1 and 256");
-  const std::string mode = core::text_or(params, "mode", "bands");
-  if (mode != "bands" && mode != "smooth") throw Error("parameter 'mode': '" + mode + "' is not bands or smooth");
-  const bool lines = core::boolean_or(params, "lines", false);
-  const float opacity = static_cast<float>(std::clamp(core::real_or(params, "opacity", 1.0), 0.0, 1.0));
+  const core::ContourDisplay display = core::contour_display(params);
 
-  std::vector<Section> sections;
+  thread_local std::vector<Section> sections;  // storage reused from refresh to refresh
+  sections.resize(positions.size());
   for (std::size_t n = 0; n < positions.size(); ++n) {
     progress.check();
     progress.report(static_cast<double>(n) / positions.size(), "cutting planes");
-    sections.push_back(cut(sampler, source, Plane{normal, positions[n]}, step));
+    cut(sampler, source, Plane{normal, positions[n]}, step, sections[n]);
   }
-  std::vector<double> shown;
-  for (const Section& s : sections) shown.insert(shown.end(), s.values.begin(), s.values.end());
-  auto [lo, hi] = core::finite_range(shown);
-  lo = core::optional_real(params, "min", lo);
-  hi = core::optional_real(params, "max", hi);
-  if (hi < lo) throw Error("contour range: max " + std::to_string(hi) + " is below min " + std::to_string(lo));
-  const core::ContourLevels levels(lo, hi, static_cast<int>(count));
+  // Smallest and largest finite value over every plane; {0, 1} when there
+  // is none, as core::finite_range gives.
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t n = 0; n < positions.size(); ++n)
+    for (double v : sections[n].values)
+      if (std::isfinite(v)) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+  if (lo > hi) lo = 0.0, hi = 1.0;
+  const core::ContourLevels levels = core::contour_levels(params, lo, hi, display.count);
 
   RenderGeometry out;
   out.scalar_name = source.name();
   out.scalar_unit = source.unit();
-  out.scalar_min = static_cast<float>(lo);
-  out.scalar_max = static_cast<float>(hi);
-  for (const Section& s : sections) {
+  out.scalar_min = static_cast<float>(levels.levels().front());
+  out.scalar_max = static_cast<float>(levels.levels().back());
+  const std::vector<Vec3> plane_normal_only{normal};
+  for (std::size_t n = 0; n < positions.size(); ++n) {
+    const Section& s = sections[n];
     RenderMesh mesh, contour_lines;
-    mesh.opacity = opacity;
-    if (mode == "smooth") {
-      // The section itself: shared vertices, interpolated values.
-      mesh.positions = s.positions;
-      mesh.normals.assign(s.positions.size(), normal);
-      mesh.scalars.reserve(s.values.size());
-      for (double v : s.values) mesh.scalars.push_back(static_cast<float>(v));
-    } else {
-      // Pieces own their corners: about 3.5 per triangle, a few more indices.
-      const std::size_t corners = s.triangles.size() + s.triangles.size() / 6;
-      mesh.positions.reserve(corners);
-      mesh.normals.reserve(corners);
-      mesh.scalars.reserve(corners);
-      mesh.indices.reserve(s.triangles.size() + s.triangles.size() / 4);
-    }
-    for (std::size_t t = 0; t + 2 < s.triangles.size(); t += 3) {
-      core::ContourVertex corner[3];
-      bool valid = true;
-      for (int c = 0; c < 3; ++c) {
-        const auto v = s.triangles[t + c];
-        corner[c] = {s.positions[v], normal, s.values[v]};
-        valid &= std::isfinite(s.values[v]);
-      }
-      if (!valid) continue;
-      if (mode == "bands") core::append_banded_triangle(corner, levels, mesh);
-      else mesh.indices.insert(mesh.indices.end(), {s.triangles[t], s.triangles[t + 1], s.triangles[t + 2]});
-      if (lines) core::append_contour_segments(corner, levels, contour_lines);
-    }
+    mesh.opacity = display.opacity;
+    const core::ScalarTriangles triangles{s.positions, plane_normal_only, s.values, s.triangles.data(),
+                                          s.triangles.size() / 3};
+    core::contour_triangles(triangles, levels, display.mode, mesh, display.lines ? &contour_lines : nullptr);
     out.triangle_meshes.push_back(std::move(mesh));
-    if (lines) out.line_sets.push_back(std::move(contour_lines));
+    if (display.lines) out.line_sets.push_back(std::move(contour_lines));
   }
   progress.report(1.0, "cutting planes");
   return out;

@@ -13,6 +13,8 @@ namespace {
 struct Corner {
   Vec3 p;
   double rock;
+  unsigned outside = 0;  // lattice corners: bit f set when outside box face f (the clip order)
+  double value = 0;      // lattice corners wholly in rock: the interpolated value
 };
 
 constexpr int kMaxCorners = 16;  // a square clipped by 6 box planes and the rock
@@ -52,8 +54,11 @@ void plane_axes(Vec3 n, Vec3& u, Vec3& v) {
   v = cross(n, u);
 }
 
-Section cut(const core::GridSampler& sampler, const core::ScalarSource& source, const Plane& plane, double step,
-            std::size_t max_cells) {
+void cut(const core::GridSampler& sampler, const core::ScalarSource& source, const Plane& plane, double step,
+         Section& s, std::size_t max_cells) {
+  s.positions.clear();
+  s.values.clear();
+  s.triangles.clear();
   const Grid3D& g = sampler.grid();
   const Vec3 lo = g.origin;
   const Vec3 hi = g.point(g.dims[0] - 1, g.dims[1] - 1, g.dims[2] - 1);
@@ -73,9 +78,8 @@ Section cut(const core::GridSampler& sampler, const core::ScalarSource& source, 
     dmin = std::min(dmin, dot(p, plane.normal));
     dmax = std::max(dmax, dot(p, plane.normal));
   }
-  Section s;
   const double slack = 1e-9 * std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, 1.0});
-  if (plane.position < dmin - slack || plane.position > dmax + slack) return s;
+  if (plane.position < dmin - slack || plane.position > dmax + slack) return;
   if (!(step > 0)) throw Error("cutting plane: the sampling step must be positive");
   const int nu = std::max(1, static_cast<int>(std::ceil((umax - umin) / step - 1e-9)));
   const int nv = std::max(1, static_cast<int>(std::ceil((vmax - vmin) / step - 1e-9)));
@@ -94,21 +98,37 @@ Section cut(const core::GridSampler& sampler, const core::ScalarSource& source, 
     core::GridSampler::Cell cell;
     return sampler.locate(p, cell) ? sampler.rock_fraction(cell) : 1.0;
   };
-  // Lattice corners: position and rock fraction, computed once.
-  std::vector<Corner> corners(static_cast<std::size_t>(nu + 1) * (nv + 1));
+  auto value_at = [&](const Vec3& p) {
+    core::GridSampler::Cell cell;
+    return sampler.locate(p, cell) ? sampler.interpolate(cell, value) : std::nan("");
+  };
+  // Lattice corners: position, rock fraction and value, computed once; scratch
+  // kept between calls so a sweep does not fault in fresh pages each time.
+  thread_local std::vector<Corner> corners;
+  thread_local std::vector<std::uint32_t> shared;
+  corners.resize(static_cast<std::size_t>(nu + 1) * (nv + 1));
   for (int b = 0; b <= nv; ++b)
     for (int a = 0; a <= nu; ++a) {
       const Vec3 p = lattice_point(a, b);
-      corners[a + (nu + 1) * static_cast<std::size_t>(b)] = {p, rock_at(p)};
+      const double to_face[6] = {p.x - lo.x, hi.x - p.x, p.y - lo.y, hi.y - p.y, p.z - lo.z, hi.z - p.z};
+      unsigned outside = 0;
+      for (int face = 0; face < 6; ++face) outside |= (to_face[face] < 0 ? 1u : 0u) << face;
+      if (box_distance(p) < slack) outside |= 1u << 6;  // bit 6: not strictly inside
+      // Located once for both: the rock fraction and, where it is all rock
+      // (the corner may become a shared vertex), the value.
+      core::GridSampler::Cell cell;
+      double rock = 1.0, x = std::nan("");
+      if (sampler.locate(p, cell)) {
+        rock = sampler.rock_fraction(cell);
+        if (rock >= 1.0) x = sampler.interpolate(cell, value);
+      }
+      corners[a + (nu + 1) * static_cast<std::size_t>(b)] = {p, rock, outside, x};
     }
 
   // Interior all-rock cells (the common case) share lattice vertices.
   constexpr std::uint32_t kNone = 0xffffffffu;
-  std::vector<std::uint32_t> shared(corners.size(), kNone);
-  auto add_vertex = [&](const Vec3& p) {
-    core::GridSampler::Cell cell;
-    double x = std::nan("");
-    if (sampler.locate(p, cell)) x = sampler.interpolate(cell, value);
+  shared.assign(corners.size(), kNone);
+  auto add_vertex = [&](const Vec3& p, double x) {
     s.positions.push_back(p);
     s.values.push_back(x);
     return static_cast<std::uint32_t>(s.positions.size() - 1);
@@ -120,15 +140,19 @@ Section cut(const core::GridSampler& sampler, const core::ScalarSource& source, 
     for (int a = 0; a < nu; ++a) {
       const std::size_t at = a + (nu + 1) * static_cast<std::size_t>(b);
       const std::size_t quad[4] = {at, at + 1, at + nu + 2, at + nu + 1};
+      // All four corners beyond one face: clipping to it leaves nothing.
+      if (corners[quad[0]].outside & corners[quad[1]].outside & corners[quad[2]].outside &
+          corners[quad[3]].outside & 63u)
+        continue;
       bool inside_box = true, all_rock = true;
       for (std::size_t q : quad) {
-        inside_box &= box_distance(corners[q].p) >= slack;
+        inside_box &= (corners[q].outside & (1u << 6)) == 0;
         all_rock &= corners[q].rock >= 1.0;
       }
       if (inside_box && all_rock) {
         std::uint32_t id[4];
         for (int n = 0; n < 4; ++n) {
-          if (shared[quad[n]] == kNone) shared[quad[n]] = add_vertex(corners[quad[n]].p);
+          if (shared[quad[n]] == kNone) shared[quad[n]] = add_vertex(corners[quad[n]].p, corners[quad[n]].value);
           id[n] = shared[quad[n]];
         }
         s.triangles.insert(s.triangles.end(), {id[0], id[1], id[2], id[0], id[2], id[3]});
@@ -154,13 +178,12 @@ Section cut(const core::GridSampler& sampler, const core::ScalarSource& source, 
       if (poly.size < 3) continue;
       poly = clip(poly, [](const Corner& c) { return c.rock - 0.5; });
       if (poly.size < 3) continue;
-      const std::uint32_t first = add_vertex(poly.c[0].p);
-      for (int n = 1; n < poly.size; ++n) add_vertex(poly.c[n].p);
+      const std::uint32_t first = add_vertex(poly.c[0].p, value_at(poly.c[0].p));
+      for (int n = 1; n < poly.size; ++n) add_vertex(poly.c[n].p, value_at(poly.c[n].p));
       for (int n = 1; n + 1 < poly.size; ++n)
         s.triangles.insert(s.triangles.end(), {first, first + n, first + n + 1});
     }
   }
-  return s;
 }
 
 }  // namespace adit::cutting_plane

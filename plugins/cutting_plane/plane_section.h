@@ -28,9 +28,11 @@ struct Section {
 };
 
 // Samples at a lattice of the given step (grid-aligned for planes normal to
-// an axis); throws adit::Error when the lattice would exceed max_cells.
-Section cut(const core::GridSampler& sampler, const core::ScalarSource& source, const Plane& plane, double step,
-            std::size_t max_cells = 4'000'000);
+// an axis) into `out`, whose storage is reused (a slider sweep cuts many
+// planes in a row); throws adit::Error when the lattice would exceed
+// max_cells.
+void cut(const core::GridSampler& sampler, const core::ScalarSource& source, const Plane& plane, double step,
+         Section& out, std::size_t max_cells = 4'000'000);
 
 // Two unit vectors completing the normal to a right-handed frame; for the
 // axis normals they are the natural map axes (x or y first, then up).

@@ -2,7 +2,7 @@
 
 #include "surface_values.h"
 
-#include "core/scalars/contour_bands.h"
+#include "core/scalars/contour_display.h"
 #include "core/scalars/param_access.h"
 
 #include <adit/plugin.h>
@@ -39,12 +39,7 @@ RenderGeometry WallContoursVisualizer::build(const VisualInput& input, const Par
   if (surfaces.empty())
     throw Error(only.empty() ? std::string("the input has no excavation surfaces")
                              : "no surface or layer named '" + only + "'");
-  const long long count = core::integer_or(params, "count", 10);
-  if (count < 1 || count > 256) throw Error("parameter 'count' must be between 1 and 256");
-  const std::string mode = core::text_or(params, "mode", "bands");
-  if (mode != "bands" && mode != "smooth") throw Error("parameter 'mode': '" + mode + "' is not bands or smooth");
-  const bool lines = core::boolean_or(params, "lines", false);
-  const float opacity = static_cast<float>(std::clamp(core::real_or(params, "opacity", 1.0), 0.0, 1.0));
+  const core::ContourDisplay display = core::contour_display(params);
 
   std::string unit;
   std::vector<std::vector<double>> values;
@@ -53,43 +48,27 @@ RenderGeometry WallContoursVisualizer::build(const VisualInput& input, const Par
     values.push_back(vertex_values(*s, field, unit));
     all.insert(all.end(), values.back().begin(), values.back().end());
   }
-  auto [lo, hi] = core::finite_range(all);
-  lo = core::optional_real(params, "min", lo);
-  hi = core::optional_real(params, "max", hi);
-  if (hi < lo) throw Error("contour range: max " + std::to_string(hi) + " is below min " + std::to_string(lo));
-  const core::ContourLevels levels(lo, hi, static_cast<int>(count));
+  const auto [lo, hi] = core::finite_range(all);
+  const core::ContourLevels levels = core::contour_levels(params, lo, hi, display.count);
 
   RenderGeometry out;
   out.scalar_name = field;
   out.scalar_unit = unit;
-  out.scalar_min = static_cast<float>(lo);
-  out.scalar_max = static_cast<float>(hi);
+  out.scalar_min = static_cast<float>(levels.levels().front());
+  out.scalar_max = static_cast<float>(levels.levels().back());
   for (std::size_t n = 0; n < surfaces.size(); ++n) {
     progress.check();
     progress.report(static_cast<double>(n) / surfaces.size(), "wall contours");
     const TriangleSurface& s = *surfaces[n];
     const std::vector<Vec3> normals = vertex_normals(s);
     RenderMesh mesh, contour_lines;
-    mesh.opacity = opacity;
-    if (mode == "smooth") {
-      mesh.positions = s.vertices;
-      mesh.normals = normals;
-      for (double v : values[n]) mesh.scalars.push_back(static_cast<float>(v));
-    }
-    for (const Triangle& tri : s.triangles) {
-      core::ContourVertex corner[3];
-      bool valid = true;
-      for (int c = 0; c < 3; ++c) {
-        corner[c] = {s.vertices[tri[c]], normals[tri[c]], values[n][tri[c]]};
-        valid &= std::isfinite(corner[c].value);
-      }
-      if (!valid) continue;
-      if (mode == "bands") core::append_banded_triangle(corner, levels, mesh);
-      else mesh.indices.insert(mesh.indices.end(), {tri[0], tri[1], tri[2]});
-      if (lines) core::append_contour_segments(corner, levels, contour_lines);
-    }
+    mesh.opacity = display.opacity;
+    static_assert(sizeof(Triangle) == 3 * sizeof(std::uint32_t), "triangles are read as a flat index array");
+    const core::ScalarTriangles triangles{s.vertices, normals, values[n], s.triangles.empty() ? nullptr : s.triangles[0].data(),
+                                          s.triangles.size()};
+    core::contour_triangles(triangles, levels, display.mode, mesh, display.lines ? &contour_lines : nullptr);
     out.triangle_meshes.push_back(std::move(mesh));
-    if (lines) out.line_sets.push_back(std::move(contour_lines));
+    if (display.lines) out.line_sets.push_back(std::move(contour_lines));
   }
   progress.report(1.0, "wall contours");
   return out;

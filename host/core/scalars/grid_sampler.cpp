@@ -46,7 +46,9 @@ std::size_t GridSampler::corner_index(const Cell& cell, int c) const {
 double GridSampler::rock_fraction(const Cell& cell) const {
   if (!has_mask_) return 1.0;
   double corner[8];
-  for (int c = 0; c < 8; ++c) corner[c] = masked(corner_index(cell, c)) ? 0.0 : 1.0;
+  std::size_t at[8];
+  corner_indices(cell, at);
+  for (int c = 0; c < 8; ++c) corner[c] = masked(at[c]) ? 0.0 : 1.0;
   return trilinear(corner, cell.fx, cell.fy, cell.fz);
 }
 

@@ -44,6 +44,15 @@ class GridSampler {
   double rock_fraction(const Cell& cell) const;
   // Index of corner c of the cell (clamped on axes with a single layer).
   std::size_t corner_index(const Cell& cell, int c) const;
+  // All eight at once: at[c] == corner_index(cell, c).
+  void corner_indices(const Cell& cell, std::size_t (&at)[8]) const {
+    const std::size_t base = grid_.index(cell.i, cell.j, cell.k);
+    const std::size_t nx = static_cast<std::size_t>(grid_.dims[0]), nxy = nx * grid_.dims[1];
+    const std::size_t dx = cell.i + 1 < grid_.dims[0] ? 1 : 0;
+    const std::size_t dy = cell.j + 1 < grid_.dims[1] ? nx : 0;
+    const std::size_t dz = cell.k + 1 < grid_.dims[2] ? nxy : 0;
+    for (int c = 0; c < 8; ++c) at[c] = base + (c & 1 ? dx : 0) + (c & 2 ? dy : 0) + (c & 4 ? dz : 0);
+  }
 
   // value(point index) for rock points; for an opening point, the mean of
   // linear extrapolations 2 v(p+d) - v(p+2d) over the nearest directions d
@@ -101,11 +110,13 @@ double GridSampler::value_or_extrapolated(int i, int j, int k, Value&& value) co
 template <class Value>
 double GridSampler::interpolate(const Cell& cell, Value&& value) const {
   double corner[8];
+  std::size_t at[8];
+  corner_indices(cell, at);
   bool any_masked = false;
-  for (int c = 0; c < 8; ++c) any_masked |= masked(corner_index(cell, c));
+  for (int c = 0; c < 8; ++c) any_masked |= masked(at[c]);
   for (int c = 0; c < 8; ++c) {
     if (!any_masked) {
-      corner[c] = value(corner_index(cell, c));
+      corner[c] = value(at[c]);
       continue;
     }
     const int i = std::min(cell.i + (c & 1), grid_.dims[0] - 1);

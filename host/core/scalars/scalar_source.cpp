@@ -92,7 +92,7 @@ ScalarSource ScalarSource::resolve(const FieldSet& fields, const std::string& na
   return ScalarSource(*found.field, found.op, found.component, name);
 }
 
-double ScalarSource::at(std::size_t item) const {
+double ScalarSource::derived(std::size_t item) const {
   const double* v = values_ + item * static_cast<std::size_t>(stride_);
   switch (op_) {
     case Op::Component: return v[component_];

@@ -26,13 +26,18 @@ class ScalarSource {
   static ScalarSource resolve(const FieldSet& fields, const std::string& name,
                               std::size_t item_count, const std::string& where);
 
-  double at(std::size_t item) const;
+  double at(std::size_t item) const {
+    // Inline for stored values: a cutting plane reads eight per vertex.
+    if (op_ == Op::Component) return values_[item * static_cast<std::size_t>(stride_) + component_];
+    return derived(item);
+  }
   const std::string& name() const { return name_; }
   const std::string& unit() const { return unit_; }
 
  private:
   enum class Op { Component, Sigma1, Sigma2, Sigma3, MaxShear, MeanStress, Magnitude };
   ScalarSource(const Field& field, Op op, int component, std::string name);
+  double derived(std::size_t item) const;
 
   const double* values_ = nullptr;
   int stride_ = 1;

@@ -44,10 +44,15 @@ set_tests_properties(gui_screenshot_analysis PROPERTIES
 # The App's actions (no window: the viewport is never drawn).
 adit_add_test(gui_app_test
   SOURCES app_test.cpp app_analysis_test.cpp app_strength_test.cpp ${gui_dir}/app.cpp ${gui_dir}/app_analysis.cpp ${gui_dir}/viewport.cpp ${gui_dir}/log.cpp
+          app_mesh_check_test.cpp ${gui_dir}/app_mesh_check.cpp
           ${gui_dir}/recent_files.cpp ${gui_dir}/recovery.cpp ${gui_dir}/worker.cpp
           ${gui_dir}/settings_paths.cpp
+          app_modelling_test.cpp ${gui_dir}/modelling.cpp ${gui_dir}/work_plane_tool.cpp ${gui_dir}/script.cpp
+          ${gui_dir}/viewport_overlay.cpp
   LIBRARIES adit_render adit_core ImGui::ImGui Threads::Threads)
 target_include_directories(gui_app_test PRIVATE ${PROJECT_SOURCE_DIR}/host)
+# The modelling tests import a DXF and mesh with the real plugins.
+add_dependencies(gui_app_test extrusion_mesher skin_mesher quadtree_facer dxf_import)
 
 # A Mohr-Coulomb material (cohesion 5 MPa, friction 30 deg) after Analysis >
 # Run and a pick: the failure-envelope window with the picked state and its
@@ -59,3 +64,30 @@ if(EXISTS ${examples}/surfaces/sphere.obj)
   set_tests_properties(gui_screenshot_envelope PROPERTIES
     ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 90)
 endif()
+
+# Geometry > Check meshes on a model with real defects (a stope with a hole,
+# a drift through its wall wound inward, long triangles) and defect row 0
+# framed and highlighted: the Mesh check panel over the left of the
+# viewport, the highlights in the x-ray view. The model is checked right of
+# the panel (x 56%..85%), the panel in the default box.
+set(check_shot ${PROJECT_BINARY_DIR}/tests/gui_screenshot_check.png)
+add_test(NAME gui_screenshot_check
+  COMMAND sh -c "rm -f '${check_shot}' && xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>' --screenshot '${check_shot}' --frames 8 --check --select 0 '${CMAKE_CURRENT_SOURCE_DIR}/mesh_defects.adit' && '$<TARGET_FILE:gui_screenshot_check>' '${check_shot}' && '$<TARGET_FILE:gui_screenshot_check>' '${check_shot}' 56 85 12 60")
+set_tests_properties(gui_screenshot_check PROPERTIES
+  ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 90)
+
+# View > Colour by quality (aspect ratio) on the same model, with its colour bar.
+set(quality_shot ${PROJECT_BINARY_DIR}/tests/gui_screenshot_quality.png)
+add_test(NAME gui_screenshot_quality
+  COMMAND sh -c "rm -f '${quality_shot}' && xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>' --screenshot '${quality_shot}' --frames 5 --quality '${CMAKE_CURRENT_SOURCE_DIR}/mesh_defects.adit' && '$<TARGET_FILE:gui_screenshot_check>' '${quality_shot}'")
+set_tests_properties(gui_screenshot_quality PROPERTIES
+  ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 90)
+
+# Modelling (gui/script.h): a drift drawn on the plan work plane, extruded
+# and faced, a corner moved, then a path being drawn on a section (its
+# grid and rubber band over the re-meshed part).
+set(modelling_shot ${PROJECT_BINARY_DIR}/tests/gui_screenshot_modelling.png)
+add_test(NAME gui_screenshot_modelling
+  COMMAND sh -c "rm -f '${modelling_shot}' && xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>' --screenshot '${modelling_shot}' --frames 8 --script '${CMAKE_CURRENT_SOURCE_DIR}/modelling.script' && '$<TARGET_FILE:gui_screenshot_check>' '${modelling_shot}'")
+set_tests_properties(gui_screenshot_modelling PROPERTIES
+  ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 60)

@@ -7,3 +7,8 @@ adit_add_test(meshcheck_test
 add_test(NAME meshcheck_check_command
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_command_test.sh $<TARGET_FILE:adit>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/check_command)
+
+# The defect list the desktop program shows (host/meshcheck/defect_list.h).
+adit_add_test(meshcheck_defect_list_test
+  SOURCES defect_list_test.cpp
+  LIBRARIES adit_meshcheck adit_surface_formats)

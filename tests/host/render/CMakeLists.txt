@@ -46,3 +46,17 @@ set_tests_properties(adit_render_result_file PROPERTIES TIMEOUT 90)
 add_test(NAME adit_render_bad_layer
   COMMAND sh -c "env -u DISPLAY '$<TARGET_FILE:adit>' render '${PROJECT_SOURCE_DIR}/assets/examples/sphere.adit' -o '${PROJECT_BINARY_DIR}/tests/never.png' --layer wall-contours:no_such=1; test $? -eq 1")
 set_tests_properties(adit_render_bad_layer PROPERTIES TIMEOUT 60)
+
+# Mesh-check highlights and colour by quality: geometry (mock engine) and
+# pictures through EGL surfaceless (check_highlights.png, check_quality.png).
+adit_add_test(render_check_test
+  SOURCES check_highlights_test.cpp quality_colouring_test.cpp check_render_test.cpp
+  LIBRARIES adit_render)
+
+# Order-independent transparency (EGL surfaceless): crossing transparent
+# quads give the same picture in either submission order.
+adit_add_test(render_transparency_test SOURCES transparency_test.cpp LIBRARIES adit_render)
+
+# The layer builder's cached input (with stored derived scalars) gives the
+# same planes as the plugin on the datasets, and notices replaced data.
+adit_add_test(render_layer_input_cache_test SOURCES layer_input_cache_test.cpp LIBRARIES adit_render)

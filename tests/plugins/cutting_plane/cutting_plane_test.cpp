@@ -1,5 +1,7 @@
 #include "cutting_plane_visualizer.h"
 
+#include "core/scalars/stored_scalar.h"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -220,4 +222,39 @@ TEST_CASE("cutting plane reports bad parameters as adit::Error", "[cutting_plane
   params.set("field", std::string("value"));
   params.set("step", 1e-6);
   CHECK_THROWS_WITH(build(g, params), Catch::Contains("step"));
+}
+
+TEST_CASE("sigma1 stored once per grid gives the same planes as sigma1 derived per sample", "[cutting_plane]") {
+  // A tensor grid with an opening: the stored field (what the desktop's
+  // layer builder keeps) must change nothing but the speed.
+  Grid3D g = grid_of({14, 12, 10}, {3e5, 7e6, -500}, {2, 2, 2}, [](Vec3) { return 0.0; });
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> stress(-5, 40);
+  Field tensor{"stress", FieldKind::SymTensor, "MPa", {}};
+  for (std::size_t n = 0; n < 6 * g.point_count(); ++n) tensor.values.push_back(stress(rng));
+  g.fields.set(tensor);
+  g.mask.assign(g.point_count(), 0);
+  for (int k = 3; k < 6; ++k) g.mask[g.index(6, 5, k)] = g.mask[g.index(7, 5, k)] = 1;
+  Grid3D stored = g;
+  REQUIRE(core::store_derived_scalar(stored.fields, "sigma1", stored.point_count()));
+  for (const char* orientation : {"plan", "normal"}) {
+    ParamValues params;
+    params.set("field", std::string("sigma1"));
+    params.set("orientation", std::string(orientation));
+    params.set("normal_x", 0.4);
+    params.set("normal_y", -1.0);
+    params.set("normal_z", 0.7);
+    params.set("lines", true);
+    const RenderGeometry a = build(g, params), b = build(stored, params);
+    REQUIRE(a.triangle_meshes.size() == 1);
+    CHECK(a.scalar_name == b.scalar_name);
+    CHECK(a.scalar_unit == b.scalar_unit);
+    CHECK(a.scalar_min == b.scalar_min);
+    CHECK(a.scalar_max == b.scalar_max);
+    CHECK(a.triangle_meshes[0].positions == b.triangle_meshes[0].positions);
+    CHECK(a.triangle_meshes[0].scalars == b.triangle_meshes[0].scalars);
+    CHECK(a.triangle_meshes[0].indices == b.triangle_meshes[0].indices);
+    CHECK(a.line_sets[0].positions == b.line_sets[0].positions);
+    CHECK(a.triangle_meshes[0].indices.size() > 300);
+  }
 }

@@ -1,0 +1,233 @@
+#include "gui/script.h"
+
+#include "core/mesh/excavation_builder.h"
+#include "core/modelling/polyline_commands.h"
+#include "core/plugins/parameter_parsing.h"
+#include "gui/app.h"
+
+#include <adit/error.h>
+
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+namespace adit::gui {
+namespace {
+
+std::vector<std::string> tokens(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    if (std::isspace(static_cast<unsigned char>(line[i]))) {
+      ++i;
+    } else if (line[i] == '#') {
+      break;
+    } else if (line[i] == '"') {
+      const std::size_t end = line.find('"', i + 1);
+      if (end == std::string::npos) throw Error("unclosed quote");
+      out.push_back(line.substr(i + 1, end - i - 1));
+      i = end + 1;
+    } else {
+      std::size_t end = i;
+      while (end < line.size() && !std::isspace(static_cast<unsigned char>(line[end]))) ++end;
+      out.push_back(line.substr(i, end - i));
+      i = end;
+    }
+  }
+  return out;
+}
+
+double number(const std::string& text) {
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(value)) throw Error("'" + text + "' is not a number");
+  return value;
+}
+
+std::size_t index(const std::string& text) {
+  const double value = number(text);
+  if (value < 1 || value != std::floor(value)) throw Error("'" + text + "' is not a number from 1");
+  return std::size_t(value) - 1;
+}
+
+Vec3 point(const std::vector<std::string>& t, std::size_t first) {
+  if (t.size() < first + 3) throw Error("expected x y z");
+  return {number(t[first]), number(t[first + 1]), number(t[first + 2])};
+}
+
+core::EntityId named(const App& app, const std::string& name, std::optional<core::EntityKind> kind = {}) {
+  for (core::EntityId id : app.document.ids())
+    if (app.document.at(id).name == name && (!kind || app.document.at(id).kind() == *kind)) return id;
+  throw Error("no " + std::string(kind ? core::entity_kind_name(*kind) : "entity") + " named '" + name + "'");
+}
+
+std::string rest(const std::vector<std::string>& t, std::size_t first) {
+  std::string text;
+  for (std::size_t i = first; i < t.size(); ++i) text += (i > first ? " " : "") + t[i];
+  return text;
+}
+
+void need(const std::vector<std::string>& t, std::size_t count, const char* usage) {
+  if (t.size() < count) throw Error(std::string("usage: ") + usage);
+}
+
+void part(App& app, const std::string& plugin, const std::vector<std::string>& t) {
+  need(t, 2, "extrude|skin|face SET[,SET...] [into EXCAVATION | new NAME] [param=value ...]");
+  app.modelling.open_recipe_form(plugin, core::kNoEntity);
+  RecipeForm& form = app.modelling.form;
+  std::stringstream sets(t[1]);
+  for (std::string name; std::getline(sets, name, ',');) form.inputs.push_back(named(app, name, core::EntityKind::PolylineSet));
+  std::vector<std::string> assignments;
+  for (std::size_t i = 2; i < t.size(); ++i) {
+    if (t[i] == "open-ends") {
+      form.close_ends = false;
+    } else if ((t[i] == "into" || t[i] == "new") && i + 1 < t.size()) {
+      if (t[i] == "into") form.excavation = named(app, t[i + 1], core::EntityKind::Excavation);
+      else form.new_excavation = t[i + 1];
+      ++i;
+    } else {
+      assignments.push_back(t[i]);
+    }
+  }
+  const core::ComponentEntry* entry = app.registry.find(plugin);
+  if (!entry) throw Error("the mesher '" + plugin + "' is not loaded");
+  for (const std::string& a : assignments) core::apply_assignment(entry->parameters, form.values, a);
+  const core::CreatedPart created = app.modelling.create_part();
+  form.open = false;
+  if (created.part == core::kNoEntity) throw Error(form.error);
+  app.selected = created.excavation;
+}
+
+void draw(App& app, const std::vector<std::string>& t) {
+  need(t, 2, "draw start|point|finish|cancel");
+  WorkPlaneTool& tool = app.modelling.tool;
+  const std::string& what = t[1];
+  if (what == "start") {
+    if (t.size() > 2) tool.closed = t[2] != "open";
+    if (t.size() > 3) tool.name = t[3];
+    tool.start();
+  } else if (what == "point") {
+    const Vec3 p = point(t, 2);
+    const core::Axes& axes = app.document.settings().axes;
+    const Vec3 n = work_plane(tool.settings, axes).normal();
+    // A click seen from 1 km above the point along the plane's normal.
+    if (!tool.drawing()) throw Error("not drawing (draw start first)");
+    if (!tool.click(axes, p + 1000.0 * n, -1.0 * n)) throw Error("the point's line misses the work plane");
+  } else if (what == "finish") {
+    app.selected = tool.finish(app.undo_stack, app.document);
+  } else if (what == "cancel") {
+    tool.cancel();
+  } else {
+    throw Error("usage: draw start|point|finish|cancel");
+  }
+}
+
+}  // namespace
+
+void run_script_line(App& app, const std::string& line) {
+  const std::vector<std::string> t = tokens(line);
+  if (t.empty()) return;
+  const std::string& verb = t[0];
+  if (verb == "plane") {
+    need(t, 3, "plane plan|north-south|east-west OFFSET [SPACING] | plane point-normal X Y Z NX NY NZ [SPACING]");
+    const auto kind = parse_plane_kind(t[1]);
+    if (!kind) throw Error("no work plane '" + t[1] + "' (plan, north-south, east-west, point-normal)");
+    WorkPlaneSettings& s = app.modelling.tool.settings;
+    s.kind = *kind;
+    std::size_t next = 3;
+    if (*kind == PlaneKind::PointNormal) {
+      s.point = point(t, 2);
+      s.normal = point(t, 5);
+      if (!(dot(s.normal, s.normal) > 0)) throw Error("the normal must not be zero");
+      next = 8;
+    } else {
+      s.offset = number(t[2]);
+    }
+    if (t.size() > next) s.spacing = number(t[next]);
+  } else if (verb == "grid") {
+    need(t, 2, "grid on|off");
+    app.modelling.tool.show_grid = t[1] == "on";
+  } else if (verb == "draw") {
+    draw(app, t);
+  } else if (verb == "polyline") {
+    need(t, 4, "polyline NAME closed|open X Y Z; X Y Z; ...");
+    TypedPolylineForm& typed = app.modelling.typed;
+    typed = TypedPolylineForm{};
+    typed.name = t[1];
+    typed.closed = t[2] != "open";
+    typed.text = rest(t, 3);
+    for (char& c : typed.text)
+      if (c == ';') c = '\n';
+    const core::EntityId set = app.modelling.add_typed_polyline();
+    if (set == core::kNoEntity) throw Error(typed.error);
+    app.selected = set;
+  } else if (verb == "select") {
+    need(t, 2, "select NAME");
+    app.selected = named(app, t[1]);
+  } else if (verb == "move-vertex") {
+    need(t, 7, "move-vertex SET POLYLINE VERTEX X Y Z");
+    core::move_vertex(app.undo_stack, app.document, named(app, t[1], core::EntityKind::PolylineSet), index(t[2]),
+                      index(t[3]), point(t, 4));
+  } else if (verb == "insert-vertex") {
+    need(t, 4, "insert-vertex SET POLYLINE AFTER");
+    core::insert_vertex(app.undo_stack, app.document, named(app, t[1], core::EntityKind::PolylineSet), index(t[2]),
+                        index(t[3]));
+  } else if (verb == "delete-vertex") {
+    need(t, 4, "delete-vertex SET POLYLINE VERTEX");
+    core::delete_vertex(app.undo_stack, app.document, named(app, t[1], core::EntityKind::PolylineSet), index(t[2]),
+                        index(t[3]));
+  } else if (verb == "extrude") {
+    part(app, "adit.extrusion", t);
+  } else if (verb == "skin") {
+    part(app, "adit.skin", t);
+  } else if (verb == "face") {
+    part(app, core::kFacerId, t);
+  } else if (verb == "show") {
+    need(t, 2, "show new-polyline|draw|extrude|skin|face [SET]");
+    const core::EntityId set = t.size() > 2 ? named(app, t[2], core::EntityKind::PolylineSet) : app.selected;
+    if (t[1] == "new-polyline") app.modelling.typed.open = true;
+    else if (t[1] == "draw") app.modelling.draw_window_open = true;
+    else if (t[1] == "extrude") app.modelling.open_recipe_form("adit.extrusion", set);
+    else if (t[1] == "skin") app.modelling.open_recipe_form("adit.skin", set);
+    else if (t[1] == "face") app.modelling.open_recipe_form(core::kFacerId, set);
+    else throw Error("nothing to show called '" + t[1] + "'");
+  } else if (verb == "undo") {
+    app.undo();
+  } else if (verb == "redo") {
+    app.redo();
+  } else if (verb == "rebuild") {
+    app.modelling.rebuild_meshes(app.worker);
+    app.worker.wait();
+  } else if (verb == "fit") {
+    app.viewport.request_fit();
+  } else if (verb == "view") {
+    need(t, 2, "view plan|north|east|south|west|iso");
+    const auto preset = render::parse_view(t[1]);
+    if (!preset) throw Error("no view '" + t[1] + "'");
+    app.viewport.set_view(*preset);
+  } else {
+    throw Error("unknown action '" + verb + "'");
+  }
+}
+
+void run_script(App& app, const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error("cannot read the script '" + path + "'");
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    try {
+      run_script_line(app, line);
+    } catch (const std::exception& e) {
+      throw Error(path + ":" + std::to_string(number) + ": " + e.what());
+    }
+  }
+}
+
+}  // namespace adit::gui

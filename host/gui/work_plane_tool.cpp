@@ -1,0 +1,136 @@
+#include "gui/work_plane_tool.h"
+
+#include "core/modelling/polyline_commands.h"
+#include "core/modelling/polyline_edits.h"
+
+#include <adit/error.h>
+
+#include <cmath>
+
+namespace adit::gui {
+
+const char* plane_kind_name(PlaneKind kind) {
+  switch (kind) {
+    case PlaneKind::Plan: return "plan";
+    case PlaneKind::NorthSouth: return "north-south";
+    case PlaneKind::EastWest: return "east-west";
+    case PlaneKind::PointNormal: return "point-normal";
+  }
+  return "";
+}
+
+const char* plane_offset_name(PlaneKind kind) {
+  switch (kind) {
+    case PlaneKind::Plan: return "elevation";
+    case PlaneKind::NorthSouth: return "east";
+    case PlaneKind::EastWest: return "north";
+    case PlaneKind::PointNormal: return "";
+  }
+  return "";
+}
+
+std::optional<PlaneKind> parse_plane_kind(const std::string& name) {
+  for (PlaneKind kind : {PlaneKind::Plan, PlaneKind::NorthSouth, PlaneKind::EastWest, PlaneKind::PointNormal})
+    if (name == plane_kind_name(kind)) return kind;
+  return std::nullopt;
+}
+
+core::WorkPlane work_plane(const WorkPlaneSettings& settings, const core::Axes& axes) {
+  switch (settings.kind) {
+    case PlaneKind::Plan: return core::plan_plane(axes, settings.offset);
+    case PlaneKind::NorthSouth: return core::north_south_section(axes, core::from_enu(axes, {settings.offset, 0, 0}));
+    case PlaneKind::EastWest: return core::east_west_section(axes, core::from_enu(axes, {0, settings.offset, 0}));
+    case PlaneKind::PointNormal: {
+      const Vec3 n = settings.normal;
+      const double n2 = dot(n, n);
+      if (!(n2 > 0) || !std::isfinite(n2)) return core::plan_plane(axes, core::to_enu(axes, settings.point).z);
+      return core::plane_through(axes, settings.point, n);
+    }
+  }
+  return core::plan_plane(axes, settings.offset);
+}
+
+core::WorkPlane work_plane_through(const WorkPlaneSettings& settings, const core::Axes& axes, Vec3 point) {
+  const Vec3 enu = core::to_enu(axes, point);
+  WorkPlaneSettings through = settings;
+  through.point = point;
+  through.offset = settings.kind == PlaneKind::Plan ? enu.z : settings.kind == PlaneKind::NorthSouth ? enu.x : enu.y;
+  return work_plane(through, axes);
+}
+
+void WorkPlaneTool::start(core::EntityId into) {
+  drawing_ = true;
+  points_.clear();
+  into_ = into;
+}
+
+void WorkPlaneTool::cancel() {
+  drawing_ = false;
+  points_.clear();
+}
+
+std::optional<Vec3> WorkPlaneTool::vertex_for(const core::Axes& axes, Vec3 eye, Vec3 direction) const {
+  const core::WorkPlane plane = work_plane(settings, axes);
+  const std::optional<Vec3> hit = core::intersect(plane, eye, direction);
+  if (!hit) return std::nullopt;
+  return core::snap_to_grid(plane, *hit, settings.snap ? settings.spacing : 0.0);
+}
+
+bool WorkPlaneTool::click(const core::Axes& axes, Vec3 eye, Vec3 direction) {
+  const std::optional<Vec3> vertex = vertex_for(axes, eye, direction);
+  if (!vertex) return false;
+  if (points_.empty() || !(points_.back() == *vertex)) points_.push_back(*vertex);
+  return true;
+}
+
+void WorkPlaneTool::remove_last() {
+  if (!points_.empty()) points_.pop_back();
+}
+
+core::EntityId WorkPlaneTool::finish(core::UndoStack& stack, core::Document& document) {
+  Polyline polyline;
+  polyline.name = name;
+  polyline.points = points_;
+  // A closed polyline does not repeat its first point: clicking it again closes.
+  if (closed && polyline.points.size() > 3 && polyline.points.back() == polyline.points.front())
+    polyline.points.pop_back();
+  polyline.closed = closed;
+  if (polyline.points.size() < core::minimum_points(closed))
+    throw Error("a " + std::string(closed ? "closed" : "open") + " polyline needs at least " +
+                std::to_string(core::minimum_points(closed)) + " points; " + std::to_string(polyline.points.size()) +
+                " drawn");
+  const core::Entity* target = document.find(into_);
+  core::EntityId set = into_;
+  if (!target || target->kind() != core::EntityKind::PolylineSet)
+    set = core::add_polyline_set(stack, document, name, std::move(polyline));
+  else
+    core::add_polyline(stack, document, into_, std::move(polyline));
+  cancel();
+  return set;
+}
+
+void WorkPlaneTool::begin_drag(const Handle& handle, Vec3 start) {
+  drag_ = handle;
+  drag_start_ = start;
+}
+
+void WorkPlaneTool::drag(core::UndoStack& stack, core::Document& document, Vec3 eye, Vec3 direction) {
+  if (!drag_) return;
+  const core::Axes& axes = document.settings().axes;
+  const core::WorkPlane plane = work_plane_through(settings, axes, drag_start_);
+  const std::optional<Vec3> hit = core::intersect(plane, eye, direction);
+  if (!hit) return;
+  const Vec3 to = core::snap_to_grid(plane, *hit, settings.snap ? settings.spacing : 0.0);
+  const core::PolylineSetData& set = core::polyline_set(document, drag_->set);
+  if (drag_->polyline < set.polylines.size() && drag_->vertex < set.polylines[drag_->polyline].points.size() &&
+      set.polylines[drag_->polyline].points[drag_->vertex] == to)
+    return;  // nothing moved: no command
+  core::move_vertex(stack, document, drag_->set, drag_->polyline, drag_->vertex, to, true);
+}
+
+void WorkPlaneTool::end_drag(core::UndoStack& stack) {
+  if (drag_) core::end_vertex_drag(stack);
+  drag_.reset();
+}
+
+}  // namespace adit::gui

@@ -1,0 +1,93 @@
+// The layer builder keeps one copy of the datasets, with derived scalars
+// stored in it, between rebuilds (a plane sweep): the planes it builds must
+// be exactly what the plugin builds from the datasets directly, and new
+// data must be seen even without a call to inputs_changed().
+#include "render/visual_layers.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace adit;
+using namespace adit::render;
+
+namespace {
+
+// A grid of a rotating stress tensor, so sigma1 is not any one component.
+Grid3D stress_grid(double scale) {
+  Grid3D g;
+  g.name = "box";
+  g.origin = {5e5, 7e6, -300};
+  g.spacing = {2, 2, 2};
+  g.dims = {9, 8, 7};
+  Field stress{"stress", FieldKind::SymTensor, "MPa", {}};
+  for (int k = 0; k < g.dims[2]; ++k)
+    for (int j = 0; j < g.dims[1]; ++j)
+      for (int i = 0; i < g.dims[0]; ++i) {
+        const double a = 0.3 * i + 0.2 * j - 0.1 * k;
+        stress.values.insert(stress.values.end(),
+                             {scale * (20 + 5 * std::cos(a)), scale * (12 + 3 * std::sin(a)), scale * (15 + k),
+                              scale * 4 * std::sin(2 * a), scale * 0.5 * j, scale * 0.2 * i});
+      }
+  g.fields.set(stress);
+  return g;
+}
+
+const RenderMesh& first_plane(const Scene& scene) {
+  for (const SceneLayer& layer : scene.layers)
+    if (layer.name == "plane") return layer.mesh;
+  FAIL("no plane layer in the scene");
+  return scene.layers.front().mesh;
+}
+
+}  // namespace
+
+TEST_CASE("a swept plane built from the cached input equals the plugin's own plane", "[render][layers]") {
+  core::PluginRegistry registry({ADIT_BUILD_PLUGIN_DIR});
+  registry.rescan();
+  if (!registry.find("cutting-plane")) {
+    WARN("cutting-plane plugin not built; skipped");
+    return;
+  }
+  core::Document document;
+  core::DatasetData results;
+  results.grids.push_back(stress_grid(1.0));
+  const core::EntityId data_id = document.add("results", results);
+  const core::EntityId plane_id = document.add(
+      "plane", layer_data(registry, parse_layer_spec("cutting-plane:field=sigma1,orientation=north-south,positions=5e5")));
+  VisualLayerBuilder builder(registry);
+  std::vector<std::string> errors;
+
+  auto direct = [&](const core::DatasetData& data, const ParamValues& params) {
+    VisualInput input;
+    input.grids = data.grids;
+    SilentProgress progress;
+    return registry.create<Visualizer>("cutting-plane")->build(input, params, progress);
+  };
+  // Sweep: each position is rebuilt from the builder's one copy; the scene's
+  // plane must equal the plugin's own build (positions exactly; the scene
+  // keeps the scalars as given).
+  for (const char* position : {"500004", "500009.5", "500013"}) {
+    core::VisualLayerData layer = std::get<core::VisualLayerData>(document.at(plane_id).data);
+    layer.parameters.set("positions", std::string(position));
+    document.set_data(plane_id, layer);
+    const Scene scene = scene_with_layers(document, builder, {}, errors);
+    REQUIRE(errors.empty());
+    const RenderGeometry expected = direct(results, layer.parameters);
+    REQUIRE(expected.triangle_meshes.size() == 1);
+    const RenderMesh& got = first_plane(scene);
+    CHECK(got.positions == expected.triangle_meshes[0].positions);
+    CHECK(got.scalars == expected.triangle_meshes[0].scalars);
+    CHECK(got.indices == expected.triangle_meshes[0].indices);
+    CHECK(got.indices.size() > 100);
+  }
+
+  // New data through set_data, no inputs_changed(): the range follows
+  // (sigma1 scales with the tensor).
+  const float before = scene_with_layers(document, builder, {}, errors).colour_bar->mapping.max;
+  results.grids[0] = stress_grid(2.0);
+  document.set_data(data_id, results);
+  const Scene scene = scene_with_layers(document, builder, {}, errors);
+  REQUIRE(scene.colour_bar);
+  CHECK(scene.colour_bar->mapping.max == Approx(2 * before).epsilon(1e-5));
+}
