@@ -62,8 +62,8 @@ class Modelling {
   // The form's part (one undo step); part kNoEntity with form.error set
   // when refused.
   core::CreatedPart create_part();
-  // The form is an extrusion of one closed contour along its normal, so
-  // form.close_ends applies (a far-end copy of the contour and two faces).
+  // The form is an extrusion of one closed contour (along its normal or a
+  // path), so form.close_ends applies (two faces on its open ends).
   bool can_close_ends() const;
 
   // Per frame: re-meshes the excavations whose recipes changed, on the

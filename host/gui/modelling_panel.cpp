@@ -203,7 +203,8 @@ void recipe_window(App& app) {
   if (app.modelling.can_close_ends()) {
     ImGui::Checkbox("close the ends with faces", &form.close_ends);
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("Adds a copy of the contour at the far end and a face part at each end.");
+      ImGui::SetTooltip(
+          "Adds a face part at each end on the extrusion's open boundary, so the ends follow later edits.");
   }
   ImGui::Separator();
   ImGui::PushItemWidth(-ImGui::GetFontSize() * 9.0f);

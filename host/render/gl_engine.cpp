@@ -154,8 +154,35 @@ const char* gl_error_name(GLenum error) {
 
 }  // namespace
 
+namespace {
+
+// The switches the mesh program is compiled with (see gl_shaders.cpp).
+enum MeshVariant : unsigned {
+  kUseScalars = 1u << 0,
+  kBands = 1u << 1,
+  kLit = 1u << 2,
+  kHasNormals = 1u << 3,
+  kOit = 1u << 4,
+  kInstanced = 1u << 5,
+  kAllVariants = (1u << 6) - 1,
+};
+
+std::string variant_defines(unsigned variant) {
+  static const char* const names[] = {"USE_SCALARS", "BANDS", "LIT", "HAS_NORMALS", "OIT", "INSTANCED"};
+  std::string defines;
+  for (unsigned bit = 0; bit < 6; ++bit)
+    if (variant & (1u << bit)) defines += std::string("#define ") + names[bit] + "\n";
+  return defines;
+}
+
+}  // namespace
+
 struct GlEngine::Impl {
-  GLuint mesh_program = 0, background_program = 0, overlay_program = 0, composite_program = 0;
+  GLuint background_program = 0, overlay_program = 0, composite_program = 0;
+  // Mesh programs by variant, compiled when first drawn with.
+  std::map<unsigned, GLuint> mesh_programs;
+  // The transparent pass's weight depth range (u_depth_near, u_depth_far).
+  float oit_depth_near = 0.0f, oit_depth_far = 1.0f;
   GLuint empty_vao = 0, overlay_vao = 0, overlay_vbo = 0;
   std::map<ColourMapId, GLuint> colour_maps;
   Font font{15.0f};
@@ -181,6 +208,7 @@ struct GlEngine::Impl {
   std::vector<std::string> errors;
 
   GLint uniform(GLuint program, const char* name) const { return glGetUniformLocation(program, name); }
+  GLuint mesh_program(unsigned variant);
   void resize(int width, int height);
   void release_framebuffer();
   void draw_background();
@@ -194,7 +222,9 @@ struct GlEngine::Impl {
 
 GlEngine::GlEngine() : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
-  m.mesh_program = gl::build_program(gl::kMeshVertex, gl::kMeshFragment, "mesh");
+  // Every switch on: the one source's whole text compiles (the others are
+  // subsets of it and are compiled when first drawn with).
+  m.mesh_program(kAllVariants);
   m.background_program = gl::build_program(gl::kBackgroundVertex, gl::kBackgroundFragment, "background");
   m.overlay_program = gl::build_program(gl::kOverlayVertex, gl::kOverlayFragment, "overlay");
   m.composite_program = gl::build_program(gl::kBackgroundVertex, gl::kCompositeFragment, "transparency composite");
@@ -237,7 +267,7 @@ GlEngine::~GlEngine() {
   glDeleteBuffers(1, &m.overlay_vbo);
   glDeleteVertexArrays(1, &m.overlay_vao);
   glDeleteVertexArrays(1, &m.empty_vao);
-  glDeleteProgram(m.mesh_program);
+  for (auto& entry : m.mesh_programs) glDeleteProgram(entry.second);
   glDeleteProgram(m.background_program);
   glDeleteProgram(m.overlay_program);
   glDeleteProgram(m.composite_program);
@@ -432,40 +462,63 @@ void GlEngine::draw_axis_triad(const TriadLabels& labels) {
   impl_->triad = labels;
 }
 
+// Drawn after the opaque meshes, on the far plane and tested against their
+// depth (LEQUAL passes the cleared 1.0): only the samples no mesh covers
+// are shaded, which a software renderer gains from.
 void GlEngine::Impl::draw_background() {
-  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
   glUseProgram(background_program);
   glUniform3fv(uniform(background_program, "u_top"), 1, glm::value_ptr(frame.background_top));
   glUniform3fv(uniform(background_program, "u_bottom"), 1, glm::value_ptr(frame.background_bottom));
   glBindVertexArray(empty_vao);
   glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDepthMask(GL_TRUE);
+}
+
+GLuint GlEngine::Impl::mesh_program(unsigned variant) {
+  auto found = mesh_programs.find(variant);
+  if (found != mesh_programs.end()) return found->second;
+  const GLuint program = gl::build_program(gl::kMeshVertex, gl::kMeshFragment, "mesh", variant_defines(variant));
+  mesh_programs[variant] = program;
+  return program;
 }
 
 void GlEngine::Impl::draw_mesh(const GpuMesh& mesh, const DrawStyle& style, const glm::mat4& view,
                                const glm::mat4& view_projection, const glm::mat4& model) {
-  const GLuint p = mesh_program;
-  glUseProgram(p);
-  glUniformMatrix4fv(uniform(p, "u_view"), 1, GL_FALSE, glm::value_ptr(view));
-  glUniformMatrix4fv(uniform(p, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
-  glUniformMatrix4fv(uniform(p, "u_model"), 1, GL_FALSE, glm::value_ptr(model));
-  glUniform1i(uniform(p, "u_instanced"), mesh.kind == MeshKind::Glyphs);
-  glUniform1i(uniform(p, "u_has_normals"), mesh.has_normals);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, colour_maps.at(style.scalars.map));
-  glUniform1i(uniform(p, "u_colour_map"), 0);
   const bool scalars = style.use_scalars && mesh.has_scalars && style.scalars.max > style.scalars.min;
-  auto set_look = [&](bool use_scalars, glm::vec3 colour, bool lit) {
-    glUniform1i(uniform(p, "u_use_scalars"), use_scalars);
-    glUniform3fv(uniform(p, "u_colour"), 1, glm::value_ptr(colour));
-    glUniform1i(uniform(p, "u_lit"), lit);
-  };
-  set_look(scalars, style.colour, style.lit && mesh.kind != MeshKind::Lines);
-  glUniform1f(uniform(p, "u_min"), style.scalars.min);
-  glUniform1f(uniform(p, "u_max"), style.scalars.max);
-  glUniform1i(uniform(p, "u_bands"), std::max(style.scalars.bands, 0));
   const float opacity = std::clamp(style.opacity, 0.0f, 1.0f);
-  glUniform1f(uniform(p, "u_opacity"), opacity);
-  glUniform1i(uniform(p, "u_oit"), opacity < 1.0f);
+  // Selects and sets up the program for one look; false (and an error for
+  // the log) when it does not compile.
+  auto use_look = [&](bool use_scalars, glm::vec3 colour, bool lit, float look_opacity) {
+    unsigned variant = 0;
+    if (use_scalars) variant |= kUseScalars | (style.scalars.bands > 0 ? kBands : 0u);
+    if (lit) variant |= kLit | (mesh.has_normals ? kHasNormals : 0u);
+    if (opacity < 1.0f) variant |= kOit;
+    if (mesh.kind == MeshKind::Glyphs) variant |= kInstanced;
+    GLuint p = 0;
+    try {
+      p = mesh_program(variant);
+    } catch (const Error& e) {
+      errors.push_back(e.what());
+      return false;
+    }
+    glUseProgram(p);
+    glUniformMatrix4fv(uniform(p, "u_view"), 1, GL_FALSE, glm::value_ptr(view));
+    glUniformMatrix4fv(uniform(p, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+    glUniformMatrix4fv(uniform(p, "u_model"), 1, GL_FALSE, glm::value_ptr(model));
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, colour_maps.at(style.scalars.map));
+    glUniform1i(uniform(p, "u_colour_map"), 0);
+    glUniform3fv(uniform(p, "u_colour"), 1, glm::value_ptr(colour));
+    glUniform1f(uniform(p, "u_min"), style.scalars.min);
+    glUniform1f(uniform(p, "u_max"), style.scalars.max);
+    glUniform1i(uniform(p, "u_bands"), std::max(style.scalars.bands, 0));
+    glUniform1f(uniform(p, "u_opacity"), look_opacity);
+    glUniform1f(uniform(p, "u_depth_near"), oit_depth_near);
+    glUniform1f(uniform(p, "u_depth_far"), oit_depth_far);
+    return true;
+  };
+  if (!use_look(scalars, style.colour, style.lit && mesh.kind != MeshKind::Lines, opacity)) return;
   glBindVertexArray(mesh.vao);
   // Attributes a mesh lacks read these constants.
   if (!mesh.has_normals) glVertexAttrib3f(1, 0.0f, 0.0f, 0.0f);
@@ -492,9 +545,7 @@ void GlEngine::Impl::draw_mesh(const GpuMesh& mesh, const DrawStyle& style, cons
     submit(GL_TRIANGLES);
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
-  if (style.wireframe) {
-    set_look(false, style.wire_colour, false);
-    glUniform1f(uniform(p, "u_opacity"), std::min(1.0f, opacity + 0.3f));
+  if (style.wireframe && use_look(false, style.wire_colour, false, std::min(1.0f, opacity + 0.3f))) {
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     glLineWidth(style.line_width);
     submit(GL_TRIANGLES);
@@ -534,9 +585,8 @@ void GlEngine::Impl::draw_transparent(const std::vector<std::size_t>& items, con
     near_depth = std::max(depth - radius, 0.0f);
     far_depth = std::max(depth + radius, near_depth + 1e-6f);
   }
-  glUseProgram(mesh_program);
-  glUniform1f(uniform(mesh_program, "u_depth_near"), near_depth);
-  glUniform1f(uniform(mesh_program, "u_depth_far"), far_depth);
+  oit_depth_near = near_depth;
+  oit_depth_far = far_depth;
   for (std::size_t i : items) draw_mesh(meshes.at(queue[i].first.value), queue[i].second, view, view_projection);
   glDepthMask(GL_TRUE);
 
@@ -629,8 +679,6 @@ void GlEngine::end_frame() {
   // blending a software renderer need not read the framebuffer back.
   glDisable(GL_BLEND);
   glEnable(GL_MULTISAMPLE);
-  m.draw_background();
-
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_TRUE);
@@ -645,6 +693,7 @@ void GlEngine::end_frame() {
     if (m.queue[i].second.opacity < 1.0f) transparent.push_back(i);
     else m.draw_mesh(m.meshes.at(m.queue[i].first.value), m.queue[i].second, view, view_projection);
   }
+  m.draw_background();
   // From here on colour blends over what is there; alpha stays opaque.
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);

@@ -9,7 +9,10 @@
 
 namespace adit::render::gl {
 
-// Triangles, lines and instanced glyphs share one program. Glyph instances
+// Triangles, lines and instanced glyphs share one source, compiled per
+// combination of the switches a draw needs (INSTANCED here; USE_SCALARS,
+// BANDS, LIT, HAS_NORMALS, OIT in the fragment shader): a software
+// renderer runs every branch of a uniform-driven shader. Glyph instances
 // map the unit shape with the 3x3 frame `axes`; normals go through its
 // cofactor matrix (det * inverse transpose), right for any non-degenerate
 // frame, including non-uniform scale.
@@ -25,7 +28,6 @@ layout(location = 7) in float i_scalar;
 uniform mat4 u_view_projection;
 uniform mat4 u_view;
 uniform mat4 u_model;
-uniform bool u_instanced;
 out vec3 v_view_position;
 out vec3 v_view_normal;
 out float v_scalar;
@@ -33,11 +35,11 @@ void main() {
   vec3 p = a_position;
   vec3 n = a_normal;
   float s = a_scalar;
-  if (u_instanced) {
-    p = i_origin + mat3(i_axis0, i_axis1, i_axis2) * a_position;
-    n = mat3(cross(i_axis1, i_axis2), cross(i_axis2, i_axis0), cross(i_axis0, i_axis1)) * a_normal;
-    s = i_scalar;
-  }
+#ifdef INSTANCED
+  p = i_origin + mat3(i_axis0, i_axis1, i_axis2) * a_position;
+  n = mat3(cross(i_axis1, i_axis2), cross(i_axis2, i_axis0), cross(i_axis0, i_axis1)) * a_normal;
+  s = i_scalar;
+#endif
   vec4 world = u_model * vec4(p, 1.0);
   v_view_position = (u_view * world).xyz;
   v_view_normal = mat3(u_view) * mat3(u_model) * n;
@@ -54,54 +56,57 @@ const char* const kMeshFragment = R"(#version 330 core
 in vec3 v_view_position;
 in vec3 v_view_normal;
 in float v_scalar;
-uniform bool u_use_scalars;
 uniform vec3 u_colour;
 uniform sampler2D u_colour_map;
 uniform float u_min;
 uniform float u_max;
 uniform int u_bands;
 uniform float u_opacity;
-uniform bool u_lit;
-uniform bool u_has_normals;
-uniform bool u_oit;
 uniform float u_depth_near;
 uniform float u_depth_far;
 layout(location = 0) out vec4 frag_colour;
+#ifdef OIT
 layout(location = 1) out vec4 frag_weight;
+#endif
 void main() {
   vec3 base = u_colour;
-  if (u_use_scalars) {
-    float t = clamp((v_scalar - u_min) / (u_max - u_min), 0.0, 1.0);
-    if (u_bands > 0) t = (min(floor(t * float(u_bands)), float(u_bands - 1)) + 0.5) / float(u_bands);
-    base = texture(u_colour_map, vec2(t * (255.0 / 256.0) + 0.5 / 256.0, 0.5)).rgb;
-  }
+#ifdef USE_SCALARS
+  float t = clamp((v_scalar - u_min) / (u_max - u_min), 0.0, 1.0);
+#ifdef BANDS
+  t = (min(floor(t * float(u_bands)), float(u_bands - 1)) + 0.5) / float(u_bands);
+#endif
+  base = texture(u_colour_map, vec2(t * (255.0 / 256.0) + 0.5 / 256.0, 0.5)).rgb;
+#endif
   vec3 colour = base;
-  if (u_lit) {
-    vec3 n = u_has_normals ? v_view_normal : cross(dFdx(v_view_position), dFdy(v_view_position));
-    n = length(n) > 0.0 ? normalize(n) : vec3(0.0, 0.0, 1.0);
-    vec3 v = normalize(-v_view_position);
-    if (dot(n, v) < 0.0) n = -n;
-    vec3 key = normalize(vec3(-0.3, 0.45, 0.85));
-    vec3 fill = normalize(vec3(0.65, -0.2, 0.45));
-    float diffuse = 0.56 * max(dot(n, key), 0.0) + 0.28 * max(dot(n, fill), 0.0);
-    float ambient = 0.28 + 0.06 * n.y;
-    float specular = 0.16 * pow(max(dot(n, normalize(key + v)), 0.0), 40.0);
-    colour = base * (ambient + diffuse) + vec3(specular);
-  }
-  if (u_oit) {
-    // Weighted blended order-independent transparency (McGuire & Bavoil
-    // 2013): target 0 sums premultiplied colour * w in rgb and multiplies
-    // (1 - alpha) into a (the revealage); target 1 sums alpha * w. The
-    // weight falls with depth across the scene's depth range (0 nearest,
-    // 1 farthest) so nearer surfaces dominate, within half-float range.
-    float d = clamp((-v_view_position.z - u_depth_near) / max(u_depth_far - u_depth_near, 1e-6), 0.0, 1.0);
-    float w = u_opacity * max(1e-2, 3e3 * pow(1.0 - d, 3.0));
-    frag_colour = vec4(colour * u_opacity * w, u_opacity);
-    frag_weight = vec4(u_opacity * w);
-  } else {
-    frag_colour = vec4(colour, u_opacity);
-    frag_weight = vec4(0.0);
-  }
+#ifdef LIT
+#ifdef HAS_NORMALS
+  vec3 n = v_view_normal;
+#else
+  vec3 n = cross(dFdx(v_view_position), dFdy(v_view_position));
+#endif
+  n = length(n) > 0.0 ? normalize(n) : vec3(0.0, 0.0, 1.0);
+  vec3 v = normalize(-v_view_position);
+  if (dot(n, v) < 0.0) n = -n;
+  vec3 key = normalize(vec3(-0.3, 0.45, 0.85));
+  vec3 fill = normalize(vec3(0.65, -0.2, 0.45));
+  float diffuse = 0.56 * max(dot(n, key), 0.0) + 0.28 * max(dot(n, fill), 0.0);
+  float ambient = 0.28 + 0.06 * n.y;
+  float specular = 0.16 * pow(max(dot(n, normalize(key + v)), 0.0), 40.0);
+  colour = base * (ambient + diffuse) + vec3(specular);
+#endif
+#ifdef OIT
+  // Weighted blended order-independent transparency (McGuire & Bavoil
+  // 2013): target 0 sums premultiplied colour * w in rgb and multiplies
+  // (1 - alpha) into a (the revealage); target 1 sums alpha * w. The
+  // weight falls with depth across the scene's depth range (0 nearest,
+  // 1 farthest) so nearer surfaces dominate, within half-float range.
+  float d = clamp((-v_view_position.z - u_depth_near) / max(u_depth_far - u_depth_near, 1e-6), 0.0, 1.0);
+  float w = u_opacity * max(1e-2, 3e3 * pow(1.0 - d, 3.0));
+  frag_colour = vec4(colour * u_opacity * w, u_opacity);
+  frag_weight = vec4(u_opacity * w);
+#else
+  frag_colour = vec4(colour, u_opacity);
+#endif
 }
 )";
 
@@ -122,13 +127,15 @@ void main() {
 }
 )";
 
-// A full-screen triangle with a vertical gradient.
+// A full-screen triangle with a vertical gradient, on the far plane (the
+// background fills what the opaque meshes leave; the composite pass draws
+// it without the depth test).
 const char* const kBackgroundVertex = R"(#version 330 core
 out float v_height;
 void main() {
   vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;
   v_height = p.y * 0.5 + 0.5;
-  gl_Position = vec4(p, 0.0, 1.0);
+  gl_Position = vec4(p, 1.0, 1.0);
 }
 )";
 
@@ -164,9 +171,14 @@ void main() { frag_colour = v_colour * texture(u_atlas, v_uv); }
 
 namespace {
 
-GLuint compile(GLenum type, const char* source, const std::string& what) {
+// The defines go right after the #version line, which must come first.
+GLuint compile(GLenum type, const char* source, const std::string& defines, const std::string& what) {
+  const std::string text(source);
+  const std::size_t line_end = text.find('\n') + 1;
+  const std::string full = text.substr(0, line_end) + defines + text.substr(line_end);
+  const char* pointer = full.c_str();
   GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
+  glShaderSource(shader, 1, &pointer, nullptr);
   glCompileShader(shader);
   GLint ok = 0;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -183,9 +195,10 @@ GLuint compile(GLenum type, const char* source, const std::string& what) {
 
 }  // namespace
 
-unsigned int build_program(const char* vertex, const char* fragment, const std::string& what) {
-  GLuint vs = compile(GL_VERTEX_SHADER, vertex, what + " vertex");
-  GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, what + " fragment");
+unsigned int build_program(const char* vertex, const char* fragment, const std::string& what,
+                           const std::string& defines) {
+  GLuint vs = compile(GL_VERTEX_SHADER, vertex, defines, what + " vertex");
+  GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, defines, what + " fragment");
   GLuint program = glCreateProgram();
   glAttachShader(program, vs);
   glAttachShader(program, fs);

@@ -13,7 +13,10 @@ extern const char* const kCompositeFragment;
 extern const char* const kOverlayVertex;
 extern const char* const kOverlayFragment;
 
-// Links a program; throws adit::Error with the compiler log naming `what`.
-unsigned int build_program(const char* vertex, const char* fragment, const std::string& what);
+// Links a program, `defines` ("#define LIT\n"...) inserted after each
+// source's #version line; throws adit::Error with the compiler log naming
+// `what`.
+unsigned int build_program(const char* vertex, const char* fragment, const std::string& what,
+                           const std::string& defines = "");
 
 }  // namespace adit::render::gl

@@ -40,7 +40,17 @@ void load_into_document(const Model& model, Document& document, const ModelFileL
       for (std::size_t k = 0; k < part.inputs.size(); ++k) {
         const PartInput& input = part.inputs[k];
         PartInputRef ref;
-        if (input.polyline) {
+        if (input.boundary_of) {
+          // The earlier part of this excavation with that name (the reader
+          // made sure there is exactly one).
+          for (std::size_t e = 0; e < j && ref.boundary_of == kNoEntity; ++e)
+            if (spec.recipe[e].name == input.boundary_of->part) ref.boundary_of = excavation.parts[e];
+          if (ref.boundary_of == kNoEntity)
+            throw Error("excavations[" + std::to_string(i) + "].recipe[" + std::to_string(j) + "].inputs[" +
+                        std::to_string(k) + "].boundary_of: excavation '" + spec.name + "' has no part '" +
+                        input.boundary_of->part + "' before part " + std::to_string(j + 1));
+          ref.end = input.boundary_of->end;
+        } else if (input.polyline) {
           ref.polyline = input.polyline;
         } else {
           auto it = sets.find(input.polyline_set);
@@ -86,6 +96,30 @@ std::string set_name(const Document& document, EntityId id, const std::string& p
   return set->name;
 }
 
+// The name a boundary reference saves: the earlier part of the same
+// excavation, named once among the parts before this one.
+std::string boundary_part_name(const Document& document, EntityId id, const Entity& part) {
+  const std::string what = "surface part '" + part.name + "': its boundary_of part #" + std::to_string(id);
+  const Entity* source = document.find(id);
+  if (!source || source->kind() != EntityKind::SurfacePart) throw Error(what + " no longer exists");
+  const EntityId excavation = std::get<SurfacePartData>(part.data).excavation;
+  const Entity* owner = document.find(excavation);
+  const auto* data = owner ? std::get_if<ExcavationData>(&owner->data) : nullptr;
+  if (!data || std::get<SurfacePartData>(source->data).excavation != excavation)
+    throw Error(what + " '" + source->name + "' is not in the same excavation");
+  bool before = false;
+  std::size_t named = 0;
+  for (EntityId other : data->parts) {
+    if (other == part.id) break;
+    before |= other == id;
+    if (const Entity* e = document.find(other)) named += e->name == source->name;
+  }
+  if (!before) throw Error(what + " '" + source->name + "' comes after it in the recipe");
+  if (source->name.empty() || named != 1)
+    throw Error(what + ": give it a name no other earlier part of the excavation has");
+  return source->name;
+}
+
 RecipePart recipe_part(const Document& document, const Entity& entity) {
   const auto& data = std::get<SurfacePartData>(entity.data);
   RecipePart part;
@@ -94,7 +128,9 @@ RecipePart recipe_part(const Document& document, const Entity& entity) {
   part.parameters = data.parameters;
   for (const PartInputRef& ref : data.inputs) {
     PartInput input;
-    if (ref.polyline)
+    if (ref.boundary_of != kNoEntity)
+      input.boundary_of = BoundaryRef{boundary_part_name(document, ref.boundary_of, entity), ref.end};
+    else if (ref.polyline)
       input.polyline = ref.polyline;
     else
       input.polyline_set = set_name(document, ref.polyline_set, entity.name);

@@ -24,10 +24,15 @@ struct PolylineSetData {
   std::vector<Polyline> polylines;
 };
 
-// One input of a surface part: a polyline set entity or one inline polyline.
+// One input of a surface part: a polyline set entity, one inline polyline,
+// or the open boundary of an earlier part of the same excavation (the
+// model's {"boundary_of", "end"}). The part is held by entity id: ids are
+// stable and never reused, so the reference survives renames and undo.
 struct PartInputRef {
   EntityId polyline_set = kNoEntity;  // when not kNoEntity
-  std::optional<Polyline> polyline;    // otherwise
+  std::optional<Polyline> polyline;    // or this
+  EntityId boundary_of = kNoEntity;    // or this SurfacePartData entity
+  BoundaryEnd end = BoundaryEnd::All;  // with boundary_of
 };
 
 // A part of an opening made by a mesher; keeps its recipe so it can be

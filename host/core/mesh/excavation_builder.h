@@ -35,10 +35,19 @@ struct ExcavationMesh {
 };
 
 // A part's input polylines: polyline sets by name, in order, and inline
-// polylines. Throws adit::Error naming `where` and the missing set.
+// polylines; boundary references ({"boundary_of": PART}) add nothing here,
+// since their loops exist only once PART is built. Throws adit::Error
+// naming `where` and the missing set.
 std::vector<Polyline> part_polylines(const Model& model, const RecipePart& part, const std::string& where);
 
-// Throws adit::Error prefixed with "excavation 'NAME' part K (plugin): ".
+// A boundary reference's input is the open boundary loops of the earlier
+// part's triangles as welded, through its very nodes (so not conformed
+// again), running against that part's triangles: a facer with
+// rock_direction "right-hand" then continues the part's orientation. The
+// loops take the layer of that part's first polyline.
+// Throws adit::Error prefixed with "excavation 'NAME' part K (plugin): ",
+// and for a boundary reference naming no single earlier part, or one with
+// no open boundary, with the key ("boundary_of": "PART") too.
 ExcavationMesh build_excavation(const Model& model, const ExcavationSpec& excavation, const MesherFactory& meshers,
                                 Progress& progress);
 

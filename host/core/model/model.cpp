@@ -8,7 +8,10 @@ bool same_params(const ParamValues& a, const ParamValues& b) { return a.all() ==
 bool same_vec(Vec3 a, Vec3 b) { return a == b; }
 
 bool same_input(const PartInput& a, const PartInput& b) {
-  if (a.polyline_set != b.polyline_set || a.polyline.has_value() != b.polyline.has_value())
+  if (a.polyline_set != b.polyline_set || a.polyline.has_value() != b.polyline.has_value() ||
+      a.boundary_of.has_value() != b.boundary_of.has_value())
+    return false;
+  if (a.boundary_of && (a.boundary_of->part != b.boundary_of->part || a.boundary_of->end != b.boundary_of->end))
     return false;
   return !a.polyline || same_polyline(*a.polyline, *b.polyline);
 }
@@ -32,6 +35,21 @@ bool same_principal(const PrincipalStress& a, const PrincipalStress& b) {
 }
 
 }  // namespace
+
+const char* boundary_end_name(BoundaryEnd end) {
+  switch (end) {
+    case BoundaryEnd::Near: return "near";
+    case BoundaryEnd::Far: return "far";
+    case BoundaryEnd::All: break;
+  }
+  return "all";
+}
+
+std::optional<BoundaryEnd> boundary_end_from_name(const std::string& name) {
+  for (BoundaryEnd end : {BoundaryEnd::Near, BoundaryEnd::Far, BoundaryEnd::All})
+    if (name == boundary_end_name(end)) return end;
+  return std::nullopt;
+}
 
 const char* strength_factor_method_name(StrengthFactorMethod method) {
   return method == StrengthFactorMethod::ShearRatio ? "shear_ratio" : "stress_ratio";

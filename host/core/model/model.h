@@ -79,11 +79,28 @@ struct PolylineSetSpec {
   std::vector<Polyline> polylines;
 };
 
+// Which open boundary loops of an earlier part a BoundaryRef takes:
+// "near" the one whose centroid is closest to the centroid of that part's
+// first input polyline (an extrusion's contour end), "far" the farthest,
+// "all" every loop.
+enum class BoundaryEnd { Near, Far, All };
+const char* boundary_end_name(BoundaryEnd end);  // "near", "far", "all"
+std::optional<BoundaryEnd> boundary_end_from_name(const std::string& name);
+
+// {"boundary_of": PART, "end": END}: the open boundary of an earlier part
+// of the same excavation as built (closed loops through its very nodes),
+// so an end face follows every later edit of that part.
+struct BoundaryRef {
+  std::string part;  // the earlier part's name
+  BoundaryEnd end = BoundaryEnd::All;
+};
+
 // One input of a recipe part: a polyline set by name (all its polylines, in
-// order) or one inline polyline.
+// order), one inline polyline, or an earlier part's open boundary.
 struct PartInput {
   std::string polyline_set;         // when non-empty
-  std::optional<Polyline> polyline;  // otherwise
+  std::optional<Polyline> polyline;  // or this
+  std::optional<BoundaryRef> boundary_of;  // or this
 };
 
 // One part of a geometry recipe: a mesher plugin run on its inputs.

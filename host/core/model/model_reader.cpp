@@ -238,6 +238,40 @@ void read_polyline_sets(const ModelJson& list, const std::string& path, Model& m
   }
 }
 
+// {"boundary_of": PART, "end": END}: PART must be an earlier part of the
+// same excavation (the parts read so far), named once there.
+std::optional<BoundaryRef> read_boundary_ref(const ModelJson& value, const std::string& path,
+                                             const std::string& where, const ExcavationSpec& excavation,
+                                             const std::set<std::string>& later_names,
+                                             ModelDiagnostics& diagnostics) {
+  ObjectReader r(value, path, diagnostics);
+  const std::size_t errors_before = diagnostics.errors.size();
+  BoundaryRef ref;
+  ref.part = r.text("boundary_of", true).value_or("");
+  if (const std::optional<std::string> end = r.text("end", false)) {
+    if (const std::optional<BoundaryEnd> known = boundary_end_from_name(*end))
+      ref.end = *known;
+    else
+      r.error("end", where + ": must be \"near\", \"far\" or \"all\", not '" + *end + "'");
+  }
+  if (r.has("boundary_of") && diagnostics.errors.size() == errors_before) {
+    std::size_t earlier = 0;
+    for (const RecipePart& part : excavation.recipe) earlier += part.name == ref.part;
+    if (ref.part.empty())
+      r.error("boundary_of", where + ": must name an earlier part");
+    else if (earlier > 1)
+      r.error("boundary_of", where + ": " + std::to_string(earlier) + " earlier parts are named '" + ref.part +
+                                 "'; rename one");
+    else if (earlier == 0 && later_names.count(ref.part))
+      r.error("boundary_of", where + ": part '" + ref.part +
+                                 "' comes later in the recipe; a boundary comes from a part before this one");
+    else if (earlier == 0)
+      r.error("boundary_of", where + ": no part named '" + ref.part + "' in the recipe");
+  }
+  if (diagnostics.errors.size() != errors_before) return std::nullopt;
+  return ref;
+}
+
 void read_recipe(ObjectReader& r, const ModelJson& list, ExcavationSpec& excavation,
                  const Model& model) {
   const std::string path = key_path(r.path(), "recipe");
@@ -263,12 +297,23 @@ void read_recipe(ObjectReader& r, const ModelJson& list, ExcavationSpec& excavat
           if (!known)
             r.diagnostics().errors.push_back(input_path + ": no polyline set named '" +
                                              in.polyline_set + "'");
+        } else if (input.is_object() && input.contains("boundary_of")) {
+          const std::string where = "excavation '" + excavation.name + "' part " + std::to_string(i + 1) +
+                                    (part.name.empty() ? "" : " '" + part.name + "'");
+          std::set<std::string> later_names;
+          for (std::size_t k = i; k < list.size(); ++k)
+            if (list[k].is_object() && list[k].contains("name") && list[k]["name"].is_string())
+              later_names.insert(list[k]["name"].get<std::string>());
+          in.boundary_of =
+              read_boundary_ref(input, input_path, where, excavation, later_names, r.diagnostics());
+          if (!in.boundary_of) continue;
         } else if (input.is_object()) {
           in.polyline = read_polyline(input, input_path, r.diagnostics());
           if (!in.polyline) continue;
         } else {
-          r.diagnostics().errors.push_back(
-              input_path + ": must be a polyline set name or a polyline {\"points\": ...}");
+          r.diagnostics().errors.push_back(input_path +
+                                           ": must be a polyline set name, a polyline {\"points\": ...} or "
+                                           "{\"boundary_of\": PART, \"end\": \"near\"|\"far\"|\"all\"}");
           continue;
         }
         part.inputs.push_back(std::move(in));

@@ -94,8 +94,13 @@ ModelJson excavation(const ExcavationSpec& e, const std::string& base_dir) {
       p["plugin"] = part.plugin;
       if (!part.parameters.all().empty()) p["parameters"] = params_to_json(part.parameters);
       ModelJson inputs = ModelJson::array();
-      for (const PartInput& in : part.inputs)
-        inputs.push_back(in.polyline ? polyline(*in.polyline) : ModelJson(in.polyline_set));
+      for (const PartInput& in : part.inputs) {
+        if (in.boundary_of)
+          inputs.push_back(ModelJson::object(
+              {{"boundary_of", in.boundary_of->part}, {"end", boundary_end_name(in.boundary_of->end)}}));
+        else
+          inputs.push_back(in.polyline ? polyline(*in.polyline) : ModelJson(in.polyline_set));
+      }
       p["inputs"] = std::move(inputs);
       recipe.push_back(std::move(p));
     }

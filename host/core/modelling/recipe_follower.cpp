@@ -27,7 +27,16 @@ Model recipe_model(const Document& document, const Entity& excavation, Excavatio
     RecipePart recipe{entity->name, part->plugin, part->parameters, {}};
     for (const PartInputRef& ref : part->inputs) {
       PartInput input;
-      if (ref.polyline) {
+      if (ref.boundary_of != kNoEntity) {
+        // By the part's current name; the builder finds it among the parts
+        // before this one (and says so when it is not there).
+        const Entity* source = document.find(ref.boundary_of);
+        if (!source || source->kind() != EntityKind::SurfacePart)
+          throw Error("excavation '" + excavation.name + "' part " + std::to_string(k + 1) + " '" + entity->name +
+                      "' (" + part->plugin + "): the part #" + std::to_string(ref.boundary_of) +
+                      " whose boundary it closes no longer exists");
+        input.boundary_of = BoundaryRef{source->name, ref.end};
+      } else if (ref.polyline) {
         input.polyline = ref.polyline;
       } else {
         const Entity* set = document.find(ref.polyline_set);

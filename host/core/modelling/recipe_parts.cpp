@@ -6,8 +6,6 @@
 
 #include <adit/error.h>
 
-#include <cmath>
-#include <optional>
 
 namespace adit::core {
 namespace {
@@ -35,30 +33,14 @@ void check_inputs(const Document& document, const PartRecipe& recipe, const std:
                 "; only excavations built from parts take new parts");
 }
 
-// The contour's right-hand (Newell) normal, the direction the extrusion
-// mesher extrudes a positive distance along; zero for no enclosed area.
-Vec3 newell_normal(const std::vector<Vec3>& points) {
-  Vec3 n;
-  for (std::size_t i = 0; i < points.size(); ++i) n = n + cross(points[i], points[(i + 1) % points.size()]);
-  return n;
-}
-
-// The far end of the extrusion: the contour moved by distance along its normal.
-Polyline far_end(const Document& document, const PartRecipe& recipe, const ParamValues& parameters,
-                 const std::string& verb) {
-  if (recipe.plugin != "adit.extrusion" || recipe.inputs.size() != 1)
-    throw Error(verb + ": closing the ends needs an extrusion of one contour along its normal (no path)");
+// Closing the ends takes the extrusion's open boundary at both ends, so
+// it needs one closed contour (input 1), along its normal or a path.
+void check_closable(const Document& document, const PartRecipe& recipe, const std::string& verb) {
+  if (recipe.plugin != "adit.extrusion" || recipe.inputs.size() > 2)
+    throw Error(verb + ": closing the ends needs an extrusion of one contour (along its normal or a path)");
   const auto& set = std::get<PolylineSetData>(document.at(recipe.inputs[0]).data);
   if (set.polylines.size() != 1 || !set.polylines[0].closed)
     throw Error(verb + ": closing the ends needs one closed contour in '" + document.at(recipe.inputs[0]).name + "'");
-  Polyline end = set.polylines[0];
-  const Vec3 n = newell_normal(end.points);
-  const double length = std::sqrt(dot(n, n));
-  if (!(length > 0)) throw Error(verb + ": the contour encloses no area");
-  const Vec3 offset = (parameters.real("distance") / length) * n;
-  for (Vec3& p : end.points) p = p + offset;
-  end.name += " far end";
-  return end;
 }
 
 }  // namespace
@@ -79,14 +61,11 @@ CreatedPart add_recipe_part(UndoStack& stack, Document& document, const PartReci
   part.parameters = default_values(recipe.parameter_descs);
   for (const auto& [name, value] : recipe.overrides.all()) part.parameters.set(name, value);
   for (EntityId id : recipe.inputs) part.inputs.push_back({id, std::nullopt});
-  const double part_distance = recipe.close_ends ? part.parameters.real("distance") : 0.0;
   const double part_element_size = recipe.close_ends ? part.parameters.real("element_size") : 0.0;
   const std::string part_name = recipe.part_name.empty()
                                     ? verb + " " + document.at(recipe.inputs.front()).name
                                     : recipe.part_name;
-
-  std::optional<Polyline> end;
-  if (recipe.close_ends) end = far_end(document, recipe, part.parameters, verb);
+  if (recipe.close_ends) check_closable(document, recipe, verb);
 
   CreatedPart created;
   stack.begin_macro(verb);
@@ -107,26 +86,26 @@ CreatedPart add_recipe_part(UndoStack& stack, Document& document, const PartReci
     created.part = added->id();
     EntityData excavation = document.at(created.excavation).data;
     std::get<ExcavationData>(excavation).parts.push_back(created.part);
-    if (end) {
-      // The start face looks back against the extrusion (left-hand of the
-      // contour for a positive distance), the far one along it.
-      const bool forward = part_distance > 0;
-      const EntityId start_set = recipe.inputs[0];
-      auto add_set = std::make_unique<AddEntityCommand>(
-          document.unique_name(EntityKind::PolylineSet, document.at(start_set).name + " far end"),
-          PolylineSetData{{*end}});
-      AddEntityCommand* added_set = add_set.get();
-      stack.push(std::move(add_set));
-      const std::pair<EntityId, bool> faces[2] = {{start_set, !forward}, {added_set->id(), forward}};
-      for (const auto& [set, right_hand] : faces) {
+    if (recipe.close_ends) {
+      // Both ends are the extrusion's open boundary as built, so they follow
+      // every later edit of the contour or path. The builder hands those
+      // loops against the extrusion's triangles: right-hand faces continue
+      // its (outward) orientation at either end.
+      const std::string contour = document.at(recipe.inputs[0]).name;
+      for (BoundaryEnd end : {BoundaryEnd::Near, BoundaryEnd::Far}) {
         SurfacePartData face;
         face.excavation = created.excavation;
         face.plugin = kFacerId;
         face.parameters.set("element_size", part_element_size);
-        face.parameters.set("rock_direction", std::string(right_hand ? "right-hand" : "left-hand"));
-        face.inputs.push_back({set, std::nullopt});
+        face.parameters.set("rock_direction", std::string("right-hand"));
+        PartInputRef input;
+        input.boundary_of = created.part;
+        input.end = end;
+        face.inputs.push_back(input);
         auto add_face = std::make_unique<AddEntityCommand>(
-            document.unique_name(EntityKind::SurfacePart, "Face " + document.at(set).name), std::move(face));
+            document.unique_name(EntityKind::SurfacePart,
+                                 "Face " + contour + (end == BoundaryEnd::Near ? " near end" : " far end")),
+            std::move(face));
         AddEntityCommand* added_face = add_face.get();
         stack.push(std::move(add_face));
         created.end_faces.push_back(added_face->id());

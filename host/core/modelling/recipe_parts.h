@@ -21,11 +21,10 @@ struct PartRecipe {
   EntityId excavation = kNoEntity;           // an existing excavation, or
   std::string new_excavation = "excavation";  // the name of a new one
   std::string part_name;                     // "" = after the verb and first input
-  // Extrusion of one closed contour along its normal only: in the same
-  // step, a polyline set for the far end (the contour moved by the
-  // distance) and two facer parts closing both ends, so the opening is
-  // closed. The far end is a copy: a later contour edit moves the far end
-  // face only within the builder's conform tolerance.
+  // Extrusion of one closed contour (along its normal or a path): in the
+  // same step, two facer parts closing both ends, each on the extrusion's
+  // open boundary ({"boundary_of": part, "end": "near" / "far"}), so the
+  // faces follow any later edit of the contour or path.
   bool close_ends = false;
 };
 
@@ -40,8 +39,8 @@ std::string recipe_verb(const std::string& plugin);
 
 // Throws adit::Error (nothing pushed) for no inputs, an input that is not a
 // polyline set, an unknown parameter name, or an excavation that is read
-// from a surface file, and close_ends for anything but one closed contour
-// of an extrusion.
+// from a surface file, and close_ends for anything but an extrusion of one
+// closed contour.
 CreatedPart add_recipe_part(UndoStack& stack, Document& document, const PartRecipe& recipe);
 
 }  // namespace adit::core

@@ -10,6 +10,7 @@ if(TARGET adit_meshcheck)
   list(APPEND mesh_test_libraries adit_meshcheck)
 endif()
 adit_add_test(test_mesh_assembly SOURCES surface_weld_test.cpp boundary_conform_test.cpp examples_test.cpp
+  boundary_of_test.cpp
   LIBRARIES ${mesh_test_libraries})
 if(TARGET adit_meshcheck)
   target_compile_definitions(test_mesh_assembly PRIVATE ADIT_HAVE_MESHCHECK=1)

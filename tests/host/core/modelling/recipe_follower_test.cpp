@@ -1,8 +1,9 @@
 // Parts from recipes and the RecipeFollower with the real mesher plugins:
 // an extruded square closed by two faces meshes to a closed box; moving a
 // contour vertex rebuilds it (a different prism, still closed), undo gives
-// back the former mesh exactly; a recipe that cannot mesh is reported and
-// leaves the rest of the document alone.
+// back the former mesh exactly; an extrusion with its ends closed on its own
+// boundary stays closed however far the contour or path moves; a recipe
+// that cannot mesh is reported and leaves the rest of the document alone.
 #include "core/document/commands.h"
 #include "core/modelling/polyline_commands.h"
 #include "core/modelling/polyline_edits.h"
@@ -246,20 +247,74 @@ TEST_CASE("an extrusion with its ends closed is a closed opening in one step", "
     recipe.overrides = values({{"element_size", 2.0}, {"distance", 10.0}});
     recipe.inputs = {contour};
     recipe.close_ends = true;
+    const std::size_t before = m.document.size();
     const CreatedPart created = add_recipe_part(m.stack, m.document, recipe);
     CHECK(created.end_faces.size() == 2);
     CHECK(m.stack.undo_text() == "Extrude");
     CHECK(std::get<ExcavationData>(m.document.at(created.excavation).data).parts.size() == 3);
+    // No copy of the contour: the faces take the extrusion's own ends.
+    CHECK(m.document.ids(EntityKind::PolylineSet).size() == 1);
+    for (std::size_t k = 0; k < 2; ++k) {
+      const auto& face = std::get<SurfacePartData>(m.document.at(created.end_faces[k]).data);
+      REQUIRE(face.inputs.size() == 1);
+      CHECK(face.inputs[0].boundary_of == created.part);
+      CHECK(face.inputs[0].end == (k == 0 ? BoundaryEnd::Near : BoundaryEnd::Far));
+    }
     m.follower.rebuild_pending(m.progress);
     REQUIRE(m.errors.empty());
-    const TriangleSurface& mesh = m.mesh(created.excavation);
-    CHECK(test::closed_and_oriented(mesh));
-    CHECK(test::signed_volume(mesh) == Approx(1000.0).epsilon(1e-9));
+    const TriangleSurface first = m.mesh(created.excavation);
+    CHECK(test::closed_and_oriented(first));
+    CHECK(test::signed_volume(first) == Approx(1000.0).epsilon(1e-9));
     for (const std::string& info : m.infos) CHECK(info.find("reversed") == std::string::npos);
+
+    // A corner moved 3 m out (1.5 elements; a far-end copy of the contour
+    // would now miss the tube's top by more than the conform tolerance and
+    // leave it open): still closed, with the new prism's volume, floor
+    // (0,0) (10,0) (13,13) (0,10) of 130 m^2 (shoelace) times 10 m.
+    move_vertex(m.stack, m.document, contour, 0, 2, {13, 13, 0});  // (10, 10) in both windings
+    m.follower.rebuild_pending(m.progress);
+    REQUIRE(m.errors.empty());
+    CHECK(test::closed_and_oriented(m.mesh(created.excavation)));
+    CHECK(test::signed_volume(m.mesh(created.excavation)) == Approx(1300.0).epsilon(1e-9));
+    m.stack.undo();  // the move
+    m.follower.rebuild_pending(m.progress);
+    CHECK(m.mesh(created.excavation).vertices == first.vertices);
+
     // One undo step takes all of it away again.
-    const std::size_t before = 1;
     m.stack.undo();
     CHECK(m.document.size() == before);
+  }
+
+  // A ramp: the contour swept along a bent, climbing path closes on its
+  // swept far end.
+  {
+    Model3D m;
+    const EntityId contour =
+        add_polyline_set(m.stack, m.document, "contour", parse_polyline("-2 0 0\n2 0 0\n2 0 3\n-2 0 3", true));
+    const EntityId path = add_polyline_set(m.stack, m.document, "path",
+                                           parse_polyline("0 0 0\n0 10 0\n2 17 0.5\n7 22 1\n14 24 1.5", false));
+    PartRecipe recipe;
+    recipe.plugin = "adit.extrusion";
+    recipe.parameter_descs = descs(recipe.plugin);
+    recipe.overrides = values({{"element_size", 1.0}});
+    recipe.inputs = {contour, path};
+    recipe.close_ends = true;
+    const CreatedPart created = add_recipe_part(m.stack, m.document, recipe);
+    m.follower.rebuild_pending(m.progress);
+    REQUIRE(m.errors.empty());
+    CHECK(test::closed_and_oriented(m.mesh(created.excavation)));
+    CHECK(test::signed_volume(m.mesh(created.excavation)) > 0);
+    // The path's end moved 4 m: the far face follows.
+    move_vertex(m.stack, m.document, path, 0, 4, {14, 28, 2});
+    m.follower.rebuild_pending(m.progress);
+    REQUIRE(m.errors.empty());
+    CHECK(test::closed_and_oriented(m.mesh(created.excavation)));
+    // Without the extrusion the faces have no boundary: reported, no crash.
+    m.stack.push(std::make_unique<RemoveEntityCommand>(created.part));
+    m.follower.rebuild_pending(m.progress);
+    REQUIRE(m.errors.size() == 1);
+    CHECK_THAT(m.errors[0], Catch::Matchers::Contains("Face contour near end") &&
+                                Catch::Matchers::Contains("no longer exists"));
   }
 
   Model3D m;
