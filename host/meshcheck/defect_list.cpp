@@ -1,5 +1,7 @@
 #include "meshcheck/defect_list.h"
 
+#include "core/geometry/point_box.h"
+
 #include "meshcheck/triangle_shape.h"
 
 #include <algorithm>
@@ -17,22 +19,7 @@ constexpr double kMargin = 1.25;
 
 bool finite(Vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
-struct Box {
-  bool any = false;
-  Vec3 lo, hi;
-  void add(Vec3 p) {
-    if (!finite(p)) return;
-    if (!any) {
-      lo = hi = p;
-      any = true;
-      return;
-    }
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-  }
-  Vec3 centre() const { return any ? 0.5 * (lo + hi) : Vec3{}; }
-  double half_diagonal() const { return any ? 0.5 * std::sqrt(dot(hi - lo, hi - lo)) : 0.0; }
-};
+using Box = PointBox;
 
 std::string number(double value) {
   char buffer[32];
@@ -54,7 +41,7 @@ class Builder {
       }
     }
     // Something to see even around a point: a thousandth of the model.
-    min_radius_ = model_.half_diagonal() > 0 ? 2e-3 * model_.half_diagonal() : 1.0;
+    min_radius_ = model_.diagonal() * 0.5 > 0 ? 2e-3 * model_.diagonal() * 0.5 : 1.0;
   }
 
   std::string name(std::uint32_t surface) const {
@@ -74,13 +61,13 @@ class Builder {
                                           ? surface_boxes_[d.surface]
                                           : model_);
     d.location = use.centre();
-    d.radius = std::max(kMargin * use.half_diagonal(), min_radius_);
+    d.radius = std::max(kMargin * use.diagonal() * 0.5, min_radius_);
   }
 
   void frame_surface(Defect& d) const {
     const Box& use = d.surface < surface_boxes_.size() ? surface_boxes_[d.surface] : model_;
     d.location = use.centre();
-    d.radius = std::max(kMargin * use.half_diagonal(), min_radius_);
+    d.radius = std::max(kMargin * use.diagonal() * 0.5, min_radius_);
   }
 
   void add_triangle(Box& box, const MeshTriangleRef& t) const {

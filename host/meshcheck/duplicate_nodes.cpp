@@ -2,6 +2,8 @@
 // found with a hash grid of cell size = tolerance (never all pairs).
 #include "mesh_check_parts.h"
 
+#include "core/geometry/point_box.h"
+
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
@@ -23,16 +25,11 @@ struct CellHash {
 
 void check_duplicate_nodes(const std::vector<TriangleSurface>& surfaces,
                            const MeshCheckOptions& options, MeshCheckReport& report) {
-  Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  PointBox box;
   for (const TriangleSurface& s : surfaces)
-    for (const Vec3& p : s.vertices)
-      if (finite(p)) {
-        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-      }
-  if (lo.x > hi.x) return;
-  const Vec3 d = hi - lo;
-  const double tolerance = options.duplicate_relative_tolerance * std::sqrt(dot(d, d));
+    for (const Vec3& p : s.vertices) box.add(p);
+  if (!box.any) return;
+  const double tolerance = options.duplicate_relative_tolerance * box.diagonal();
   // Exact coincidence only when the model is a single point or tolerance 0.
   const double cell = tolerance > 0 ? tolerance : 1.0;
   for (std::uint32_t si = 0; si < surfaces.size(); ++si) {
@@ -42,9 +39,9 @@ void check_duplicate_nodes(const std::vector<TriangleSurface>& surfaces,
     for (std::uint32_t n = 0; n < s.vertices.size(); ++n) {
       const Vec3 p = s.vertices[n];
       if (!finite(p)) continue;
-      const std::array<long long, 3> c{std::llround(std::floor((p.x - lo.x) / cell)),
-                                       std::llround(std::floor((p.y - lo.y) / cell)),
-                                       std::llround(std::floor((p.z - lo.z) / cell))};
+      const std::array<long long, 3> c{std::llround(std::floor((p.x - box.lo.x) / cell)),
+                                       std::llround(std::floor((p.y - box.lo.y) / cell)),
+                                       std::llround(std::floor((p.z - box.lo.z) / cell))};
       bool found = false;
       for (long long dx = -1; dx <= 1 && !found; ++dx)
         for (long long dy = -1; dy <= 1 && !found; ++dy)

@@ -3,6 +3,8 @@
 #include "render/shapes.h"
 #include "render/surface_mesh.h"
 
+#include "core/geometry/point_box.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -17,17 +19,10 @@ double length(Vec3 v) { return std::sqrt(dot(v, v)); }
 class Corners {
  public:
   explicit Corners(const std::vector<TriangleSurface>& surfaces) : surfaces_(surfaces) {
-    bool any = false;
-    Vec3 lo{}, hi{};
+    core::PointBox box;
     for (const TriangleSurface& s : surfaces)
-      for (Vec3 v : s.vertices) {
-        if (!finite(v)) continue;
-        if (!any) lo = hi = v;
-        any = true;
-        lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z)};
-        hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z)};
-      }
-    diagonal_ = any && length(hi - lo) > 0 ? length(hi - lo) : 1.0;
+      for (Vec3 v : s.vertices) box.add(v);
+    diagonal_ = box.diagonal() > 0 ? box.diagonal() : 1.0;
   }
   double diagonal() const { return diagonal_; }
 

@@ -3,6 +3,8 @@
 #include "render/shapes.h"
 #include "render/surface_mesh.h"
 
+#include "core/geometry/point_box.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -108,12 +110,9 @@ Scene scene_from_document(const core::Document& document, const SceneOptions& op
         layer.kind = LayerKind::Glyphs;
         layer.glyphs.shape = surface_render_mesh(box_surface({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}));
         // Cubes about 1/200 of the cloud's extent.
-        Vec3 lo = points.positions[0], hi = lo;
-        for (Vec3 p : points.positions) {
-          lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-          hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-        }
-        const double size = std::max(1e-3, std::sqrt(dot(hi - lo, hi - lo)) / 200.0);
+        core::PointBox box;
+        for (Vec3 p : points.positions) box.add(p);
+        const double size = std::max(1e-3, box.diagonal() / 200.0);
         for (Vec3 p : points.positions)
           layer.glyphs.instances.push_back(
               {p, {Vec3{size, 0, 0}, Vec3{0, size, 0}, Vec3{0, 0, size}}, 0.0f});

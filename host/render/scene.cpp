@@ -2,6 +2,8 @@
 
 #include "render/surface_mesh.h"
 
+#include "core/geometry/point_box.h"
+
 namespace adit::render {
 
 SceneLayer& Scene::add_surface(const TriangleSurface& surface, const std::string& scalar_field) {
@@ -49,22 +51,12 @@ void Scene::add_geometry(const RenderGeometry& geometry, const std::string& name
 
 Vec3 Scene::centre() const {
   // Box centre in double precision: safe at mine coordinates (1e6 m).
-  bool any = false;
-  Vec3 lo{}, hi{};
-  auto add = [&](Vec3 p) {
-    if (!any) {
-      lo = hi = p;
-      any = true;
-      return;
-    }
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-  };
+  core::PointBox box;
   for (const SceneLayer& layer : layers) {
-    for (Vec3 p : layer.mesh.positions) add(p);
-    for (const GlyphInstance& g : layer.glyphs.instances) add(g.origin);
+    for (Vec3 p : layer.mesh.positions) box.add(p);
+    for (const GlyphInstance& g : layer.glyphs.instances) box.add(g.origin);
   }
-  return any ? 0.5 * (lo + hi) : Vec3{};
+  return box.centre();
 }
 
 bool Scene::empty() const {

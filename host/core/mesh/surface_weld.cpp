@@ -1,6 +1,7 @@
 #include "core/mesh/surface_weld.h"
 
 #include "core/mesh/surface_edges.h"
+#include "core/geometry/point_box.h"
 
 #include <algorithm>
 #include <array>
@@ -19,17 +20,10 @@ double length(Vec3 v) { return std::sqrt(dot(v, v)); }
 }  // namespace
 
 double model_size(const std::vector<TriangleSurface>& parts) {
-  bool any = false;
-  Vec3 lo, hi;
-  for (const auto& p : parts) {
-    for (const Vec3& v : p.vertices) {
-      if (!any) lo = hi = v;
-      any = true;
-      lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z)};
-      hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z)};
-    }
-  }
-  return any ? length(hi - lo) : 0.0;
+  PointBox box;
+  for (const auto& p : parts)
+    for (const Vec3& v : p.vertices) box.add(v);
+  return box.diagonal();
 }
 
 double weld_tolerance(double size) { return std::max(1e-7 * size, 1e-9); }
