@@ -3,6 +3,7 @@
 // by superposition. Truth: linear elasticity, so doubling the far field
 // doubles every stress, and undoing the edit brings the first values back.
 #include "gui/app.h"
+#include "app_test_home.h"
 
 #include "core/document/commands.h"
 
@@ -34,14 +35,8 @@ std::vector<double> wall_sigma1(const App& app) {
 }  // namespace
 
 TEST_CASE("Analysis > Run makes results; a far-field edit superposes without a new solve", "[gui][analysis]") {
-  const fs::path home = fs::path(ADIT_BINARY_DIR) / "tests" / "gui_analysis_home";
-  fs::remove_all(home);
-  fs::create_directories(home);
-  setenv("ADIT_GUI_HOME", home.c_str(), 1);
-  setenv("ADIT_PLUGIN_PATH", ADIT_BUILD_PLUGIN_DIR, 1);
-  AppOptions options;
-  options.offer_recovery = false;
-  App app(options);
+  test::fresh_app_home("gui_analysis_home");
+  App app(test::quiet_options());
   if (!app.registry.find("bem-solver")) {
     WARN("bem-solver plugin not built; skipped");
     return;

@@ -3,6 +3,7 @@
 // camera on the defect, an edit marks the results stale, Reorient normals
 // is one undo step (a surface file's fix is written beside it).
 #include "gui/app.h"
+#include "app_test_home.h"
 
 #include "core/document/commands.h"
 #include "render/shapes.h"
@@ -19,20 +20,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path fresh_home(const char* name) {
-  const fs::path home = fs::path(ADIT_BINARY_DIR) / "tests" / name;
-  fs::remove_all(home);
-  fs::create_directories(home);
-  setenv("ADIT_GUI_HOME", home.c_str(), 1);
-  setenv("ADIT_PLUGIN_PATH", ADIT_BUILD_PLUGIN_DIR, 1);
-  return home;
-}
-
-AppOptions quiet() {
-  AppOptions options;
-  options.offer_recovery = false;
-  return options;
-}
+fs::path fresh_home(const char* name) { return test::fresh_app_home(name); }
+AppOptions quiet() { return test::quiet_options(); }
 
 core::ExcavationData box_excavation(Vec3 lo, Vec3 hi, bool with_hole) {
   core::ExcavationData data;

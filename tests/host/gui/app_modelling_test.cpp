@@ -4,6 +4,7 @@
 // part re-meshes, undo giving the former mesh back, and scripts (the
 // --script flag) whose errors name the line.
 #include "gui/app.h"
+#include "app_test_home.h"
 #include "gui/script.h"
 
 #include "core/modelling/polyline_commands.h"
@@ -24,20 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path modelling_home() {
-  const fs::path home = fs::path(ADIT_BINARY_DIR) / "tests" / "gui_modelling_home";
-  fs::remove_all(home);
-  fs::create_directories(home);
-  setenv("ADIT_GUI_HOME", home.c_str(), 1);
-  setenv("ADIT_PLUGIN_PATH", ADIT_BUILD_PLUGIN_DIR, 1);
-  return home;
-}
-
-AppOptions quiet() {
-  AppOptions options;
-  options.offer_recovery = false;
-  return options;
-}
+fs::path modelling_home() { return test::fresh_app_home("gui_modelling_home"); }
+AppOptions quiet() { return test::quiet_options(); }
 
 // Every directed edge once and its reverse once (independent of the
 // builder's own checks).

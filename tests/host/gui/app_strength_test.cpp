@@ -4,6 +4,7 @@
 // sigma3; a criterion edit recomputes them; a bad parameter is logged and the
 // stresses still show.
 #include "gui/app.h"
+#include "app_test_home.h"
 
 #include "core/document/commands.h"
 
@@ -94,14 +95,8 @@ core::MaterialSpec with_criterion(core::MaterialSpec material, double c, double 
 }  // namespace
 
 TEST_CASE("an analysis with a Mohr-Coulomb material yields the closed-form strength factor", "[gui][strength]") {
-  const fs::path home = fs::path(ADIT_BINARY_DIR) / "tests" / "gui_strength_home";
-  fs::remove_all(home);
-  fs::create_directories(home);
-  setenv("ADIT_GUI_HOME", home.c_str(), 1);
-  setenv("ADIT_PLUGIN_PATH", ADIT_BUILD_PLUGIN_DIR, 1);
-  AppOptions options;
-  options.offer_recovery = false;
-  App app(options);
+  test::fresh_app_home("gui_strength_home");
+  App app(test::quiet_options());
   if (!app.registry.find("bem-solver") || !app.registry.find("mohr-coulomb")) {
     WARN("bem-solver or mohr-coulomb plugin not built; skipped");
     return;
