@@ -157,35 +157,26 @@ void add_defect(Highlight& h, const core::Defect& d, Corners& corners, double li
 
 void append(std::vector<SceneLayer>& layers, Highlight& h, const std::string& name, glm::vec3 colour,
             float line_width) {
-  if (!h.triangles.indices.empty()) {
-    SceneLayer layer;
-    layer.name = name + " triangles";
-    layer.kind = LayerKind::Triangles;
-    layer.mesh = std::move(h.triangles);
+  // One plain-coloured layer of each kind that has something to show.
+  auto plain_layer = [&](const char* what, LayerKind kind) -> SceneLayer& {
+    SceneLayer& layer = layers.emplace_back();
+    layer.name = name + " " + what;
+    layer.kind = kind;
     layer.style.use_scalars = false;
     layer.style.colour = colour;
-    layers.push_back(std::move(layer));
-  }
+    return layer;
+  };
+  if (!h.triangles.indices.empty()) plain_layer("triangles", LayerKind::Triangles).mesh = std::move(h.triangles);
   if (!h.lines.indices.empty()) {
-    SceneLayer layer;
-    layer.name = name + " edges";
-    layer.kind = LayerKind::Lines;
+    SceneLayer& layer = plain_layer("edges", LayerKind::Lines);
     layer.mesh = std::move(h.lines);
-    layer.style.use_scalars = false;
-    layer.style.colour = colour;
     layer.style.lit = false;
     layer.style.line_width = line_width;
-    layers.push_back(std::move(layer));
   }
   if (!h.nodes.instances.empty()) {
-    SceneLayer layer;
-    layer.name = name + " nodes";
-    layer.kind = LayerKind::Glyphs;
+    SceneLayer& layer = plain_layer("nodes", LayerKind::Glyphs);
     layer.glyphs = std::move(h.nodes);
     layer.glyphs.shape = surface_render_mesh(box_surface({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}));
-    layer.style.use_scalars = false;
-    layer.style.colour = colour;
-    layers.push_back(std::move(layer));
   }
 }
 
