@@ -3,6 +3,11 @@
 // cutting planes and an isosurface, drawn from 36 camera positions around
 // the model. Prints the figures; the target is under 33 ms a frame.
 //
+// The desktop program on a software renderer draws a moving view at one
+// sample per pixel and the still view it stops on at four (gui/
+// motion_quality.h), so the orbit's figures are the one-sample rows; the
+// four-sample rows are the still frame's cost.
+//
 //   bench_render [MODEL] [--width W --height H] [--picture FILE.png] [--spacing S]
 //
 // Besides wall-clock frame times it prints the process CPU time per frame
@@ -127,6 +132,7 @@ int main(int argc, char** argv) {
     };
     // The full picture size, and the desktop program's viewport in its
     // default 1280 x 800 window; with and without 4x multisampling.
+    // (samples() reports what the engine draws with; 1 is really one.)
     std::vector<Run> runs = {{width, height, 4}, {width, height, 1}, {970, 620, 4}, {970, 620, 1}};
     {
       render::SceneRenderer renderer(engine);
@@ -172,9 +178,10 @@ int main(int argc, char** argv) {
     std::printf("layers built       %.1f ms, %zu scene layers, %zu triangles\n", build_ms, scene.layers.size(),
                 triangles);
     for (const Run& run : runs)
-      std::printf("orbit frame        %4dx%-4d MSAA %dx: mean %6.1f ms, median %6.1f ms, worst %6.1f ms, CPU %6.1f ms "
-                  "(36 frames; target < 33 ms)\n",
-                  run.width, run.height, run.samples, run.mean, run.median, run.worst, run.cpu);
+      std::printf("%s %4dx%-4d %d sample%s: mean %6.1f ms, median %6.1f ms, worst %6.1f ms, CPU %6.1f ms (36 frames%s)\n",
+                  run.samples == 1 ? "orbit frame (moving)" : "still frame         ", run.width, run.height,
+                  run.samples, run.samples == 1 ? " " : "s", run.mean, run.median, run.worst, run.cpu,
+                  run.samples == 1 ? "; target < 33 ms" : "");
     return errors.empty() ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "bench_render: " << e.what() << "\n";

@@ -101,7 +101,7 @@ int run(const CommandLine& line) {
     }
     // A screenshot shows the loaded model: wait for the worker first.
     if (screenshot) app.worker.wait();
-    window.begin_frame(!screenshot && !app.worker.busy());
+    window.begin_frame(!screenshot && !app.worker.busy() && !app.viewport.refine_pending());
     app.tick();
     if (line.analyse && !analysis_started && !app.worker.busy()) {
       app.run_analysis();  // after the open job has filled the document
@@ -129,7 +129,8 @@ int run(const CommandLine& line) {
     window.render();
     // A few frames before the picture: the values panel sizes itself first.
     if (screenshot && line.pick && frames == std::max(0, line.frames - 4)) app.viewport.pick_centre(app.document);
-    if (screenshot && ++frames >= line.frames) {
+    // The picture is a still view's, drawn at the full sample count.
+    if (screenshot && ++frames >= line.frames && !app.viewport.refine_pending()) {
       try {
         adit::render::write_png(window.read_back_buffer(), line.screenshot);
         std::cout << "wrote " << line.screenshot << "\n";

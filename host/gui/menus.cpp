@@ -61,6 +61,8 @@ void view_menu(App& app) {
   if (ImGui::MenuItem("Fit", "F")) app.viewport.request_fit();
   bool wire = app.viewport.wireframe();
   if (ImGui::MenuItem("Wireframe", "W", &wire)) app.viewport.set_wireframe(wire);
+  bool smooth = app.viewport.smooth_while_moving();
+  if (ImGui::MenuItem("Smooth edges while moving", nullptr, &smooth)) app.viewport.set_smooth_while_moving(smooth);
   if (ImGui::BeginMenu("Colour map")) {
     for (render::ColourMapId id : render::all_colour_maps()) {
       const bool current = app.viewport.options().colour_map == id;

@@ -125,7 +125,11 @@ void Viewport::draw(const core::Document& document, render::VisualLayerBuilder& 
     engine_ = std::make_unique<render::GlEngine>();
     renderer_ = std::make_unique<render::SceneRenderer>(*engine_);
     log.info("OpenGL: " + render::GlEngine::driver_description());
+    const bool software = render::GlEngine::software_renderer();
+    motion_.set_smooth_while_moving(!software);
+    if (software) log.info("Software renderer: the view draws without multisampling while it moves");
   }
+  const bool scene_changed = scene_dirty_;
   if (scene_dirty_) rebuild(document, layers, log);
 
   const ImVec2 size = ImGui::GetContentRegionAvail();
@@ -147,6 +151,8 @@ void Viewport::draw(const core::Document& document, render::VisualLayerBuilder& 
   frame.width = width;
   frame.height = height;
   frame.camera = camera_;
+  last_samples_ = motion_.samples_for(camera_.view_matrix(), width, height, scene_changed);
+  engine_->set_samples(last_samples_);
   renderer_->draw(scene_, frame);
   for (const std::string& e : engine_->take_errors()) log.error(e);
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "core/document/document.h"
+#include "gui/motion_quality.h"
 #include "render/camera.h"
 #include "render/document_scene.h"
 #include "render/gl_engine.h"
@@ -30,6 +31,15 @@ class Viewport {
   void request_fit() { fit_pending_ = true; }
   void set_view(render::ViewPreset preset);
   void set_wireframe(bool on);
+  // Multisampled frames while the view moves too (by default only on a GPU:
+  // a software renderer draws moving frames at one sample).
+  void set_smooth_while_moving(bool on) { motion_.set_smooth_while_moving(on); }
+  bool smooth_while_moving() const { return motion_.smooth_while_moving(); }
+  // The last frame was a moving one at reduced quality: the window should
+  // draw the next frame without waiting for input.
+  bool refine_pending() const { return motion_.refine_pending(); }
+  // Samples per pixel of the last frame drawn.
+  int last_samples() const { return last_samples_; }
   bool wireframe() const { return options_.wireframe; }
   render::SceneOptions& options() { return options_; }
   // Colour by quality (nullopt: off); visual layers are left out meanwhile.
@@ -99,6 +109,8 @@ class Viewport {
   std::function<void(Viewport&)> overlay_;
   bool left_captured_ = false;
   float image_x_ = 0.0f, image_y_ = 0.0f;
+  MotionQuality motion_{4, 1};
+  int last_samples_ = 0;
 };
 
 }  // namespace adit::gui

@@ -1,10 +1,10 @@
 // [SECTION] GPU meshes and upload
-// [SECTION] Framebuffer
 // [SECTION] Frame: background, opaque meshes, transparent layers, axis triad, overlay
 #include "render/gl_engine.h"
 
 #include "render/draw_order.h"
 #include "render/font.h"
+#include "render/gl_frame_targets.h"
 #include "render/gl_shaders.h"
 #include "render/mesh_checks.h"
 #include "render/overlay.h"
@@ -94,18 +94,6 @@ void destroy(GpuMesh& gpu) {
   gpu = GpuMesh{};
 }
 
-// A single-sample render target read texel by texel.
-GLuint make_texture(GLenum internal_format, GLenum format, GLenum type, int width, int height) {
-  GLuint texture = 0;
-  glGenTextures(1, &texture);
-  glBindTexture(GL_TEXTURE_2D, texture);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexImage2D(GL_TEXTURE_2D, 0, internal_format, width, height, 0, format, type, nullptr);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  return texture;
-}
-
 GLuint make_texture_rgba(int width, int height, const void* pixels, GLenum filter) {
   GLuint texture = 0;
   glGenTextures(1, &texture);
@@ -192,13 +180,9 @@ struct GlEngine::Impl {
   std::map<std::uint32_t, GpuMesh> meshes;
   std::uint32_t next_id = 1;
 
-  int fb_width = 0, fb_height = 0, samples = 4;
-  GLuint ms_fbo = 0, ms_colour = 0, ms_depth = 0, resolve_fbo = 0, resolve_texture = 0;
-  // Transparent layers, at one sample per pixel (a software renderer pays
-  // for every sample of these float targets): accumulation (rgba16f: colour
-  // sums, revealage) and weight (r16f) targets with a copy of the opaque
-  // depth, composited onto ms_fbo.
-  GLuint oit_fbo = 0, oit_accumulation = 0, oit_weight = 0, oit_depth = 0;
+  // Samples per pixel of the next frame.
+  int samples = 4;
+  GlFrameTargets targets;
 
   bool in_frame = false, have_frame = false;
   FrameSettings frame;
@@ -209,8 +193,6 @@ struct GlEngine::Impl {
 
   GLint uniform(GLuint program, const char* name) const { return glGetUniformLocation(program, name); }
   GLuint mesh_program(unsigned variant);
-  void resize(int width, int height);
-  void release_framebuffer();
   void draw_background();
   void draw_mesh(const GpuMesh& mesh, const DrawStyle& style, const glm::mat4& view,
                  const glm::mat4& view_projection, const glm::mat4& model = glm::mat4(1.0f));
@@ -261,7 +243,7 @@ GlEngine::~GlEngine() {
   Impl& m = *impl_;
   for (auto& entry : m.meshes) destroy(entry.second);
   destroy(m.arrow);
-  m.release_framebuffer();
+  m.targets.release();
   for (auto& entry : m.colour_maps) glDeleteTextures(1, &entry.second);
   glDeleteTextures(1, &m.font_texture);
   glDeleteBuffers(1, &m.overlay_vbo);
@@ -286,6 +268,15 @@ std::string GlEngine::driver_description() {
   const GLubyte* version = glGetString(GL_VERSION);
   return std::string(renderer ? reinterpret_cast<const char*>(renderer) : "?") + " / " +
          (version ? reinterpret_cast<const char*>(version) : "?");
+}
+
+bool GlEngine::software_renderer() {
+  const GLubyte* renderer = glGetString(GL_RENDERER);
+  if (!renderer) return false;
+  const std::string name(reinterpret_cast<const char*>(renderer));
+  for (const char* software : {"llvmpipe", "softpipe", "swrast", "Software Rasterizer"})
+    if (name.find(software) != std::string::npos) return true;
+  return false;
 }
 
 MeshId GlEngine::upload_triangles(const RenderMesh& mesh) {
@@ -371,63 +362,7 @@ Bounds GlEngine::bounds(MeshId mesh) const {
   return it == impl_->meshes.end() ? Bounds{} : it->second.bounds;
 }
 
-// [SECTION] Framebuffer
-
-void GlEngine::Impl::release_framebuffer() {
-  glDeleteFramebuffers(1, &ms_fbo);
-  glDeleteFramebuffers(1, &resolve_fbo);
-  glDeleteFramebuffers(1, &oit_fbo);
-  glDeleteRenderbuffers(1, &ms_colour);
-  glDeleteRenderbuffers(1, &ms_depth);
-  const GLuint textures[] = {resolve_texture, oit_accumulation, oit_weight, oit_depth};
-  glDeleteTextures(4, textures);
-  ms_fbo = resolve_fbo = oit_fbo = ms_colour = ms_depth = resolve_texture = 0;
-  oit_accumulation = oit_weight = oit_depth = 0;
-  fb_width = fb_height = 0;
-}
-
-void GlEngine::Impl::resize(int width, int height) {
-  if (width == fb_width && height == fb_height) return;
-  release_framebuffer();
-  fb_width = width;
-  fb_height = height;
-  glGenRenderbuffers(1, &ms_colour);
-  glBindRenderbuffer(GL_RENDERBUFFER, ms_colour);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-  glGenRenderbuffers(1, &ms_depth);
-  glBindRenderbuffer(GL_RENDERBUFFER, ms_depth);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
-  glGenFramebuffers(1, &ms_fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, ms_colour);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, ms_depth);
-  const GLenum ms_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-
-  oit_accumulation = make_texture(GL_RGBA16F, GL_RGBA, GL_FLOAT, width, height);
-  oit_weight = make_texture(GL_R16F, GL_RED, GL_FLOAT, width, height);
-  oit_depth = make_texture(GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, width, height);
-  glGenFramebuffers(1, &oit_fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, oit_fbo);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, oit_accumulation, 0);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, oit_weight, 0);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, oit_depth, 0);
-  const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-  glDrawBuffers(2, both);
-  const GLenum oit_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-
-  resolve_texture = make_texture_rgba(width, height, nullptr, GL_LINEAR);
-  glGenFramebuffers(1, &resolve_fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolve_texture, 0);
-  const GLenum resolve_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (ms_status != GL_FRAMEBUFFER_COMPLETE || resolve_status != GL_FRAMEBUFFER_COMPLETE ||
-      oit_status != GL_FRAMEBUFFER_COMPLETE)
-    throw Error("render engine: cannot create a " + std::to_string(width) + "x" +
-                std::to_string(height) + " framebuffer");
-}
-
-unsigned int GlEngine::colour_texture() const { return impl_->resolve_texture; }
+unsigned int GlEngine::colour_texture() const { return impl_->targets.picture_texture(); }
 
 // [SECTION] Frame: background, meshes, axis triad, overlay
 
@@ -437,7 +372,7 @@ void GlEngine::begin_frame(const FrameSettings& frame) {
   if (frame.width <= 0 || frame.height <= 0 || frame.width > 16384 || frame.height > 16384)
     throw Error("render engine: picture size " + std::to_string(frame.width) + "x" +
                 std::to_string(frame.height) + " is out of range");
-  m.resize(frame.width, frame.height);
+  m.targets.prepare(frame.width, frame.height, m.samples);
   m.frame = frame;
   m.in_frame = true;
   m.queue.clear();
@@ -563,10 +498,8 @@ void GlEngine::Impl::draw_transparent(const std::vector<std::size_t>& items, con
   for (std::size_t i : items) covered.add(meshes.at(queue[i].first.value).bounds);
   const std::array<GLint, 4> box = screen_rectangle(covered, view_projection, frame.width, frame.height);
   if (box[2] <= 0 || box[3] <= 0) return;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, oit_fbo);
-  glBlitFramebuffer(0, 0, frame.width, frame.height, 0, 0, frame.width, frame.height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, oit_fbo);
+  targets.share_depth(box);
+  glBindFramebuffer(GL_FRAMEBUFFER, targets.transparent_framebuffer());
   const GLfloat no_colour[] = {0, 0, 0, 1}, no_weight[] = {0, 0, 0, 0};
   glClearBufferfv(GL_COLOR, 0, no_colour);
   glClearBufferfv(GL_COLOR, 1, no_weight);
@@ -590,14 +523,14 @@ void GlEngine::Impl::draw_transparent(const std::vector<std::size_t>& items, con
   for (std::size_t i : items) draw_mesh(meshes.at(queue[i].first.value), queue[i].second, view, view_projection);
   glDepthMask(GL_TRUE);
 
-  glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, targets.draw_framebuffer());
   glDisable(GL_DEPTH_TEST);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glUseProgram(composite_program);
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, oit_accumulation);
+  glBindTexture(GL_TEXTURE_2D, targets.accumulation_texture());
   glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D, oit_weight);
+  glBindTexture(GL_TEXTURE_2D, targets.weight_texture());
   glUniform1i(uniform(composite_program, "u_accumulation"), 0);
   glUniform1i(uniform(composite_program, "u_weight"), 1);
   glBindVertexArray(empty_vao);
@@ -671,7 +604,7 @@ void GlEngine::end_frame() {
   if (!m.in_frame) return fail("end_frame without begin_frame");
   m.in_frame = false;
 
-  glBindFramebuffer(GL_FRAMEBUFFER, m.ms_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, m.targets.draw_framebuffer());
   glViewport(0, 0, m.frame.width, m.frame.height);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_CULL_FACE);
@@ -704,10 +637,7 @@ void GlEngine::end_frame() {
   for (const ColourBar& bar : m.bars) add_colour_bar(overlay, bar, m.frame.width, m.frame.height);
   m.draw_overlay(overlay);
 
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.ms_fbo);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.resolve_fbo);
-  glBlitFramebuffer(0, 0, m.frame.width, m.frame.height, 0, 0, m.frame.width, m.frame.height,
-                    GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  m.targets.resolve();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glBindVertexArray(0);
   glUseProgram(0);
@@ -722,10 +652,7 @@ void GlEngine::set_samples(int samples) {
   GLint max_samples = 4;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   const int wanted = std::clamp(samples, 1, std::max(1, int(max_samples)));
-  if (wanted == m.samples) return;
   m.samples = wanted;
-  m.release_framebuffer();  // made again at the next frame's size
-  m.have_frame = false;
 }
 
 int GlEngine::samples() const { return impl_->samples; }
@@ -736,10 +663,10 @@ Image GlEngine::read_pixels() {
   Impl& m = *impl_;
   if (!m.have_frame) throw Error("render engine: read_pixels before any frame");
   Image image;
-  image.width = m.fb_width;
-  image.height = m.fb_height;
+  image.width = m.targets.width();
+  image.height = m.targets.height();
   image.rgba.resize(std::size_t(image.width) * image.height * 4);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.resolve_fbo);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.targets.picture_framebuffer());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);

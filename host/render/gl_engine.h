@@ -36,7 +36,8 @@ class GlEngine final : public RenderEngine {
   // row 0 is the bottom.
   unsigned int colour_texture() const;
   // Multisampling: 1 turns it off (cheaper on software renderers), at most
-  // what the driver offers; takes effect at the next frame.
+  // what the driver offers; takes effect at the next frame, and the last
+  // frame's picture stays readable meanwhile.
   void set_samples(int samples);
   int samples() const;
   // Waits until every queued command has run (for timing frames).
@@ -45,6 +46,8 @@ class GlEngine final : public RenderEngine {
   std::vector<std::string> take_errors();
   // "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa 22.3.6"
   static std::string driver_description();
+  // The current context draws on the CPU (Mesa llvmpipe, softpipe, swrast).
+  static bool software_renderer();
 
  protected:
   void fail(const std::string& message) override;

@@ -10,6 +10,13 @@ adit_add_test(gui_state_test
 target_include_directories(gui_state_test PRIVATE ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(gui_state_test PRIVATE Threads::Threads)
 
+# The viewport's samples per pixel while the view moves and once it stops.
+find_package(glm REQUIRED)
+adit_add_test(gui_motion_quality_test
+  SOURCES motion_quality_test.cpp ${gui_dir}/motion_quality.cpp
+  LIBRARIES glm::glm)
+target_include_directories(gui_motion_quality_test PRIVATE ${PROJECT_SOURCE_DIR}/host)
+
 # The screenshot test: adit-gui under xvfb-run on the bundled example, then
 # a check that the picture shows the model (not blank, not only background).
 add_executable(gui_screenshot_check screenshot_check.cpp)
@@ -48,7 +55,7 @@ adit_add_test(gui_app_test
           ${gui_dir}/recent_files.cpp ${gui_dir}/recovery.cpp ${gui_dir}/worker.cpp
           ${gui_dir}/settings_paths.cpp
           app_modelling_test.cpp ${gui_dir}/modelling.cpp ${gui_dir}/work_plane_tool.cpp ${gui_dir}/script.cpp
-          ${gui_dir}/viewport_overlay.cpp
+          ${gui_dir}/viewport_overlay.cpp ${gui_dir}/motion_quality.cpp
   LIBRARIES adit_render adit_core ImGui::ImGui Threads::Threads)
 target_include_directories(gui_app_test PRIVATE ${PROJECT_SOURCE_DIR}/host)
 # The modelling tests import a DXF and mesh with the real plugins.

@@ -56,6 +56,9 @@ adit_add_test(render_check_test
 # Order-independent transparency (EGL surfaceless): crossing transparent
 # quads give the same picture in either submission order.
 adit_add_test(render_transparency_test SOURCES transparency_test.cpp LIBRARIES adit_render)
+# Samples per pixel: one really turns multisampling off; switching keeps
+# the picture and the depth the transparent pass tests against.
+adit_add_test(render_multisampling_test SOURCES multisampling_test.cpp LIBRARIES adit_render)
 
 # The layer builder's cached input (with stored derived scalars) gives the
 # same planes as the plugin on the datasets, and notices replaced data.

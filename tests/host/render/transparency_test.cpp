@@ -39,9 +39,10 @@ struct Pictures {
 
 // Seen in plan (north up): for y > 0 (the upper half of the picture) the
 // red quad (z = +0.6 y) is nearer; for y < 0 the blue one (z = -0.6 y).
-Pictures render_both_orders() {
+Pictures render_both_orders(int samples) {
   auto context = create_egl_surfaceless_context();
   GlEngine engine;
+  engine.set_samples(samples);
   const MeshId red = engine.upload_triangles(tilted_quad(0.6));
   const MeshId blue = engine.upload_triangles(tilted_quad(-0.6));
   FrameSettings frame;
@@ -69,7 +70,11 @@ Pictures render_both_orders() {
 }  // namespace
 
 TEST_CASE("crossing transparent surfaces look the same in either submission order", "[egl][transparency]") {
-  const Pictures p = render_both_orders();
+  // One sample: the transparent pass tests against the picture's own
+  // depth; four: against a copy of the multisampled depth.
+  const int samples = GENERATE(1, 4);
+  INFO(samples << " samples per pixel");
+  const Pictures p = render_both_orders(samples);
   REQUIRE(p.red_first.rgba.size() == p.blue_first.rgba.size());
   write_png(p.red_first, ADIT_BINARY_DIR "/tests/transparency_red_first.png");
   write_png(p.blue_first, ADIT_BINARY_DIR "/tests/transparency_blue_first.png");
