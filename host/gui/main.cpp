@@ -129,8 +129,9 @@ int run(const CommandLine& line) {
     window.render();
     // A few frames before the picture: the values panel sizes itself first.
     if (screenshot && line.pick && frames == std::max(0, line.frames - 4)) app.viewport.pick_centre(app.document);
-    // The picture is a still view's, drawn at the full sample count.
-    if (screenshot && ++frames >= line.frames && !app.viewport.refine_pending()) {
+    // The picture is a still view's, drawn at the full sample count (a few
+    // frames' grace for a layout still settling).
+    if (screenshot && ++frames >= line.frames && (!app.viewport.refine_pending() || frames >= line.frames + 10)) {
       try {
         adit::render::write_png(window.read_back_buffer(), line.screenshot);
         std::cout << "wrote " << line.screenshot << "\n";
