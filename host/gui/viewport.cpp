@@ -125,6 +125,7 @@ void Viewport::draw(const core::Document& document, render::VisualLayerBuilder& 
     engine_ = std::make_unique<render::GlEngine>();
     renderer_ = std::make_unique<render::SceneRenderer>(*engine_);
     log.info("OpenGL: " + render::GlEngine::driver_description());
+    motion_.invalidate();
     const bool software = render::GlEngine::software_renderer();
     motion_.set_smooth_while_moving(!software);
     if (software) log.info("Software renderer: the view draws without multisampling while it moves");
@@ -151,9 +152,12 @@ void Viewport::draw(const core::Document& document, render::VisualLayerBuilder& 
   frame.width = width;
   frame.height = height;
   frame.camera = camera_;
-  last_samples_ = motion_.samples_for(camera_.view_matrix(), width, height, scene_changed);
-  engine_->set_samples(last_samples_);
-  renderer_->draw(scene_, frame);
+  const FramePlan plan = motion_.plan(camera_.view_matrix(), width, height, scene_changed);
+  if (plan.redraw) {
+    last_samples_ = plan.samples;
+    engine_->set_samples(plan.samples);
+    renderer_->draw(scene_, frame);
+  }
   for (const std::string& e : engine_->take_errors()) log.error(e);
 
   // The texture's row 0 is the bottom: flip with the uv coordinates.
