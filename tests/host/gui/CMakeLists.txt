@@ -58,8 +58,11 @@ adit_add_test(gui_app_test
           ${gui_dir}/viewport_overlay.cpp ${gui_dir}/motion_quality.cpp
   LIBRARIES adit_render adit_core ImGui::ImGui Threads::Threads)
 target_include_directories(gui_app_test PRIVATE ${PROJECT_SOURCE_DIR}/host)
-# The modelling tests import a DXF and mesh with the real plugins.
-add_dependencies(gui_app_test extrusion_mesher skin_mesher quadtree_facer dxf_import)
+# The modelling tests import a DXF and mesh with the real plugins; the
+# analysis, strength and mesh-check tests solve, apply Mohr-Coulomb and
+# import OBJ surfaces with them.
+add_dependencies(gui_app_test extrusion_mesher skin_mesher quadtree_facer dxf_import bem_solver mohr_coulomb
+                 surface_io)
 
 # A Mohr-Coulomb material (cohesion 5 MPa, friction 30 deg) after Analysis >
 # Run and a pick: the failure-envelope window with the picked state and its

@@ -37,10 +37,7 @@ std::vector<double> wall_sigma1(const App& app) {
 TEST_CASE("Analysis > Run makes results; a far-field edit superposes without a new solve", "[gui][analysis]") {
   test::fresh_app_home("gui_analysis_home");
   App app(test::quiet_options());
-  if (!app.registry.find("bem-solver")) {
-    WARN("bem-solver plugin not built; skipped");
-    return;
-  }
+  REQUIRE(app.registry.find("bem-solver"));  // built with the tests (add_dependencies)
   app.open(std::string(ADIT_SOURCE_DIR) + "/assets/examples/sphere.adit");
   app.worker.wait();
   // Only the small plan grid, to keep the test quick.

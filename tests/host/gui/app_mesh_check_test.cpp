@@ -128,10 +128,7 @@ TEST_CASE("Reorient normals writes a surface file's fix beside it, as one undo s
   app.open((home / "mesh_defects.adit").string());
   app.worker.wait();
   const core::EntityId drift = app.document.find_by_name(core::EntityKind::Excavation, "drift");
-  if (drift == core::kNoEntity) {
-    WARN("the surface importer plugin is not built; skipped");
-    return;
-  }
+  REQUIRE(drift != core::kNoEntity);  // imported by surface_io, built with the tests
   app.run_mesh_check();
   app.worker.wait();
   REQUIRE(app.mesh_check.ran);

@@ -97,10 +97,8 @@ core::MaterialSpec with_criterion(core::MaterialSpec material, double c, double 
 TEST_CASE("an analysis with a Mohr-Coulomb material yields the closed-form strength factor", "[gui][strength]") {
   test::fresh_app_home("gui_strength_home");
   App app(test::quiet_options());
-  if (!app.registry.find("bem-solver") || !app.registry.find("mohr-coulomb")) {
-    WARN("bem-solver or mohr-coulomb plugin not built; skipped");
-    return;
-  }
+  REQUIRE(app.registry.find("bem-solver"));  // built with the tests (add_dependencies)
+  REQUIRE(app.registry.find("mohr-coulomb"));
   app.open(std::string(ADIT_SOURCE_DIR) + "/assets/examples/sphere.adit");
   app.worker.wait();
   const core::EntityId box = app.document.find_by_name(core::EntityKind::Grid, "box");

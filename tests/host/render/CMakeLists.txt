@@ -4,6 +4,7 @@ adit_add_test(render_engine_test
 
 # Visual layers (with the wall-contours plugin when built) and picking.
 adit_add_test(render_layers_test SOURCES visual_layers_test.cpp LIBRARIES adit_render)
+add_dependencies(render_layers_test wall_contours)
 
 # OpenGL through EGL surfaceless: needs Mesa but no X display.
 adit_add_test(render_egl_test SOURCES egl_render_test.cpp LIBRARIES adit_render)
@@ -63,3 +64,4 @@ adit_add_test(render_multisampling_test SOURCES multisampling_test.cpp LIBRARIES
 # The layer builder's cached input (with stored derived scalars) gives the
 # same planes as the plugin on the datasets, and notices replaced data.
 adit_add_test(render_layer_input_cache_test SOURCES layer_input_cache_test.cpp LIBRARIES adit_render)
+add_dependencies(render_layer_input_cache_test cutting_plane)

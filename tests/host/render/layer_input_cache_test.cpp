@@ -45,10 +45,7 @@ const RenderMesh& first_plane(const Scene& scene) {
 TEST_CASE("a swept plane built from the cached input equals the plugin's own plane", "[render][layers]") {
   core::PluginRegistry registry({ADIT_BUILD_PLUGIN_DIR});
   registry.rescan();
-  if (!registry.find("cutting-plane")) {
-    WARN("cutting-plane plugin not built; skipped");
-    return;
-  }
+  REQUIRE(registry.find("cutting-plane"));  // built with the tests (add_dependencies)
   core::Document document;
   core::DatasetData results;
   results.grids.push_back(stress_grid(1.0));

@@ -135,10 +135,7 @@ TEST_CASE("values at the nearest vertex list scalars and tensor components", "[r
 TEST_CASE("wall-contours layers build through the plugin and follow their parameters", "[render][layers]") {
   core::PluginRegistry registry({ADIT_BUILD_PLUGIN_DIR});
   registry.rescan();
-  if (!registry.find("wall-contours")) {
-    WARN("wall-contours plugin not built; skipped");
-    return;
-  }
+  REQUIRE(registry.find("wall-contours"));  // built with the tests (add_dependencies)
   core::Document document;
   const core::EntityId layer_id =
       document.add("walls", layer_data(registry, parse_layer_spec("wall-contours:field=sigma1,count=5")));
