@@ -215,7 +215,10 @@ void VisualLayerBuilder::add_layers(Scene& scene, const core::Document& document
 
 const VisualInput& VisualLayerBuilder::input_for(const core::Document& document, const ParamValues& layer_parameters) {
   if (!input_) input_ = visual_input(document);
-  if (layer_parameters.has("field"))
+  // Only a layer that reads a grid (it has a "grid" parameter) gets its
+  // field stored in the grids: storing sigma1 for a 128^3 grid takes about
+  // 150 ms, wasted on a layer that draws the walls.
+  if (layer_parameters.has("field") && layer_parameters.has("grid"))
     if (const auto* field = std::get_if<std::string>(&layer_parameters.all().at("field")))
       for (Grid3D& grid : input_->grids) core::store_derived_scalar(grid.fields, *field, grid.point_count());
   return *input_;

@@ -64,6 +64,9 @@ class VisualLayerBuilder {
   // The first layer with scalars sets the colour bar (with the layer's
   // 'count' intervals when in bands mode).
   void add_layers(Scene& scene, const core::Document& document, std::vector<std::string>& errors);
+  // The datasets as the layers last read them (nullptr before any layer
+  // was built or after the data changed), for tests.
+  const VisualInput* cached_input() const { return input_ ? &*input_ : nullptr; }
 
  private:
   struct Built {

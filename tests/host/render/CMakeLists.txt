@@ -64,4 +64,4 @@ adit_add_test(render_multisampling_test SOURCES multisampling_test.cpp LIBRARIES
 # The layer builder's cached input (with stored derived scalars) gives the
 # same planes as the plugin on the datasets, and notices replaced data.
 adit_add_test(render_layer_input_cache_test SOURCES layer_input_cache_test.cpp LIBRARIES adit_render)
-add_dependencies(render_layer_input_cache_test cutting_plane)
+add_dependencies(render_layer_input_cache_test cutting_plane wall_contours)

@@ -88,3 +88,30 @@ TEST_CASE("a swept plane built from the cached input equals the plugin's own pla
   REQUIRE(scene.colour_bar);
   CHECK(scene.colour_bar->mapping.max == Approx(2 * before).epsilon(1e-5));
 }
+
+TEST_CASE("a derived scalar is stored in the grids only for layers that read a grid", "[render][layers]") {
+  core::PluginRegistry registry({ADIT_BUILD_PLUGIN_DIR});
+  registry.rescan();
+  REQUIRE(registry.find("wall-contours"));
+  REQUIRE(registry.find("cutting-plane"));
+  core::Document document;
+  core::DatasetData results;
+  results.grids.push_back(stress_grid(1.0));
+  document.add("results", results);
+  document.add("walls", layer_data(registry, parse_layer_spec("wall-contours:field=sigma1")));
+  VisualLayerBuilder builder(registry);
+  std::vector<std::string> errors;
+  scene_with_layers(document, builder, {}, errors);  // no walls in the results: the layer says so
+  REQUIRE(builder.cached_input());
+  CHECK_FALSE(builder.cached_input()->grids.front().fields.find("sigma1"));  // walls only: not stored
+
+  document.add("plane", layer_data(registry, parse_layer_spec("cutting-plane:orientation=plan,positions=-294")));
+  errors.clear();
+  const Scene scene = scene_with_layers(document, builder, {}, errors);
+  REQUIRE(errors.empty());
+  CHECK(first_plane(scene).indices.size() > 100);
+  REQUIRE(builder.cached_input());
+  const Field* stored = builder.cached_input()->grids.front().fields.find("sigma1");
+  REQUIRE(stored);
+  CHECK(stored->values.size() == builder.cached_input()->grids.front().point_count());
+}
