@@ -204,12 +204,14 @@ int run_check(const std::vector<std::string>& args) {
   }
   for (const std::string& w : warnings) std::cerr << "adit check: warning: " << w << "\n";
 
-  std::size_t flipped = 0;
-  if (fix) {
-    flipped = core::orient_into_rock(surfaces);
-    core::write_surface_file(*out, surfaces);
+  const std::size_t flipped = fix ? core::orient_into_rock(surfaces) : 0;
+  core::MeshCheckReport report;
+  {
+    TerminalProgress progress;  // Ctrl+C: exits 130 with nothing written
+    report = core::check_mesh(surfaces, options, progress);
+    progress.finish();
   }
-  const core::MeshCheckReport report = core::check_mesh(surfaces, options);
+  if (fix) core::write_surface_file(*out, surfaces);
   std::optional<core::TetgenOpinion> tetgen;
   if (arguments.flag("--tetgen")) tetgen = core::tetgen_intersection_opinion(surfaces);
 

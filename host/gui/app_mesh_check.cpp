@@ -114,11 +114,7 @@ void App::run_mesh_check() {
   worker.start(
       "Check meshes",
       [surfaces, report, defects](Progress& progress) {
-        std::size_t triangles = 0;
-        for (const TriangleSurface& s : *surfaces) triangles += s.triangles.size();
-        progress.report(0.05, "checking " + std::to_string(triangles) + " triangles");
-        *report = core::check_mesh(*surfaces);
-        progress.check();
+        *report = core::check_mesh(*surfaces, {}, progress);  // Cancel stops it inside
         progress.report(0.9, "listing defects");
         *defects = core::defect_list(*report, *surfaces);
         progress.report(1.0, "done");

@@ -11,6 +11,7 @@
 #include <CGAL/intersections.h>
 
 #include <algorithm>
+#include <atomic>
 #include <thread>
 
 namespace adit::core::meshcheck {
@@ -85,7 +86,8 @@ bool before(const MeshTriangleRef& x, const MeshTriangleRef& y) {
 }  // namespace
 
 void check_intersections(const std::vector<TriangleSurface>& surfaces, const Usable& usable,
-                         const MeshCheckOptions& options, MeshCheckReport& report) {
+                         const MeshCheckOptions& options, MeshCheckReport& report, Progress& progress) {
+  progress.report(0.0, "intersections: candidate pairs");
   std::vector<Entry> entries;
   for (std::uint32_t si = 0; si < surfaces.size(); ++si) {
     const TriangleSurface& s = surfaces[si];
@@ -112,15 +114,27 @@ void check_intersections(const std::vector<TriangleSurface>& surfaces, const Usa
   // over two threads (this is a 2-core target); the sort below makes the
   // result independent of the split.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates;
+  constexpr std::size_t kCheckEvery = 4096;
   CGAL::box_self_intersection_d<CGAL::Sequential_tag>(
       boxes.begin(), boxes.end(), [&](const Box& x, const Box& y) {
         candidates.emplace_back(static_cast<std::uint32_t>(x.info()), static_cast<std::uint32_t>(y.info()));
+        if (candidates.size() % kCheckEvery == 0) progress.check();
       });
+  progress.check();
+  progress.report(0.0, "intersections: " + std::to_string(candidates.size()) + " candidate pairs");
   const unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
   std::vector<std::vector<IntersectingPair>> per_thread(threads);
+  // Threads stop at the flag; only the calling thread reports, and the
+  // exception is thrown there once both have stopped.
+  std::atomic<bool> stop{false};
   auto work = [&](unsigned part) {
     const std::size_t begin = candidates.size() * part / threads, end = candidates.size() * (part + 1) / threads;
     for (std::size_t k = begin; k < end; ++k) {
+      if ((k - begin) % kCheckEvery == 0) {
+        if (progress.cancelled()) stop = true;
+        if (stop) return;
+        if (part == 0) progress.report(double(k - begin) / double(end - begin), "intersections");
+      }
       const Entry& a = entries[candidates[k].first];
       const Entry& b = entries[candidates[k].second];
       if (!intersect(a, b)) continue;
@@ -132,6 +146,7 @@ void check_intersections(const std::vector<TriangleSurface>& surfaces, const Usa
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
   work(0);
   for (std::thread& t : pool) t.join();
+  if (stop) throw Cancelled();
   std::vector<IntersectingPair> found;
   for (auto& part : per_thread) found.insert(found.end(), part.begin(), part.end());
   // Box intersection reports in an order of its own: sort for determinism.

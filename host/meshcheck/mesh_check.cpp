@@ -11,6 +11,12 @@ bool MeshCheckReport::valid() const {
 
 MeshCheckReport check_mesh(const std::vector<TriangleSurface>& surfaces,
                            const MeshCheckOptions& options) {
+  SilentProgress progress;
+  return check_mesh(surfaces, options, progress);
+}
+
+MeshCheckReport check_mesh(const std::vector<TriangleSurface>& surfaces, const MeshCheckOptions& options,
+                           Progress& progress) {
   MeshCheckReport report;
   report.surface_count = surfaces.size();
   report.aspect_ratio_limit = options.max_aspect_ratio;
@@ -18,11 +24,19 @@ MeshCheckReport check_mesh(const std::vector<TriangleSurface>& surfaces,
     report.node_count += s.vertices.size();
     report.triangle_count += s.triangles.size();
   }
+  // The linear checks are quick; the intersection test is most of the time.
   meshcheck::Usable usable;
+  progress.report(0.0, "triangle shapes");
   meshcheck::check_quality(surfaces, options, report, usable);
+  progress.check();
+  progress.report(0.0, "edges");
   meshcheck::check_edges(surfaces, usable, options, report);
+  progress.check();
+  progress.report(0.0, "duplicate nodes");
   meshcheck::check_duplicate_nodes(surfaces, options, report);
-  if (options.check_intersections) meshcheck::check_intersections(surfaces, usable, options, report);
+  progress.check();
+  if (options.check_intersections)
+    meshcheck::check_intersections(surfaces, usable, options, report, progress);
   return report;
 }
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <adit/geometry.h>
+#include <adit/progress.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -87,6 +88,11 @@ struct MeshCheckReport {
 
 MeshCheckReport check_mesh(const std::vector<TriangleSurface>& surfaces,
                            const MeshCheckOptions& options = {});
+// The same with progress reports; throws adit::Cancelled soon after
+// progress.cancelled() turns true (the intersection test, the long part,
+// looks every few thousand triangle pairs).
+MeshCheckReport check_mesh(const std::vector<TriangleSurface>& surfaces, const MeshCheckOptions& options,
+                           Progress& progress);
 
 // Reorients each surface so that its triangles agree across shared edges and
 // each closed connected part has positive signed volume (normals from the

@@ -17,8 +17,9 @@ void check_quality(const std::vector<TriangleSurface>& surfaces, const MeshCheck
                    MeshCheckReport& report, Usable& usable);
 void check_duplicate_nodes(const std::vector<TriangleSurface>& surfaces,
                            const MeshCheckOptions& options, MeshCheckReport& report);
+// Reports its fraction of the intersection stage; throws Cancelled.
 void check_intersections(const std::vector<TriangleSurface>& surfaces, const Usable& usable,
-                         const MeshCheckOptions& options, MeshCheckReport& report);
+                         const MeshCheckOptions& options, MeshCheckReport& report, Progress& progress);
 
 // Signed volume of the triangles in `triangles` (indices into s.triangles),
 // computed about their centroid-free origin shift for accuracy far from 0.
