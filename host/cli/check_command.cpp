@@ -132,6 +132,11 @@ void print_text(const std::string& input, const std::vector<TriangleSurface>& su
   std::cout << "  closed: " << (r.closed ? "yes" : "no  <- defect") << "\n";
   line("open edges", r.open_edge_count);
   examples(r.open_edges, r.open_edge_count, [&](const auto& e) { return edge_text(surfaces, e); });
+  line("open boundaries (holes)", r.open_boundary_count);
+  examples(r.open_boundaries, r.open_boundary_count, [&](const core::OpenBoundary& b) {
+    return "'" + surfaces[b.surface].name + "' " + (b.loop ? "hole of " : "open boundary of ") +
+           std::to_string(b.edges.size()) + " edges from node " + std::to_string(b.nodes.front());
+  });
   line("non-manifold edges", r.nonmanifold_edge_count);
   examples(r.nonmanifold_edges, r.nonmanifold_edge_count, [&](const auto& e) { return edge_text(surfaces, e); });
   line("inconsistently oriented edges", r.inconsistent_edge_count);

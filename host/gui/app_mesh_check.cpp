@@ -51,8 +51,10 @@ std::string summary(const core::MeshCheckReport& report, const core::DefectList&
                            counted(report.triangle_count, "triangles");
   if (report.valid()) return "mesh check: valid (" + size + "; " + stats + ")";
   std::string found;
-  for (const core::DefectGroup& g : defects.groups)
+  for (const core::DefectGroup& g : defects.groups) {
     found += (found.empty() ? "" : ", ") + counted(g.count, core::defect_kind_name(g.kind));
+    if (g.kind == core::DefectKind::OpenEdge) found += " of " + counted(report.open_edge_count, "open edges");
+  }
   return "mesh check: " + found + " (" + size + "; " + stats + ")";
 }
 

@@ -8,6 +8,7 @@ find_package(Threads REQUIRED)
 add_library(adit_meshcheck STATIC
   mesh_check.cpp
   edge_topology.cpp
+  open_boundaries.cpp
   triangle_quality.cpp
   duplicate_nodes.cpp
   intersections.cpp

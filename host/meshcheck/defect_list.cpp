@@ -131,7 +131,7 @@ std::string triangle_name(const Builder& b, const MeshTriangleRef& t) {
 
 const char* defect_kind_name(DefectKind kind) {
   switch (kind) {
-    case DefectKind::OpenEdge: return "open edges";
+    case DefectKind::OpenEdge: return "open boundaries";
     case DefectKind::NonmanifoldEdge: return "non-manifold edges";
     case DefectKind::InconsistentEdge: return "inconsistently oriented edges";
     case DefectKind::MisorientedSurface: return "misoriented surfaces";
@@ -183,7 +183,23 @@ DefectList defect_list(const MeshCheckReport& report, const std::vector<Triangle
       b.frame(d, box);
     };
   };
-  group(DefectKind::OpenEdge, report.open_edge_count, report.open_edges, edge_row("is open"));
+  // Open edges come one row per boundary: a hole's rim is one defect, and
+  // a click frames and highlights the whole rim.
+  group(DefectKind::OpenEdge, report.open_boundary_count, report.open_boundaries,
+        [&](const OpenBoundary& boundary, Defect& d) {
+          d.surface = boundary.surface;
+          d.edges = boundary.edges;
+          const std::size_t n = boundary.edges.size();
+          d.text = b.name(boundary.surface) + (boundary.loop ? " has a hole: " : " has an open boundary: ") +
+                   std::to_string(n) + " open edge" + (n == 1 ? "" : "s") + (boundary.loop ? " around nodes " : ", nodes ");
+          const std::size_t shown = std::min<std::size_t>(boundary.nodes.size(), 6);
+          for (std::size_t i = 0; i < shown; ++i) d.text += (i ? ", " : "") + std::to_string(boundary.nodes[i]);
+          if (boundary.nodes.size() > shown) d.text += ", ...";
+          Box box;
+          for (std::uint32_t v : boundary.nodes)
+            if (auto p = b.node(boundary.surface, v)) box.add(*p);
+          b.frame(d, box);
+        });
   group(DefectKind::NonmanifoldEdge, report.nonmanifold_edge_count, report.nonmanifold_edges,
         edge_row("is non-manifold"));
   group(DefectKind::InconsistentEdge, report.inconsistent_edge_count, report.inconsistent_edges,

@@ -34,7 +34,7 @@ const char* defect_kind_name(DefectKind kind);
 struct Defect {
   DefectKind kind = DefectKind::OpenEdge;
   std::uint32_t surface = 0;  // the first surface involved
-  std::string text;           // "'stope' edge 3-7 is open (used by 1 triangle)"
+  std::string text;           // "'stope' has a hole: 3 open edges around nodes 4, 9, 17"
   Vec3 location;              // centre of what to look at (always finite)
   double radius = 1;          // how much around it to show (> 0)
   std::vector<MeshEdge> edges;

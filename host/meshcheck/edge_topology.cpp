@@ -71,6 +71,7 @@ void check_edges(const std::vector<TriangleSurface>& surfaces, const Usable& usa
     UnionFind parts(s.triangles.size());
     std::vector<bool> part_is_open(s.triangles.size(), false);
     bool inconsistent = false;
+    std::vector<MeshEdge> open_here;
     for (std::size_t i = 0; i < edges.size();) {
       std::size_t j = i;
       while (j < edges.size() && edges[j].a == edges[i].a && edges[j].b == edges[i].b) ++j;
@@ -78,6 +79,7 @@ void check_edges(const std::vector<TriangleSurface>& surfaces, const Usable& usa
       if (j - i == 1) {
         ++report.open_edge_count;
         push_limited(report.open_edges, edge, options.list_limit);
+        open_here.push_back(edge);
         part_is_open[edges[i].triangle] = true;
       } else if (j - i > 2) {
         ++report.nonmanifold_edge_count;
@@ -92,6 +94,10 @@ void check_edges(const std::vector<TriangleSurface>& surfaces, const Usable& usa
         }
       }
       i = j;
+    }
+    for (OpenBoundary& boundary : chain_open_edges(si, open_here)) {
+      ++report.open_boundary_count;
+      if (report.open_boundaries.size() < options.list_limit) report.open_boundaries.push_back(std::move(boundary));
     }
     // Each closed connected part must enclose positive volume.
     std::vector<std::vector<std::uint32_t>> members(s.triangles.size());

@@ -35,6 +35,17 @@ struct MeshNodeRef {
   std::uint32_t node = 0;
 };
 
+// Open edges of one surface joined where they share nodes: the rim of a
+// hole, the border of an open sheet, or holes that touch at a node.
+struct OpenBoundary {
+  std::uint32_t surface = 0;
+  // All its open edges; for a loop in walking order (each edge's second
+  // node, in walking direction, starts the next).
+  std::vector<MeshEdge> edges;
+  std::vector<std::uint32_t> nodes;  // for a loop: in walking order, each once
+  bool loop = false;  // one simple closed loop (every node on two of its edges)
+};
+
 struct IntersectingPair {
   MeshTriangleRef first, second;
 };
@@ -63,6 +74,7 @@ struct MeshCheckReport {
 
   bool closed = true;  // no open and no non-manifold edges
   std::vector<MeshEdge> open_edges, nonmanifold_edges;
+  std::vector<OpenBoundary> open_boundaries;  // ordered by surface, then lowest node
   std::vector<MeshEdge> inconsistent_edges;  // two uses in the same direction
   std::vector<std::uint32_t> misoriented_surfaces;
   std::vector<IntersectingPair> intersecting_pairs;
@@ -78,6 +90,7 @@ struct MeshCheckReport {
   std::vector<RankedTriangle> worst_aspect_ratio, worst_min_angle;
 
   // Exact totals, also when a list above was cut at list_limit.
+  std::size_t open_boundary_count = 0;
   std::size_t open_edge_count = 0, nonmanifold_edge_count = 0, inconsistent_edge_count = 0,
               intersecting_pair_count = 0, degenerate_count = 0, duplicate_count = 0,
               nonfinite_count = 0, invalid_count = 0, over_limit_count = 0;

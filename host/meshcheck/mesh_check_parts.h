@@ -21,6 +21,9 @@ void check_duplicate_nodes(const std::vector<TriangleSurface>& surfaces,
 void check_intersections(const std::vector<TriangleSurface>& surfaces, const Usable& usable,
                          const MeshCheckOptions& options, MeshCheckReport& report, Progress& progress);
 
+// The open edges of one surface (a < b in each), chained into boundaries.
+std::vector<OpenBoundary> chain_open_edges(std::uint32_t surface, const std::vector<MeshEdge>& open);
+
 // Signed volume of the triangles in `triangles` (indices into s.triangles),
 // computed about their centroid-free origin shift for accuracy far from 0.
 double signed_volume(const TriangleSurface& s, const std::vector<std::uint32_t>& triangles);

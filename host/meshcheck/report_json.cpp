@@ -30,12 +30,16 @@ json report_to_json(const MeshCheckReport& r, const std::vector<std::string>& su
   json duplicates = json::array();
   for (const DuplicateNodes& d : r.duplicate_nodes)
     duplicates.push_back({{d.kept.surface, d.kept.node}, {d.duplicate.surface, d.duplicate.node}});
+  json boundaries = json::array();
+  for (const OpenBoundary& b : r.open_boundaries)
+    boundaries.push_back({{"surface", b.surface}, {"loop", b.loop}, {"edge_count", b.edges.size()}, {"nodes", b.nodes}});
   json nonfinite = json::array();
   for (const MeshNodeRef& n : r.nonfinite_nodes) nonfinite.push_back({n.surface, n.node});
   json out = {
       {"valid", r.valid()},
       {"closed", r.closed},
       {"open_edges", edges(r.open_edges)},
+      {"open_boundaries", boundaries},
       {"nonmanifold_edges", edges(r.nonmanifold_edges)},
       {"inconsistent_edges", edges(r.inconsistent_edges)},
       {"misoriented_surfaces", r.misoriented_surfaces},
@@ -56,6 +60,7 @@ json report_to_json(const MeshCheckReport& r, const std::vector<std::string>& su
       {"surface_count", r.surface_count},
       {"counts",
        {{"open_edges", r.open_edge_count},
+        {"open_boundaries", r.open_boundary_count},
         {"nonmanifold_edges", r.nonmanifold_edge_count},
         {"inconsistent_edges", r.inconsistent_edge_count},
         {"intersecting_pairs", r.intersecting_pair_count},

@@ -23,10 +23,15 @@ namespace {
 fs::path fresh_home(const char* name) { return test::fresh_app_home(name); }
 AppOptions quiet() { return test::quiet_options(); }
 
-core::ExcavationData box_excavation(Vec3 lo, Vec3 hi, bool with_hole) {
+// with_holes: one triangle gone from the top face and one from the bottom
+// (they share no node): two holes of three open edges each.
+core::ExcavationData box_excavation(Vec3 lo, Vec3 hi, bool with_holes) {
   core::ExcavationData data;
   data.mesh = render::box_surface(lo, hi);
-  if (with_hole) data.mesh.triangles.erase(data.mesh.triangles.begin() + 3);
+  if (with_holes) {
+    data.mesh.triangles.erase(data.mesh.triangles.begin() + 3);
+    data.mesh.triangles.erase(data.mesh.triangles.begin());
+  }
   return data;
 }
 
@@ -56,16 +61,16 @@ TEST_CASE("Check meshes lists each defect, and a row frames the camera on it", "
   CHECK_FALSE(app.mesh_check.stale);
   CHECK(app.mesh_check.panel_open);
   CHECK(app.mesh_check.report.surface_count == 2);
-  CHECK(app.mesh_check.report.open_edge_count == 3);
-  CHECK(rows_of(app, core::DefectKind::OpenEdge) == 3);
-  CHECK(app.mesh_check.defects.rows.size() == 3);  // the pillar is sound
-  CHECK(app.mesh_check.defects.rows[0].text.find("'stope' edge ") == 0);
-  CHECK(logged(app, "mesh check: 3 open edges"));
+  CHECK(app.mesh_check.report.open_edge_count == 6);
+  CHECK(rows_of(app, core::DefectKind::OpenEdge) == 2);  // one row per hole
+  CHECK(app.mesh_check.defects.rows.size() == 2);        // the pillar is sound
+  CHECK(app.mesh_check.defects.rows[0].text.find("'stope' has a hole: 3 open edges around nodes ") == 0);
+  CHECK(logged(app, "mesh check: 2 open boundaries of 6 open edges"));
 
   // Selecting a row puts the camera's target on the defect (no window: the
   // scene origin is 0, so model and scene coordinates agree) and closer
   // than the whole model's fit.
-  for (std::size_t row = 0; row < 3; ++row) {
+  for (std::size_t row = 0; row < 2; ++row) {
     app.select_defect(row);
     const core::Defect& d = app.mesh_check.defects.rows[row];
     const Vec3 target = app.viewport.target();
@@ -76,7 +81,7 @@ TEST_CASE("Check meshes lists each defect, and a row frames the camera on it", "
     CHECK(app.viewport.camera_distance() < 20.0f * float(d.radius));
   }
   app.select_defect(99);  // out of range: nothing happens
-  CHECK(app.mesh_check.selected == std::size_t(2));
+  CHECK(app.mesh_check.selected == std::size_t(1));
 }
 
 TEST_CASE("results go stale when an excavation changes, not for other edits", "[gui][check]") {

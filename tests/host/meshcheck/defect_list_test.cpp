@@ -6,6 +6,8 @@
 #include "meshcheck/triangle_shape.h"
 #include "meshcheck_test_util.h"
 
+#include "core/geometry/point_box.h"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -96,30 +98,88 @@ TEST_CASE("a valid mesh has no defect rows", "[meshcheck][defects]") {
   CHECK(list.total() == 0);
 }
 
-TEST_CASE("a hole lists each open edge framed at the edge", "[meshcheck][defects]") {
+TEST_CASE("a hole is one row: its rim walked as a loop, framed and highlighted whole", "[meshcheck][defects]") {
   TriangleSurface s = asset_surface("icosphere_1.obj");
   s.name = "stope";
   const Triangle removed = s.triangles[7];
   s.triangles.erase(s.triangles.begin() + 7);
   const std::vector<TriangleSurface> surfaces{s};
-  const DefectList list = defect_list(check_mesh(surfaces), surfaces);
-  REQUIRE(rows_of(list, DefectKind::OpenEdge) == 3);
+  const MeshCheckReport report = check_mesh(surfaces);
+  CHECK(report.open_edge_count == 3);
+  CHECK(report.open_boundary_count == 1);
+  const DefectList list = defect_list(report, surfaces);
+  REQUIRE(rows_of(list, DefectKind::OpenEdge) == 1);
   REQUIRE(group_of(list, DefectKind::OpenEdge));
-  CHECK(group_of(list, DefectKind::OpenEdge)->count == 3);
-  for (const Defect& d : list.rows) {
-    if (d.kind != DefectKind::OpenEdge) continue;
-    REQUIRE(d.edges.size() == 1);
-    const MeshEdge& e = d.edges[0];
-    // The open edges are exactly the removed triangle's three sides.
+  CHECK(group_of(list, DefectKind::OpenEdge)->count == 1);
+  const Defect& d = list.rows.front();
+  // The rim is exactly the removed triangle's three sides, walked from its
+  // lowest node: each edge starts where the one before ended.
+  REQUIRE(d.edges.size() == 3);
+  std::vector<std::uint32_t> corners(removed.begin(), removed.end());
+  std::sort(corners.begin(), corners.end());
+  for (const MeshEdge& e : d.edges) {
     const bool side = std::count(removed.begin(), removed.end(), e.a) && std::count(removed.begin(), removed.end(), e.b);
     CHECK(side);
-    CHECK(d.text == "'stope' edge " + std::to_string(e.a) + "-" + std::to_string(e.b) + " is open (used by 1 triangle)");
-    // Centred on the edge's midpoint; the radius is 1.25 times the half
-    // length (the half-diagonal of its box), so a little around it shows.
-    const Vec3 pa = s.vertices[e.a], pb = s.vertices[e.b];
-    CHECK(distance(d.location, 0.5 * (pa + pb)) < 1e-12);
-    CHECK(d.radius == Approx(0.625 * distance(pa, pb)).epsilon(1e-12));
   }
+  const OpenBoundary& rim = report.open_boundaries.front();
+  CHECK(rim.loop);
+  REQUIRE(rim.nodes.size() == 3);
+  CHECK(rim.nodes.front() == corners.front());
+  for (std::size_t i = 0; i < 3; ++i) {
+    const MeshEdge& e = rim.edges[i];
+    const std::uint32_t from = rim.nodes[i], to = rim.nodes[(i + 1) % 3];
+    CHECK(((e.a == from && e.b == to) || (e.a == to && e.b == from)));
+  }
+  CHECK(d.text == "'stope' has a hole: 3 open edges around nodes " + std::to_string(rim.nodes[0]) + ", " +
+                      std::to_string(rim.nodes[1]) + ", " + std::to_string(rim.nodes[2]));
+  // Framed on the rim: centred in its box, the radius 1.25 times the box's
+  // half-diagonal, so a little around it shows.
+  PointBox box;
+  for (std::uint32_t v : removed) box.add(s.vertices[v]);
+  CHECK(distance(d.location, box.centre()) < 1e-12);
+  CHECK(d.radius == Approx(1.25 * 0.5 * box.diagonal()).epsilon(1e-12));
+}
+
+TEST_CASE("two holes are two rows, holes touching at a node one boundary", "[meshcheck][defects]") {
+  TriangleSurface s = asset_surface("icosphere_2.obj");
+  s.name = "drift";
+  auto shared_count = [](const Triangle& x, const Triangle& y) {
+    int n = 0;
+    for (std::uint32_t a : x) n += int(std::count(y.begin(), y.end(), a));
+    return n;
+  };
+  // Two triangles with no node in common: two loops of three edges each.
+  TriangleSurface two = s;
+  REQUIRE(shared_count(s.triangles.front(), s.triangles.back()) == 0);
+  two.triangles.pop_back();
+  two.triangles.erase(two.triangles.begin());
+  const MeshCheckReport report = check_mesh({two});
+  CHECK(report.open_edge_count == 6);
+  CHECK(report.open_boundary_count == 2);
+  REQUIRE(report.open_boundaries.size() == 2);
+  for (const OpenBoundary& b : report.open_boundaries) {
+    CHECK(b.loop);
+    CHECK(b.edges.size() == 3);
+  }
+  CHECK(rows_of(defect_list(report, {two}), DefectKind::OpenEdge) == 2);
+
+  // Two triangles that share exactly one node: six open edges meeting at
+  // that node, one boundary but not a simple loop.
+  std::size_t touching = 1;
+  while (touching < s.triangles.size() && shared_count(s.triangles[0], s.triangles[touching]) != 1) ++touching;
+  REQUIRE(touching < s.triangles.size());
+  TriangleSurface bow = s;
+  bow.triangles.erase(bow.triangles.begin() + long(touching));
+  bow.triangles.erase(bow.triangles.begin());
+  const MeshCheckReport bow_report = check_mesh({bow});
+  CHECK(bow_report.open_edge_count == 6);
+  CHECK(bow_report.open_boundary_count == 1);
+  REQUIRE(bow_report.open_boundaries.size() == 1);
+  CHECK_FALSE(bow_report.open_boundaries[0].loop);
+  CHECK(bow_report.open_boundaries[0].nodes.size() == 5);
+  const DefectList bow_list = defect_list(bow_report, {bow});
+  REQUIRE(rows_of(bow_list, DefectKind::OpenEdge) == 1);
+  CHECK(bow_list.rows[0].text.find("'drift' has an open boundary: 6 open edges, nodes ") == 0);
 }
 
 TEST_CASE("a reversed surface is one row framing the whole surface", "[meshcheck][defects]") {
@@ -172,10 +232,13 @@ TEST_CASE("long lists are capped, counts stay exact, worst first", "[meshcheck][
   CHECK(g->count == 600);
   CHECK(g->listed == 25);
   CHECK(rows_of(list, DefectKind::AspectRatio) == 25);
-  // The strip's border is open too: 2 long sides of 300 edges and 2 ends.
-  CHECK(group_of(list, DefectKind::OpenEdge)->count == report.open_edge_count);
-  CHECK(rows_of(list, DefectKind::OpenEdge) == 25);
-  CHECK(list.total() == report.open_edge_count + 600);
+  // The strip's border is open too: one loop round its two long sides and
+  // two ends, one row.
+  CHECK(report.open_boundary_count == 1);
+  CHECK(group_of(list, DefectKind::OpenEdge)->count == 1);
+  CHECK(rows_of(list, DefectKind::OpenEdge) == 1);
+  CHECK(list.rows.front().edges.size() == report.open_edge_count);
+  CHECK(list.total() == 1 + 600);
   const std::string expected = ": aspect ratio " + std::string("8.75") + " (limit 3)";
   for (const Defect& d : list.rows)
     if (d.kind == DefectKind::AspectRatio) CHECK(d.text.find(expected) != std::string::npos);

@@ -48,11 +48,13 @@ Checked checked(std::vector<TriangleSurface> surfaces) {
 
 }  // namespace
 
-TEST_CASE("open edges are drawn as lines on the edges, the selected one apart", "[render][check]") {
+TEST_CASE("open edges are drawn as lines on the edges, the selected hole apart", "[render][check]") {
   TriangleSurface box = box_surface({0, 0, 0}, {4, 2, 2});
-  box.triangles.erase(box.triangles.begin());  // a hole of three open edges
+  // Two holes of three open edges each: a top and a bottom triangle gone.
+  box.triangles.erase(box.triangles.begin() + 3);
+  box.triangles.erase(box.triangles.begin());
   const Checked c = checked({box});
-  REQUIRE(c.defects.rows.size() == 3);
+  REQUIRE(c.defects.rows.size() == 2);
 
   const std::vector<SceneLayer> all = check_highlight_layers(c.defects, c.surfaces, std::nullopt);
   const SceneLayer* edges = layer_named(all, "mesh check edges");
@@ -62,10 +64,11 @@ TEST_CASE("open edges are drawn as lines on the edges, the selected one apart", 
   // Two segments per edge: lifted off the surface to either side by a
   // thousandth of the model's diagonal (sqrt(4^2 + 2^2 + 2^2)) along the
   // one triangle's normal, here perpendicular to the edge.
-  REQUIRE(edges->mesh.indices.size() == 12);
+  REQUIRE(edges->mesh.indices.size() == 24);
   const double lift = 1e-3 * std::sqrt(24.0);
-  for (std::size_t i = 0; i < 3; ++i) {
-    const core::MeshEdge& e = c.defects.rows[i].edges.at(0);
+  for (std::size_t i = 0; i < 6; ++i) {
+    REQUIRE(c.defects.rows[i / 3].edges.size() == 3);
+    const core::MeshEdge& e = c.defects.rows[i / 3].edges.at(i % 3);
     const Vec3 a = box.vertices[e.a], b = box.vertices[e.b];
     for (std::size_t copy = 0; copy < 2; ++copy) {
       const std::size_t k = 4 * i + 2 * copy;
@@ -80,10 +83,10 @@ TEST_CASE("open edges are drawn as lines on the edges, the selected one apart", 
 
   const std::vector<SceneLayer> one = check_highlight_layers(c.defects, c.surfaces, std::size_t(1));
   REQUIRE(layer_named(one, "mesh check edges"));
-  CHECK(layer_named(one, "mesh check edges")->mesh.indices.size() == 8);
+  CHECK(layer_named(one, "mesh check edges")->mesh.indices.size() == 12);
   const SceneLayer* selected = layer_named(one, "mesh check selected edges");
   REQUIRE(selected);
-  CHECK(selected->mesh.indices.size() == 4);
+  CHECK(selected->mesh.indices.size() == 12);
   CHECK(selected->style.line_width > layer_named(one, "mesh check edges")->style.line_width);
   CHECK(selected->style.colour != layer_named(one, "mesh check edges")->style.colour);
 }
