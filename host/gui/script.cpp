@@ -117,9 +117,14 @@ void draw(App& app, const std::vector<std::string>& t) {
     const Vec3 p = point(t, 2);
     const core::Axes& axes = app.document.settings().axes;
     const Vec3 n = work_plane(tool.settings, axes).normal();
-    // A click seen from 1 km above the point along the plane's normal.
+    // A click seen from 1 km above the point along the plane's normal; an
+    // existing vertex within 1 cm of that line is snapped to.
     if (!tool.drawing()) throw Error("not drawing (draw start first)");
-    if (!tool.click(axes, p + 1000.0 * n, -1.0 * n)) throw Error("the point's line misses the work plane");
+    const double pixels = tool.vertex_snap_angle;
+    tool.vertex_snap_angle = 1e-5;
+    const bool hit = tool.click(axes, p + 1000.0 * n, -1.0 * n, &app.document);
+    tool.vertex_snap_angle = pixels;
+    if (!hit) throw Error("the point's line misses the work plane");
   } else if (what == "finish") {
     app.selected = tool.finish(app.undo_stack, app.document);
   } else if (what == "cancel") {

@@ -36,6 +36,9 @@ class Projector {
     rect_ = viewport.image_rect();
   }
 
+  // The angle one pixel spans at the centre of the picture.
+  double pixel_angle() const { return 2.0 * tan_half_ / std::max(double(rect_[3]), 1.0); }
+
   Vec3 camera_space(Vec3 p) const {
     const Vec3 d = p - eye_;
     return {dot(d, right_), dot(d, up_), dot(d, forward_)};
@@ -90,7 +93,10 @@ void draw_grid(App& app, const Projector& project, const Viewport& viewport, ImD
   }
 }
 
-void draw_drawing(App& app, const Projector& project, std::optional<Vec3> cursor, ImDrawList* draw) {
+// on_vertex: the cursor is snapped to an existing vertex (a square marker
+// instead of the grid's circle).
+void draw_drawing(App& app, const Projector& project, std::optional<Vec3> cursor, bool on_vertex,
+                  ImDrawList* draw) {
   const WorkPlaneTool& tool = app.modelling.tool;
   const std::vector<Vec3>& points = tool.points();
   const ImU32 colour = IM_COL32(255, 140, 60, 255);
@@ -106,7 +112,11 @@ void draw_drawing(App& app, const Projector& project, std::optional<Vec3> cursor
     if (auto s = project.point(p)) draw->AddCircleFilled(*s, 4.0f, colour);
   if (cursor) {
     if (auto s = project.point(*cursor)) {
-      draw->AddCircle(*s, 6.0f, IM_COL32(255, 255, 255, 220), 0, 1.5f);
+      if (on_vertex)
+        draw->AddRect(ImVec2(s->x - 6.0f, s->y - 6.0f), ImVec2(s->x + 6.0f, s->y + 6.0f), IM_COL32(120, 230, 255, 240),
+                      0.0f, 0, 2.0f);
+      else
+        draw->AddCircle(*s, 6.0f, IM_COL32(255, 255, 255, 220), 0, 1.5f);
       char text[96];
       std::snprintf(text, sizeof text, "%.3f, %.3f, %.3f", cursor->x, cursor->y, cursor->z);
       draw->AddText(ImVec2(s->x + 10.0f, s->y + 8.0f), IM_COL32(255, 255, 255, 230), text);
@@ -169,11 +179,14 @@ void draw_modelling_overlay(App& app, Viewport& viewport) {
   bool capture = false;
   if (tool.drawing()) {
     capture = true;
-    const std::optional<Vec3> cursor = hovered ? tool.vertex_for(axes, ray.origin, ray.direction) : std::nullopt;
+    tool.vertex_snap_angle = kHandleRadius * project.pixel_angle();
+    const std::optional<Vec3> cursor =
+        hovered ? tool.vertex_for(axes, ray.origin, ray.direction, &app.document) : std::nullopt;
+    const bool on_vertex = hovered && tool.vertex_snap(&app.document, ray.origin, ray.direction).has_value();
     if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
       finish_drawing(app);
     } else if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-      tool.click(axes, ray.origin, ray.direction);
+      tool.click(axes, ray.origin, ray.direction, &app.document);
     }
     if (!io.WantTextInput) {
       if (ImGui::IsKeyPressed(GLFW_KEY_ENTER, false) || ImGui::IsKeyPressed(GLFW_KEY_KP_ENTER, false))
@@ -183,7 +196,7 @@ void draw_modelling_overlay(App& app, Viewport& viewport) {
       else if (ImGui::IsKeyPressed(GLFW_KEY_BACKSPACE, false))
         tool.remove_last();
     }
-    if (tool.drawing()) draw_drawing(app, project, cursor, draw);
+    if (tool.drawing()) draw_drawing(app, project, cursor, on_vertex, draw);
   } else {
     const auto handle = handle_under(app, project, io.MousePos, draw);
     if (tool.dragging()) {

@@ -2,6 +2,7 @@
 
 #include "core/modelling/polyline_commands.h"
 #include "core/modelling/polyline_edits.h"
+#include "core/modelling/vertex_snap.h"
 
 #include <adit/error.h>
 
@@ -69,15 +70,27 @@ void WorkPlaneTool::cancel() {
   points_.clear();
 }
 
-std::optional<Vec3> WorkPlaneTool::vertex_for(const core::Axes& axes, Vec3 eye, Vec3 direction) const {
+std::optional<Vec3> WorkPlaneTool::vertex_snap(const core::Document* document, Vec3 eye, Vec3 direction) const {
+  if (!settings.snap_to_vertices) return std::nullopt;
+  std::vector<Vec3> candidates = points_;
+  if (document)
+    for (core::EntityId id : document->ids(core::EntityKind::PolylineSet))
+      for (const Polyline& line : std::get<core::PolylineSetData>(document->at(id).data).polylines)
+        candidates.insert(candidates.end(), line.points.begin(), line.points.end());
+  return core::nearest_vertex_on_ray(candidates, eye, direction, vertex_snap_angle);
+}
+
+std::optional<Vec3> WorkPlaneTool::vertex_for(const core::Axes& axes, Vec3 eye, Vec3 direction,
+                                              const core::Document* document) const {
+  if (std::optional<Vec3> existing = vertex_snap(document, eye, direction)) return existing;
   const core::WorkPlane plane = work_plane(settings, axes);
   const std::optional<Vec3> hit = core::intersect(plane, eye, direction);
   if (!hit) return std::nullopt;
   return core::snap_to_grid(plane, *hit, settings.snap ? settings.spacing : 0.0);
 }
 
-bool WorkPlaneTool::click(const core::Axes& axes, Vec3 eye, Vec3 direction) {
-  const std::optional<Vec3> vertex = vertex_for(axes, eye, direction);
+bool WorkPlaneTool::click(const core::Axes& axes, Vec3 eye, Vec3 direction, const core::Document* document) {
+  const std::optional<Vec3> vertex = vertex_for(axes, eye, direction, document);
   if (!vertex) return false;
   if (points_.empty() || !(points_.back() == *vertex)) points_.push_back(*vertex);
   return true;

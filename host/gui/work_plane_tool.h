@@ -1,7 +1,8 @@
 // Drawing polylines on a work plane and dragging vertices, without ImGui
 // (viewport_overlay.cpp feeds it rays from the mouse): clicks add vertices
-// snapped to the plane's grid; finishing adds the polyline as one undo
-// step. A dragged vertex moves on the plane of the chosen orientation
+// snapped to an existing vertex near the mouse (of any polyline, or of the
+// drawing itself, so clicking the first point lands exactly on it) or else
+// to the plane's grid; finishing adds the polyline as one undo step. A dragged vertex moves on the plane of the chosen orientation
 // through its starting position (a plan drag keeps its elevation), merged
 // into one undo step that ends with the drag.
 #pragma once
@@ -29,6 +30,7 @@ struct WorkPlaneSettings {
   bool snap = true;      // clicks go to the nearest grid node
   Vec3 point;            // point-normal: a point of the plane and its normal (model coordinates)
   Vec3 normal{0, 0, 1};
+  bool snap_to_vertices = true;  // clicks go first to an existing vertex near the mouse
 };
 
 // A zero or non-finite normal of a point-normal plane falls back to a plan
@@ -43,6 +45,9 @@ class WorkPlaneTool {
   bool closed = true;
   std::string name = "polyline";
   bool show_grid = false;  // also when not drawing
+  // How near, in angle seen from the eye, a vertex must be for a click to
+  // snap to it (radians; the viewport sets a few pixels' worth each frame).
+  double vertex_snap_angle = 0.012;
 
   bool drawing() const { return drawing_; }
   const std::vector<Vec3>& points() const { return points_; }
@@ -52,12 +57,17 @@ class WorkPlaneTool {
   void cancel();
   core::EntityId target_set() const { return into_; }
   void set_target_set(core::EntityId into) { into_ = into; }
-  // Where a click along this ray would put a vertex (nullopt: the ray
-  // misses the plane).
-  std::optional<Vec3> vertex_for(const core::Axes& axes, Vec3 eye, Vec3 direction) const;
+  // The existing vertex a click along this ray snaps to: of the document's
+  // polyline sets (when given) or of the drawing; nullopt when none is near
+  // or vertex snapping is off.
+  std::optional<Vec3> vertex_snap(const core::Document* document, Vec3 eye, Vec3 direction) const;
+  // Where a click along this ray would put a vertex: that snapped vertex,
+  // else the plane's grid node (nullopt: the ray misses the plane).
+  std::optional<Vec3> vertex_for(const core::Axes& axes, Vec3 eye, Vec3 direction,
+                                 const core::Document* document = nullptr) const;
   // Adds that vertex; false when the ray misses. A click on the last
   // vertex again (a double click) adds nothing.
-  bool click(const core::Axes& axes, Vec3 eye, Vec3 direction);
+  bool click(const core::Axes& axes, Vec3 eye, Vec3 direction, const core::Document* document = nullptr);
   void remove_last();
   // Adds the drawing as a new polyline set named `name`, or to the target
   // set when it still exists, as one undo step, and stops drawing; returns

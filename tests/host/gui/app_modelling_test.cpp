@@ -115,6 +115,39 @@ TEST_CASE("drawing on the work plane: snapped clicks become one polyline set", "
   CHECK_FALSE(core::polyline_set(app.document, sketch).polylines[1].closed);
 }
 
+TEST_CASE("clicks near an existing vertex snap to it exactly, before the grid", "[gui][modelling]") {
+  modelling_home();
+  App app(quiet());
+  WorkPlaneTool& tool = app.modelling.tool;
+  tool.settings = {PlaneKind::Plan, 5.0, 2.0, true, {}, {0, 0, 1}};
+  // A vertex off the grid and off the plane (a contour at another level).
+  run_script_line(app, "polyline contour closed 3.3 1.7 7.25; 9 1 7.25; 6 6 7.25");
+  const core::Axes& axes = app.document.settings().axes;
+  const Vec3 eye{3.3, 1.7, 60};  // looking straight down
+  tool.vertex_snap_angle = 0.01;  // 0.53 m at the contour's depth
+  tool.closed = true;
+  tool.start();
+  CHECK(tool.click(axes, eye, Vec3{3.5, 1.8, 5} - eye, &app.document));  // 0.22 m off the vertex
+  CHECK(tool.points().back() == Vec3{3.3, 1.7, 7.25});
+  CHECK(tool.click(axes, eye, Vec3{12.2, 0.1, 5} - eye, &app.document));  // nothing near: the grid
+  CHECK(tool.points().back() == Vec3{12, 0, 5});
+  CHECK(tool.click(axes, eye, Vec3{12.1, 8.1, 5} - eye, &app.document));
+  // Back near the first point: exactly on it, which closes the polyline.
+  CHECK(tool.click(axes, eye, Vec3{3.4, 1.9, 5} - eye, &app.document));
+  CHECK(tool.points().back() == tool.points().front());
+  tool.finish(app.undo_stack, app.document);
+  const Polyline& drawn = first_polyline(app, "polyline");
+  CHECK(drawn.points.size() == 3);
+  CHECK(drawn.points.front() == Vec3{3.3, 1.7, 7.25});
+
+  // Vertex snapping off: the grid only.
+  tool.settings.snap_to_vertices = false;
+  tool.start();
+  tool.click(axes, eye, Vec3{3.5, 1.8, 5} - eye, &app.document);
+  CHECK(tool.points().back() == Vec3{4, 2, 5});
+  tool.cancel();
+}
+
 TEST_CASE("typed coordinates: a bad line is named and nothing is added", "[gui][modelling]") {
   modelling_home();
   App app(quiet());
