@@ -109,6 +109,8 @@ void draw_tool_window(App& app) {
   ImGui::Checkbox("snap to grid", &s.snap);
   ImGui::SameLine();
   ImGui::Checkbox("show grid", &tool.show_grid);
+  ImGui::Checkbox("snap to vertices", &s.snap_to_vertices);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Clicks near an existing polyline vertex land exactly on it");
   ImGui::Separator();
   const core::Entity* target = app.document.find(tool.target_set());
   if (target && target->kind() == core::EntityKind::PolylineSet) {
