@@ -64,6 +64,8 @@ class Viewport {
   void set_overlay(std::function<void(Viewport&)> overlay) { overlay_ = std::move(overlay); }
   void capture_left_button(bool captured) { left_captured_ = captured; }
   const render::Camera& camera() const { return camera_; }
+  // The scene last drawn (model coordinates), for the overlay's occlusion.
+  const render::Scene& scene() const { return scene_; }
   Vec3 scene_origin() const { return engine_ ? engine_->origin() : Vec3{}; }
   // The last frame's picture in ImGui screen coordinates: x, y, width, height.
   std::array<float, 4> image_rect() const { return {image_x_, image_y_, last_width_, last_height_}; }

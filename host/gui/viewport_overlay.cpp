@@ -36,6 +36,7 @@ class Projector {
     rect_ = viewport.image_rect();
   }
 
+  Vec3 eye() const { return eye_; }
   // The angle one pixel spans at the centre of the picture.
   double pixel_angle() const { return 2.0 * tan_half_ / std::max(double(rect_[3]), 1.0); }
 
@@ -124,9 +125,10 @@ void draw_drawing(App& app, const Projector& project, std::optional<Vec3> cursor
   }
 }
 
-// The handle under the mouse among the selected set's vertices.
-std::optional<WorkPlaneTool::Handle> handle_under(App& app, const Projector& project, ImVec2 mouse,
-                                                  ImDrawList* draw) {
+// The handle under the mouse among the selected set's vertices. Handles a
+// surface hides are drawn hollow and faint (they can still be grabbed).
+std::optional<WorkPlaneTool::Handle> handle_under(App& app, const Viewport& viewport, const Projector& project,
+                                                  ImVec2 mouse, ImDrawList* draw) {
   const core::Entity* entity = app.document.find(app.selected);
   const auto* set = entity ? std::get_if<core::PolylineSetData>(&entity->data) : nullptr;
   if (!set) return std::nullopt;
@@ -138,8 +140,15 @@ std::optional<WorkPlaneTool::Handle> handle_under(App& app, const Projector& pro
       const auto s = project.point(set->polylines[i].points[v]);
       if (!s) continue;
       const bool active = dragged && dragged->polyline == i && dragged->vertex == v;
-      const ImU32 fill = active ? IM_COL32(255, 140, 60, 255) : IM_COL32(255, 220, 90, 230);
-      draw->AddRectFilled(ImVec2(s->x - 3.5f, s->y - 3.5f), ImVec2(s->x + 3.5f, s->y + 3.5f), fill);
+      const Vec3 p = set->polylines[i].points[v];
+      const Vec3 to = p - project.eye();
+      const bool hidden = !active && render::point_hidden(viewport.scene(), project.eye(), p,
+                                                          1e-5 * std::sqrt(dot(to, to)));
+      const ImVec2 lo(s->x - 3.5f, s->y - 3.5f), hi(s->x + 3.5f, s->y + 3.5f);
+      if (hidden)
+        draw->AddRect(lo, hi, IM_COL32(255, 220, 90, 110));
+      else
+        draw->AddRectFilled(lo, hi, active ? IM_COL32(255, 140, 60, 255) : IM_COL32(255, 220, 90, 230));
       const float d = std::hypot(s->x - mouse.x, s->y - mouse.y);
       if (d < best_distance) {
         best_distance = d;
@@ -198,7 +207,7 @@ void draw_modelling_overlay(App& app, Viewport& viewport) {
     }
     if (tool.drawing()) draw_drawing(app, project, cursor, on_vertex, draw);
   } else {
-    const auto handle = handle_under(app, project, io.MousePos, draw);
+    const auto handle = handle_under(app, viewport, project, io.MousePos, draw);
     if (tool.dragging()) {
       capture = true;
       if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {

@@ -38,6 +38,26 @@ Ray pick_ray(const Camera& camera, Vec3 scene_origin, float ndc_x, float ndc_y, 
   return {scene_origin + to_vec3(camera.eye()), direction};
 }
 
+bool point_hidden(const Scene& scene, Vec3 eye, Vec3 point, double tolerance) {
+  const Vec3 to = point - eye;
+  const double length = std::sqrt(dot(to, to));
+  if (!(length > tolerance)) return false;
+  const Ray ray{eye, (1.0 / length) * to};
+  for (const SceneLayer& layer : scene.layers) {
+    if (!layer.visible || layer.kind != LayerKind::Triangles || layer.style.opacity < 1.0f) continue;
+    const RenderMesh& mesh = layer.mesh;
+    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+      const std::uint32_t ia = mesh.indices[i], ib = mesh.indices[i + 1], ic = mesh.indices[i + 2];
+      if (ia >= mesh.positions.size() || ib >= mesh.positions.size() || ic >= mesh.positions.size()) continue;
+      double t = 0, u = 0, v = 0;
+      if (intersect(ray, mesh.positions[ia], mesh.positions[ib], mesh.positions[ic], t, u, v) &&
+          t < length - tolerance)
+        return true;
+    }
+  }
+  return false;
+}
+
 std::optional<PickHit> pick(const Scene& scene, const Ray& ray) {
   std::optional<PickHit> best;
   for (std::size_t l = 0; l < scene.layers.size(); ++l) {

@@ -36,6 +36,13 @@ struct PickHit {
 // The nearest hit on a visible triangle layer, or nothing.
 std::optional<PickHit> pick(const Scene& scene, const Ray& ray);
 
+// Whether a visible opaque triangle layer hides `point` from `eye`: some
+// triangle meets the segment between them more than `tolerance` before the
+// point (so a point on a surface, such as a contour vertex on the wall
+// extruded from it, is not hidden by that surface). Transparent layers do
+// not hide.
+bool point_hidden(const Scene& scene, Vec3 eye, Vec3 point, double tolerance);
+
 // The values of the nearest vertex of a dataset surface to `position`:
 // every point field (scalars as is; vectors and tensors by component).
 struct PointValues {

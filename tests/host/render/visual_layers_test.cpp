@@ -117,6 +117,33 @@ TEST_CASE("a ray through the picture centre hits the sphere facing the camera", 
   CHECK_FALSE(pick(scene, Ray{ray.origin, -1.0 * ray.direction}));
 }
 
+TEST_CASE("a point behind a surface is hidden, one on it or in front is not", "[render][picking]") {
+  const Vec3 centre{5.0e5, 7.0e6, 300.0};
+  Scene scene;
+  const TriangleSurface sphere = sphere_with_height(centre, 10.0);
+  scene.add_surface(sphere, "sigma1");
+  const Vec3 eye = centre + Vec3{0, -50, 0};
+  const double tolerance = 1e-6 * 50;
+  CHECK(point_hidden(scene, eye, centre + Vec3{0, 15, 0}, tolerance));    // behind the sphere
+  CHECK(point_hidden(scene, eye, centre, tolerance));                     // inside it
+  CHECK_FALSE(point_hidden(scene, eye, centre + Vec3{0, -12, 0}, tolerance));  // in front
+  CHECK_FALSE(point_hidden(scene, eye, centre + Vec3{20, 15, 0}, tolerance));  // beside it
+  // Its own vertices on the near side (a contour on the wall it made) show.
+  int near_side = 0;
+  for (const Vec3& v : sphere.vertices)
+    if (v.y < centre.y - 9.0) {
+      ++near_side;
+      CHECK_FALSE(point_hidden(scene, eye, v, tolerance));
+    }
+  CHECK(near_side > 10);
+  // A transparent or hidden layer hides nothing.
+  scene.layers.back().style.opacity = 0.4f;
+  CHECK_FALSE(point_hidden(scene, eye, centre + Vec3{0, 15, 0}, tolerance));
+  scene.layers.back().style.opacity = 1.0f;
+  scene.layers.back().visible = false;
+  CHECK_FALSE(point_hidden(scene, eye, centre + Vec3{0, 15, 0}, tolerance));
+}
+
 TEST_CASE("values at the nearest vertex list scalars and tensor components", "[render][picking]") {
   core::Document document;
   core::DatasetData results;
