@@ -125,16 +125,22 @@ core::EntityId WorkPlaneTool::finish(core::UndoStack& stack, core::Document& doc
 void WorkPlaneTool::begin_drag(const Handle& handle, Vec3 start) {
   drag_ = handle;
   drag_start_ = start;
+  drag_plane_.reset();
 }
 
 void WorkPlaneTool::drag(core::UndoStack& stack, core::Document& document, Vec3 eye, Vec3 direction) {
   if (!drag_) return;
   const core::Axes& axes = document.settings().axes;
-  const core::WorkPlane plane = work_plane_through(settings, axes, drag_start_);
+  const core::PolylineSetData& set = core::polyline_set(document, drag_->set);
+  if (!drag_plane_) {
+    if (drag_->polyline < set.polylines.size())
+      drag_plane_ = core::polyline_plane(axes, set.polylines[drag_->polyline].points, drag_start_);
+    if (!drag_plane_) drag_plane_ = work_plane_through(settings, axes, drag_start_);
+  }
+  const core::WorkPlane& plane = *drag_plane_;
   const std::optional<Vec3> hit = core::intersect(plane, eye, direction);
   if (!hit) return;
   const Vec3 to = core::snap_to_grid(plane, *hit, settings.snap ? settings.spacing : 0.0);
-  const core::PolylineSetData& set = core::polyline_set(document, drag_->set);
   if (drag_->polyline < set.polylines.size() && drag_->vertex < set.polylines[drag_->polyline].points.size() &&
       set.polylines[drag_->polyline].points[drag_->vertex] == to)
     return;  // nothing moved: no command
@@ -144,6 +150,7 @@ void WorkPlaneTool::drag(core::UndoStack& stack, core::Document& document, Vec3 
 void WorkPlaneTool::end_drag(core::UndoStack& stack) {
   if (drag_) core::end_vertex_drag(stack);
   drag_.reset();
+  drag_plane_.reset();
 }
 
 }  // namespace adit::gui

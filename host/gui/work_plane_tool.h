@@ -2,9 +2,11 @@
 // (viewport_overlay.cpp feeds it rays from the mouse): clicks add vertices
 // snapped to an existing vertex near the mouse (of any polyline, or of the
 // drawing itself, so clicking the first point lands exactly on it) or else
-// to the plane's grid; finishing adds the polyline as one undo step. A dragged vertex moves on the plane of the chosen orientation
-// through its starting position (a plan drag keeps its elevation), merged
-// into one undo step that ends with the drag.
+// to the plane's grid; finishing adds the polyline as one undo step. A
+// dragged vertex moves in its polyline's own plane when the polyline is
+// planar (a plan contour stays at its elevation, a section in its
+// section), else on the plane of the chosen orientation through its
+// starting position; the drag is one undo step.
 #pragma once
 
 #include "core/document/undo_stack.h"
@@ -91,6 +93,7 @@ class WorkPlaneTool {
   core::EntityId into_ = core::kNoEntity;
   std::optional<Handle> drag_;
   Vec3 drag_start_;
+  std::optional<core::WorkPlane> drag_plane_;  // chosen at the drag's first move
 };
 
 }  // namespace adit::gui

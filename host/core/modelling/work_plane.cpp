@@ -47,6 +47,31 @@ WorkPlane east_west_section(const Axes& axes, Vec3 through) {
           enu(axes, 0, 0, 1)};
 }
 
+std::optional<WorkPlane> polyline_plane(const Axes& axes, const std::vector<Vec3>& points, Vec3 through) {
+  if (points.size() < 3) return std::nullopt;
+  // Newell's normal of the points taken as a closed loop, about the first
+  // point (accurate at mine coordinates).
+  const Vec3 o = points.front();
+  Vec3 n{0, 0, 0};
+  double extent = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3 a = points[i] - o, b = points[(i + 1) % points.size()] - o;
+    n = n + cross(a, b);
+    extent = std::max(extent, std::sqrt(dot(a, a)));
+  }
+  const double length = std::sqrt(dot(n, n));
+  if (!(extent > 0) || !(length > 1e-12 * extent * extent) || !std::isfinite(length)) return std::nullopt;
+  n = (1.0 / length) * n;
+  for (const Vec3& p : points)
+    if (std::fabs(dot(p - o, n)) > 1e-6 * extent) return std::nullopt;
+  const Vec3 up = to_enu(axes, n);
+  const double tolerance = 1e-9;
+  if (std::fabs(std::fabs(up.z) - 1.0) < tolerance) return plan_plane(axes, to_enu(axes, through).z);
+  if (std::fabs(std::fabs(up.x) - 1.0) < tolerance) return north_south_section(axes, through);
+  if (std::fabs(std::fabs(up.y) - 1.0) < tolerance) return east_west_section(axes, through);
+  return plane_through(axes, through, n);
+}
+
 WorkPlane plane_through(const Axes& axes, Vec3 point, Vec3 normal) {
   const double n_length = length(normal);
   if (!(n_length > 0) || !std::isfinite(n_length)) throw Error("work plane: the normal must be a non-zero vector");

@@ -40,6 +40,13 @@ WorkPlane east_west_section(const Axes& axes, Vec3 through);
 // v = normal x u. Throws adit::Error for a zero or non-finite normal.
 WorkPlane plane_through(const Axes& axes, Vec3 point, Vec3 normal);
 
+// The plane a polyline's points lie in, through `through`: a plan or a
+// north-south or east-west section when it is one (so the grid stays on
+// round coordinates), else by point and normal. nullopt when the points are
+// collinear or not coplanar within 1e-6 of their extent. A dragged vertex
+// moves in its own polyline's plane, whatever plane is set for drawing.
+std::optional<WorkPlane> polyline_plane(const Axes& axes, const std::vector<Vec3>& points, Vec3 through);
+
 // Where the ray eye + k direction (k > 0) meets the plane; nullopt when the
 // ray runs parallel to it or the plane is behind the eye.
 std::optional<Vec3> intersect(const WorkPlane& plane, Vec3 eye, Vec3 direction);

@@ -148,6 +148,31 @@ TEST_CASE("clicks near an existing vertex snap to it exactly, before the grid", 
   tool.cancel();
 }
 
+TEST_CASE("a dragged vertex stays in its polyline's plane whatever plane is set for drawing", "[gui][modelling]") {
+  modelling_home();
+  App app(quiet());
+  run_script_line(app, "polyline contour closed 0 0 5; 10 0 5; 10 8 5; 0 8 5");
+  const core::EntityId contour = app.document.find_by_name(core::EntityKind::PolylineSet, "contour");
+  WorkPlaneTool& tool = app.modelling.tool;
+  // The Draw window is set to a north-south section: a plan contour's
+  // vertex still moves in plan, at its elevation, on the 1 m grid.
+  tool.settings = {PlaneKind::NorthSouth, 0.0, 1.0, true, {}, {0, 0, 1}};
+  tool.begin_drag({contour, 0, 2}, {10, 8, 5});
+  tool.drag(app.undo_stack, app.document, {12.2, 9.1, 40}, {0, 0, -1});
+  tool.end_drag(app.undo_stack);
+  CHECK(first_polyline(app, "contour").points[2] == Vec3{12, 9, 5});
+
+  // A twisted polyline has no plane of its own: the set orientation through
+  // the vertex (here a plan at its elevation).
+  run_script_line(app, "polyline twisted open 0 0 0; 10 0 0; 10 10 0; 0 10 3");
+  const core::EntityId twisted = app.document.find_by_name(core::EntityKind::PolylineSet, "twisted");
+  tool.settings = {PlaneKind::Plan, 0.0, 1.0, true, {}, {0, 0, 1}};
+  tool.begin_drag({twisted, 0, 3}, {0, 10, 3});
+  tool.drag(app.undo_stack, app.document, {-2.2, 11.1, 40}, {0, 0, -1});
+  tool.end_drag(app.undo_stack);
+  CHECK(first_polyline(app, "twisted").points[3] == Vec3{-2, 11, 3});
+}
+
 TEST_CASE("typed coordinates: a bad line is named and nothing is added", "[gui][modelling]") {
   modelling_home();
   App app(quiet());

@@ -109,3 +109,32 @@ TEST_CASE("work plane at mine coordinates", "[modelling][work-plane]") {
     CHECK((std::fmod(l.a.x, 10.0) == 0.0 || std::fmod(l.a.y, 10.0) == 0.0));
   }
 }
+
+TEST_CASE("a polyline's own plane: presets when it is one, else point and normal", "[modelling][work-plane]") {
+  const Vec3 mine{512345.678, 7012345.321, -845.5};
+  const std::vector<Vec3> plan_contour{mine, mine + Vec3{12, 0, 0}, mine + Vec3{12, 8, 0}, mine + Vec3{0, 8, 0}};
+  const auto plan = polyline_plane(Axes{}, plan_contour, plan_contour[2]);
+  REQUIRE(plan);
+  CHECK(plan->name == plan_plane(Axes{}, -845.5).name);
+  CHECK(std::fabs(dot(plan->normal(), Vec3{0, 0, 1})) == Approx(1.0));
+  // Grid nodes stay on round coordinates: a snap keeps the elevation.
+  CHECK(snap_to_grid(*plan, mine + Vec3{3.2, 1.9, 0}, 1.0).z == -845.5);
+
+  const std::vector<Vec3> section{mine, mine + Vec3{0, 10, 0}, mine + Vec3{0, 10, 6}, mine + Vec3{0, 2, 9}};
+  const auto ns = polyline_plane(Axes{}, section, section[1]);
+  REQUIRE(ns);
+  CHECK(ns->name == north_south_section(Axes{}, mine).name);
+
+  // Inclined: by point and normal, through the given point.
+  const std::vector<Vec3> ramp{{0, 0, 0}, {10, 0, 0}, {10, 10, 5}, {0, 10, 5}};
+  const auto inclined = polyline_plane(Axes{}, ramp, ramp[2]);
+  REQUIRE(inclined);
+  const Vec3 n = inclined->normal();
+  CHECK(std::fabs(dot(n, Vec3{0, -0.5, 1}) / std::sqrt(1.25)) == Approx(1.0).epsilon(1e-12));
+  for (const Vec3& p : ramp) CHECK(std::fabs(dot(inclined->project(p) - p, n)) < 1e-9);
+
+  // Collinear, twisted or too short: no plane.
+  CHECK_FALSE(polyline_plane(Axes{}, {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}, {0, 0, 0}));
+  CHECK_FALSE(polyline_plane(Axes{}, {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 3}}, {0, 0, 0}));
+  CHECK_FALSE(polyline_plane(Axes{}, {{0, 0, 0}, {10, 0, 0}}, {0, 0, 0}));
+}
