@@ -4,6 +4,7 @@
 # coordinate systems and $INSUNITS. The reader is a static library for the
 # tests and the fuzz target; the plugin is a thin Importer around it.
 find_package(Dxflib REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
 
 add_library(adit_dxf_formats STATIC
   dxf_collector.cpp
@@ -17,6 +18,6 @@ add_library(adit_dxf_formats STATIC
   dxf_flatten.cpp
   dxf_reader.cpp)
 target_include_directories(adit_dxf_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(adit_dxf_formats PUBLIC Adit::sdk adit_surface_formats PRIVATE Dxflib::Dxflib adit_warnings)
+target_link_libraries(adit_dxf_formats PUBLIC Adit::sdk adit_surface_formats PRIVATE Dxflib::Dxflib Eigen3::Eigen adit_warnings)
 
 adit_add_plugin(dxf_import SOURCES dxf_importer.cpp LIBRARIES adit_dxf_formats)

@@ -194,7 +194,7 @@ class Flattener {
     if (c.control.empty() && !s.fit.empty()) {
       const std::string problem = fit_problem(s.fit, s.degree);
       if (!problem.empty()) fail(s.tag, problem);
-      c = interpolate_fit_points(s.fit, s.degree);
+      c = interpolate_fit_points(s.fit, s.degree, s.start_tangent, s.end_tangent);
       warnings_.push_back(label_ + ": " + s.tag.describe() + ": no control points; interpolated through its " +
                           std::to_string(s.fit.size()) +
                           " fit points (between them it may differ slightly from the CAD program's curve)");

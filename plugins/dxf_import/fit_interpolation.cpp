@@ -2,6 +2,9 @@
 
 #include <adit/error.h>
 
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+
 #include <algorithm>
 #include <cmath>
 
@@ -9,7 +12,15 @@ namespace adit::dxf {
 
 namespace {
 
-double distance(Vec3 a, Vec3 b) { return std::sqrt(dot(a - b, a - b)); }
+double distance(Vec3 a, Vec3 b) {
+  return std::sqrt(dot(a - b, a - b));
+}
+
+// The unit direction of a tangent, or a zero vector when there is none.
+Vec3 direction_of(Vec3 t) {
+  const double length = std::sqrt(dot(t, t));
+  return length > 0 && std::isfinite(length) ? (1.0 / length) * t : Vec3{};
+}
 
 // The p + 1 non-zero basis functions N_{span-p..span, p}(u) (The NURBS Book, A2.2).
 std::vector<double> basis(const std::vector<double>& t, std::size_t span, double u, std::size_t p) {
@@ -32,11 +43,11 @@ std::vector<double> basis(const std::vector<double>& t, std::size_t span, double
 }  // namespace
 
 std::string fit_problem(const std::vector<Vec3>& fit, int degree) {
-  // The band of the system takes 2 p + 1 numbers a fit point: a small cap
-  // keeps memory within a few times the file's size.
+  // A small cap on the degree keeps the system's fill (p + 1 numbers a
+  // row) within a few times the file's size.
   if (degree < 1 || degree > kMaxFitDegree)
-    return "degree " + std::to_string(degree) + " of a spline through fit points is not between 1 and " +
-           std::to_string(kMaxFitDegree);
+    return "degree " + std::to_string(degree) +
+           " of a spline through fit points is not between 1 and " + std::to_string(kMaxFitDegree);
   std::size_t distinct = fit.empty() ? 0 : 1;
   for (std::size_t i = 1; i < fit.size(); ++i)
     if (!(fit[i] == fit[i - 1])) ++distinct;
@@ -45,63 +56,88 @@ std::string fit_problem(const std::vector<Vec3>& fit, int degree) {
   return "";
 }
 
-NurbsCurve interpolate_fit_points(const std::vector<Vec3>& fit, int degree) {
+NurbsCurve interpolate_fit_points(const std::vector<Vec3>& fit, int degree, Vec3 start_tangent,
+                                  Vec3 end_tangent) {
   const std::size_t m = fit.size() - 1;  // points Q_0..Q_m
-  const std::size_t p = std::min<std::size_t>(static_cast<std::size_t>(degree), m);
   // Chord-length parameters in [0, 1].
   std::vector<double> u(m + 1, 0.0);
   double total = 0;
   for (std::size_t k = 1; k <= m; ++k) total += distance(fit[k], fit[k - 1]);
   for (std::size_t k = 1; k <= m; ++k) u[k] = u[k - 1] + distance(fit[k], fit[k - 1]) / total;
   u[m] = 1;
-  // Clamped knots, interior ones the average of p consecutive parameters.
+
+  Vec3 d0 = direction_of(start_tangent), d1 = direction_of(end_tangent);
+  std::size_t k0 = dot(d0, d0) > 0 ? 1 : 0, k1 = dot(d1, d1) > 0 ? 1 : 0;
+  std::size_t p = std::min<std::size_t>(static_cast<std::size_t>(degree), m + k0 + k1);
+  if (p < 2) {  // a polyline has no end tangents to set
+    k0 = k1 = 0;
+    p = std::min<std::size_t>(static_cast<std::size_t>(degree), m);
+  }
+  const std::size_t n = m + 1 + k0 + k1;  // control points P_0..P_{n-1}
+
+  // Clamped knots; interior ones averages of p consecutive parameters,
+  // shifted to the end that has no tangent (eq. 9.8 without tangents,
+  // eq. 9.22 with both).
   NurbsCurve c;
   c.degree = static_cast<int>(p);
-  c.knots.assign(m + p + 2, 0.0);
-  for (std::size_t j = 0; j <= p; ++j) c.knots[m + 1 + j] = 1;
-  for (std::size_t j = 1; j + p <= m; ++j) {
+  c.knots.assign(n + p + 1, 0.0);
+  for (std::size_t j = 0; j <= p; ++j) c.knots[n + j] = 1;
+  const std::size_t interior = n - p - 1;
+  const std::size_t first = k0 + k1 == 0 ? 1 : (k0 == 1 ? 0 : 1);
+  for (std::size_t j = 0; j < interior; ++j) {
     double sum = 0;
-    for (std::size_t i = j; i < j + p; ++i) sum += u[i];
-    c.knots[j + p] = sum / static_cast<double>(p);
+    for (std::size_t i = first + j; i < first + j + p; ++i) sum += u[std::min(i, m)];
+    c.knots[p + 1 + j] = sum / static_cast<double>(p);
   }
-  // Row k: sum_i N_{i,p}(u_k) P_i = Q_k, non-zero for i in span-p..span.
-  // The matrix is totally positive and banded: Gaussian elimination
-  // without pivoting is stable and touches only the band.
-  const std::size_t size = m + 1, width = 2 * p + 1;  // columns k-p..k+p of row k
-  std::vector<double> band(size * width, 0.0);
-  auto at = [&](std::size_t row, std::size_t col) -> double& { return band[row * width + (col + p - row)]; };
+
+  // Rows: C(u_k) = Q_k for every fit point, and C'(0) = D0, C'(1) = D1 as
+  // differences of the two end control points. Solved relative to the
+  // first point: at mine coordinates (1e6 m) the elimination then works on
+  // metres, not on millions of them.
+  const Vec3 origin = fit[0];
+  const Vec3 start_derivative = total * d0, end_derivative = total * d1;
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), 3);
+  std::size_t row = 0;
+  auto set_rhs = [&](std::size_t r, Vec3 v) {
+    rhs(Eigen::Index(r), 0) = v.x;
+    rhs(Eigen::Index(r), 1) = v.y;
+    rhs(Eigen::Index(r), 2) = v.z;
+  };
   for (std::size_t k = 0; k <= m; ++k) {
     std::size_t span = p;
-    while (span < m && !(u[k] < c.knots[span + 1])) ++span;
-    const std::vector<double> n = basis(c.knots, span, u[k], p);
-    for (std::size_t j = 0; j <= p; ++j) {
-      const std::size_t col = span - p + j;
-      if (col + p >= k && col <= k + p) at(k, col) = n[j];
+    while (span < n - 1 && !(u[k] < c.knots[span + 1])) ++span;
+    const std::vector<double> values = basis(c.knots, span, u[k], p);
+    for (std::size_t j = 0; j <= p; ++j)
+      if (values[j] != 0.0) entries.emplace_back(int(row), int(span - p + j), values[j]);
+    set_rhs(row++, fit[k] - origin);
+    if (k == 0 && k0) {  // P_1 - P_0 = (t_{p+1} / p) D0
+      entries.emplace_back(int(row), 0, -1.0);
+      entries.emplace_back(int(row), 1, 1.0);
+      set_rhs(row++, (c.knots[p + 1] / double(p)) * start_derivative);
+    }
+    if (k + 1 == m &&
+        k1) {  // P_{n-1} - P_{n-2} = ((1 - t_{n-1}) / p) D1, before the last point's row
+      entries.emplace_back(int(row), int(n - 2), -1.0);
+      entries.emplace_back(int(row), int(n - 1), 1.0);
+      set_rhs(row++, ((1.0 - c.knots[n - 1]) / double(p)) * end_derivative);
     }
   }
-  // Solved relative to the first point: at mine coordinates (1e6 m) the
-  // elimination then works on metres, not on millions of them.
-  const Vec3 origin = fit[0];
-  std::vector<Vec3> rhs;
-  rhs.reserve(size);
-  for (const Vec3& q : fit) rhs.push_back(q - origin);
-  for (std::size_t k = 0; k < size; ++k) {
-    const double pivot = at(k, k);
-    if (!(std::abs(pivot) > 1e-300)) throw Error("fit points cannot be interpolated (singular system)");
-    for (std::size_t r = k + 1; r < std::min(size, k + p + 1); ++r) {
-      const double f = at(r, k) / pivot;
-      if (f == 0) continue;
-      for (std::size_t col = k; col < std::min(size, k + p + 1); ++col) at(r, col) -= f * at(k, col);
-      rhs[r] = rhs[r] - f * rhs[k];
-    }
-  }
-  c.control.assign(size, Vec3{});
-  for (std::size_t k = size; k-- > 0;) {
-    Vec3 v = rhs[k];
-    for (std::size_t col = k + 1; col < std::min(size, k + p + 1); ++col) v = v - at(k, col) * c.control[col];
-    c.control[k] = (1.0 / at(k, k)) * v;
-  }
-  for (Vec3& q : c.control) q = q + origin;
+  if (m == 0 || row != n)
+    throw Error("fit points cannot be interpolated (" + std::to_string(row) + " rows)");
+  Eigen::SparseMatrix<double> a(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  a.setFromTriplets(entries.begin(), entries.end());
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  lu.compute(a);
+  if (lu.info() != Eigen::Success)
+    throw Error("fit points cannot be interpolated (singular system)");
+  const Eigen::MatrixXd x = lu.solve(rhs);
+  if (lu.info() != Eigen::Success || !x.allFinite())
+    throw Error("fit points cannot be interpolated (singular system)");
+  c.control.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    c.control[i] =
+        origin + Vec3{x(Eigen::Index(i), 0), x(Eigen::Index(i), 1), x(Eigen::Index(i), 2)};
   return c;
 }
 

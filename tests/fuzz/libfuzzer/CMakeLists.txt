@@ -7,6 +7,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(root ${CMAKE_CURRENT_SOURCE_DIR}/../../..)
 list(APPEND CMAKE_MODULE_PATH ${root}/third_party/cmake)
 find_package(Dxflib REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)  # fit-point splines solve with Eigen's sparse LU
 
 set(sanitize -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 file(GLOB surface_sources ${root}/plugins/surface_io/*.cpp)
@@ -24,4 +25,4 @@ foreach(t fuzz_surface fuzz_dxf)
   target_compile_options(${t} PRIVATE ${sanitize})
   target_link_options(${t} PRIVATE ${sanitize})
 endforeach()
-target_link_libraries(fuzz_dxf PRIVATE Dxflib::Dxflib)
+target_link_libraries(fuzz_dxf PRIVATE Dxflib::Dxflib Eigen3::Eigen)

@@ -222,11 +222,16 @@ TEST_CASE("a closed spline listing its control points once is wrapped into a per
 // [SECTION] Splines given by fit points only
 
 namespace {
-std::string fit_only_spline(const std::vector<Vec3>& fit, int degree = 3) {
+// Tangents (12/22/32 at the start, 13/23/33 at the end) are written when
+// not zero.
+std::string fit_only_spline(const std::vector<Vec3>& fit, int degree = 3, Vec3 start_tangent = {},
+                            Vec3 end_tangent = {}) {
   DxfText t;
   t.pair(0, "SECTION").pair(2, "ENTITIES");
   t.pair(0, "SPLINE").pair(5, "F1").pair(8, "L").pair(70, "8").pair(71, std::to_string(degree));
   t.pair(72, "0").pair(73, "0").pair(74, std::to_string(fit.size()));
+  if (dot(start_tangent, start_tangent) > 0) t.point(12, start_tangent.x, start_tangent.y, start_tangent.z);
+  if (dot(end_tangent, end_tangent) > 0) t.point(13, end_tangent.x, end_tangent.y, end_tangent.z);
   for (const Vec3& q : fit) t.point(11, q.x, q.y, q.z);
   t.pair(0, "ENDSEC").pair(0, "EOF");
   return t.str();
@@ -277,4 +282,68 @@ TEST_CASE("fit points on a line give the line; repeated or too few fit points ar
   const auto two = read_text(fit_only_spline({{0, 0, 0}, {5, 0, 0}}));
   REQUIRE(named(two, "SPLINE F1") != nullptr);
   CHECK(named(two, "SPLINE F1")->points == std::vector<Vec3>{{0, 0, 0}, {5, 0, 0}});
+}
+
+TEST_CASE("end tangents of a fit-point spline set its direction at both ends") {
+  // A quarter circle of radius 10 at a mine-scale offset, its exact
+  // tangents at the ends: (0, 1, 0) at angle 0, (-1, 0, 0) at 90 degrees.
+  const Vec3 centre{478000, 6772000, -700};
+  std::vector<Vec3> fit;
+  for (double a : {0.0, 0.3, 0.7, 1.1, 1.5707963267948966})
+    fit.push_back(centre + Vec3{10 * std::cos(a), 10 * std::sin(a), 0});
+  const Vec3 t0{0, 1, 0}, t1{-1, 0, 0};
+  auto start_direction = [](const NurbsCurve& c) {
+    const Vec3 d = nurbs_point(c, 1e-6) - nurbs_point(c, 0);
+    return (1.0 / norm(d)) * d;
+  };
+  auto end_direction = [](const NurbsCurve& c) {
+    const Vec3 d = nurbs_point(c, 1) - nurbs_point(c, 1 - 1e-6);
+    return (1.0 / norm(d)) * d;
+  };
+  auto radial_error = [&](const NurbsCurve& c) {
+    double worst = 0;
+    for (int i = 0; i <= 400; ++i) worst = std::max(worst, std::abs(norm(nurbs_point(c, i / 400.0) - centre) - 10));
+    return worst;
+  };
+  const NurbsCurve with = interpolate_fit_points(fit, 3, 2.0 * t0, 0.5 * t1);  // lengths do not matter
+  const NurbsCurve without = interpolate_fit_points(fit, 3);
+  REQUIRE(nurbs_problem(with).empty());
+  CHECK(with.control.size() == fit.size() + 2);
+  // Still through every fit point at its chord-length parameter.
+  std::vector<double> u{0};
+  for (std::size_t k = 1; k < fit.size(); ++k) u.push_back(u.back() + norm(fit[k] - fit[k - 1]));
+  for (std::size_t k = 0; k < fit.size(); ++k) CHECK(norm(nurbs_point(with, u[k] / u.back()) - fit[k]) < 5e-9);
+  // Along the tangents at the ends (1e-6 of a parameter step: the
+  // curvature turns the secant by about 1e-5 rad, so 1e-8 in the cosine).
+  CHECK(dot(start_direction(with), t0) > 1 - 1e-8);
+  CHECK(dot(end_direction(with), t1) > 1 - 1e-8);
+  // Without them the ends point elsewhere, and the curve strays further
+  // from the circle it samples.
+  CHECK(dot(start_direction(without), t0) < 1 - 1e-5);  // 7 mrad off here
+  CHECK(radial_error(with) < radial_error(without));
+  CHECK(radial_error(with) < 0.02);
+
+  // One tangent only: that end follows it.
+  const NurbsCurve start_only = interpolate_fit_points(fit, 3, t0, {});
+  CHECK(start_only.control.size() == fit.size() + 1);
+  CHECK(dot(start_direction(start_only), t0) > 1 - 1e-8);
+  const NurbsCurve end_only = interpolate_fit_points(fit, 3, {}, t1);
+  CHECK(dot(end_direction(end_only), t1) > 1 - 1e-8);
+  // Two fit points with both tangents: a cubic Hermite arc, not the chord.
+  const NurbsCurve hermite = interpolate_fit_points({fit.front(), fit.back()}, 3, t0, t1);
+  CHECK(hermite.control.size() == 4);
+  CHECK(dot(start_direction(hermite), t0) > 1 - 1e-8);
+  CHECK(norm(nurbs_point(hermite, 0.5) - (centre + Vec3{7.07, 7.07, 0})) < 0.6);
+  // Degree 1 has no tangents to set: the polyline through the points.
+  CHECK(interpolate_fit_points(fit, 1, t0, t1).control == fit);
+
+  // Through the reader: the drawing's tangent codes are used.
+  DxfReadOptions options;
+  options.chord_tolerance_m = 1e-4;
+  const auto data = read_text(fit_only_spline(fit, 3, t0, t1), options);
+  const Polyline* p = named(data, "SPLINE F1");
+  REQUIRE(p != nullptr);
+  const Vec3 first = p->points[1] - p->points[0];
+  CHECK(dot((1.0 / norm(first)) * first, t0) > 0.999);
+  for (const Vec3& q : p->points) CHECK(std::abs(norm(q - centre) - 10) < 0.02);
 }
