@@ -201,6 +201,14 @@ void App::tick() {
   follow_field_stress();
   follow_criterion();
   autosave();
+  if (pending_picture_ && !worker.busy() && !modelling.rebuild_pending()) {
+    viewport.request_picture(pending_picture_->path, pending_picture_->width, pending_picture_->height);
+    pending_picture_.reset();
+  }
+}
+
+void App::save_picture(const std::string& path, int width, int height) {
+  pending_picture_ = PictureRequest{path, width, height};
 }
 
 void App::autosave() {

@@ -31,7 +31,7 @@ struct AppOptions {
 };
 
 // Which modal popup is open (ImGui path-entry dialogs and questions).
-enum class Dialog { None, Open, SaveAs, Import, ConfirmDiscard, RestoreRecovery, About };
+enum class Dialog { None, Open, SaveAs, Import, SavePicture, ConfirmDiscard, RestoreRecovery, About };
 
 class App {
  public:
@@ -44,6 +44,10 @@ class App {
   void save();                         // asks for a path when there is none
   void save_as(const std::string& path);
   void import(const std::string& path);  // on the worker; one undo step
+  // View > Save picture: written once the worker is idle and no mesh is
+  // waiting to be rebuilt, so the picture shows the document as it is.
+  void save_picture(const std::string& path, int width = 0, int height = 0);
+  bool picture_pending() const { return pending_picture_.has_value() || viewport.picture_pending(); }
   void undo();
   void redo();
   void request_quit();
@@ -97,9 +101,15 @@ class App {
 
   Dialog dialog = Dialog::None;
   std::string dialog_path;  // the text in the path-entry popup
+  int picture_width = 0, picture_height = 0;  // Save picture: 0 = the viewport's size
   std::function<void()> pending_action;  // after ConfirmDiscard
 
  private:
+  struct PictureRequest {
+    std::string path;
+    int width = 0, height = 0;
+  };
+  std::optional<PictureRequest> pending_picture_;
   void autosave();
   void on_document_change(const core::DocumentChange& change);
   void follow_field_stress();  // per frame: superpose a changed far field

@@ -18,6 +18,7 @@ const char* popup_name(Dialog dialog) {
     case Dialog::Open: return "Open model";
     case Dialog::SaveAs: return "Save model as";
     case Dialog::Import: return "Import file";
+    case Dialog::SavePicture: return "Save picture";
     case Dialog::ConfirmDiscard: return "Unsaved changes";
     case Dialog::RestoreRecovery: return "Restore unsaved work?";
     case Dialog::About: return "About Adit";
@@ -52,6 +53,16 @@ void path_dialog(App& app, const char* action) {
   bool accept = ImGui::InputText("##path", &app.dialog_path, ImGuiInputTextFlags_EnterReturnsTrue);
   for (const std::string& candidate : completions(app.dialog_path))
     if (ImGui::Selectable(candidate.c_str())) app.dialog_path = candidate;
+  if (app.dialog == Dialog::SavePicture) {
+    ImGui::Separator();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+    ImGui::InputInt("width", &app.picture_width, 0);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+    ImGui::InputInt("height (pixels; 0: the viewport's)", &app.picture_height, 0);
+    app.picture_width = std::clamp(app.picture_width, 0, 16384);
+    app.picture_height = std::clamp(app.picture_height, 0, 16384);
+  }
   ImGui::Separator();
   accept |= ImGui::Button(action);
   ImGui::SameLine();
@@ -64,6 +75,7 @@ void path_dialog(App& app, const char* action) {
     if (dialog == Dialog::Open) app.unless_unsaved([&app, chosen] { app.open(chosen); });
     if (dialog == Dialog::SaveAs) app.save_as(chosen);
     if (dialog == Dialog::Import) app.import(chosen);
+    if (dialog == Dialog::SavePicture) app.save_picture(chosen, app.picture_width, app.picture_height);
   } else if (cancel) {
     app.dialog = Dialog::None;
     ImGui::CloseCurrentPopup();
@@ -128,6 +140,7 @@ void draw_dialogs(App& app) {
     case Dialog::Open: path_dialog(app, "Open"); break;
     case Dialog::SaveAs: path_dialog(app, "Save"); break;
     case Dialog::Import: path_dialog(app, "Import"); break;
+    case Dialog::SavePicture: path_dialog(app, "Save"); break;
     case Dialog::ConfirmDiscard: confirm_discard(app); break;
     case Dialog::RestoreRecovery: restore_recovery(app); break;
     case Dialog::About:

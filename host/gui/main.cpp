@@ -131,7 +131,15 @@ int run(const CommandLine& line) {
     if (screenshot && line.pick && frames == std::max(0, line.frames - 4)) app.viewport.pick_centre(app.document);
     // The picture is a still view's, drawn at the full sample count (a few
     // frames' grace for a layout still settling).
-    if (screenshot && ++frames >= line.frames && (!app.viewport.refine_pending() || frames >= line.frames + 10)) {
+    // Pictures asked for (a script's `picture`) are written first, within
+    // a generous number of frames.
+    ++frames;
+    if (screenshot && app.picture_pending() && frames >= line.frames + 100) {
+      app.log.error("a picture asked for was not written in " + std::to_string(frames) + " frames");
+      failed = true;
+    }
+    if (screenshot && frames >= line.frames && (!app.picture_pending() || failed) &&
+        (!app.viewport.refine_pending() || frames >= line.frames + 10)) {
       try {
         adit::render::write_png(window.read_back_buffer(), line.screenshot);
         std::cout << "wrote " << line.screenshot << "\n";

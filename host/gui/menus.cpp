@@ -59,6 +59,10 @@ void view_menu(App& app) {
   }
   ImGui::Separator();
   if (ImGui::MenuItem("Fit", "F")) app.viewport.request_fit();
+  if (ImGui::MenuItem("Save picture...")) {
+    app.dialog = Dialog::SavePicture;
+    app.dialog_path = app.path.empty() ? "picture.png" : std::filesystem::path(app.path).replace_extension(".png").string();
+  }
   bool wire = app.viewport.wireframe();
   if (ImGui::MenuItem("Wireframe", "W", &wire)) app.viewport.set_wireframe(wire);
   bool smooth = app.viewport.smooth_while_moving();

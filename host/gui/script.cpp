@@ -217,6 +217,14 @@ void run_script_line(App& app, const std::string& line) {
     const auto preset = render::parse_view(t[1]);
     if (!preset) throw Error("no view '" + t[1] + "'");
     app.viewport.set_view(*preset);
+  } else if (verb == "picture") {
+    need(t, 2, "picture FILE.png [WIDTH HEIGHT]");
+    int width = 0, height = 0;
+    if (t.size() >= 4) {
+      width = int(number(t[2]));
+      height = int(number(t[3]));
+    }
+    app.save_picture(t[1], width, height);
   } else {
     throw Error("unknown action '" + verb + "'");
   }

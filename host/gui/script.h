@@ -17,6 +17,7 @@
 //   extrude|skin|face SET[,SET...] [into EXCAVATION | new NAME] [open-ends] [param=value ...]
 //                       (an extrusion of one closed contour gets end faces unless open-ends)
 //   undo | redo | rebuild | fit | view PRESET
+//   picture FILE.png [WIDTH HEIGHT]              View > Save picture (at the next frame)
 //   show new-polyline|draw|extrude|skin|face [SET]   open that window (as the menu does)
 #pragma once
 

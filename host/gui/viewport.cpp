@@ -1,6 +1,9 @@
 #include "gui/viewport.h"
 
 #include "gui/log.h"
+#include "render/image.h"
+
+#include <adit/error.h>
 
 #include <imgui.h>
 
@@ -115,6 +118,33 @@ void Viewport::pick_at(const core::Document& document, float x, float y, float w
   if (picked_) picked_values_ = render::values_near(document, picked_->position);
 }
 
+void Viewport::request_picture(const std::string& path, int width, int height) {
+  picture_ = PictureRequest{path, std::max(width, 0), std::max(height, 0)};
+}
+
+void Viewport::write_picture(Log& log) {
+  const PictureRequest request = *picture_;
+  picture_.reset();
+  render::FrameSettings frame;
+  frame.width = request.width > 0 ? request.width : int(last_width_);
+  frame.height = request.height > 0 ? request.height : int(last_height_);
+  frame.camera = camera_;
+  try {
+    if (frame.width < 16 || frame.height < 16 || frame.width > 16384 || frame.height > 16384)
+      throw Error("picture size " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+                  " is not between 16 and 16384 pixels a side");
+    engine_->set_samples(4);
+    renderer_->draw(scene_, frame);
+    render::write_png(engine_->read_pixels(), request.path);
+    log.info("wrote picture " + request.path + " (" + std::to_string(frame.width) + "x" +
+             std::to_string(frame.height) + ")");
+  } catch (const std::exception& e) {
+    log.error("save picture: " + std::string(e.what()));
+  }
+  for (const std::string& e : engine_->take_errors()) log.error(e);
+  motion_.invalidate();  // the engine's picture is now this one: draw the view again
+}
+
 void Viewport::pick_centre(const core::Document& document) {
   if (!engine_ || last_width_ <= 0.0f) return;
   pick_at(document, 0.5f * last_width_, 0.5f * last_height_, last_width_, last_height_);
@@ -159,6 +189,13 @@ void Viewport::draw(const core::Document& document, render::VisualLayerBuilder& 
     renderer_->draw(scene_, frame);
   }
   for (const std::string& e : engine_->take_errors()) log.error(e);
+  if (picture_) {
+    write_picture(log);
+    // The viewport shows its own frame again, drawn at once.
+    const FramePlan again = motion_.plan(camera_.view_matrix(), width, height, true);
+    engine_->set_samples(again.samples);
+    renderer_->draw(scene_, frame);
+  }
 
   // The texture's row 0 is the bottom: flip with the uv coordinates.
   const ImTextureID texture = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(engine_->colour_texture()));

@@ -17,6 +17,8 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <optional>
+#include <string>
 
 namespace adit::gui {
 
@@ -75,6 +77,12 @@ class Viewport {
   // The last picked point and the values there (nullopt: none or missed).
   const std::optional<render::PickHit>& picked() const { return picked_; }
   const std::optional<render::PointValues>& picked_values() const { return picked_values_; }
+  // View > Save picture: at the next draw, the view is drawn once more at
+  // width x height (0: the viewport's size) with full multisampling, colour
+  // bar and triad, and written to `path` as PNG (atomically); the result
+  // goes to the log.
+  void request_picture(const std::string& path, int width = 0, int height = 0);
+  bool picture_pending() const { return picture_.has_value(); }
   // Picks the point at the centre of the last drawn frame (scripted runs).
   void pick_centre(const core::Document& document);
   void clear_pick() {
@@ -86,6 +94,7 @@ class Viewport {
 
  private:
   void rebuild(const core::Document& document, render::VisualLayerBuilder& layers, Log& log);
+  void write_picture(Log& log);
   void handle_mouse(float width, float height);
   void pick_at(const core::Document& document, float x, float y, float width, float height);
 
@@ -112,6 +121,11 @@ class Viewport {
   bool left_captured_ = false;
   float image_x_ = 0.0f, image_y_ = 0.0f;
   MotionQuality motion_{4, 1};
+  struct PictureRequest {
+    std::string path;
+    int width = 0, height = 0;
+  };
+  std::optional<PictureRequest> picture_;
   int last_samples_ = 0;
 };
 

@@ -6,6 +6,7 @@
 #include <stb/stb_image_write.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 
 namespace adit::render {
@@ -14,9 +15,17 @@ void write_png(const Image& image, const std::string& path) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != std::size_t(image.width) * image.height * 4)
     throw Error("cannot write '" + path + "': the image is empty");
-  if (!stbi_write_png(path.c_str(), image.width, image.height, 4, image.rgba.data(),
-                      image.width * 4))
+  // Written beside the target and renamed over it: a failed or cut-off
+  // write leaves the old picture, never half a file.
+  const std::string partial = path + ".partial";
+  if (!stbi_write_png(partial.c_str(), image.width, image.height, 4, image.rgba.data(), image.width * 4)) {
+    std::remove(partial.c_str());
     throw Error("cannot write '" + path + "'");
+  }
+  if (std::rename(partial.c_str(), path.c_str()) != 0) {
+    std::remove(partial.c_str());
+    throw Error("cannot write '" + path + "': the finished file could not replace it");
+  }
 }
 
 Image read_png(const std::string& path) {

@@ -96,6 +96,16 @@ set_tests_properties(gui_screenshot_quality PROPERTIES
 # Modelling (gui/script.h): a drift drawn on the plan work plane, extruded
 # and faced, a corner moved, then a path being drawn on a section (its
 # grid and rubber band over the re-meshed part).
+# View > Save picture through a script's `picture` line: the sphere example
+# written at 800 x 500 (not the viewport's size), the model centred in it.
+set(picture_out ${PROJECT_BINARY_DIR}/tests/gui_picture.png)
+set(picture_script ${PROJECT_BINARY_DIR}/tests/gui_picture.script)
+file(WRITE ${picture_script} "view iso\npicture ${picture_out} 800 500\n")
+add_test(NAME gui_save_picture
+  COMMAND sh -c "rm -f '${picture_out}' && xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>' --screenshot '${PROJECT_BINARY_DIR}/tests/gui_picture_window.png' --frames 3 --script '${picture_script}' '${examples}/sphere.adit' && '$<TARGET_FILE:gui_screenshot_check>' '${picture_out}' 20 80 10 90 | tee /dev/stderr | grep -q '800x500, object'")
+set_tests_properties(gui_save_picture PROPERTIES
+  ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 60)
+
 set(modelling_shot ${PROJECT_BINARY_DIR}/tests/gui_screenshot_modelling.png)
 add_test(NAME gui_screenshot_modelling
   COMMAND sh -c "rm -f '${modelling_shot}' && xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>' --screenshot '${modelling_shot}' --frames 8 --script '${CMAKE_CURRENT_SOURCE_DIR}/modelling.script' && '$<TARGET_FILE:gui_screenshot_check>' '${modelling_shot}'")
