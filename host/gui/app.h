@@ -105,10 +105,6 @@ class App {
   std::function<void()> pending_action;  // after ConfirmDiscard
 
  private:
-  struct PictureRequest {
-    std::string path;
-    int width = 0, height = 0;
-  };
   std::optional<PictureRequest> pending_picture_;
   void autosave();
   void on_document_change(const core::DocumentChange& change);

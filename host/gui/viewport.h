@@ -24,6 +24,12 @@ namespace adit::gui {
 
 class Log;
 
+// A picture to write: where, and its size (0: the viewport's).
+struct PictureRequest {
+  std::string path;
+  int width = 0, height = 0;
+};
+
 class Viewport {
  public:
   Viewport();
@@ -121,10 +127,6 @@ class Viewport {
   bool left_captured_ = false;
   float image_x_ = 0.0f, image_y_ = 0.0f;
   MotionQuality motion_{4, 1};
-  struct PictureRequest {
-    std::string path;
-    int width = 0, height = 0;
-  };
   std::optional<PictureRequest> picture_;
   int last_samples_ = 0;
 };
