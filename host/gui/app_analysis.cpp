@@ -162,9 +162,12 @@ void App::follow_field_stress() {
       });
 }
 
-void App::add_visual_layer(const std::string& plugin_id) {
+void App::add_visual_layer(const std::string& plugin_id) { add_visual_layer(render::LayerSpec{plugin_id, {}}); }
+
+void App::add_visual_layer(const render::LayerSpec& spec) {
+  const std::string& plugin_id = spec.plugin;
   try {
-    core::VisualLayerData data = render::layer_data(registry, {plugin_id, {}});
+    core::VisualLayerData data = render::layer_data(registry, spec);
     auto command = std::make_unique<core::AddEntityCommand>(
         document.unique_name(core::EntityKind::VisualLayer, plugin_id), std::move(data));
     core::AddEntityCommand* added = command.get();

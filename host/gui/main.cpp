@@ -6,6 +6,7 @@
 // row N), with `--quality` the meshes are coloured by aspect ratio;
 // `--script FILE` runs modelling actions (gui/script.h).
 #include "gui/app.h"
+#include "gui/orbit_bench.h"
 #include "gui/panels.h"
 #include "gui/script.h"
 #include "gui/window.h"
@@ -29,6 +30,7 @@ struct CommandLine {
   int select_defect = -1;
   bool quality = false;
   std::string script;  // modelling actions (gui/script.h)
+  int orbit_bench = 0;  // frames of a timed orbit (gui/orbit_bench.h)
 };
 
 constexpr const char* kUsage =
@@ -41,7 +43,8 @@ constexpr const char* kUsage =
     "  --check               check the meshes once the model is open (Geometry menu)\n"
     "  --select N            after --check, frame and highlight defect row N (from 0)\n"
     "  --quality             colour the meshes by aspect ratio (View menu)\n"
-    "  --script FILE         run modelling actions from FILE once the model is open\n";
+    "  --script FILE         run modelling actions from FILE once the model is open\n"
+    "  --orbit-bench N       once all is built, orbit a full turn in N timed frames, print, exit\n";
 
 bool parse(int argc, char** argv, CommandLine& line) {
   for (int i = 1; i < argc; ++i) {
@@ -69,6 +72,9 @@ bool parse(int argc, char** argv, CommandLine& line) {
       if (line.select_defect < 0) throw adit::Error("--select needs a row number from 0");
     } else if (arg == "--script") {
       line.script = value("--script");
+    } else if (arg == "--orbit-bench") {
+      line.orbit_bench = std::stoi(value("--orbit-bench"));
+      if (line.orbit_bench < 1) throw adit::Error("--orbit-bench needs a number of frames");
     } else if (arg == "--quality") {
       line.quality = true;
     } else if (arg == "--demo-mesh") {  // hidden: a built-in test surface
@@ -81,8 +87,8 @@ bool parse(int argc, char** argv, CommandLine& line) {
       throw adit::Error("unexpected argument '" + arg + "'");
     }
   }
-  // A screenshot run is unattended: no recovery question.
-  line.app.offer_recovery = line.screenshot.empty();
+  // A screenshot or benchmark run is unattended: no recovery question.
+  line.app.offer_recovery = line.screenshot.empty() && line.orbit_bench == 0;
   return true;
 }
 
@@ -94,19 +100,25 @@ int run(const CommandLine& line) {
   bool failed = false, analysis_started = false, check_started = false, defect_selected = false;
   bool script_done = false;
   if (line.quality) app.viewport.set_quality(adit::render::QualityMeasure::AspectRatio);
+  adit::gui::OrbitBench bench(line.orbit_bench);
   while (!app.quit_requested()) {
+    // Ready: opened, analysed when asked, scripted, meshes rebuilt.
+    const bool ready = !app.worker.busy() && !app.modelling.rebuild_pending() &&
+                       (line.script.empty() || script_done) && (!line.analyse || (analysis_started && app.has_solution()));
+    bench.before_frame(app.viewport, ready);
+    if (bench.active() && line.analyse && analysis_started && !app.worker.busy() && !app.has_solution()) {
+      std::cerr << "adit-gui: --orbit-bench: the analysis gave no results\n";
+      failed = true;
+      break;
+    }
     if (window.close_requested()) {
       window.cancel_close();
       app.request_quit();
     }
     // A screenshot shows the loaded model: wait for the worker first.
     if (screenshot) app.worker.wait();
-    window.begin_frame(!screenshot && !app.worker.busy() && !app.viewport.refine_pending());
+    window.begin_frame(!screenshot && !bench.active() && !app.worker.busy() && !app.viewport.refine_pending());
     app.tick();
-    if (line.analyse && !analysis_started && !app.worker.busy()) {
-      app.run_analysis();  // after the open job has filled the document
-      analysis_started = true;
-    }
     if (!line.script.empty() && !script_done && !app.worker.busy()) {
       script_done = true;  // after the open job, like --analyse
       try {
@@ -115,6 +127,13 @@ int run(const CommandLine& line) {
         app.log.error(e.what());
       }
       app.tick();  // the meshes its edits call for
+    }
+    // After the open job has filled the document and the script has run
+    // (so the layers it adds are there when the results come).
+    if (line.analyse && !analysis_started && !app.worker.busy() && !app.modelling.rebuild_pending() &&
+        (line.script.empty() || script_done)) {
+      app.run_analysis();
+      analysis_started = true;
     }
     if (line.check && !check_started && !app.worker.busy()) {
       app.run_mesh_check();  // after the open job, like --analyse
@@ -155,6 +174,17 @@ int run(const CommandLine& line) {
       break;
     }
     window.swap();
+    if (bench.active()) {
+      window.finish();
+      bench.after_frame();
+      if (bench.done()) {
+        const auto rect = app.viewport.image_rect();
+        std::cout << bench.report(window.width(), window.height(), int(rect[2]), int(rect[3])) << std::endl;
+        for (const adit::gui::LogLine& logged : app.log.lines())
+          failed |= logged.level == adit::gui::LogLevel::Error;
+        break;
+      }
+    }
   }
   app.viewport.release_gl();
   app.shutdown();

@@ -217,6 +217,9 @@ void run_script_line(App& app, const std::string& line) {
     const auto preset = render::parse_view(t[1]);
     if (!preset) throw Error("no view '" + t[1] + "'");
     app.viewport.set_view(*preset);
+  } else if (verb == "layer") {
+    need(t, 2, "layer PLUGIN[:name=value,...]");
+    app.add_visual_layer(render::parse_layer_spec(t[1]));
   } else if (verb == "picture") {
     need(t, 2, "picture FILE.png [WIDTH HEIGHT]");
     int width = 0, height = 0;

@@ -18,6 +18,7 @@
 //                       (an extrusion of one closed contour gets end faces unless open-ends)
 //   undo | redo | rebuild | fit | view PRESET
 //   picture FILE.png [WIDTH HEIGHT]              View > Save picture (at the next frame)
+//   layer PLUGIN[:name=value,...]                Visuals > Add layer, with parameters
 //   show new-polyline|draw|extrude|skin|face [SET]   open that window (as the menu does)
 #pragma once
 

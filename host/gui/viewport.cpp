@@ -1,6 +1,7 @@
 #include "gui/viewport.h"
 
 #include "gui/log.h"
+#include "gui/opaque_image.h"
 #include "render/image.h"
 
 #include <adit/error.h>
@@ -198,7 +199,6 @@ void Viewport::draw(const core::Document& document, render::VisualLayerBuilder& 
   }
 
   // The texture's row 0 is the bottom: flip with the uv coordinates.
-  const ImTextureID texture = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(engine_->colour_texture()));
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   image_x_ = origin.x;
   image_y_ = origin.y;
@@ -212,8 +212,8 @@ void Viewport::draw(const core::Document& document, render::VisualLayerBuilder& 
     const ImVec2 mouse = ImGui::GetIO().MousePos;
     pick_at(document, mouse.x - origin.x, mouse.y - origin.y, float(width), float(height));
   }
-  ImGui::GetWindowDrawList()->AddImage(texture, origin, ImVec2(origin.x + width, origin.y + height),
-                                       ImVec2(0, 1), ImVec2(1, 0));
+  add_opaque_image(ImGui::GetWindowDrawList(), engine_->colour_texture(), origin,
+                               ImVec2(origin.x + width, origin.y + height), ImVec2(0, 1), ImVec2(1, 0));
   if (scene_.empty()) {
     const char* hint = "Empty document: File > Open a model or File > Import a surface (OBJ, STL, OFF)";
     const ImVec2 text = ImGui::CalcTextSize(hint);

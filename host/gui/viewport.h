@@ -38,6 +38,8 @@ class Viewport {
   void scene_changed() { scene_dirty_ = true; }
   void request_fit() { fit_pending_ = true; }
   void set_view(render::ViewPreset preset);
+  // Turns the camera about its target (radians), as a left drag does.
+  void orbit(float yaw, float pitch) { camera_.orbit(yaw, pitch); }
   void set_wireframe(bool on);
   // Multisampled frames while the view moves too (by default only on a GPU:
   // a software renderer draws moving frames at one sample).

@@ -10,6 +10,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include <cstdint>
 #include <fstream>
 
 namespace adit::gui {
@@ -126,5 +127,19 @@ render::Image MainWindow::read_back_buffer() const {
 }
 
 void MainWindow::swap() { glfwSwapBuffers(window_); }
+
+void MainWindow::finish() { glFinish(); }
+
+int MainWindow::width() const {
+  int width = 0, height = 0;
+  glfwGetFramebufferSize(window_, &width, &height);
+  return width;
+}
+
+int MainWindow::height() const {
+  int width = 0, height = 0;
+  glfwGetFramebufferSize(window_, &width, &height);
+  return height;
+}
 
 }  // namespace adit::gui

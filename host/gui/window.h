@@ -28,6 +28,10 @@ class MainWindow {
   // The back buffer as drawn by render(), before swap().
   render::Image read_back_buffer() const;
   void swap();
+  // Waits for the GPU (or software renderer) to finish (for timing frames).
+  void finish();
+  int width() const;  // the framebuffer's size in pixels
+  int height() const;
 
  private:
   GLFWwindow* window_ = nullptr;

@@ -66,7 +66,7 @@ void GlFrameTargets::prepare(int width, int height, int samples) {
 void GlFrameTargets::make_single_sample(int width, int height) {
   width_ = width;
   height_ = height;
-  picture_colour_ = make_texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, width, height, GL_LINEAR);
+  picture_colour_ = make_texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, width, height, GL_NEAREST);
   picture_depth_ = make_renderbuffer(GL_DEPTH_COMPONENT24, 0, width, height);
   glGenFramebuffers(1, &picture_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, picture_fbo_);

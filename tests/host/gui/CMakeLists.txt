@@ -55,7 +55,7 @@ adit_add_test(gui_app_test
           ${gui_dir}/recent_files.cpp ${gui_dir}/recovery.cpp ${gui_dir}/worker.cpp
           ${gui_dir}/settings_paths.cpp
           app_modelling_test.cpp ${gui_dir}/modelling.cpp ${gui_dir}/work_plane_tool.cpp ${gui_dir}/script.cpp
-          ${gui_dir}/viewport_overlay.cpp ${gui_dir}/motion_quality.cpp
+          ${gui_dir}/viewport_overlay.cpp ${gui_dir}/motion_quality.cpp ${gui_dir}/opaque_image.cpp
   LIBRARIES adit_render adit_core ImGui::ImGui Threads::Threads)
 target_include_directories(gui_app_test PRIVATE ${PROJECT_SOURCE_DIR}/host)
 # The modelling tests import a DXF and mesh with the real plugins; the
@@ -96,6 +96,13 @@ set_tests_properties(gui_screenshot_quality PROPERTIES
 # Modelling (gui/script.h): a drift drawn on the plan work plane, extruded
 # and faced, a corner moved, then a path being drawn on a section (its
 # grid and rubber band over the re-meshed part).
+# --orbit-bench (bench/render/gui_orbit.sh) runs and reports; its figures
+# are the benchmark's, not checked here.
+add_test(NAME gui_orbit_bench_runs
+  COMMAND sh -c "xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>' --orbit-bench 4 '${examples}/sphere.adit' | grep -q 'gui orbit frame .*(4 frames'")
+set_tests_properties(gui_orbit_bench_runs PROPERTIES
+  ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 60)
+
 # View > Save picture through a script's `picture` line: the sphere example
 # written at 800 x 500 (not the viewport's size), the model centred in it.
 set(picture_out ${PROJECT_BINARY_DIR}/tests/gui_picture.png)
