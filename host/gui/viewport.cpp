@@ -185,7 +185,6 @@ void Viewport::draw(const core::Document& document, render::VisualLayerBuilder& 
   frame.camera = camera_;
   const FramePlan plan = motion_.plan(camera_.view_matrix(), width, height, scene_changed);
   if (plan.redraw) {
-    last_samples_ = plan.samples;
     engine_->set_samples(plan.samples);
     renderer_->draw(scene_, frame);
   }
@@ -213,7 +212,7 @@ void Viewport::draw(const core::Document& document, render::VisualLayerBuilder& 
     pick_at(document, mouse.x - origin.x, mouse.y - origin.y, float(width), float(height));
   }
   add_opaque_image(ImGui::GetWindowDrawList(), engine_->colour_texture(), origin,
-                               ImVec2(origin.x + width, origin.y + height), ImVec2(0, 1), ImVec2(1, 0));
+                   ImVec2(origin.x + width, origin.y + height), ImVec2(0, 1), ImVec2(1, 0));
   if (scene_.empty()) {
     const char* hint = "Empty document: File > Open a model or File > Import a surface (OBJ, STL, OFF)";
     const ImVec2 text = ImGui::CalcTextSize(hint);

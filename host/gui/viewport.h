@@ -48,8 +48,6 @@ class Viewport {
   // The last frame was a moving one at reduced quality: the window should
   // draw the next frame without waiting for input.
   bool refine_pending() const { return motion_.refine_pending(); }
-  // Samples per pixel of the last frame drawn.
-  int last_samples() const { return last_samples_; }
   bool wireframe() const { return options_.wireframe; }
   render::SceneOptions& options() { return options_; }
   // Colour by quality (nullopt: off); visual layers are left out meanwhile.
@@ -130,7 +128,6 @@ class Viewport {
   float image_x_ = 0.0f, image_y_ = 0.0f;
   MotionQuality motion_{4, 1};
   std::optional<PictureRequest> picture_;
-  int last_samples_ = 0;
 };
 
 }  // namespace adit::gui
