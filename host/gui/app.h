@@ -105,6 +105,7 @@ class App {
   Dialog dialog = Dialog::None;
   std::string dialog_path;  // the text in the path-entry popup
   int picture_width = 0, picture_height = 0;  // Save picture: 0 = the viewport's size
+  std::optional<Vec3> envelope_pick;  // the pick the failure-envelope window last opened for
   std::function<void()> pending_action;  // after ConfirmDiscard
 
  private:

@@ -191,12 +191,20 @@ void draw_envelope_window(App& app) {
   // picked-point window at its top right.
   const float left = std::clamp(screen->WorkSize.x * 0.24f, 240.0f, 360.0f);
   const float bottom = std::clamp(screen->WorkSize.y * 0.2f, 110.0f, 220.0f);
+  // Collapsed (its title bar only) until there is a picked state to show,
+  // so it does not cover the model; each new pick opens it, upwards from
+  // the viewport's bottom edge.
+  const auto& hit = app.viewport.picked();
+  const std::optional<Vec3> pick = hit ? std::optional<Vec3>(hit->position) : std::nullopt;
+  const bool opening = pick && !(app.envelope_pick && *app.envelope_pick == *pick);
+  app.envelope_pick = pick;
   ImGui::SetNextWindowPos(ImVec2(screen->WorkPos.x + left + 0.5f * em,
                                  screen->WorkPos.y + screen->WorkSize.y - bottom - 0.5f * em),
-                          ImGuiCond_FirstUseEver, ImVec2(0.0f, 1.0f));
+                          opening ? ImGuiCond_Always : ImGuiCond_FirstUseEver, ImVec2(0.0f, 1.0f));
   ImGui::SetNextWindowSize(ImVec2(20.0f * em, std::min(31.0f * em, screen->WorkSize.y - bottom - em)),
                            ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.9f);
+  ImGui::SetNextWindowCollapsed(!opening, opening ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
   if (ImGui::Begin("Failure envelope", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
     const EnvelopeCache& cache = material_envelope(app);
     if (!cache.strength) {
