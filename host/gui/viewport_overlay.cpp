@@ -135,6 +135,12 @@ std::optional<WorkPlaneTool::Handle> handle_under(App& app, const Viewport& view
   std::optional<WorkPlaneTool::Handle> best;
   float best_distance = kHandleRadius;
   const auto& dragged = app.modelling.tool.dragged();
+  // Occlusion costs a ray per handle against every opaque triangle: past a
+  // budget (a big imported set over a big model) every handle is drawn as
+  // visible rather than stall the frame (2e6 tests: about 10 ms).
+  std::size_t handles = 0;
+  for (const Polyline& line : set->polylines) handles += line.points.size();
+  const bool test_occlusion = double(handles) * double(render::opaque_triangle_count(viewport.scene())) <= 2e6;
   for (std::size_t i = 0; i < set->polylines.size(); ++i) {
     for (std::size_t v = 0; v < set->polylines[i].points.size(); ++v) {
       const auto s = project.point(set->polylines[i].points[v]);
@@ -142,8 +148,8 @@ std::optional<WorkPlaneTool::Handle> handle_under(App& app, const Viewport& view
       const bool active = dragged && dragged->polyline == i && dragged->vertex == v;
       const Vec3 p = set->polylines[i].points[v];
       const Vec3 to = p - project.eye();
-      const bool hidden = !active && render::point_hidden(viewport.scene(), project.eye(), p,
-                                                          1e-5 * std::sqrt(dot(to, to)));
+      const bool hidden = test_occlusion && !active &&
+                          render::point_hidden(viewport.scene(), project.eye(), p, 1e-5 * std::sqrt(dot(to, to)));
       const ImVec2 lo(s->x - 3.5f, s->y - 3.5f), hi(s->x + 3.5f, s->y + 3.5f);
       if (hidden)
         draw->AddRect(lo, hi, IM_COL32(255, 220, 90, 110));

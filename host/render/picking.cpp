@@ -38,6 +38,14 @@ Ray pick_ray(const Camera& camera, Vec3 scene_origin, float ndc_x, float ndc_y, 
   return {scene_origin + to_vec3(camera.eye()), direction};
 }
 
+std::size_t opaque_triangle_count(const Scene& scene) {
+  std::size_t count = 0;
+  for (const SceneLayer& layer : scene.layers)
+    if (layer.visible && layer.kind == LayerKind::Triangles && layer.style.opacity >= 1.0f)
+      count += layer.mesh.indices.size() / 3;
+  return count;
+}
+
 bool point_hidden(const Scene& scene, Vec3 eye, Vec3 point, double tolerance) {
   const Vec3 to = point - eye;
   const double length = std::sqrt(dot(to, to));

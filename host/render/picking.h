@@ -42,6 +42,9 @@ std::optional<PickHit> pick(const Scene& scene, const Ray& ray);
 // extruded from it, is not hidden by that surface). Transparent layers do
 // not hide.
 bool point_hidden(const Scene& scene, Vec3 eye, Vec3 point, double tolerance);
+// The triangles point_hidden tests against (visible, opaque layers): its
+// cost per point.
+std::size_t opaque_triangle_count(const Scene& scene);
 
 // The values of the nearest vertex of a dataset surface to `position`:
 // every point field (scalars as is; vectors and tensors by component).

@@ -136,8 +136,10 @@ TEST_CASE("a point behind a surface is hidden, one on it or in front is not", "[
       CHECK_FALSE(point_hidden(scene, eye, v, tolerance));
     }
   CHECK(near_side > 10);
+  CHECK(opaque_triangle_count(scene) == sphere.triangles.size());
   // A transparent or hidden layer hides nothing.
   scene.layers.back().style.opacity = 0.4f;
+  CHECK(opaque_triangle_count(scene) == 0);
   CHECK_FALSE(point_hidden(scene, eye, centre + Vec3{0, 15, 0}, tolerance));
   scene.layers.back().style.opacity = 1.0f;
   scene.layers.back().visible = false;
