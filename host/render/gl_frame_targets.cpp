@@ -5,25 +5,15 @@
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/glcorearb.h>
 
+#include "render/gl_texture.h"
+
 #include <string>
 
 namespace adit::render {
 
 namespace {
 
-GLuint make_texture(GLenum internal_format, GLenum format, GLenum type, int width, int height,
-                    GLenum filter) {
-  GLuint texture = 0;
-  glGenTextures(1, &texture);
-  glBindTexture(GL_TEXTURE_2D, texture);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glTexImage2D(GL_TEXTURE_2D, 0, internal_format, width, height, 0, format, type, nullptr);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  return texture;
-}
+using gl::make_texture;
 
 // samples 0: an ordinary single-sample renderbuffer. (Mesa rounds a
 // multisample request for 1 sample up to the smallest real MSAA count, so
