@@ -32,6 +32,32 @@ int pixels_like(const Image& image, glm::vec3 colour, int tolerance) {
   return count;
 }
 
+// The two quality tests' document: a drift whose long faces are poor (aspect
+// ratio 7.1, minimum angle 7.1 degrees) and a well-shaped chamber north of
+// it, coloured by `measure`.
+Scene quality_scene(QualityMeasure measure) {
+  core::Document document;
+  core::ExcavationData drift, chamber;
+  drift.mesh = box_surface({0, 0, 0}, {12, 1.5, 1.5});
+  chamber.mesh = uv_sphere({6, 6, 0}, 3, 12, 24);
+  document.add("drift", drift);
+  document.add("chamber", chamber);
+  SceneOptions scene_options;
+  scene_options.quality = measure;
+  return scene_from_document(document, scene_options);
+}
+
+// Seen in plan at 640 x 400, kept as `png` in the build tree.
+Image plan_picture(const Scene& scene, const std::string& png) {
+  PictureOptions options;
+  options.width = 640;
+  options.height = 400;
+  options.view = ViewPreset::Plan;
+  const Image image = render_picture(scene, options);
+  write_png(image, png);
+  return image;
+}
+
 }  // namespace
 
 TEST_CASE("mesh-check highlights show in the picture", "[egl][check]") {
@@ -65,22 +91,8 @@ TEST_CASE("mesh-check highlights show in the picture", "[egl][check]") {
 }
 
 TEST_CASE("colour by quality: poor triangles red, good ones blue, with the bar", "[egl][quality]") {
-  core::Document document;
-  core::ExcavationData drift, chamber;
-  drift.mesh = box_surface({0, 0, 0}, {12, 1.5, 1.5});  // long faces: aspect 7.1
-  chamber.mesh = uv_sphere({6, 6, 0}, 3, 12, 24);      // well shaped
-  document.add("drift", drift);
-  document.add("chamber", chamber);
-  SceneOptions scene_options;
-  scene_options.quality = QualityMeasure::AspectRatio;
-  const Scene scene = scene_from_document(document, scene_options);
-
-  PictureOptions options;
-  options.width = 640;
-  options.height = 400;
-  options.view = ViewPreset::Plan;
-  const Image image = render_picture(scene, options);
-  write_png(image, ADIT_BINARY_DIR "/tests/check_quality.png");
+  const Scene scene = quality_scene(QualityMeasure::AspectRatio);
+  const Image image = plan_picture(scene, ADIT_BINARY_DIR "/tests/check_quality.png");
   // Lit colours vary with the light: count reddish and bluish pixels.
   int red = 0, blue = 0;
   for (int y = 0; y < image.height; ++y)
@@ -94,24 +106,11 @@ TEST_CASE("colour by quality: poor triangles red, good ones blue, with the bar",
 }
 
 TEST_CASE("colour by minimum angle: slivers dark, good triangles bright", "[egl][quality]") {
-  core::Document document;
-  core::ExcavationData drift, chamber;
-  drift.mesh = box_surface({0, 0, 0}, {12, 1.5, 1.5});  // long faces: 7.1 degrees, under the 16.8 limit
-  chamber.mesh = uv_sphere({6, 6, 0}, 3, 12, 24);
-  document.add("drift", drift);
-  document.add("chamber", chamber);
-  SceneOptions scene_options;
-  scene_options.quality = QualityMeasure::MinAngle;
-  const Scene scene = scene_from_document(document, scene_options);
+  const Scene scene = quality_scene(QualityMeasure::MinAngle);  // the drift's 7.1 degrees: under 16.8
   REQUIRE(scene.colour_bar);
   CHECK(scene.colour_bar->title == "min angle (limit 16.8 deg)");
 
-  PictureOptions options;
-  options.width = 640;
-  options.height = 400;
-  options.view = ViewPreset::Plan;
-  const Image image = render_picture(scene, options);
-  write_png(image, ADIT_BINARY_DIR "/tests/check_quality_min_angle.png");
+  const Image image = plan_picture(scene, ADIT_BINARY_DIR "/tests/check_quality_min_angle.png");
   // Inferno's first band is near black-purple, its upper bands red-orange
   // and yellow. The drift's top face is seen in plan: a strip of dark pixels
   // in the picture's lower part (below the chamber, which is north).
