@@ -33,20 +33,28 @@ elseif(EXISTS ${examples}/powerhouse.adit)
 else()
   set(screenshot_input --demo-mesh)  # a built-in test surface
 endif()
-set(shot ${PROJECT_BINARY_DIR}/tests/gui_screenshot.png)
-add_test(NAME gui_screenshot
-  COMMAND sh -c "rm -f '${shot}' && xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>' --screenshot '${shot}' --frames 5 ${screenshot_input} && '$<TARGET_FILE:gui_screenshot_check>' '${shot}'")
-# Keep the program's recent files and recovery out of the user's home.
-set_tests_properties(gui_screenshot PROPERTIES
-  ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 60)
+# adit-gui tests in a 1280 x 800 virtual screen. gui_test runs the shell
+# text COMMAND with @GUI@ standing for the program under xvfb-run;
+# gui_screenshot_test writes SHOT after ARGS and checks that it shows the
+# model (then runs any further shell text given). The program's recent
+# files and recovery stay out of the user's home.
+function(gui_test name timeout command)
+  string(REPLACE "@GUI@" "xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>'" command "${command}")
+  add_test(NAME ${name} COMMAND sh -c "${command}")
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT ${timeout})
+endfunction()
+function(gui_screenshot_test name timeout shot args)
+  gui_test(${name} ${timeout}
+    "rm -f '${shot}' && @GUI@ --screenshot '${shot}' ${args} && '$<TARGET_FILE:gui_screenshot_check>' '${shot}' ${ARGN}")
+endfunction()
+
+gui_screenshot_test(gui_screenshot 60 ${PROJECT_BINARY_DIR}/tests/gui_screenshot.png "--frames 5 ${screenshot_input}")
 
 # The same after Analysis > Run on the sphere example: wall contours of
 # sigma1 with their colour bar, and the values at the picked centre.
-set(analysis_shot ${PROJECT_BINARY_DIR}/tests/gui_screenshot_analysis.png)
-add_test(NAME gui_screenshot_analysis
-  COMMAND sh -c "rm -f '${analysis_shot}' && xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>' --screenshot '${analysis_shot}' --frames 8 --analyse --pick '${examples}/sphere.adit' && '$<TARGET_FILE:gui_screenshot_check>' '${analysis_shot}'")
-set_tests_properties(gui_screenshot_analysis PROPERTIES
-  ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 90)
+gui_screenshot_test(gui_screenshot_analysis 90 ${PROJECT_BINARY_DIR}/tests/gui_screenshot_analysis.png
+  "--frames 8 --analyse --pick '${examples}/sphere.adit'")
 
 # The App's actions (no window: the viewport is never drawn).
 adit_add_test(gui_app_test
@@ -68,11 +76,8 @@ add_dependencies(gui_app_test extrusion_mesher skin_mesher quadtree_facer dxf_im
 # Run and a pick: the failure-envelope window with the picked state and its
 # Mohr circle.
 if(EXISTS ${examples}/surfaces/sphere.obj)
-  set(envelope_shot ${PROJECT_BINARY_DIR}/tests/gui_screenshot_envelope.png)
-  add_test(NAME gui_screenshot_envelope
-    COMMAND sh -c "rm -f '${envelope_shot}' && xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>' --screenshot '${envelope_shot}' --frames 8 --analyse --pick '${CMAKE_CURRENT_SOURCE_DIR}/sphere_mohr_coulomb.adit' && '$<TARGET_FILE:gui_screenshot_check>' '${envelope_shot}'")
-  set_tests_properties(gui_screenshot_envelope PROPERTIES
-    ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 90)
+  gui_screenshot_test(gui_screenshot_envelope 90 ${PROJECT_BINARY_DIR}/tests/gui_screenshot_envelope.png
+    "--frames 8 --analyse --pick '${CMAKE_CURRENT_SOURCE_DIR}/sphere_mohr_coulomb.adit'")
 endif()
 
 # Geometry > Check meshes on a model with real defects (a stope with a hole,
@@ -81,40 +86,28 @@ endif()
 # viewport, the highlights in the x-ray view. The model is checked right of
 # the panel (x 56%..85%), the panel in the default box.
 set(check_shot ${PROJECT_BINARY_DIR}/tests/gui_screenshot_check.png)
-add_test(NAME gui_screenshot_check
-  COMMAND sh -c "rm -f '${check_shot}' && xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>' --screenshot '${check_shot}' --frames 8 --check --select 0 '${CMAKE_CURRENT_SOURCE_DIR}/mesh_defects.adit' && '$<TARGET_FILE:gui_screenshot_check>' '${check_shot}' && '$<TARGET_FILE:gui_screenshot_check>' '${check_shot}' 56 85 12 60")
-set_tests_properties(gui_screenshot_check PROPERTIES
-  ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 90)
+gui_screenshot_test(gui_screenshot_check 90 ${check_shot}
+  "--frames 8 --check --select 0 '${CMAKE_CURRENT_SOURCE_DIR}/mesh_defects.adit'"
+  "&& '$<TARGET_FILE:gui_screenshot_check>' '${check_shot}' 56 85 12 60")
 
 # View > Colour by quality (aspect ratio) on the same model, with its colour bar.
-set(quality_shot ${PROJECT_BINARY_DIR}/tests/gui_screenshot_quality.png)
-add_test(NAME gui_screenshot_quality
-  COMMAND sh -c "rm -f '${quality_shot}' && xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>' --screenshot '${quality_shot}' --frames 5 --quality '${CMAKE_CURRENT_SOURCE_DIR}/mesh_defects.adit' && '$<TARGET_FILE:gui_screenshot_check>' '${quality_shot}'")
-set_tests_properties(gui_screenshot_quality PROPERTIES
-  ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 90)
+gui_screenshot_test(gui_screenshot_quality 90 ${PROJECT_BINARY_DIR}/tests/gui_screenshot_quality.png
+  "--frames 5 --quality '${CMAKE_CURRENT_SOURCE_DIR}/mesh_defects.adit'")
 
 # Modelling (gui/script.h): a drift drawn on the plan work plane, extruded
 # and faced, a corner moved, then a path being drawn on a section (its
 # grid and rubber band over the re-meshed part).
+gui_screenshot_test(gui_screenshot_modelling 60 ${PROJECT_BINARY_DIR}/tests/gui_screenshot_modelling.png
+  "--frames 8 --script '${CMAKE_CURRENT_SOURCE_DIR}/modelling.script'")
+
 # --orbit-bench (bench/render/gui_orbit.sh) runs and reports; its figures
 # are the benchmark's, not checked here.
-add_test(NAME gui_orbit_bench_runs
-  COMMAND sh -c "xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>' --orbit-bench 4 '${examples}/sphere.adit' | grep -q 'gui orbit frame .*(4 frames'")
-set_tests_properties(gui_orbit_bench_runs PROPERTIES
-  ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 60)
+gui_test(gui_orbit_bench_runs 60 "@GUI@ --orbit-bench 4 '${examples}/sphere.adit' | grep -q 'gui orbit frame .*(4 frames'")
 
 # View > Save picture through a script's `picture` line: the sphere example
 # written at 800 x 500 (not the viewport's size), the model centred in it.
 set(picture_out ${PROJECT_BINARY_DIR}/tests/gui_picture.png)
 set(picture_script ${PROJECT_BINARY_DIR}/tests/gui_picture.script)
 file(WRITE ${picture_script} "view iso\npicture ${picture_out} 800 500\n")
-add_test(NAME gui_save_picture
-  COMMAND sh -c "rm -f '${picture_out}' && xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>' --screenshot '${PROJECT_BINARY_DIR}/tests/gui_picture_window.png' --frames 3 --script '${picture_script}' '${examples}/sphere.adit' && '$<TARGET_FILE:gui_screenshot_check>' '${picture_out}' 20 80 10 90 | tee /dev/stderr | grep -q '800x500, object'")
-set_tests_properties(gui_save_picture PROPERTIES
-  ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 60)
-
-set(modelling_shot ${PROJECT_BINARY_DIR}/tests/gui_screenshot_modelling.png)
-add_test(NAME gui_screenshot_modelling
-  COMMAND sh -c "rm -f '${modelling_shot}' && xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>' --screenshot '${modelling_shot}' --frames 8 --script '${CMAKE_CURRENT_SOURCE_DIR}/modelling.script' && '$<TARGET_FILE:gui_screenshot_check>' '${modelling_shot}'")
-set_tests_properties(gui_screenshot_modelling PROPERTIES
-  ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT 60)
+gui_test(gui_save_picture 60
+  "rm -f '${picture_out}' && @GUI@ --screenshot '${PROJECT_BINARY_DIR}/tests/gui_picture_window.png' --frames 3 --script '${picture_script}' '${examples}/sphere.adit' && '$<TARGET_FILE:gui_screenshot_check>' '${picture_out}' 20 80 10 90 | tee /dev/stderr | grep -q '800x500, object'")
