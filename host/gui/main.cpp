@@ -92,6 +92,14 @@ bool parse(int argc, char** argv, CommandLine& line) {
   return true;
 }
 
+// An unattended run fails when anything went wrong (the log's errors were
+// printed to stderr as they happened).
+bool logged_errors(const adit::gui::App& app) {
+  for (const adit::gui::LogLine& logged : app.log.lines())
+    if (logged.level == adit::gui::LogLevel::Error) return true;
+  return false;
+}
+
 int run(const CommandLine& line) {
   adit::gui::MainWindow window(1280, 800, "Adit");
   adit::gui::App app(line.app);
@@ -148,10 +156,9 @@ int run(const CommandLine& line) {
     window.render();
     // A few frames before the picture: the values panel sizes itself first.
     if (screenshot && line.pick && frames == std::max(0, line.frames - 4)) app.viewport.pick_centre(app.document);
-    // The picture is a still view's, drawn at the full sample count (a few
-    // frames' grace for a layout still settling).
-    // Pictures asked for (a script's `picture`) are written first, within
-    // a generous number of frames.
+    // The screenshot waits for pictures asked for (a script's `picture`,
+    // within a generous number of frames) and for a still view drawn at the
+    // full sample count (a few frames' grace for a layout still settling).
     ++frames;
     if (screenshot && app.picture_pending() && frames >= line.frames + 100) {
       app.log.error("a picture asked for was not written in " + std::to_string(frames) + " frames");
@@ -166,10 +173,7 @@ int run(const CommandLine& line) {
         std::cerr << "adit-gui: " << e.what() << "\n";
         failed = true;
       }
-      // An unattended run fails when anything went wrong (the log's errors
-      // were printed to stderr as they happened).
-      for (const adit::gui::LogLine& logged : app.log.lines())
-        failed |= logged.level == adit::gui::LogLevel::Error;
+      failed |= logged_errors(app);
       window.swap();
       break;
     }
@@ -180,8 +184,7 @@ int run(const CommandLine& line) {
       if (bench.done()) {
         const auto rect = app.viewport.image_rect();
         std::cout << bench.report(window.width(), window.height(), int(rect[2]), int(rect[3])) << std::endl;
-        for (const adit::gui::LogLine& logged : app.log.lines())
-          failed |= logged.level == adit::gui::LogLevel::Error;
+        failed |= logged_errors(app);
         break;
       }
     }
