@@ -195,9 +195,12 @@ void draw_modelling_overlay(App& app, Viewport& viewport) {
   if (tool.drawing()) {
     capture = true;
     tool.vertex_snap_angle = kHandleRadius * project.pixel_angle();
+    // One search of the document's vertices a frame: the grid when none is near.
+    const std::optional<Vec3> snapped =
+        hovered ? tool.vertex_snap(&app.document, ray.origin, ray.direction) : std::nullopt;
+    const bool on_vertex = snapped.has_value();
     const std::optional<Vec3> cursor =
-        hovered ? tool.vertex_for(axes, ray.origin, ray.direction, &app.document) : std::nullopt;
-    const bool on_vertex = hovered && tool.vertex_snap(&app.document, ray.origin, ray.direction).has_value();
+        snapped ? snapped : hovered ? tool.vertex_for(axes, ray.origin, ray.direction) : std::nullopt;
     if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
       finish_drawing(app);
     } else if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
