@@ -23,8 +23,19 @@ set(ADIT_BUILD_PLUGIN_DIR "${CMAKE_BINARY_DIR}/plugins")
 set(ADIT_INSTALL_PLUGIN_DIR "${CMAKE_INSTALL_LIBDIR}/adit/plugins")
 
 # Warnings for our own targets only; never a global flag.
+option(ADIT_WARNINGS_AS_ERRORS "Fail the build on any compiler warning in Adit's own code" OFF)
 add_library(adit_warnings INTERFACE)
-target_compile_options(adit_warnings INTERFACE -Wall -Wextra)
+target_compile_options(adit_warnings INTERFACE -Wall -Wextra
+  $<$<BOOL:${ADIT_WARNINGS_AS_ERRORS}>:-Werror>)
+
+# Sanitizers apply to every target, plugins included: a plugin built without
+# them would hide its own errors and report false ones across the boundary.
+set(ADIT_SANITIZERS "" CACHE STRING
+  "Comma-separated sanitizers for the whole build, e.g. address,undefined (empty: none)")
+if(ADIT_SANITIZERS)
+  add_compile_options(-fsanitize=${ADIT_SANITIZERS} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${ADIT_SANITIZERS})
+endif()
 
 include(CTest)
 

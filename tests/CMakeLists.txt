@@ -8,6 +8,8 @@ function(adit_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain adit_warnings ${ARG_LIBRARIES})
+  # Helpers several test folders share (tests/support).
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE
     ADIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ADIT_BINARY_DIR="${PROJECT_BINARY_DIR}"

@@ -149,7 +149,7 @@ std::optional<WorkPlaneTool::Handle> handle_under(App& app, const Viewport& view
       const Vec3 p = set->polylines[i].points[v];
       const Vec3 to = p - project.eye();
       const bool hidden = test_occlusion && !active &&
-                          render::point_hidden(viewport.scene(), project.eye(), p, 1e-5 * std::sqrt(dot(to, to)));
+                          render::point_hidden(viewport.scene(), project.eye(), p, 1e-5 * norm(to));
       const ImVec2 lo(s->x - 3.5f, s->y - 3.5f), hi(s->x + 3.5f, s->y + 3.5f);
       if (hidden)
         draw->AddRect(lo, hi, IM_COL32(255, 220, 90, 110));

@@ -90,7 +90,7 @@ class Builder {
           const std::uint32_t a = t[k], b = t[(k + 1) % 3];
           if (a >= r.size() || b >= r.size()) continue;
           const Vec3 e = s.vertices[b] - s.vertices[a];
-          const double length = std::sqrt(dot(e, e));
+          const double length = norm(e);
           if (!std::isfinite(length)) continue;
           r[a] = std::max(r[a], length);
           r[b] = std::max(r[b], length);

@@ -50,7 +50,7 @@ void check_duplicate_nodes(const std::vector<TriangleSurface>& surfaces,
             if (it == grid.end()) continue;
             for (std::uint32_t other : it->second) {
               Vec3 e = p - s.vertices[other];
-              if (std::sqrt(dot(e, e)) <= tolerance) {
+              if (norm(e) <= tolerance) {
                 ++report.duplicate_count;
                 push_limited(report.duplicate_nodes, DuplicateNodes{{si, other}, {si, n}},
                              options.list_limit);

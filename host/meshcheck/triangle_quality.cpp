@@ -12,7 +12,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 bool finite(Vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
-double length(Vec3 v) { return std::sqrt(dot(v, v)); }
 
 // Ranks by `value`, worst first (`larger_is_worse`), ties by reference so
 // the list is deterministic.
@@ -58,9 +57,9 @@ void check_quality(const std::vector<TriangleSurface>& surfaces, const MeshCheck
       if (!finite_node[t[0]] || !finite_node[t[1]] || !finite_node[t[2]]) continue;
       const Vec3 p = s.vertices[t[0]], q = s.vertices[t[1]], r = s.vertices[t[2]];
       const Vec3 e[3] = {q - p, r - q, p - r};
-      const double l[3] = {length(e[0]), length(e[1]), length(e[2])};
+      const double l[3] = {norm(e[0]), norm(e[1]), norm(e[2])};
       const double longest = std::max({l[0], l[1], l[2]});
-      const double twice_area = length(cross(e[0], e[2]));
+      const double twice_area = norm(cross(e[0], e[2]));
       // Repeated nodes, or an area at rounding level relative to the size
       // (aspect ratio beyond ~1e11): no shape to speak of.
       if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || !(twice_area > 1e-12 * longest * longest)) {
@@ -74,7 +73,7 @@ void check_quality(const std::vector<TriangleSurface>& surfaces, const MeshCheck
       for (int k = 0; k < 3; ++k) {
         // angle at corner k between the edges leaving it
         Vec3 a = e[k], b = -1.0 * e[(k + 2) % 3];
-        min_angle = std::min(min_angle, std::atan2(length(cross(a, b)), dot(a, b)) * 180 / kPi);
+        min_angle = std::min(min_angle, std::atan2(norm(cross(a, b)), dot(a, b)) * 180 / kPi);
       }
       aspects.push_back({ref, aspect});
       angles.push_back({ref, min_angle});

@@ -18,7 +18,7 @@ inline double triangle_aspect_ratio(Vec3 p, Vec3 q, Vec3 r) {
   const Vec3 e0 = q - p, e1 = r - q, e2 = p - r;
   const double longest_squared = std::max({dot(e0, e0), dot(e1, e1), dot(e2, e2)});
   const Vec3 n = cross(e0, e2);
-  const double twice_area = std::sqrt(dot(n, n));
+  const double twice_area = norm(n);
   if (!(twice_area > 0)) return std::numeric_limits<double>::infinity();
   return std::sqrt(3.0) * longest_squared / (2.0 * twice_area);
 }
@@ -29,7 +29,7 @@ inline double triangle_min_angle_deg(Vec3 p, Vec3 q, Vec3 r) {
   for (int k = 0; k < 3; ++k) {
     const Vec3 a = corner[(k + 1) % 3] - corner[k], b = corner[(k + 2) % 3] - corner[k];
     const Vec3 n = cross(a, b);
-    smallest = std::min(smallest, std::atan2(std::sqrt(dot(n, n)), dot(a, b)) * 180.0 / 3.14159265358979323846);
+    smallest = std::min(smallest, std::atan2(norm(n), dot(a, b)) * 180.0 / 3.14159265358979323846);
   }
   return smallest;
 }

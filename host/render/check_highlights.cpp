@@ -13,7 +13,6 @@ namespace adit::render {
 namespace {
 
 bool finite(Vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
-double length(Vec3 v) { return std::sqrt(dot(v, v)); }
 
 // Looks up corners safely: defects point at broken data by nature.
 class Corners {
@@ -60,7 +59,7 @@ class Corners {
       Vec3 c[3];
       if (!triangle({surface, it->second}, c)) continue;
       const Vec3 n = cross(c[1] - c[0], c[2] - c[0]);
-      const double len = length(n);
+      const double len = norm(n);
       if (len > 0) sum = sum + (1.0 / len) * n;
     }
     return sum;
@@ -85,7 +84,7 @@ void add_segment(RenderMesh& lines, Vec3 a, Vec3 b) {
 // overlay shows from outside and from inside the opening.
 void add_lifted_triangle(RenderMesh& mesh, const Vec3 (&c)[3], double lift) {
   const Vec3 n = cross(c[1] - c[0], c[2] - c[0]);
-  const double len = length(n);
+  const double len = norm(n);
   const Vec3 unit = len > 0 ? (1.0 / len) * n : Vec3{0, 0, 0};
   for (double side : {1.0, -1.0}) {
     const auto first = std::uint32_t(mesh.positions.size());
@@ -112,7 +111,7 @@ void add_defect(Highlight& h, const core::Defect& d, Corners& corners, double li
     // Lifted off the surface on both sides, like the triangles, so a
     // half-transparent surface through the edge does not cover it.
     const Vec3 n = corners.edge_normal(e.surface, e.a, e.b);
-    const double len = length(n);
+    const double len = norm(n);
     if (!(len > 0)) {
       add_segment(h.lines, *a, *b);
       continue;
@@ -146,10 +145,10 @@ void add_defect(Highlight& h, const core::Defect& d, Corners& corners, double li
       Vec3 c[3];
       if (!corners.triangle({d.surface, std::uint32_t(t)}, c)) continue;
       const Vec3 n = cross(c[1] - c[0], c[2] - c[0]);
-      const double len = length(n);
+      const double len = norm(n);
       if (!(len > 0)) continue;
       const Vec3 centre = (1.0 / 3.0) * (c[0] + c[1] + c[2]);
-      const double size = std::max({length(c[1] - c[0]), length(c[2] - c[1]), length(c[0] - c[2])});
+      const double size = std::max({norm(c[1] - c[0]), norm(c[2] - c[1]), norm(c[0] - c[2])});
       add_segment(h.lines, centre, centre + (size / (3.0 * len)) * n);
     }
   }

@@ -34,7 +34,7 @@ Ray pick_ray(const Camera& camera, Vec3 scene_origin, float ndc_x, float ndc_y, 
   const float h = std::tan(0.5f * camera.vertical_fov());
   const glm::vec3 d = camera.forward() + camera.right() * (ndc_x * h * aspect) + camera.up() * (ndc_y * h);
   Vec3 direction = to_vec3(d);
-  direction = (1.0 / std::sqrt(dot(direction, direction))) * direction;
+  direction = (1.0 / norm(direction)) * direction;
   return {scene_origin + to_vec3(camera.eye()), direction};
 }
 
@@ -48,7 +48,7 @@ std::size_t opaque_triangle_count(const Scene& scene) {
 
 bool point_hidden(const Scene& scene, Vec3 eye, Vec3 point, double tolerance) {
   const Vec3 to = point - eye;
-  const double length = std::sqrt(dot(to, to));
+  const double length = norm(to);
   if (!(length > tolerance)) return false;
   const Ray ray{eye, (1.0 / length) * to};
   for (const SceneLayer& layer : scene.layers) {

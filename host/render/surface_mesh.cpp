@@ -9,7 +9,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double length(Vec3 v) { return std::sqrt(dot(v, v)); }
 
 }  // namespace
 
@@ -50,16 +49,16 @@ RenderMesh surface_render_mesh(const TriangleSurface& surface, const std::string
   RenderMesh mesh;
   mesh.positions.reserve(surface.triangles.size() * 3);
   for (std::size_t t = 0; t < surface.triangles.size(); ++t) {
-    const double own_len = length(face_normal[t]);
+    const double own_len = norm(face_normal[t]);
     for (std::uint32_t v : surface.triangles[t]) {
       Vec3 sum{0, 0, 0};
       for (std::uint32_t f : faces_of_vertex[v]) {
-        const double len = length(face_normal[f]);
+        const double len = norm(face_normal[f]);
         if (own_len == 0 || len == 0) continue;
         if (dot(face_normal[f], face_normal[t]) >= cos_crease * own_len * len)
           sum = sum + face_normal[f];
       }
-      const double len = length(sum);
+      const double len = norm(sum);
       mesh.positions.push_back(surface.vertices[v]);
       mesh.normals.push_back(len > 0 ? (1.0 / len) * sum : Vec3{0, 0, 1});
       if (point_field) mesh.scalars.push_back(static_cast<float>(point_field->values[v]));

@@ -119,7 +119,7 @@ std::optional<std::pair<double, double>> plane_sweep_range(const core::Document&
   else if (orientation == "east-west") normal = {0, 1, 0};
   else if (orientation == "normal") normal = {real("normal_x", 0), real("normal_y", 0), real("normal_z", 1)};
   else if (orientation != "plan") return std::nullopt;
-  const double length = std::sqrt(dot(normal, normal));
+  const double length = norm(normal);
   if (!(length > 0) || !std::isfinite(length)) return std::nullopt;
   normal = (1.0 / length) * normal;
 

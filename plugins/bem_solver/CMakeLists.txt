@@ -18,8 +18,9 @@ add_library(adit_bem STATIC
 target_include_directories(adit_bem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(adit_bem PUBLIC Adit::sdk Eigen3::Eigen Threads::Threads PRIVATE adit_warnings)
-# The integration loops are the run time of a solve: vectorise them.
-target_compile_options(adit_bem PRIVATE -O3)
+# The integration loops are the run time of a solve: vectorise them in the
+# optimised build types; a Debug build stays unoptimised for the debugger.
+target_compile_options(adit_bem PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3>)
 set_target_properties(adit_bem PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 

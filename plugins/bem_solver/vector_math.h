@@ -9,9 +9,6 @@
 
 namespace adit::bem {
 
-inline double norm(Vec3 a) { return std::sqrt(dot(a, a)); }
-inline Vec3 normalized(Vec3 a) { return (1.0 / norm(a)) * a; }
-
 // Row-major 3x3: m[3 * row + col].
 using Mat3 = std::array<double, 9>;
 

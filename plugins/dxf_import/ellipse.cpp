@@ -8,18 +8,17 @@ namespace adit::dxf {
 namespace {
 const double kTwoPi = 2 * std::acos(-1.0);
 
-double length(Vec3 v) { return std::sqrt(dot(v, v)); }
 }  // namespace
 
 std::string ellipse_problem(const EllipseGeometry& e) {
-  const double a = length(e.major);
+  const double a = norm(e.major);
   if (!(a > 0) || !std::isfinite(a)) return "major axis is zero or not finite";
   if (!(e.ratio > 0) || e.ratio > 1) return "axis ratio must be in (0, 1]";
   const Vec3 n = e.normal;
-  const double nn = length(n);
+  const double nn = norm(n);
   if (!(nn > 0) || !std::isfinite(nn)) return "extrusion direction is zero";
   // The minor axis is N x major: the major axis must not lie along N.
-  if (length(cross(n, e.major)) <= 1e-12 * nn * a) return "major axis is parallel to the extrusion direction";
+  if (norm(cross(n, e.major)) <= 1e-12 * nn * a) return "major axis is parallel to the extrusion direction";
   if (!std::isfinite(e.start) || !std::isfinite(e.end)) return "start or end parameter is not finite";
   return "";
 }
@@ -32,11 +31,11 @@ double ellipse_sweep(const EllipseGeometry& e) {
 }
 
 std::vector<Vec3> ellipse_points(const EllipseGeometry& e, const ArcSampling& sampling) {
-  const double a = length(e.major);
-  const Vec3 n = (1.0 / length(e.normal)) * e.normal;
+  const double a = norm(e.major);
+  const Vec3 n = (1.0 / norm(e.normal)) * e.normal;
   // N x major has length |major| sin(angle); re-scaled to ratio |major|.
   Vec3 minor = cross(n, e.major);
-  minor = (e.ratio * a / length(minor)) * minor;
+  minor = (e.ratio * a / norm(minor)) * minor;
   const double sweep = ellipse_sweep(e);
   const int minimum = e.full ? 4 : 1;
   double n_segments = minimum;

@@ -12,13 +12,9 @@ namespace adit::dxf {
 
 namespace {
 
-double distance(Vec3 a, Vec3 b) {
-  return std::sqrt(dot(a - b, a - b));
-}
-
 // The unit direction of a tangent, or a zero vector when there is none.
 Vec3 direction_of(Vec3 t) {
-  const double length = std::sqrt(dot(t, t));
+  const double length = norm(t);
   return length > 0 && std::isfinite(length) ? (1.0 / length) * t : Vec3{};
 }
 

@@ -29,7 +29,7 @@ class EndpointNodes {
           if (it == grid_.end()) continue;
           for (std::size_t id : it->second) {
             Vec3 d = p - points_[id];
-            if (std::sqrt(dot(d, d)) <= tolerance_) return id;
+            if (norm(d) <= tolerance_) return id;
           }
         }
     points_.push_back(p);

@@ -23,7 +23,7 @@ double distance_to_segment(Vec3 p, Vec3 a, Vec3 b) {
   double s = len2 > 0 ? dot(ap, ab) / len2 : 0;
   s = std::clamp(s, 0.0, 1.0);
   const Vec3 d = ap - s * ab;
-  return std::sqrt(dot(d, d));
+  return norm(d);
 }
 
 class Sampler {

@@ -5,10 +5,6 @@
 
 namespace adit::dxf {
 
-namespace {
-Vec3 unit(Vec3 v) { return (1.0 / std::sqrt(dot(v, v))) * v; }
-}  // namespace
-
 Vec3 Affine::apply(Vec3 p) const {
   return {m[0][0] * p.x + m[0][1] * p.y + m[0][2] * p.z + m[0][3],
           m[1][0] * p.x + m[1][1] * p.y + m[1][2] * p.z + m[1][3],
@@ -61,10 +57,10 @@ Affine Affine::rotation_z(double degrees) {
 }
 
 Affine Affine::ocs_to_wcs(Vec3 extrusion) {
-  const Vec3 n = unit(extrusion);
-  const Vec3 ax = unit(std::abs(n.x) < 1.0 / 64 && std::abs(n.y) < 1.0 / 64 ? cross({0, 1, 0}, n)
+  const Vec3 n = normalized(extrusion);
+  const Vec3 ax = normalized(std::abs(n.x) < 1.0 / 64 && std::abs(n.y) < 1.0 / 64 ? cross({0, 1, 0}, n)
                                                                              : cross({0, 0, 1}, n));
-  const Vec3 ay = unit(cross(n, ax));
+  const Vec3 ay = normalized(cross(n, ax));
   Affine a;
   const Vec3 col[3] = {ax, ay, n};
   for (int j = 0; j < 3; ++j) {

@@ -4,6 +4,7 @@
 #include "sweep_frames.h"
 
 #include <adit/error.h>
+#include <adit/parameter_reading.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,13 +17,6 @@ namespace {
 
 // Refuse meshes this large: a typo in element_size must not eat the memory.
 constexpr double kMaxTriangles = 5e6;
-
-ParamValues with_defaults(const std::vector<ParamDesc>& descs, const ParamValues& given) {
-  ParamValues values;
-  for (const ParamDesc& d : descs) values.set(d.name, d.default_value);
-  for (const auto& [name, value] : given.all()) values.set(name, value);
-  return values;
-}
 
 double signed_area_2d(const std::vector<std::pair<double, double>>& pts) {
   double area = 0;
@@ -58,22 +52,18 @@ std::string ExtrusionMesher::description() const {
 }
 
 std::vector<ParamDesc> ExtrusionMesher::parameters() const {
-  std::vector<ParamDesc> p;
-  p.push_back({"element_size", ParamType::Real, 2.0, 1e-6, 1e6, "m", "Target edge length of the triangles.", {}});
-  p.push_back({"distance", ParamType::Real, 10.0, -1e7, 1e7, "m",
-               "Extrusion distance along the contour's normal when no path is given.", {}});
-  p.push_back({"corner_angle", ParamType::Real, 30.0, 0.0, 180.0, "deg",
-               "Contour and path vertices turning more than this are kept as corners.", {}});
-  p.push_back({"max_aspect_ratio", ParamType::Real, 3.0, 1.5, 100.0, "",
-               "Upper bound on triangle aspect ratio (1 = equilateral).", {}});
-  p.push_back({"reverse", ParamType::Boolean, false, 0, 1, "",
-               "Reverse the triangles (for open contours, whose outside is not known).", {}});
-  return p;
+  return {real_param("element_size", 2.0, "m", "Target edge length of the triangles.", 1e-6, 1e6),
+          real_param("distance", 10.0, "m", "Extrusion distance along the contour's normal when no path is given.",
+                     -1e7, 1e7),
+          real_param("corner_angle", 30.0, "deg", "Contour and path vertices turning more than this are kept as corners.",
+                     0.0, 180.0),
+          real_param("max_aspect_ratio", 3.0, "", "Upper bound on triangle aspect ratio (1 = equilateral).", 1.5, 100.0),
+          boolean_param("reverse", false, "Reverse the triangles (for open contours, whose outside is not known).")};
 }
 
 TriangleSurface ExtrusionMesher::mesh(const std::vector<Polyline>& inputs, const ParamValues& given,
                                       Progress& progress) const {
-  const ParamValues params = with_defaults(parameters(), given);
+  const ParameterReader params(*this, given);
   const double h = params.real("element_size");
   const double corner = params.real("corner_angle");
   const double ratio = side_ratio_limit(params.real("max_aspect_ratio"));

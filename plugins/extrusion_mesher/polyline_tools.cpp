@@ -7,8 +7,6 @@
 
 namespace adit::meshing {
 
-double norm(Vec3 v) { return std::sqrt(dot(v, v)); }
-
 bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 Vec3 unit(Vec3 v, const std::string& what) {

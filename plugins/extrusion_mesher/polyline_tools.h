@@ -12,7 +12,6 @@
 
 namespace adit::meshing {
 
-double norm(Vec3 v);
 // v / |v|; throws adit::Error naming `what` when |v| is zero or not finite.
 Vec3 unit(Vec3 v, const std::string& what);
 bool finite(Vec3 v);

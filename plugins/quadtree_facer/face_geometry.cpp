@@ -19,7 +19,7 @@ FacePlane make_plane(Vec3 origin, Vec3 n) {
                         ? Vec3{1, 0, 0}
                         : (std::abs(n.y) <= std::abs(n.z) ? Vec3{0, 1, 0} : Vec3{0, 0, 1});
   Vec3 u = cross(n, seed);
-  u = (1.0 / std::sqrt(dot(u, u))) * u;
+  u = (1.0 / norm(u)) * u;
   return {origin, u, cross(n, u), n};
 }
 

@@ -6,13 +6,13 @@
 #include "polyline_tools.h"
 
 #include <adit/error.h>
+#include <adit/parameter_reading.h>
 
 #include <algorithm>
 #include <cmath>
 
 namespace adit::facer {
 
-using meshing::norm;
 
 namespace {
 
@@ -21,13 +21,6 @@ namespace {
 constexpr double kRefineAbove = 2.5;
 
 const char* const kDirections[] = {"right-hand", "left-hand", "+x", "-x", "+y", "-y", "+z", "-z"};
-
-ParamValues with_defaults(const std::vector<ParamDesc>& descs, const ParamValues& given) {
-  ParamValues values;
-  for (const ParamDesc& d : descs) values.set(d.name, d.default_value);
-  for (const auto& [name, value] : given.all()) values.set(name, value);
-  return values;
-}
 
 // The rock side of region 1 (inside side 0 only), as a unit vector.
 Vec3 rock_direction(const std::string& choice, Vec3 normal) {
@@ -103,33 +96,29 @@ std::string QuadtreeFacer::description() const {
 }
 
 std::vector<ParamDesc> QuadtreeFacer::parameters() const {
-  std::vector<ParamDesc> p;
-  p.push_back({"element_size", ParamType::Real, 0.0, 0.0, 1e6, "m",
-               "Target edge length inside the face; 0 uses the mean boundary segment length.", {}});
-  p.push_back({"insertion", ParamType::Choice, std::string("quadtree"), 0, 0, "",
-               "Interior node insertion: balanced quadtree or jittered grid.", {"quadtree", "grid"}});
-  p.push_back({"rock_direction", ParamType::Choice, std::string("right-hand"), 0, 0, "",
-               "Normal of the side-A region, pointing into the rock.",
-               std::vector<std::string>(std::begin(kDirections), std::end(kDirections))});
-  p.push_back({"sides", ParamType::Choice, std::string("by-layer"), 0, 0, "",
-               "How boundaries are assigned to sides: by layer, or all on one side.", {"by-layer", "single"}});
-  p.push_back({"min_distance", ParamType::Real, 0.75, 0.1, 2.0, "",
-               "Grid insertion: minimum node spacing as a fraction of element_size.", {}});
-  p.push_back({"smoothing_iterations", ParamType::Integer, 5LL, 0, 100, "", "Laplacian smoothing passes.", {}});
-  p.push_back({"refine_boundary", ParamType::Boolean, false, 0, 1, "",
-               "Split boundary segments longer than element_size (breaks conformity with given edges).", {}});
-  p.push_back({"seed", ParamType::Integer, 1LL, 0, 4294967295.0, "", "Seed of the jittered grid.", {}});
-  return p;
+  return {real_param("element_size", 0.0, "m",
+                     "Target edge length inside the face; 0 uses the mean boundary segment length.", 0.0, 1e6),
+          choice_param("insertion", "quadtree", {"quadtree", "grid"},
+                       "Interior node insertion: balanced quadtree or jittered grid."),
+          choice_param("rock_direction", "right-hand",
+                       std::vector<std::string>(std::begin(kDirections), std::end(kDirections)),
+                       "Normal of the side-A region, pointing into the rock."),
+          choice_param("sides", "by-layer", {"by-layer", "single"},
+                       "How boundaries are assigned to sides: by layer, or all on one side."),
+          real_param("min_distance", 0.75, "", "Grid insertion: minimum node spacing as a fraction of element_size.",
+                     0.1, 2.0),
+          integer_param("smoothing_iterations", 5, 0, 100, "Laplacian smoothing passes."),
+          boolean_param("refine_boundary", false,
+                        "Split boundary segments longer than element_size (breaks conformity with given edges)."),
+          integer_param("seed", 1, 0, 4294967295.0, "Seed of the jittered grid.")};
 }
 
 TriangleSurface QuadtreeFacer::mesh(const std::vector<Polyline>& inputs, const ParamValues& given,
                                     Progress& progress) const {
-  const ParamValues params = with_defaults(parameters(), given);
+  const ParameterReader params(*this, given);
   if (inputs.empty()) throw Error("facer: needs at least one closed boundary polyline");
-  const bool single_side = params.text("sides") == "single";
-  if (!single_side && params.text("sides") != "by-layer") throw Error("facer: sides must be by-layer or single");
-  const std::string insertion = params.text("insertion");
-  if (insertion != "quadtree" && insertion != "grid") throw Error("facer: insertion must be quadtree or grid");
+  const bool single_side = params.choice("sides") == "single";
+  const std::string insertion = params.choice("insertion");
 
   // Boundaries in 3D, cleaned; their exact points become the output nodes.
   std::vector<std::vector<Vec3>> rings;
@@ -209,7 +198,7 @@ TriangleSurface QuadtreeFacer::mesh(const std::vector<Polyline>& inputs, const P
   face = refine(std::move(face), loops, nodes2, kRefineAbove);
 
   // Output: only used nodes; boundary nodes with their exact coordinates.
-  const Vec3 rock_a = rock_direction(params.text("rock_direction"), normal);
+  const Vec3 rock_a = rock_direction(params.choice("rock_direction"), normal);
   const bool keep_a = dot(rock_a, normal) > 0;  // CCW in the plane faces +normal
   TriangleSurface surface;
   surface.name = inputs[0].name;

@@ -11,7 +11,7 @@ namespace adit::tools {
 namespace {
 
 Vec3 scaled_to(Vec3 p, double radius) {
-  double length = std::sqrt(dot(p, p));
+  double length = norm(p);
   return (radius / length) * p;
 }
 

@@ -25,7 +25,7 @@ struct PointBox {
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
   }
   Vec3 centre() const { return any ? 0.5 * (lo + hi) : Vec3{}; }
-  double diagonal() const { return any ? std::sqrt(dot(hi - lo, hi - lo)) : 0.0; }
+  double diagonal() const { return any ? norm(hi - lo) : 0.0; }
 };
 
 }  // namespace adit::core

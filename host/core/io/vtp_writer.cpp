@@ -11,7 +11,7 @@ namespace adit::core {
 namespace {
 
 Vec3 unit(Vec3 v) {
-  const double length = std::sqrt(dot(v, v));
+  const double length = norm(v);
   return length > 0 ? (1.0 / length) * v : Vec3{0, 0, 0};
 }
 

@@ -11,7 +11,6 @@ namespace adit::core {
 
 namespace {
 
-double length(Vec3 v) { return std::sqrt(dot(v, v)); }
 
 struct Projection {
   double param = 0;     // arc length along the closed polyline
@@ -28,7 +27,7 @@ struct Chain {
     double s = 0;
     for (std::size_t i = 0; i < points.size(); ++i) {
       start.push_back(s);
-      if (i + 1 < points.size() || closed) s += length(points[(i + 1) % points.size()] - points[i]);
+      if (i + 1 < points.size() || closed) s += norm(points[(i + 1) % points.size()] - points[i]);
     }
     total = s;
   }
@@ -39,7 +38,7 @@ struct Chain {
       const Vec3 a = points[i], b = points[(i + 1) % points.size()];
       const double len2 = dot(b - a, b - a);
       const double t = len2 > 0 ? std::clamp(dot(p - a, b - a) / len2, 0.0, 1.0) : 0.0;
-      const double d = length(a + t * (b - a) - p);
+      const double d = norm(a + t * (b - a) - p);
       if (d < best.distance) best = {start[i] + t * std::sqrt(len2), d};
     }
     return best;
@@ -92,7 +91,7 @@ Polyline conform_boundary(const Polyline& boundary, const TriangleSurface& built
     const Vec3 p = boundary.points[i];
     if (covered(chain.start[i])) continue;
     bool at_node = false;
-    for (const auto& [node, s] : node_param) at_node = at_node || length(built.vertices[node] - p) <= near;
+    for (const auto& [node, s] : node_param) at_node = at_node || norm(built.vertices[node] - p) <= near;
     if (!at_node) candidates.push_back({chain.start[i], p, -1});
   }
   std::stable_sort(candidates.begin(), candidates.end(),
@@ -112,7 +111,7 @@ Polyline conform_boundary(const Polyline& boundary, const TriangleSurface& built
     if (!boundary.closed && i + 1 == n) break;
     const Candidate& d = candidates[(i + 1) % n];
     if (is_along(c.node, d.node) || !(element_size > 0)) continue;
-    const double len = length(d.point - c.point);
+    const double len = norm(d.point - c.point);
     const int parts = std::max(1, static_cast<int>(std::ceil(len / element_size - 1e-9)));
     for (int k = 1; k < parts; ++k) out.points.push_back(c.point + (static_cast<double>(k) / parts) * (d.point - c.point));
   }

@@ -29,7 +29,7 @@ double facer_element_size(const RecipePart& part, const std::vector<Polyline>& b
   for (const Polyline& p : boundaries) {
     for (std::size_t i = 0; i < p.points.size(); ++i) {
       const Vec3 d = p.points[(i + 1) % p.points.size()] - p.points[i];
-      total += std::sqrt(dot(d, d));
+      total += norm(d);
       ++segments;
     }
   }

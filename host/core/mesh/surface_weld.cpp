@@ -15,7 +15,6 @@ namespace adit::core {
 
 namespace {
 
-double length(Vec3 v) { return std::sqrt(dot(v, v)); }
 
 }  // namespace
 
@@ -66,7 +65,7 @@ TriangleSurface weld_parts(const std::vector<TriangleSurface>& parts, double tol
             auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
             if (it == grid.end()) continue;
             for (std::uint32_t j : it->second) {
-              if (length(out.vertices[j] - v) <= tolerance) {
+              if (norm(out.vertices[j] - v) <= tolerance) {
                 found = j;
                 break;
               }
@@ -110,7 +109,7 @@ std::size_t repair_t_junctions(TriangleSurface& s, double tolerance) {
     for (const OpenEdge& e : open) {
       if (touched.count(e.triangle)) continue;
       const Vec3 a = s.vertices[e.from], b = s.vertices[e.to];
-      const double len = length(b - a);
+      const double len = norm(b - a);
       std::uint32_t best = UINT32_MAX;
       double best_t = 0;
       for (std::uint32_t w : nodes) {
@@ -118,7 +117,7 @@ std::size_t repair_t_junctions(TriangleSurface& s, double tolerance) {
         const Vec3 p = s.vertices[w];
         const double t = dot(p - a, b - a) / (len * len);
         if (t <= 1e-6 || t >= 1 - 1e-6) continue;
-        if (length(a + t * (b - a) - p) > std::max(tolerance, 1e-9 * len)) continue;
+        if (norm(a + t * (b - a) - p) > std::max(tolerance, 1e-9 * len)) continue;
         if (best == UINT32_MAX || std::abs(t - 0.5) < std::abs(best_t - 0.5)) {
           best = w;
           best_t = t;

@@ -14,7 +14,6 @@ namespace {
 // that while still catching a mistyped trend or plunge.
 const double kMaxPerpendicularityError = std::sin(2.0 * 3.14159265358979323846 / 180.0);
 
-Vec3 normalized(Vec3 v) { return (1.0 / std::sqrt(dot(v, v))) * v; }
 
 void add_outer(StressTensor& t, double scale, Vec3 d) {
   t[0] += scale * d.x * d.x;

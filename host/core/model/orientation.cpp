@@ -24,7 +24,7 @@ Vec3 model_vector_from_trend_plunge(const Axes& axes, TrendPlunge direction) {
 
 TrendPlunge trend_plunge_from_model_vector(const Axes& axes, Vec3 v) {
   Vec3 enu = to_enu(axes, v);
-  const double length = std::sqrt(dot(enu, enu));
+  const double length = norm(enu);
   if (!(length > 0)) throw Error("trend and plunge of a zero vector");
   enu = (1.0 / length) * enu;
   if (enu.z > 0) enu = -1.0 * enu;  // the downward half of the line

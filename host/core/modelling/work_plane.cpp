@@ -11,7 +11,6 @@ namespace {
 
 Vec3 enu(const Axes& axes, double east, double north, double up) { return from_enu(axes, {east, north, up}); }
 
-double length(Vec3 v) { return std::sqrt(dot(v, v)); }
 
 std::string metres(double value) {
   std::ostringstream out;
@@ -57,9 +56,9 @@ std::optional<WorkPlane> polyline_plane(const Axes& axes, const std::vector<Vec3
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Vec3 a = points[i] - o, b = points[(i + 1) % points.size()] - o;
     n = n + cross(a, b);
-    extent = std::max(extent, std::sqrt(dot(a, a)));
+    extent = std::max(extent, norm(a));
   }
-  const double length = std::sqrt(dot(n, n));
+  const double length = norm(n);
   if (!(extent > 0) || !(length > 1e-12 * extent * extent) || !std::isfinite(length)) return std::nullopt;
   n = (1.0 / length) * n;
   for (const Vec3& p : points)
@@ -73,14 +72,14 @@ std::optional<WorkPlane> polyline_plane(const Axes& axes, const std::vector<Vec3
 }
 
 WorkPlane plane_through(const Axes& axes, Vec3 point, Vec3 normal) {
-  const double n_length = length(normal);
+  const double n_length = norm(normal);
   if (!(n_length > 0) || !std::isfinite(n_length)) throw Error("work plane: the normal must be a non-zero vector");
   const Vec3 n = (1.0 / n_length) * normal;
   // u horizontal (square to up and to n); for a horizontal plane, east.
   Vec3 u = cross(enu(axes, 0, 0, 1), n);
-  if (length(u) < 1e-9) u = enu(axes, 1, 0, 0);
+  if (norm(u) < 1e-9) u = enu(axes, 1, 0, 0);
   u = u - dot(u, n) * n;
-  u = (1.0 / length(u)) * u;
+  u = (1.0 / norm(u)) * u;
   return {"plane through a point", point, u, cross(n, u)};
 }
 
@@ -88,7 +87,7 @@ std::optional<Vec3> intersect(const WorkPlane& plane, Vec3 eye, Vec3 direction) 
   const Vec3 n = plane.normal();
   const double along = dot(direction, n);
   // Parallel to within rounding of a unit direction: no usable point.
-  if (std::abs(along) <= 1e-12 * length(direction)) return std::nullopt;
+  if (std::abs(along) <= 1e-12 * norm(direction)) return std::nullopt;
   const double k = dot(plane.origin - eye, n) / along;
   if (!(k > 0) || !std::isfinite(k)) return std::nullopt;
   // Projected, so the point lies on the plane to rounding even far away.

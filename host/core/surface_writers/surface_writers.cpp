@@ -50,7 +50,7 @@ std::string one_line(const std::string& name, const char* fallback) {
 
 Vec3 unit_normal(const TriangleSurface& s, const Triangle& t) {
   Vec3 n = cross(s.vertices[t[1]] - s.vertices[t[0]], s.vertices[t[2]] - s.vertices[t[0]]);
-  double length = std::sqrt(dot(n, n));
+  double length = norm(n);
   return length > 0 ? (1.0 / length) * n : Vec3{0, 0, 0};
 }
 

@@ -5,6 +5,7 @@
 #include <adit/fields.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -23,6 +24,13 @@ inline Vec3 cross(Vec3 a, Vec3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 inline bool operator==(Vec3 a, Vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+inline double norm(Vec3 a) { return std::sqrt(dot(a, a)); }
+// The unit vector along a; a zero vector stays zero rather than becoming NaN.
+inline Vec3 normalized(Vec3 a) {
+  const double length = norm(a);
+  return length > 0 ? (1.0 / length) * a : a;
+}
+inline double distance(Vec3 a, Vec3 b) { return norm(a - b); }
 
 // An open or closed chain of points: a tunnel contour, a path, a section.
 struct Polyline {

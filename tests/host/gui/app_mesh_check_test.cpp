@@ -75,7 +75,7 @@ TEST_CASE("Check meshes lists each defect, and a row frames the camera on it", "
     const core::Defect& d = app.mesh_check.defects.rows[row];
     const Vec3 target = app.viewport.target();
     // float camera: a few ulps of 20 m
-    CHECK(std::sqrt(dot(target - d.location, target - d.location)) < 1e-4);
+    CHECK(norm(target - d.location) < 1e-4);
     CHECK(app.mesh_check.selected == row);
     CHECK(app.viewport.camera_distance() > float(d.radius));
     CHECK(app.viewport.camera_distance() < 20.0f * float(d.radius));

@@ -22,7 +22,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double distance(Vec3 a, Vec3 b) { return std::sqrt(dot(a - b, a - b)); }
 
 std::size_t rows_of(const DefectList& list, DefectKind kind) {
   return std::size_t(std::count_if(list.rows.begin(), list.rows.end(), [&](const Defect& d) { return d.kind == kind; }));

@@ -17,7 +17,6 @@ using namespace adit::render;
 
 namespace {
 
-double distance(Vec3 a, Vec3 b) { return std::sqrt(dot(a - b, a - b)); }
 
 const SceneLayer* layer_named(const std::vector<SceneLayer>& layers, const std::string& name) {
   for (const SceneLayer& l : layers)
@@ -106,7 +105,7 @@ TEST_CASE("intersecting triangles are lifted off their surface on both sides", "
     const TriangleSurface& s = c.surfaces[t.surface];
     const Vec3 p0 = s.vertices[s.triangles[t.triangle][0]];
     const Vec3 n = cross(s.vertices[s.triangles[t.triangle][1]] - p0, s.vertices[s.triangles[t.triangle][2]] - p0);
-    const Vec3 unit = (1.0 / std::sqrt(dot(n, n))) * n;
+    const Vec3 unit = (1.0 / norm(n)) * n;
     // The first overlay corner of this defect sits `lift` off the plane.
     const Vec3 corner = tris->mesh.positions[12 * i];
     CHECK(std::fabs(dot(corner - p0, unit)) == Approx(lift).epsilon(1e-9));

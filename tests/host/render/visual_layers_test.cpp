@@ -105,9 +105,9 @@ TEST_CASE("a ray through the picture centre hits the sphere facing the camera", 
   // The facets lie inside the true sphere by at most the sagitta of a
   // 64-segment circle, r (1 - cos(pi / 32)) = 0.048 m.
   const Vec3 d = hit->position - centre;
-  CHECK(std::sqrt(dot(d, d)) == Approx(radius).margin(0.05));
+  CHECK(norm(d) == Approx(radius).margin(0.05));
   const Vec3 eye_offset = ray.origin - centre;
-  CHECK(hit->distance == Approx(std::sqrt(dot(eye_offset, eye_offset)) - radius).margin(0.05));
+  CHECK(hit->distance == Approx(norm(eye_offset) - radius).margin(0.05));
   // The field is linear (height), so interpolation on a facet is exact up
   // to float rounding of the stored scalars.
   REQUIRE(hit->scalar);

@@ -11,7 +11,6 @@ using namespace adit::dxf::test;
 
 namespace {
 
-double distance(Vec3 a, Vec3 b) { return std::sqrt(dot(a - b, a - b)); }
 
 // Circle through three points in the x-y plane (circumcentre formula).
 Vec3 circumcentre(Vec3 a, Vec3 b, Vec3 c) {

@@ -15,7 +15,6 @@ namespace {
 
 const double kPi = std::acos(-1.0);
 
-double norm(Vec3 v) { return std::sqrt(dot(v, v)); }
 
 // (x/a)^2 + (y/b)^2 - 1 and the out-of-plane distance of p, in the frame
 // u = major / a, v = n x u, n the unit normal: the definition, not the code.

@@ -27,7 +27,7 @@ TEST_CASE("LWPOLYLINE-OCS: every polyline, and OCS polylines lie in their elevat
     const Polyline& p = data.polylines.at(index++);
     if (r.type != "LWPOLYLINE" || r.real(230, 1) == 1) continue;
     const Vec3 n{r.real(210), r.real(220), r.real(230)};
-    const double length = std::sqrt(dot(n, n));
+    const double length = norm(n);
     const double elevation = r.real(38);
     // coordinates of ~3e6 m: 1e-6 relative is far above rounding
     bool in_plane = true;
@@ -35,7 +35,7 @@ TEST_CASE("LWPOLYLINE-OCS: every polyline, and OCS polylines lie in their elevat
     CHECK(in_plane);
     const Vec3 foot = (elevation / length) * n;
     const Vec3 d = p.points[0] - foot;
-    CHECK(std::sqrt(dot(d, d)) == Approx(std::hypot(r.reals(10).at(0), r.reals(20).at(0))).epsilon(1e-9));
+    CHECK(norm(d) == Approx(std::hypot(r.reals(10).at(0), r.reals(20).at(0))).epsilon(1e-9));
     ++checked;
   }
   CHECK(checked == 6);  // six LWPOLYLINEs carry an extrusion
@@ -52,7 +52,7 @@ TEST_CASE("POLI-ALL210_12: thirty 2-D polylines in the plane of their extrusion,
     if (r.type != "POLYLINE") continue;
     const Vec3 n{r.real(210, 0), r.real(220, 0), r.real(230, 1)};
     const double elevation = r.real(30);
-    const double length = std::sqrt(dot(n, n));
+    const double length = norm(n);
     bool in_plane = true;
     for (const Vec3& v : data.polylines[p].points) in_plane = in_plane && std::abs(dot(v, n) / length - elevation) < 1e-9;
     CHECK(in_plane);
@@ -139,7 +139,7 @@ TEST_CASE("LINE and ARC chains: every LINE appears as one segment of a chain") {
         const Vec3 u = p.points[i], v = p.points[(i + 1) % n];
         // joints with ARC ends are shared within the join tolerance (1e-9 of
         // the coordinates), so compare to 1e-9
-        auto near = [](Vec3 x, Vec3 y) { return std::sqrt(dot(x - y, x - y)) <= 1e-9; };
+        auto near = [](Vec3 x, Vec3 y) { return norm(x - y) <= 1e-9; };
         seen = (near(u, a) && near(v, b)) || (near(u, b) && near(v, a));
       }
       if (seen) break;

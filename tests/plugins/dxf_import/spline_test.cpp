@@ -15,7 +15,6 @@ using namespace adit::dxf::test;
 
 namespace {
 
-double norm(Vec3 v) { return std::sqrt(dot(v, v)); }
 
 Vec3 bernstein(const std::array<Vec3, 4>& b, double u) {
   const double v = 1 - u;

@@ -139,7 +139,7 @@ TEST_CASE("a spiral ramp keeps its floor down and its triangles shapely", "[extr
         bool level_edge = false;
         for (int k = 0; k < 3; ++k) {
           const Vec3 e = s.vertices[t[(k + 1) % 3]] - s.vertices[t[k]];
-          level_edge = level_edge || std::abs(e.z) <= 1e-6 * test::length(e);
+          level_edge = level_edge || std::abs(e.z) <= 1e-6 * norm(e);
         }
         CHECK(level_edge);
       }
@@ -163,7 +163,7 @@ TEST_CASE("results do not depend on a large coordinate offset", "[extrusion]") {
   REQUIRE(near.triangles == far.triangles);
   double worst = 0;
   for (std::size_t i = 0; i < near.vertices.size(); ++i) {
-    worst = std::max(worst, test::length(far.vertices[i] - d - near.vertices[i]));
+    worst = std::max(worst, norm(far.vertices[i] - d - near.vertices[i]));
   }
   // Doubles near 3e6 m resolve about 5e-10 m; a micrometre is generous.
   CHECK(worst < 1e-6);

@@ -3,6 +3,8 @@
 
 #include <adit/render_geometry.h>
 
+#include "signed_volume.h"
+
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -22,17 +24,6 @@ inline double surface_area(const RenderMesh& m) {
   return area;
 }
 
-// Signed volume by the divergence theorem: positive for a closed surface
-// whose triangles face outwards.
-inline double signed_volume(const RenderMesh& m, Vec3 centre) {
-  double v = 0;
-  for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
-    const Vec3 a = m.positions[m.indices[t]] - centre, b = m.positions[m.indices[t + 1]] - centre,
-               c = m.positions[m.indices[t + 2]] - centre;
-    v += dot(a, cross(b, c)) / 6.0;
-  }
-  return v;
-}
 
 struct EdgeUse {
   int forward = 0, backward = 0;

@@ -52,7 +52,7 @@ TEST_CASE("an extruded prism closed by two end faces", "[facer][closure]") {
     CHECK(test::max_aspect_ratio(closed) <= 3.0);
     // A right prism over the resampled polygon: volume = area x length,
     // exact up to rounding (relative 1e-9 at a 1e6 m offset).
-    const double polygon_area = meshing::norm(meshing::newell_normal(start.points)) / 2;
+    const double polygon_area = norm(meshing::newell_normal(start.points)) / 2;
     CHECK(test::signed_volume(closed) == Approx(polygon_area * 8).epsilon(1e-9));
   }
 }

@@ -22,7 +22,7 @@ Polyline rectangle(const std::string& layer, double x0, double y0, double x1, do
   const Vec3 corners[4] = {{x0, y0, z0}, {x1, y0, z0}, {x1, y1, z0}, {x0, y1, z0}};
   for (int c = 0; c < 4; ++c) {
     const Vec3 a = corners[c], b = corners[(c + 1) % 4];
-    const int n = std::max(1, static_cast<int>(std::ceil(test::length(b - a) / step - 1e-9)));
+    const int n = std::max(1, static_cast<int>(std::ceil(norm(b - a) / step - 1e-9)));
     for (int k = 0; k < n; ++k) p.points.push_back(a + (static_cast<double>(k) / n) * (b - a));
   }
   return p;
@@ -162,7 +162,7 @@ TEST_CASE("an intersection face meshes where the two sides do not overlap (Fig. 
     for (const auto& t : s.triangles) {
       const Vec3 n = test::normal_of(s, t);
       const Vec3 c = (1.0 / 3) * (s.vertices[t[0]] + s.vertices[t[1]] + s.vertices[t[2]]);
-      const double tri = test::length(cross(s.vertices[t[1]] - s.vertices[t[0]], s.vertices[t[2]] - s.vertices[t[0]])) / 2;
+      const double tri = norm(cross(s.vertices[t[1]] - s.vertices[t[0]], s.vertices[t[2]] - s.vertices[t[0]])) / 2;
       const bool in_a = c.x < 10 && c.y < 8;
       CHECK(n.z == Approx(in_a ? 1.0 : -1.0));  // A-only faces +z, B-only -z
       (n.z > 0 ? up : down) += tri;
@@ -206,7 +206,7 @@ TEST_CASE("faces are deterministic and independent of a large offset", "[facer]"
     // problem is solved; node positions agree to rounding at 2e6 m.
     REQUIRE(far.triangles == one.triangles);
     for (std::size_t i = 0; i < one.vertices.size(); ++i) {
-      CHECK(test::length(far.vertices[i] - d - one.vertices[i]) < 1e-6);
+      CHECK(norm(far.vertices[i] - d - one.vertices[i]) < 1e-6);
     }
   }
 }

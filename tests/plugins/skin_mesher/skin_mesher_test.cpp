@@ -112,7 +112,7 @@ TEST_CASE("skins do not depend on a large offset and are deterministic", "[skin]
   const TriangleSurface moved = SkinMesher().mesh(far, size(1.0), progress);
   CHECK(one.triangles == two.triangles);
   REQUIRE(moved.triangles == one.triangles);
-  for (std::size_t i = 0; i < one.vertices.size(); ++i) CHECK(test::length(moved.vertices[i] - d - one.vertices[i]) < 1e-6);
+  for (std::size_t i = 0; i < one.vertices.size(); ++i) CHECK(norm(moved.vertices[i] - d - one.vertices[i]) < 1e-6);
 }
 
 TEST_CASE("garbage sections give adit::Error", "[skin]") {

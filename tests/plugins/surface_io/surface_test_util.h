@@ -4,6 +4,8 @@
 
 #include <adit/geometry.h>
 
+#include "signed_volume.h"
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,12 +15,7 @@
 
 namespace adit::surface_io::test {
 
-inline double signed_volume(const TriangleSurface& s) {
-  double v = 0;
-  for (const Triangle& t : s.triangles)
-    v += dot(s.vertices[t[0]], cross(s.vertices[t[1]], s.vertices[t[2]])) / 6.0;
-  return v;
-}
+using adit::test::signed_volume;
 
 // True when every directed edge appears once and its reverse once.
 inline bool closed_and_consistent(const TriangleSurface& s) {

@@ -2,6 +2,7 @@
 // convention reads back, with the same mapping, as the plain export.
 #include "run_adit.h"
 
+#include "signed_volume.h"
 #include "surface_reader.h"
 
 #include <catch2/catch.hpp>
@@ -27,11 +28,7 @@ std::vector<TriangleSurface> read_back(const std::string& path, const std::strin
   return surface_io::read_surface_file(path, surface_io::AxisMapping::parse(axes), progress).surfaces;
 }
 
-double signed_volume(const TriangleSurface& s) {
-  double v = 0;
-  for (const Triangle& t : s.triangles) v += dot(s.vertices[t[0]], cross(s.vertices[t[1]], s.vertices[t[2]])) / 6;
-  return v;
-}
+using test::signed_volume;
 
 // Corner k of triangle t. The readers number nodes by first use, so meshes
 // are compared by the positions of each triangle's corners, in order.

@@ -5,6 +5,8 @@
 
 #include <adit/geometry.h>
 
+#include "signed_volume.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -17,13 +19,12 @@
 
 namespace adit::test {
 
-inline double length(Vec3 v) { return std::sqrt(dot(v, v)); }
 
 // Aspect ratio sqrt(3) L_max^2 / (4 A): 1 for an equilateral triangle, about
 // the ratio of longest edge to shortest altitude (times sqrt(3)/2).
 inline double aspect_ratio(Vec3 a, Vec3 b, Vec3 c) {
-  const double l = std::max({length(b - a), length(c - b), length(a - c)});
-  const double area = length(cross(b - a, c - a)) / 2;
+  const double l = std::max({norm(b - a), norm(c - b), norm(a - c)});
+  const double area = norm(cross(b - a, c - a)) / 2;
   return area > 0 ? std::sqrt(3.0) * l * l / (4 * area) : INFINITY;
 }
 
@@ -55,22 +56,12 @@ inline std::string worst_triangle(const TriangleSurface& s) {
 inline double area(const TriangleSurface& s) {
   double total = 0;
   for (const auto& t : s.triangles) {
-    total += length(cross(s.vertices[t[1]] - s.vertices[t[0]], s.vertices[t[2]] - s.vertices[t[0]])) / 2;
+    total += norm(cross(s.vertices[t[1]] - s.vertices[t[0]], s.vertices[t[2]] - s.vertices[t[0]])) / 2;
   }
   return total;
 }
 
-// Enclosed volume (positive for outward normals), about the first vertex
-// so coordinates of a million metres do not cancel.
-inline double signed_volume(const TriangleSurface& s) {
-  if (s.vertices.empty()) return 0;
-  const Vec3 o = s.vertices.front();
-  double v = 0;
-  for (const auto& t : s.triangles) {
-    v += dot(s.vertices[t[0]] - o, cross(s.vertices[t[1]] - o, s.vertices[t[2]] - o)) / 6;
-  }
-  return v;
-}
+using adit::test::signed_volume;
 
 inline bool indices_valid(const TriangleSurface& s) {
   for (const auto& t : s.triangles) {
@@ -120,15 +111,15 @@ inline long euler_characteristic(const TriangleSurface& s) {
 inline bool has_degenerate_triangle(const TriangleSurface& s, double relative = 1e-12) {
   for (const auto& t : s.triangles) {
     const Vec3 a = s.vertices[t[0]], b = s.vertices[t[1]], c = s.vertices[t[2]];
-    const double l = std::max({length(b - a), length(c - b), length(a - c)});
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || length(cross(b - a, c - a)) <= relative * l * l) return true;
+    const double l = std::max({norm(b - a), norm(c - b), norm(a - c)});
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || norm(cross(b - a, c - a)) <= relative * l * l) return true;
   }
   return false;
 }
 
 inline Vec3 normal_of(const TriangleSurface& s, const Triangle& t) {
   const Vec3 n = cross(s.vertices[t[1]] - s.vertices[t[0]], s.vertices[t[2]] - s.vertices[t[0]]);
-  return (1.0 / length(n)) * n;
+  return (1.0 / norm(n)) * n;
 }
 
 inline TriangleSurface shifted(TriangleSurface s, Vec3 d) {
@@ -150,7 +141,7 @@ inline TriangleSurface merged(const std::vector<TriangleSurface>& parts, double 
     for (std::size_t i = 0; i < p.vertices.size(); ++i) {
       std::uint32_t found = static_cast<std::uint32_t>(out.vertices.size());
       for (std::uint32_t j = 0; j < out.vertices.size(); ++j) {
-        if (length(out.vertices[j] - p.vertices[i]) <= tolerance) {
+        if (norm(out.vertices[j] - p.vertices[i]) <= tolerance) {
           found = j;
           break;
         }

@@ -13,7 +13,6 @@ using namespace adit::core;
 
 namespace {
 
-double distance(Vec3 a, Vec3 b) { return std::sqrt(dot(a - b, a - b)); }
 
 Axes axes(WorldDirection x, WorldDirection y, WorldDirection z) { return Axes{{x, y, z}}; }
 
