@@ -1,6 +1,6 @@
 #include "generalized_hoek_brown.h"
 
-#include <adit/checked_parameters.h>
+#include <adit/parameter_reading.h>
 
 #include <algorithm>
 #include <cmath>
@@ -37,21 +37,19 @@ std::string GeneralizedHoekBrown::description() const {
 }
 
 std::vector<ParamDesc> GeneralizedHoekBrown::parameters() const {
-  return {real_parameter("sigma_ci", 100.0, 0.001, 1000.0, "MPa",
-                         "Uniaxial compressive strength of the intact rock."),
-          real_parameter("gsi", 50.0, 5.0, 100.0, "", "Geological Strength Index of the rock mass."),
-          real_parameter("m_i", 10.0, 1.0, 50.0, "", "Hoek-Brown constant m_i of the intact rock."),
-          real_parameter("disturbance", 0.0, 0.0, 1.0, "",
-                         "Disturbance factor D: 0 undisturbed, 1 heavily disturbed by blasting or relaxation.")};
+  return {real_param("sigma_ci", 100.0, "MPa", "Uniaxial compressive strength of the intact rock.", 0.001, 1000.0),
+          real_param("gsi", 50.0, "", "Geological Strength Index of the rock mass.", 5.0, 100.0),
+          real_param("m_i", 10.0, "", "Hoek-Brown constant m_i of the intact rock.", 1.0, 50.0),
+          real_param("disturbance", 0.0, "",
+                     "Disturbance factor D: 0 undisturbed, 1 heavily disturbed by blasting or relaxation.", 0.0, 1.0)};
 }
 
 std::unique_ptr<FailureEnvelope> GeneralizedHoekBrown::configure(const ParamValues& params) const {
-  const std::vector<ParamDesc> descs = parameters();
-  refuse_unknown(kName, descs, params);
-  const double sigma_ci = checked_real(kName, descs, params, "sigma_ci");
-  const double gsi = checked_real(kName, descs, params, "gsi");
-  const double m_i = checked_real(kName, descs, params, "m_i");
-  const double d = checked_real(kName, descs, params, "disturbance");
+  const ParameterReader p(kName, parameters(), params);
+  const double sigma_ci = p.real("sigma_ci");
+  const double gsi = p.real("gsi");
+  const double m_i = p.real("m_i");
+  const double d = p.real("disturbance");
   return std::make_unique<GeneralizedHoekBrownEnvelope>(sigma_ci, rock_mass_constants(gsi, m_i, d));
 }
 

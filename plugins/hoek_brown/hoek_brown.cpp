@@ -1,6 +1,6 @@
 #include "hoek_brown.h"
 
-#include <adit/checked_parameters.h>
+#include <adit/parameter_reading.h>
 
 #include <algorithm>
 #include <cmath>
@@ -38,18 +38,16 @@ std::string HoekBrown::description() const {
 }
 
 std::vector<ParamDesc> HoekBrown::parameters() const {
-  return {real_parameter("sigma_c", 100.0, 0.001, 1000.0, "MPa",
-                         "Uniaxial compressive strength of the intact rock."),
-          real_parameter("m", 10.0, 0.0, 100.0, "", "Hoek-Brown constant m of the rock mass."),
-          real_parameter("s", 1.0, 0.0, 1.0, "", "Hoek-Brown constant s (1 for intact rock).")};
+  return {real_param("sigma_c", 100.0, "MPa", "Uniaxial compressive strength of the intact rock.", 0.001, 1000.0),
+          real_param("m", 10.0, "", "Hoek-Brown constant m of the rock mass.", 0.0, 100.0),
+          real_param("s", 1.0, "", "Hoek-Brown constant s (1 for intact rock).", 0.0, 1.0)};
 }
 
 std::unique_ptr<FailureEnvelope> HoekBrown::configure(const ParamValues& params) const {
-  const std::vector<ParamDesc> descs = parameters();
-  refuse_unknown(kName, descs, params);
-  const double sigma_c = checked_real(kName, descs, params, "sigma_c");
-  const double m = checked_real(kName, descs, params, "m");
-  const double s = checked_real(kName, descs, params, "s");
+  const ParameterReader p(kName, parameters(), params);
+  const double sigma_c = p.real("sigma_c");
+  const double m = p.real("m");
+  const double s = p.real("s");
   if (m == 0.0 && s == 0.0)
     throw Error(std::string(kName) + ": parameters 'm' and 's' are both 0: no strength at all");
   return std::make_unique<HoekBrownEnvelope>(sigma_c, m, s);

@@ -1,6 +1,6 @@
 #include "mohr_coulomb.h"
 
-#include <adit/checked_parameters.h>
+#include <adit/parameter_reading.h>
 
 #include <algorithm>
 #include <cmath>
@@ -45,42 +45,19 @@ std::string MohrCoulomb::description() const {
 }
 
 std::vector<ParamDesc> MohrCoulomb::parameters() const {
-  ParamDesc cohesion;
-  cohesion.name = "cohesion";
-  cohesion.default_value = 2.0;
-  cohesion.min = 0.0;
-  cohesion.max = 1000.0;
-  cohesion.unit = "MPa";
-  cohesion.help = "Cohesion c of the rock mass.";
-  ParamDesc friction;
-  friction.name = "friction_angle";
-  friction.default_value = 35.0;
-  friction.min = 0.0;
-  friction.max = 89.0;
-  friction.unit = "deg";
-  friction.help = "Friction angle phi of the rock mass.";
-  ParamDesc cutoff;
-  cutoff.name = "tension_cutoff";
-  cutoff.type = ParamType::Boolean;
-  cutoff.default_value = false;
-  cutoff.help = "Limit tension to the tensile strength T0 (sigma3 >= -T0).";
-  ParamDesc tensile;
-  tensile.name = "tensile_strength";
-  tensile.default_value = 0.0;
-  tensile.min = 0.0;
-  tensile.max = 1000.0;
-  tensile.unit = "MPa";
-  tensile.help = "Tensile strength T0, used when tension_cutoff is on; capped at the apex c cot(phi).";
-  return {cohesion, friction, cutoff, tensile};
+  return {real_param("cohesion", 2.0, "MPa", "Cohesion c of the rock mass.", 0.0, 1000.0),
+          real_param("friction_angle", 35.0, "deg", "Friction angle phi of the rock mass.", 0.0, 89.0),
+          boolean_param("tension_cutoff", false, "Limit tension to the tensile strength T0 (sigma3 >= -T0)."),
+          real_param("tensile_strength", 0.0, "MPa",
+                     "Tensile strength T0, used when tension_cutoff is on; capped at the apex c cot(phi).", 0.0, 1000.0)};
 }
 
 std::unique_ptr<FailureEnvelope> MohrCoulomb::configure(const ParamValues& params) const {
-  const std::vector<ParamDesc> descs = parameters();
-  refuse_unknown(kName, descs, params);
-  const double c = checked_real(kName, descs, params, "cohesion");
-  const double phi = checked_real(kName, descs, params, "friction_angle");
-  const bool cutoff = checked_boolean(descs, params, "tension_cutoff");
-  const double t0 = checked_real(kName, descs, params, "tensile_strength");
+  const ParameterReader p(kName, parameters(), params);
+  const double c = p.real("cohesion");
+  const double phi = p.real("friction_angle");
+  const bool cutoff = p.boolean("tension_cutoff");
+  const double t0 = p.real("tensile_strength");
   if (c == 0.0 && phi == 0.0)
     throw Error(std::string(kName) + ": parameters 'cohesion' and 'friction_angle' are both 0: no strength at all");
   return std::make_unique<MohrCoulombEnvelope>(c, phi, cutoff ? t0 : -1.0);

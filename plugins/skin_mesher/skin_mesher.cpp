@@ -4,6 +4,7 @@
 #include "section_matching.h"
 
 #include <adit/error.h>
+#include <adit/parameter_reading.h>
 
 #include <algorithm>
 #include <cmath>
@@ -19,13 +20,6 @@ constexpr double kMaxTriangles = 5e6;
 // (sqrt(3) L^2 / 4A) under 3: r + 1/r <= 2 sqrt(3) gives r <= 3.2; with a
 // margin for skewed quads.
 constexpr double kSideRatio = 2.5;
-
-ParamValues with_defaults(const std::vector<ParamDesc>& descs, const ParamValues& given) {
-  ParamValues values;
-  for (const ParamDesc& d : descs) values.set(d.name, d.default_value);
-  for (const auto& [name, value] : given.all()) values.set(name, value);
-  return values;
-}
 
 std::string label(const Polyline& line, std::size_t index) {
   return "section " + std::to_string(index + 1) + (line.name.empty() ? "" : " '" + line.name + "'");
@@ -51,17 +45,15 @@ std::string SkinMesher::description() const {
 }
 
 std::vector<ParamDesc> SkinMesher::parameters() const {
-  std::vector<ParamDesc> p;
-  p.push_back({"element_size", ParamType::Real, 2.0, 1e-6, 1e6, "m", "Target edge length of the triangles.", {}});
-  p.push_back({"match_sections", ParamType::Boolean, false, 0, 1, "",
-               "Resample sections to their neighbour's vertex count and align start and direction.", {}});
-  p.push_back({"reverse", ParamType::Boolean, false, 0, 1, "", "Reverse the triangles.", {}});
-  return p;
+  return {real_param("element_size", 2.0, "m", "Target edge length of the triangles.", 1e-6, 1e6),
+          boolean_param("match_sections", false,
+                        "Resample sections to their neighbour's vertex count and align start and direction."),
+          boolean_param("reverse", false, "Reverse the triangles.")};
 }
 
 TriangleSurface SkinMesher::mesh(const std::vector<Polyline>& inputs, const ParamValues& given,
                                  Progress& progress) const {
-  const ParamValues params = with_defaults(parameters(), given);
+  const ParameterReader params(*this, given);
   const double h = params.real("element_size");
   if (!(h > 0) || !std::isfinite(h)) throw Error("skin: element_size must be positive");
   if (inputs.size() < 2) throw Error("skin: needs at least two sections, got " + std::to_string(inputs.size()));
