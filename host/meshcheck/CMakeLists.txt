@@ -15,7 +15,8 @@ add_library(adit_meshcheck STATIC
   orientation_repair.cpp
   tetgen_opinion.cpp
   report_json.cpp
-  defect_list.cpp)
+  defect_list.cpp
+  solve_gate.cpp)
 target_include_directories(adit_meshcheck PUBLIC ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(adit_meshcheck
   PUBLIC Adit::sdk nlohmann_json::nlohmann_json

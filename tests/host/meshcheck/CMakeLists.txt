@@ -1,6 +1,6 @@
 adit_add_test(meshcheck_test
   SOURCES topology_test.cpp quality_test.cpp intersections_test.cpp tetgen_opinion_test.cpp
-          report_json_test.cpp progress_test.cpp
+          report_json_test.cpp progress_test.cpp solve_gate_test.cpp
   LIBRARIES adit_meshcheck adit_surface_formats CGAL::CGAL)
 
 # `adit check` end to end (the command lives in host/cli/check_command.cpp).
