@@ -17,6 +17,7 @@
 #include "meshcheck/report_json.h"
 #include "meshcheck/tetgen_opinion.h"
 
+#include <adit/file_checks.h>
 #include <adit/importer.h>
 #include <adit/mesher.h>
 
@@ -189,9 +190,8 @@ int run_check(const std::vector<std::string>& args) {
   }
   options.check_intersections = !arguments.flag("--no-intersections");
 
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(input, error)) {
-    std::cerr << "adit check: cannot read " << input << "\n";
+  if (const std::optional<std::string> problem = not_a_data_file(input)) {
+    std::cerr << "adit check: " << input << ": " << *problem << "\n";
     return kExitUsage;
   }
   std::vector<std::string> warnings;

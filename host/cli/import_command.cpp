@@ -9,6 +9,7 @@
 #include "core/plugins/plugin_boundary.h"
 #include "core/plugins/plugin_registry.h"
 
+#include <adit/file_checks.h>
 #include <adit/importer.h>
 
 #include <nlohmann/json.hpp>
@@ -118,9 +119,8 @@ int run_import(const std::vector<std::string>& args) {
   Arguments arguments(args, {"--json"}, {"--plugin"}, {"--param"});
   const std::string& file = arguments.required_positional(0, "FILE");
   if (arguments.positional().size() > 1) throw UsageError("unexpected argument '" + arguments.positional()[1] + "'");
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(file, error)) {
-    std::cerr << "adit import: cannot read " << file << "\n";
+  if (const std::optional<std::string> problem = not_a_data_file(file)) {
+    std::cerr << "adit import: " << file << ": " << *problem << "\n";
     return kExitUsage;
   }
   core::PluginRegistry registry(core::PluginRegistry::standard_folders());

@@ -3,6 +3,7 @@
 #include "core/model/param_json.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace adit::core {
 
@@ -62,6 +63,23 @@ std::optional<double> ObjectReader::number(const std::string& key, bool required
     error(key, "must be a finite number");
     return std::nullopt;
   }
+  if (std::abs(d) > kLargestModelNumber) {
+    error(key, "must be within +-1e9 (no model number is larger)");
+    return std::nullopt;
+  }
+  return d;
+}
+
+std::optional<double> ObjectReader::number_in(const std::string& key, bool required, double min,
+                                              double max, const std::string& unit) {
+  const std::optional<double> d = number(key, required);
+  if (!d) return std::nullopt;
+  if (*d < min || *d > max) {
+    char range[96];
+    std::snprintf(range, sizeof range, "must be in [%g, %g]", min, max);
+    error(key, range + (unit.empty() ? std::string() : " " + unit));
+    return std::nullopt;
+  }
   return d;
 }
 
@@ -110,8 +128,9 @@ std::optional<Vec3> ObjectReader::vec3(const std::string& key, bool required) {
   double c[3];
   for (int i = 0; i < 3; ++i) {
     const ModelJson& e = (*v)[static_cast<std::size_t>(i)];
-    if (!e.is_number() || !std::isfinite(e.get<double>())) {
-      error(key, "must be a list of three finite numbers [x, y, z]");
+    if (!e.is_number() || !std::isfinite(e.get<double>()) ||
+        std::abs(e.get<double>()) > kLargestModelNumber) {
+      error(key, "must be a list of three finite numbers [x, y, z], each within +-1e9");
       return std::nullopt;
     }
     c[i] = e.get<double>();
@@ -166,10 +185,11 @@ std::optional<Polyline> read_polyline(const ModelJson& value, const std::string&
       const ModelJson& p = (*points)[i];
       bool good = p.is_array() && p.size() == 3;
       for (std::size_t c = 0; good && c < 3; ++c)
-        good = p[c].is_number() && std::isfinite(p[c].get<double>());
+        good = p[c].is_number() && std::isfinite(p[c].get<double>()) &&
+               std::abs(p[c].get<double>()) <= kLargestModelNumber;
       if (!good) {
         diagnostics.errors.push_back(index_path(key_path(path, "points"), i) +
-                                     ": must be [x, y, z] with finite numbers");
+                                     ": must be [x, y, z] with finite numbers, each within +-1e9");
         continue;
       }
       line.points.push_back({p[0].get<double>(), p[1].get<double>(), p[2].get<double>()});

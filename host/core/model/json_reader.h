@@ -15,6 +15,15 @@
 
 namespace adit::core {
 
+// No number in a model file is larger in magnitude than this (coordinates
+// in metres, stresses in MPa, ...): past it a value is a typo or an overflow
+// waiting to happen (1e308 squared is inf), never a mine. Documented in
+// docs/model-format.md.
+constexpr double kLargestModelNumber = 1e9;
+// In-situ stresses, stress gradients times depth, and material moduli are
+// checked against these (MPa): 10 GPa of in-situ stress is beyond any rock.
+constexpr double kLargestStress = 1e4;
+
 std::string key_path(const std::string& parent, const std::string& key);
 std::string index_path(const std::string& parent, std::size_t index);
 
@@ -36,7 +45,11 @@ class ObjectReader {
   const ModelJson* get(const std::string& key, bool required = false);
   void error(const std::string& key, const std::string& message);
 
+  // A finite number no larger in magnitude than kLargestModelNumber.
   std::optional<double> number(const std::string& key, bool required);
+  // The same within [min, max]; the error names the range and its unit.
+  std::optional<double> number_in(const std::string& key, bool required, double min, double max,
+                                  const std::string& unit);
   std::optional<long long> integer(const std::string& key, bool required);
   std::optional<bool> boolean(const std::string& key, bool required);
   std::optional<std::string> text(const std::string& key, bool required);

@@ -2,8 +2,12 @@
 
 #include "core/model/atomic_write.h"
 #include "core/model/json_format.h"
+#include "core/model/json_key_tracker.h"
 #include "core/model/json_override.h"
 
+#include <adit/file_checks.h>
+
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -29,17 +33,29 @@ InvalidModel::InvalidModel(std::vector<std::string> errors)
     : Error(join_lines(errors)), errors_(std::move(errors)) {}
 
 ModelJson read_model_json(const std::string& path) {
+  if (const std::optional<std::string> problem = not_a_data_file(path))
+    throw UnreadableModel(path + ": " + *problem);
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw UnreadableModel(path + ": file not found");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > kLargestModelFileBytes)
+    throw UnreadableModel(path + ": " + std::to_string(size / (1024 * 1024)) +
+                          " MiB is more than a model file may hold (64 MiB); keep large "
+                          "geometry in surface files that the model names");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw UnreadableModel(path + ": cannot open");
   std::stringstream buffer;
   buffer << in.rdbuf();
+  JsonKeyTracker where;
   try {
-    return ModelJson::parse(buffer.str());
+    return ModelJson::parse(buffer.str(), where.callback());
   } catch (const nlohmann::json::parse_error& e) {
     // e.what() names the line and column ("... at line 3, column 5: ...").
     throw UnreadableModel(path + ": not valid JSON: " + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    // A number too large for a double ("1e999") is reported without a
+    // position by the parser; the key being read says where it is.
+    throw UnreadableModel(path + ": " + where.path() + ": " + e.what() +
+                          " (numbers must be finite)");
   }
 }
 

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,10 @@ namespace adit::core {
 using ModelJson = nlohmann::ordered_json;
 
 constexpr int kModelFormatVersion = 1;
+// A model file is read whole into memory, so a larger one (a stray 200 MB
+// file given by mistake) is refused before reading; triangle geometry lives in
+// the surface files a model names, which are read by their importers.
+constexpr std::uintmax_t kLargestModelFileBytes = 64u * 1024 * 1024;
 constexpr const char* kModelFormatName = "adit-model";
 
 // The file cannot be read as a model at all: missing, not JSON, not an Adit

@@ -4,9 +4,11 @@
 #include "core/model/model_file.h"
 
 #include <adit/component.h>
+#include <adit/file_checks.h>
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <set>
 
 namespace adit::core {
@@ -34,8 +36,8 @@ std::string resolve_file(ObjectReader& r, const std::string& key, const std::str
   if (p.is_relative() && !ctx.base_dir.empty()) p = fs::path(ctx.base_dir) / p;
   p = p.lexically_normal();
   if (ctx.require_files) {
-    std::error_code ec;
-    if (!fs::is_regular_file(p, ec)) r.error(key, "file not found: " + written);
+    if (const std::optional<std::string> problem = not_a_data_file(p.string()))
+      r.error(key, *problem + ": " + written);
   }
   return p.string();
 }
@@ -98,7 +100,7 @@ std::optional<PluginChoice> read_plugin_choice(const ModelJson& value, const std
 void read_material(ObjectReader& r, MaterialSpec& material, bool named) {
   if (named) material.name = r.text("name", true).value_or("");
   if (auto E = r.number("E", true)) {
-    if (!(*E > 0)) r.error("E", "must be > 0 (MPa)");
+    if (!(*E > 0 && *E <= 1e7)) r.error("E", "must be in (0, 1e7] MPa");
     material.E = *E;
   }
   if (auto nu = r.number("nu", true)) {
@@ -110,7 +112,8 @@ void read_material(ObjectReader& r, MaterialSpec& material, bool named) {
         read_plugin_choice(*criterion, key_path(r.path(), "criterion"), r.diagnostics());
 }
 
-std::optional<StressTensor> read_components(ObjectReader& r) {
+// Each component within +-largest, in unit (MPa for stresses, MPa/m for gradients).
+std::optional<StressTensor> read_components(ObjectReader& r, double largest, const std::string& unit) {
   StressTensor t{0, 0, 0, 0, 0, 0};
   bool good = true;
   for (int i = 0; i < 6; ++i) {
@@ -118,7 +121,7 @@ std::optional<StressTensor> read_components(ObjectReader& r) {
       r.get(kComponentKeys[i]);
       continue;
     }
-    auto v = r.number(kComponentKeys[i], false);
+    auto v = r.number_in(kComponentKeys[i], false, -largest, largest, unit);
     if (v)
       t[static_cast<std::size_t>(i)] = *v;
     else
@@ -144,20 +147,20 @@ void read_gravity(ObjectReader& r, GravitySpec& gravity) {
     gravity.form = GravitySpec::Form::Gradient;
     ObjectReader g(*r.get("gradient"), key_path(r.path(), "gradient"), r.diagnostics());
     if (g.ok())
-      if (auto t = read_components(g)) gravity.gradient = *t;
+      if (auto t = read_components(g, 1.0, "MPa per m")) gravity.gradient = *t;
     return;
   }
   gravity.form = GravitySpec::Form::UnitWeight;
   if (auto w = r.number("unit_weight", true)) {
-    if (!(*w > 0)) r.error("unit_weight", "must be > 0 (MPa per m, e.g. 0.027)");
+    if (!(*w > 0 && *w <= 1)) r.error("unit_weight", "must be in (0, 1] MPa per m (rock: about 0.027)");
     gravity.unit_weight = *w;
   }
   if (const ModelJson* k = r.get("k")) {
     bool good = k->is_array() && k->size() == 2;
     for (std::size_t i = 0; good && i < 2; ++i)
-      good = (*k)[i].is_number() && (*k)[i].get<double>() >= 0;
+      good = (*k)[i].is_number() && (*k)[i].get<double>() >= 0 && (*k)[i].get<double>() <= 100;
     if (!good)
-      r.error("k", "must be two horizontal-to-vertical ratios [k1, k2], each >= 0");
+      r.error("k", "must be two horizontal-to-vertical ratios [k1, k2], each in [0, 100]");
     else
       gravity.k = {(*k)[0].get<double>(), (*k)[1].get<double>()};
   }
@@ -185,7 +188,7 @@ void read_field_stress(ObjectReader& r, FieldStressSpec& spec, const Axes& axes)
       if (!v) continue;
       ObjectReader p(*v, key_path(r.path(), names[i]), r.diagnostics());
       PrincipalStress& s = spec.principal[static_cast<std::size_t>(i)];
-      s.magnitude = p.number("magnitude", true).value_or(0.0);
+      s.magnitude = p.number_in("magnitude", true, -kLargestStress, kLargestStress, "MPa").value_or(0.0);
       s.trend = p.number("trend", true).value_or(0.0);
       if (auto plunge = p.number("plunge", true)) {
         if (*plunge < -90 || *plunge > 90) p.error("plunge", "must be in [-90, 90] degrees");
@@ -199,7 +202,7 @@ void read_field_stress(ObjectReader& r, FieldStressSpec& spec, const Axes& axes)
                 std::string("must not exceed ") + names[i - 1] + ".magnitude");
   } else {
     spec.form = FieldStressSpec::Form::Components;
-    if (auto t = read_components(r)) spec.components = *t;
+    if (auto t = read_components(r, kLargestStress, "MPa")) spec.components = *t;
     for (const char* key : {"sigma1", "sigma2", "sigma3"}) r.get(key);
   }
   if (const ModelJson* g = r.get("gravity")) {

@@ -5,6 +5,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
+
 using namespace adit::core;
 using namespace adit::test;
 
@@ -51,12 +56,14 @@ TEST_CASE("errors name the key path", "[model_errors]") {
   using Case = std::pair<std::string, std::string>;  // body, expected first error
   const std::vector<Case> cases = {
       {good_with("\"nu\": 0.25", "\"nu\": 0.5"), "material.nu: must be in [0, 0.5)"},
-      {good_with("\"E\": 50000", "\"E\": -1"), "material.E: must be > 0 (MPa)"},
+      {good_with("\"E\": 50000", "\"E\": -1"), "material.E: must be in (0, 1e7] MPa"},
       {good_with("\"E\": 50000", "\"E\": \"soft\""), "material.E: must be a number"},
       {good_with("\"E\": 50000, ", ""), "material.E: missing"},
       {good_with("a.obj\"}]", "a.obj\"}, {\"name\": \"b\", \"surface\": \"stope.obj\"}]"),
        "excavations[1].surface: file not found: stope.obj"},
       {good_with("\"name\": \"a\", ", ""), "excavations[0].name: missing"},
+      {good_with("\"surface\": \"a.obj\"", "\"surface\": \"/dev/zero\""),
+       "excavations[0].surface: is a device, not a file: /dev/zero"},
       {good_with("\"surface\": \"a.obj\"", "\"surface\": \"a.obj\", \"recipe\": []"),
        "excavations[0]: give either \"surface\" (a file) or \"recipe\""},
       {good_with("\"surface\": \"a.obj\"",
@@ -78,7 +85,7 @@ TEST_CASE("errors name the key path", "[model_errors]") {
                  "\"sigma3\": {\"magnitude\": 5, \"trend\": 0, \"plunge\": 90}}"),
        "field_stress.sigma2: direction is not perpendicular to sigma1 (within 2 degrees)"},
       {good_with("\"szz\": 10", "\"szz\": 10, \"gravity\": {\"unit_weight\": 0.027, \"k\": [1]}"),
-       "field_stress.gravity.k: must be two horizontal-to-vertical ratios [k1, k2], each >= 0"},
+       "field_stress.gravity.k: must be two horizontal-to-vertical ratios [k1, k2], each in [0, 100]"},
       {std::string("\"axes\": {\"z\": \"sideways\"},") + kGood,
        "axes.z: must be one of east, north, up, west, south, down (got \"sideways\")"},
       {std::string("\"axes\": {\"x\": \"north\"},") + kGood,
@@ -102,6 +109,24 @@ TEST_CASE("errors name the key path", "[model_errors]") {
       {kGood + R"(, "polyline_sets": [{"name": "p", "polylines": []}, {"name": "p", "polylines": []}])",
        "polyline_sets[1].name: 'p' is used twice"},
       {good_with(R"("field_stress": {"sxx": 10, "syy": 10, "szz": 10},)", ""), "field_stress: missing"},
+      // Finite but absurd numbers overflow later (1e308 squared is inf):
+      // each is refused where it is read, with its documented range.
+      {good_with("\"sxx\": 10", "\"sxx\": 1e308"), "field_stress.sxx: must be within +-1e9 (no model number is larger)"},
+      {good_with("\"sxx\": 10", "\"sxx\": 2e4"), "field_stress.sxx: must be in [-10000, 10000] MPa"},
+      {good_with("\"E\": 50000", "\"E\": 1e8"), "material.E: must be in (0, 1e7] MPa"},
+      {good_with("\"szz\": 10", "\"szz\": 10, \"gravity\": {\"gradient\": {\"szz\": 5}}"),
+       "field_stress.gravity.gradient.szz: must be in [-1, 1] MPa per m"},
+      {good_with("\"szz\": 10", "\"szz\": 10, \"gravity\": {\"unit_weight\": 27}"),
+       "field_stress.gravity.unit_weight: must be in (0, 1] MPa per m (rock: about 0.027)"},
+      {good_with("{\"sxx\": 10, \"syy\": 10, \"szz\": 10}",
+                 "{\"sigma1\": {\"magnitude\": 1e5, \"trend\": 0, \"plunge\": 0}, "
+                 "\"sigma2\": {\"magnitude\": 20, \"trend\": 90, \"plunge\": 0}, "
+                 "\"sigma3\": {\"magnitude\": 5, \"trend\": 0, \"plunge\": 90}}"),
+       "field_stress.sigma1.magnitude: must be in [-10000, 10000] MPa"},
+      {kGood + R"(, "grids": [{"name": "g", "origin": [0, 0, 1e300], "size": [1, 1, 1], "cells": [2, 2, 2]}])",
+       "grids[0].origin: must be a list of three finite numbers [x, y, z], each within +-1e9"},
+      {kGood + R"(, "polyline_sets": [{"name": "p", "polylines": [{"points": [[0, 0, 0], [1e12, 0, 0]]}]}])",
+       "polyline_sets[0].polylines[0].points[1]: must be [x, y, z] with finite numbers, each within +-1e9"},
   };
   for (const auto& [body, expected] : cases) {
     INFO(body);
@@ -117,7 +142,7 @@ TEST_CASE("all errors are reported, not only the first", "[model_errors]") {
     "field_stress": {"sxx": "high"},
     "excavations": [{"name": "a", "surface": "missing.obj"}, {"name": "a", "surface": "a.obj"}])");
   const std::vector<std::string> expected = {
-      "material.E: must be > 0 (MPa)", "material.nu: must be in [0, 0.5)",
+      "material.E: must be in (0, 1e7] MPa", "material.nu: must be in [0, 0.5)",
       "field_stress.sxx: must be a number", "excavations[0].surface: file not found: missing.obj",
       "excavations[1].name: 'a' is used twice"};
   CHECK(errors == expected);
@@ -159,4 +184,63 @@ TEST_CASE("unreadable files are told apart from invalid ones", "[model_errors]")
             .find("version 2 is newer than this Adit reads (up to 1)") != std::string::npos);
   CHECK(message("{\"format\": \"adit-model\", \"version\": 1}") == "invalid");
   CHECK_THROWS_AS(load_model(folder.file("absent.adit")), UnreadableModel);
+}
+
+TEST_CASE("a number too large for a double names its key path", "[model_errors]") {
+  TempFolder folder;
+  auto message = [&](const std::string& text) -> std::string {
+    write_text(folder.file("m.adit"), text);
+    try {
+      load_model(folder.file("m.adit"));
+    } catch (const UnreadableModel& e) {
+      return e.what();
+    } catch (const std::exception& e) {
+      return std::string("other exception: ") + e.what();
+    }
+    return "loaded";
+  };
+  const std::string field = message(std::string("{") + kHeader + R"("field_stress": {"sxx": 1e999}})");
+  INFO(field);
+  CHECK(field.rfind(folder.file("m.adit") + ": field_stress.sxx: ", 0) == 0);
+  CHECK(field.find("1e999") != std::string::npos);
+  const std::string point =
+      message(std::string("{") + kHeader + R"("polyline_sets": [{"polylines": [{"points": [[0, 1, 2], [3, 4, -1e999]]}]}]})");
+  INFO(point);
+  CHECK(point.find(": polyline_sets[0].polylines[0].points[1][2]: ") != std::string::npos);
+}
+
+TEST_CASE("what is not a regular file is called what it is", "[model_errors]") {
+  TempFolder folder;
+  auto message = [&](const std::string& path) -> std::string {
+    try {
+      load_model(path);
+    } catch (const UnreadableModel& e) {
+      return e.what();
+    }
+    return "loaded";
+  };
+  CHECK(message(folder.file("")) == folder.file("") + ": is a directory, not a file");
+  CHECK(message("/dev/zero") == "/dev/zero: is a device, not a file");
+  CHECK(message(folder.file("absent.adit")) == folder.file("absent.adit") + ": file not found");
+  const std::string fifo = folder.file("pipe.adit");
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  CHECK(message(fifo) == fifo + ": is a FIFO (named pipe), not a file");
+}
+
+TEST_CASE("a model file over 64 MiB is refused before it is read", "[model_errors]") {
+  TempFolder folder;
+  const std::string path = folder.file("huge.adit");
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "{";
+  }
+  // A sparse file: 65 MiB long at no cost in disk or time.
+  std::filesystem::resize_file(path, 65ull * 1024 * 1024);
+  try {
+    load_model(path);
+    FAIL("loaded");
+  } catch (const UnreadableModel& e) {
+    CHECK(std::string(e.what()).find("65 MiB is more than a model file may hold (64 MiB)") !=
+          std::string::npos);
+  }
 }
