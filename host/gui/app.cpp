@@ -29,7 +29,8 @@ std::string absolute_path(const std::string& path) {
 App::App(const AppOptions& options)
     : registry(core::PluginRegistry::standard_folders()),
       recent((std::filesystem::path(config_folder()) / "recent-files.txt").string()),
-      recovery(state_folder()) {
+      recovery(state_folder(), options.autosave_interval),
+      offer_recovery_(options.offer_recovery) {
   rescan_plugins();
   document_token_ = document.subscribe([this](const core::DocumentChange& change) { on_document_change(change); });
   viewport.set_overlay([this](Viewport& v) { draw_modelling_overlay(*this, v); });
@@ -48,8 +49,9 @@ App::App(const AppOptions& options)
   }
   if (!options.model.empty()) {
     open(options.model);
-  } else if (options.offer_recovery && recovery.found()) {
-    dialog = Dialog::RestoreRecovery;
+  } else if (offer_recovery_) {
+    offered_recovery = recovery.newest_left();
+    if (offered_recovery) dialog = Dialog::RestoreRecovery;
   }
 }
 
@@ -98,13 +100,14 @@ void App::new_document() {
 
 void App::open(const std::string& model_path) {
   auto contents = std::make_shared<render::ModelContents>();
-  const bool from_recovery = model_path == recovery.model_path();
+  std::optional<RecoveredWork> restoring;
+  if (offered_recovery && model_path == offered_recovery->model_path) restoring = offered_recovery;
   const bool started = worker.start(
       "Open " + file_name(model_path),
       [this, model_path, contents](Progress& progress) {
         *contents = render::read_model(model_path, registry, progress);
       },
-      [this, model_path, contents, from_recovery] {
+      [this, model_path, contents, restoring] {
         forget_solution();
         render::fill_document(*contents, document);
         modelling.forget_pending();  // its meshes were built by read_model
@@ -112,15 +115,19 @@ void App::open(const std::string& model_path) {
         selected = core::kNoEntity;
         viewport.request_fit();
         for (const std::string& w : contents->warnings) log.warning(file_name(model_path) + ": " + w);
-        if (from_recovery) {
-          path = recovery.source_of_found();
+        if (restoring) {
+          path = restoring->source;
           restored_unsaved_ = true;
+          remove_restored_work();  // an earlier restore in this session, now replaced
+          restored_from_ = restoring;
+          offered_recovery.reset();
           log.info("restored unsaved work" + (path.empty() ? std::string() : " of " + path));
         } else {
           path = absolute_path(model_path);
           restored_unsaved_ = false;
           recent.add(path);
           log.info("opened " + path);
+          offer_recovery_for(path);
         }
       });
   if (!started) log.warning("busy: wait for '" + worker.label() + "' or cancel it");
@@ -152,6 +159,7 @@ void App::mark_saved(const std::string& saved_path) {
   undo_stack.set_clean();
   restored_unsaved_ = false;
   recovery.discard();
+  remove_restored_work();
   recent.add(path);
 }
 
@@ -212,10 +220,13 @@ void App::save_picture(const std::string& path, int width, int height) {
 }
 
 void App::autosave() {
-  if (!dirty() || !recovery.due()) return;
+  // Restored work is copied into this session's own file at once, so its
+  // old file can go without a moment where no copy exists.
+  if (!dirty() || (!recovery.due() && !restored_from_)) return;
   try {
     core::save_model(core::model_from_document(document), recovery.model_path());
     recovery.saved(path);
+    remove_restored_work();
   } catch (const std::exception& e) {
     recovery.saved(path);  // try again after the interval, not every frame
     log.warning(std::string("autosave failed: ") + e.what());
@@ -225,6 +236,27 @@ void App::autosave() {
 void App::shutdown() {
   worker.cancel();
   recovery.discard();
+  remove_restored_work();  // the user chose to quit without saving it
+}
+
+void App::offer_recovery_for(const std::string& model_path) {
+  if (!offer_recovery_ || dialog != Dialog::None) return;
+  offered_recovery = recovery.left_for(model_path);
+  if (offered_recovery) dialog = Dialog::RestoreRecovery;
+}
+
+void App::restore_offered_recovery() {
+  if (offered_recovery) open(offered_recovery->model_path);
+}
+
+void App::decline_offered_recovery() {
+  if (offered_recovery) Recovery::remove(*offered_recovery);
+  offered_recovery.reset();
+}
+
+void App::remove_restored_work() {
+  if (restored_from_) Recovery::remove(*restored_from_);
+  restored_from_.reset();
 }
 
 std::string App::title() const {

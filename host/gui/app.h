@@ -4,6 +4,7 @@
 // ImGui drawing lives in the panel files (panels.h); this file has no ImGui.
 #pragma once
 
+#include "core/analysis/analysis_pipeline.h"
 #include "core/document/document.h"
 #include "core/document/undo_stack.h"
 #include "core/plugins/plugin_registry.h"
@@ -14,9 +15,9 @@
 #include "gui/recovery.h"
 #include "gui/viewport.h"
 #include "gui/worker.h"
-#include "render/analysis.h"
 #include "render/visual_layers.h"
 
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -27,7 +28,10 @@ namespace adit::gui {
 struct AppOptions {
   std::string model;       // open at start ("" = empty document)
   bool demo_mesh = false;  // add a built-in test surface (hidden flag, tests)
+  // Offer work an earlier session left unsaved (false for unattended runs,
+  // which also never remove it).
   bool offer_recovery = true;
+  std::chrono::seconds autosave_interval = std::chrono::minutes(3);
 };
 
 // Which modal popup is open (ImGui path-entry dialogs and questions).
@@ -107,6 +111,11 @@ class App {
   int picture_width = 0, picture_height = 0;  // Save picture: 0 = the viewport's size
   std::optional<Vec3> envelope_pick;  // the pick the failure-envelope window last opened for
   std::function<void()> pending_action;  // after ConfirmDiscard
+  // What the RestoreRecovery popup offers: work an earlier session left
+  // unsaved, for the model just opened or (at a plain start) the newest.
+  std::optional<RecoveredWork> offered_recovery;
+  void restore_offered_recovery();  // opens it; removed once it is safe again
+  void decline_offered_recovery();  // removes it
 
  private:
   std::optional<PictureRequest> pending_picture_;
@@ -116,12 +125,12 @@ class App {
   void forget_solution();
   // The material's criterion configured, or nullptr when it has none or it
   // cannot be configured (the reason goes to the log: stresses still show).
-  std::shared_ptr<const render::MaterialStrength> configured_strength();
+  std::shared_ptr<const core::MaterialStrength> configured_strength();
   // Per frame: strength factors of the stored results follow criterion edits.
   void follow_criterion();
   // Kept out of every undo command: it is a plugin object, only the worker
   // touches it while a job runs.
-  std::shared_ptr<render::SolvedAnalysis> analysis_;
+  std::shared_ptr<core::SolvedAnalysis> analysis_;
   bool field_stress_pending_ = false;
   // The criterion and method the stored results' strength factors reflect.
   std::optional<core::PluginChoice> results_criterion_;
@@ -134,6 +143,12 @@ class App {
   int mesh_check_edits_ = 0, mesh_check_resets_ = 0;
   bool quit_ = false;
   bool restored_unsaved_ = false;
+  bool offer_recovery_ = true;
+  // Restored work whose files go once this session's autosave or a save
+  // holds it (or the user quits without saving it).
+  std::optional<RecoveredWork> restored_from_;
+  void offer_recovery_for(const std::string& model_path);
+  void remove_restored_work();
   int document_token_ = 0;
 };
 

@@ -109,19 +109,24 @@ void confirm_discard(App& app) {
 }
 
 void restore_recovery(App& app) {
-  const std::string source = app.recovery.source_of_found();
+  if (!app.offered_recovery) {
+    app.dialog = Dialog::None;
+    ImGui::CloseCurrentPopup();
+    return;
+  }
+  const std::string& source = app.offered_recovery->source;
   ImGui::TextUnformatted("Adit did not close normally last time.");
   ImGui::Text("Unsaved work%s%s was kept (%s).", source.empty() ? "" : " on ", source.c_str(),
-              app.recovery.age_of_found().c_str());
+              Recovery::age(*app.offered_recovery).c_str());
   ImGui::Spacing();
   if (ImGui::Button("Restore")) {
     app.dialog = Dialog::None;
     ImGui::CloseCurrentPopup();
-    app.open(app.recovery.model_path());
+    app.restore_offered_recovery();
   }
   ImGui::SameLine();
   if (ImGui::Button("Discard")) {
-    app.recovery.discard();
+    app.decline_offered_recovery();
     app.dialog = Dialog::None;
     ImGui::CloseCurrentPopup();
   }

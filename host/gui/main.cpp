@@ -44,7 +44,8 @@ constexpr const char* kUsage =
     "  --select N            after --check, frame and highlight defect row N (from 0)\n"
     "  --quality             colour the meshes by aspect ratio (View menu)\n"
     "  --script FILE         run modelling actions from FILE once the model is open\n"
-    "  --orbit-bench N       once all is built, orbit a full turn in N timed frames, print, exit\n";
+    "  --orbit-bench N       once all is built, orbit a full turn in N timed frames, print, exit\n"
+    "  --autosave SECONDS    how often unsaved work is kept for crash recovery (default 180)\n";
 
 bool parse(int argc, char** argv, CommandLine& line) {
   for (int i = 1; i < argc; ++i) {
@@ -75,6 +76,10 @@ bool parse(int argc, char** argv, CommandLine& line) {
     } else if (arg == "--orbit-bench") {
       line.orbit_bench = std::stoi(value("--orbit-bench"));
       if (line.orbit_bench < 1) throw adit::Error("--orbit-bench needs a number of frames");
+    } else if (arg == "--autosave") {
+      const int seconds = std::stoi(value("--autosave"));
+      if (seconds < 1) throw adit::Error("--autosave needs a number of seconds, at least 1");
+      line.app.autosave_interval = std::chrono::seconds(seconds);
     } else if (arg == "--quality") {
       line.quality = true;
     } else if (arg == "--demo-mesh") {  // hidden: a built-in test surface

@@ -58,7 +58,7 @@ gui_screenshot_test(gui_screenshot_analysis 90 ${PROJECT_BINARY_DIR}/tests/gui_s
 
 # The App's actions (no window: the viewport is never drawn).
 adit_add_test(gui_app_test
-  SOURCES app_test.cpp app_analysis_test.cpp app_strength_test.cpp ${gui_dir}/app.cpp ${gui_dir}/app_analysis.cpp ${gui_dir}/viewport.cpp ${gui_dir}/log.cpp
+  SOURCES app_test.cpp app_recovery_test.cpp app_analysis_test.cpp app_strength_test.cpp ${gui_dir}/app.cpp ${gui_dir}/app_analysis.cpp ${gui_dir}/viewport.cpp ${gui_dir}/log.cpp
           app_mesh_check_test.cpp ${gui_dir}/app_mesh_check.cpp
           ${gui_dir}/recent_files.cpp ${gui_dir}/recovery.cpp ${gui_dir}/worker.cpp
           ${gui_dir}/settings_paths.cpp
@@ -70,7 +70,7 @@ target_include_directories(gui_app_test PRIVATE ${PROJECT_SOURCE_DIR}/host)
 # analysis, strength and mesh-check tests solve, apply Mohr-Coulomb and
 # import OBJ surfaces with them.
 add_dependencies(gui_app_test extrusion_mesher skin_mesher quadtree_facer dxf_import bem_solver mohr_coulomb
-                 surface_io)
+                 surface_io wall_contours cutting_plane)
 
 # A Mohr-Coulomb material (cohesion 5 MPa, friction 30 deg) after Analysis >
 # Run and a pick: the failure-envelope window with the picked state and its

@@ -47,22 +47,57 @@ TEST_CASE("recent files: newest first, no duplicates, at most ten, kept on disk"
   CHECK(RecentFiles(store.string()).paths().empty());
 }
 
-TEST_CASE("recovery: found after an unclean end, gone after discard", "[gui]") {
+TEST_CASE("recovery: each session keeps and removes only its own files", "[gui]") {
   const fs::path folder = fresh_folder("recovery");
-  Recovery recovery(folder.string(), std::chrono::seconds(0));
-  CHECK_FALSE(recovery.found());
-  CHECK(recovery.due());  // interval 0
+  Recovery crashed(folder.string(), std::chrono::seconds(0));
+  CHECK(crashed.left_behind().empty());
+  CHECK(crashed.due());  // interval 0
   // What App::autosave does: write the model file, then record its source.
-  std::ofstream(recovery.model_path()) << "{}";
-  recovery.saved("/models/stope.adit");
+  std::ofstream(crashed.model_path()) << "{}";
+  crashed.saved("/models/stope.adit");
+  // ... and the session dies here, without discard().
 
-  Recovery next_session(folder.string());
-  CHECK(next_session.found());
-  CHECK(next_session.source_of_found() == "/models/stope.adit");
-  CHECK(next_session.age_of_found() == "less than a minute ago");
-  CHECK_FALSE(next_session.due());  // default interval of minutes
-  next_session.discard();
-  CHECK_FALSE(Recovery(folder.string()).found());
+  Recovery next(folder.string());
+  CHECK(next.model_path() != crashed.model_path());
+  const auto left = next.left_behind();
+  REQUIRE(left.size() == 1);
+  CHECK(left[0].model_path == crashed.model_path());
+  CHECK(left[0].source == "/models/stope.adit");
+  CHECK(Recovery::age(left[0]) == "less than a minute ago");
+  CHECK_FALSE(next.due());  // default interval of minutes
+  CHECK(next.left_for("/models/stope.adit").has_value());
+  CHECK(next.left_for("/models/../models/stope.adit").has_value());  // the same file
+  CHECK_FALSE(next.left_for("/models/drift.adit").has_value());
+  CHECK(next.newest_left()->model_path == crashed.model_path());
+
+  // A later session that autosaves and exits cleanly leaves the crashed
+  // session's work where it was.
+  std::ofstream(next.model_path()) << "{}";
+  next.saved("/models/drift.adit");
+  next.discard();
+  CHECK_FALSE(fs::exists(next.model_path()));
+  REQUIRE(Recovery(folder.string()).left_behind().size() == 1);
+
+  Recovery::remove(left[0]);  // declined
+  CHECK(Recovery(folder.string()).left_behind().empty());
+  CHECK(fs::is_empty(folder));
+}
+
+TEST_CASE("recovery: the newest left work comes first; an older Adit's file is found", "[gui]") {
+  const fs::path folder = fresh_folder("recovery_order");
+  std::ofstream(folder / "recovery.adit") << "{}";  // the single file of Adit before sessions had their own
+  std::ofstream(folder / "recovery.source") << "/models/old.adit\n";
+  fs::last_write_time(folder / "recovery.adit", fs::file_time_type::clock::now() - std::chrono::hours(3));
+  Recovery crashed(folder.string(), std::chrono::seconds(0));
+  std::ofstream(crashed.model_path()) << "{}";
+  crashed.saved("");  // a new document, never saved
+  std::ofstream(folder / "notes.adit") << "{}";  // not recovery data
+  const auto left = Recovery(folder.string()).left_behind();
+  REQUIRE(left.size() == 2);
+  CHECK(left[0].model_path == crashed.model_path());
+  CHECK(left[0].source.empty());
+  CHECK(left[1].source == "/models/old.adit");
+  CHECK(Recovery::age(left[1]) == "3 hours ago");
 }
 
 TEST_CASE("worker: runs off the GUI thread, finishes on poll, reports errors", "[gui]") {
