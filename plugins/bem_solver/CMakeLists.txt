@@ -7,10 +7,17 @@ add_library(adit_bem STATIC
   bem_solution.cpp
   bem_solver.cpp
   boundary_mesh.cpp
+  cluster_tree.cpp
+  collocation_kernels.cpp
+  compressed_system.cpp
   element_quadrature.cpp
   far_field_basis.cpp
   field_evaluator.cpp
+  gmres.cpp
+  hmatrix.cpp
   linear_solvers.cpp
+  low_rank.cpp
+  memory_budget.cpp
   parallel.cpp
   principal_stress.cpp
   triangle_quadrature.cpp

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "boundary_mesh.h"
+#include "compressed_system.h"
 #include "field_evaluator.h"
 #include "wall_stress.h"
 
@@ -20,6 +21,7 @@ struct SolutionData {
   BasisDisplacements displacements;
   WallBasis wall;
   SolveStats stats;
+  CompressedFigures compressed;  // when the compressed solver ran
   int threads = 1;
 };
 
@@ -31,6 +33,8 @@ class BemSolution final : public Solution {
   std::vector<TriangleSurface> wall_results() const override;
   std::vector<PointResult> evaluate(const std::vector<Vec3>& points, Progress& progress) const override;
   SolveStats stats() const override { return data_.stats; }
+  // For benchmarks and tests of this plugin.
+  const SolutionData& data() const { return data_; }
 
  private:
   SolutionData data_;

@@ -2,7 +2,9 @@
 
 #include "bem_solution.h"
 #include "bem_system.h"
+#include "compressed_system.h"
 #include "linear_solvers.h"
+#include "memory_budget.h"
 #include "parallel.h"
 
 #include <adit/error.h>
@@ -14,15 +16,32 @@ namespace adit::bem {
 
 namespace {
 
-SolveMethod parse_method(const std::string& m) {
-  if (m == "auto") return SolveMethod::Automatic;
+// The dense solver for methods dense, lu and gmres (auto: by size).
+SolveMethod dense_method(const std::string& m) {
   if (m == "lu") return SolveMethod::DenseLU;
   if (m == "gmres") return SolveMethod::Gmres;
-  throw Error("parameter 'method' must be auto, lu or gmres, not '" + m + "'");
+  return SolveMethod::Automatic;
+}
+
+bool uses_lu(const SolveOptions& o, std::size_t nodes) {
+  return o.method == SolveMethod::DenseLU || (o.method == SolveMethod::Automatic && nodes <= o.lu_max_nodes);
+}
+
+[[noreturn]] void refuse(const std::string& what, std::size_t nodes, double need, double limit,
+                         const std::string& advice) {
+  throw Error("the " + what + " needs about " + format_bytes(need) + " for " + std::to_string(nodes) +
+              " nodes, more than the " + format_bytes(limit) + " allowed (parameter memory_limit, 0: 90% of the "
+              "available memory): " + advice);
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void store_displacements(const Eigen::MatrixXd& X, BasisDisplacements& out) {
+  out.values.resize(X.size());
+  for (Eigen::Index row = 0; row < X.rows(); ++row)
+    for (Eigen::Index k = 0; k < X.cols(); ++k) out.values[row * kBasisCount + k] = X(row, k);
 }
 
 }  // namespace
@@ -35,10 +54,18 @@ std::string BemSolver::description() const {
 std::vector<ParamDesc> BemSolver::parameters() const {
   return {
       integer_param("threads", 0, 0, 256, "Worker threads for assembly and evaluation (0: all cores)."),
-      choice_param("method", "auto", {"auto", "lu", "gmres"},
-                   "Linear solver: dense LU, GMRES with block-Jacobi preconditioning, or chosen by model size."),
-      integer_param("lu_max_nodes", 1500, 0, 1e9, "With method auto: dense LU up to this many nodes, GMRES above."),
-      real_param("tolerance", 1e-8, "", "GMRES: relative residual to reach.", 1e-14, 1e-2),
+      choice_param("method", "auto", {"auto", "dense", "compressed", "lu", "gmres"},
+                   "dense: the full matrix, by LU or GMRES (lu, gmres to force one); compressed: a hierarchical "
+                   "matrix (ACA) with GMRES, for large models; auto: compressed from compressed_min_nodes on, or "
+                   "when the dense matrix would not fit in memory."),
+      integer_param("lu_max_nodes", 1500, 0, 1e9, "Dense solver: LU up to this many nodes, GMRES above."),
+      integer_param("compressed_min_nodes", 4000, 0, 1e9, "With method auto: the compressed solver from this many nodes."),
+      real_param("tolerance", 1e-5, "",
+                 "Relative accuracy of the linear algebra: GMRES residual, and for the compressed solver also "
+                 "its low-rank blocks.",
+                 1e-14, 1e-2),
+      real_param("memory_limit", 0.0, "GB", "Memory a solve may use (0: 90% of the memory available at the start).",
+                 0.0, 1e6),
       integer_param("max_iterations", 1000, 1, 1e6, "GMRES: iterations at most."),
       integer_param("singular_points", 6, 2, 32, "Gauss points per direction of the Duffy map on singular elements."),
       real_param("near_field_ratio", 2.0, "", "Elements closer than this many element sizes are subdivided adaptively.",
@@ -70,32 +97,61 @@ std::unique_ptr<Solution> BemSolver::solve(const SolveProblem& problem, const Pa
       static_cast<int>(p.integer("singular_points")), p.real("near_field_ratio"), p.real("seven_point_ratio"),
       p.real("one_point_ratio"));
   data.evaluation.blend_fraction = p.real("wall_blend_fraction");
+  const std::string method = p.choice("method");
   SolveOptions options;
-  options.method = parse_method(p.choice("method"));
+  options.method = dense_method(method);
   options.lu_max_nodes = static_cast<std::size_t>(p.integer("lu_max_nodes"));
   options.tolerance = p.real("tolerance");
   options.max_iterations = static_cast<int>(p.integer("max_iterations"));
   options.threads = data.threads;
+  const double memory_limit =
+      p.real("memory_limit") > 0 ? 1e9 * p.real("memory_limit") : 0.9 * double(available_memory_bytes());
 
   data.surfaces = problem.excavations;
   for (TriangleSurface& s : data.surfaces) s.point_fields = {}, s.cell_fields = {};
   data.mesh = build_boundary_mesh(problem.excavations);
 
-  auto t0 = std::chrono::steady_clock::now();
+  // Decide with the memory estimates, before anything large is allocated.
+  const std::size_t nodes = data.mesh.nodes.size();
+  const double dense_bytes = dense_solver_bytes(nodes, uses_lu(options, nodes), options.restart);
+  const bool fits_dense = memory_limit <= 0 || dense_bytes <= memory_limit;
+  const bool compressed =
+      method == "compressed" ||
+      (method == "auto" && (nodes >= static_cast<std::size_t>(p.integer("compressed_min_nodes")) || !fits_dense));
   SolveReport report;
-  {
+  double linear_solve_seconds = 0;
+  if (compressed) {
+    CompressedOptions co;
+    co.tolerance = options.tolerance;
+    co.threads = data.threads;
+    co.max_iterations = options.max_iterations;
+    const CompressedPlan plan = plan_compressed(data.mesh, co);
+    if (memory_limit > 0 && plan.estimated_bytes > memory_limit)
+      refuse("compressed solver", nodes, plan.estimated_bytes, memory_limit,
+             "raise the tolerance (now " + std::to_string(options.tolerance) +
+                 "), coarsen the mesh, or run on a machine with more memory");
+    const Eigen::MatrixXd X = solve_compressed(plan, data.mesh, data.elastic, data.evaluation.quadrature, co,
+                                               progress, report, data.compressed);
+    data.compressed.estimated_bytes = plan.estimated_bytes;
+    data.stats.assembly_seconds = data.compressed.assembly_seconds;
+    linear_solve_seconds = data.compressed.solve_seconds;
+    store_displacements(X, data.displacements);
+  } else {
+    if (!fits_dense)
+      refuse(uses_lu(options, nodes) ? "dense LU solver" : "dense GMRES solver", nodes, dense_bytes, memory_limit,
+             "use method compressed (or auto)");
+    auto t0 = std::chrono::steady_clock::now();
     BemSystem system = assemble_system(data.mesh, data.elastic, data.evaluation.quadrature, data.threads, progress);
     data.stats.assembly_seconds = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
-    const Eigen::MatrixXd X = solve_system(system, options, progress, report);
-    data.displacements.values.resize(X.size());
-    for (Eigen::Index row = 0; row < X.rows(); ++row)
-      for (Eigen::Index k = 0; k < X.cols(); ++k) data.displacements.values[row * kBasisCount + k] = X(row, k);
+    store_displacements(solve_system(system, options, progress, report), data.displacements);
+    linear_solve_seconds = seconds_since(t0);
   }  // the matrix is freed here: superposition needs only the twelve responses
+  const auto t_wall = std::chrono::steady_clock::now();
   progress.report(0.0, "recovering wall stresses");
   data.wall = recover_wall_stress(data.mesh, data.elastic, data.displacements, p.real("feature_angle"));
   progress.report(1.0, "recovering wall stresses");
-  data.stats.solve_seconds = seconds_since(t0);
+  data.stats.solve_seconds = linear_solve_seconds + seconds_since(t_wall);
   data.stats.nodes = data.mesh.nodes.size();
   data.stats.elements = data.mesh.elements.size();
   data.stats.iterations = report.iterations;

@@ -27,6 +27,13 @@ struct SolveReport {
   double residual = 0;   // max over columns of |B - H X| / |B|
 };
 
+// Memory of the dense path: the matrix (72 N^2 bytes), its LU copy, or the
+// GMRES Krylov bases of all twelve right-hand sides.
+double dense_solver_bytes(std::size_t nodes, bool lu, int restart);
+
+// The message for a GMRES run that stopped short of the tolerance.
+[[noreturn]] void throw_not_converged(const SolveReport& report, double tolerance);
+
 // Throws adit::Error when GMRES does not reach the tolerance, Cancelled on cancel.
 Eigen::MatrixXd solve_system(const BemSystem& system, const SolveOptions& options, Progress& progress,
                              SolveReport& report);

@@ -1,0 +1,137 @@
+#include "collocation_kernels.h"
+
+#include <vector>
+
+namespace adit::bem {
+
+namespace {
+
+struct ElementIntegrals {
+  Mat3 h[3] = {};      // int N_a T
+  Mat3 g = {};         // int U
+  Mat3 g_moment = {};  // int U (z - z_centroid)
+};
+
+// The rule choice of assemble_row(): one point far away, the Duffy map when
+// node i is a vertex, graded subdivision otherwise.
+void integrate_from_node(const CollocationContext& c, std::uint32_t i, const Element& e, ElementIntegrals& out) {
+  const Vec3 x = c.mesh.nodes[i];
+  const Vec3 rc = e.centroid - x;
+  const double far = c.quadrature.far_ratio;
+  if (dot(rc, rc) >= far * far * e.size * e.size) {
+    Mat3 U, T;
+    kelvin_ut(c.elastic, rc, e.normal, U, T);
+    for (int a = 0; a < 3; ++a) add_scaled(out.h[a], T, e.area / 3.0);
+    add_scaled(out.g, U, e.area);
+    return;
+  }
+  const Vec3 p[3] = {c.mesh.nodes[e.nodes[0]], c.mesh.nodes[e.nodes[1]], c.mesh.nodes[e.nodes[2]]};
+  Mat3 g[3] = {};
+  auto accumulate = [&](const Bary& N, Vec3 y, double w) {
+    Mat3 U, T;
+    kelvin_ut(c.elastic, y - x, e.normal, U, T);
+    for (int a = 0; a < 3; ++a) {
+      add_scaled(out.h[a], T, N[a] * w);
+      add_scaled(g[a], U, N[a] * w);
+    }
+  };
+  int singular = -1;
+  for (int a = 0; a < 3; ++a)
+    if (e.nodes[a] == i) singular = a;
+  if (singular >= 0)
+    integrate_element_singular(c.quadrature, singular, p, e.area, accumulate);
+  else
+    integrate_element(c.quadrature, x, p, e.area, e.size, accumulate);
+  for (int a = 0; a < 3; ++a) {
+    add_scaled(out.g, g[a], 1.0);
+    add_scaled(out.g_moment, g[a], p[a].z - e.centroid.z);
+  }
+}
+
+void put(const Mat3& m, Eigen::Ref<Eigen::MatrixXd> out, Eigen::Index row, Eigen::Index col, bool add) {
+  for (int r = 0; r < 3; ++r)
+    for (int q = 0; q < 3; ++q) {
+      if (add)
+        out(row + r, col + q) += m[3 * r + q];
+      else
+        out(row + r, col + q) = m[3 * r + q];
+    }
+}
+
+// Marks elements already visited in one strip (per thread, reused).
+struct ElementStamps {
+  std::vector<std::uint32_t> stamp;
+  std::uint32_t current = 0;
+  void start(std::size_t elements) {
+    if (stamp.size() != elements) stamp.assign(elements, 0), current = 0;
+    if (++current == 0) std::fill(stamp.begin(), stamp.end(), 0), current = 1;
+  }
+  bool first_visit(std::uint32_t e) {
+    if (stamp[e] == current) return false;
+    stamp[e] = current;
+    return true;
+  }
+};
+
+}  // namespace
+
+void TractionKernel::row_strip(std::uint32_t row_position, const Cluster& cols, Eigen::Ref<Eigen::MatrixXd> out) const {
+  out.setZero();
+  const std::uint32_t i = nodes_.order[row_position];
+  thread_local ElementStamps stamps;
+  stamps.start(c_.mesh.elements.size());
+  // Each element touching the column cluster is integrated once and
+  // scattered to its vertices inside the cluster.
+  for (std::uint32_t q = cols.begin; q < cols.end; ++q)
+    for (std::uint32_t ei : c_.mesh.node_elements[nodes_.order[q]]) {
+      if (!stamps.first_visit(ei)) continue;
+      const Element& e = c_.mesh.elements[ei];
+      ElementIntegrals in;
+      integrate_from_node(c_, i, e, in);
+      for (int a = 0; a < 3; ++a) {
+        const std::uint32_t j = e.nodes[a], pos = nodes_.position[j];
+        if (j == i || pos < cols.begin || pos >= cols.end) continue;
+        put(in.h[a], out, 0, 3 * (pos - cols.begin), true);
+      }
+    }
+}
+
+void TractionKernel::col_strip(std::uint32_t col_position, const Cluster& rows, Eigen::Ref<Eigen::MatrixXd> out) const {
+  out.setZero();
+  const std::uint32_t j = nodes_.order[col_position];
+  for (std::uint32_t q = rows.begin; q < rows.end; ++q) {
+    const std::uint32_t i = nodes_.order[q];
+    if (i == j) continue;
+    for (std::uint32_t ei : c_.mesh.node_elements[j]) {
+      const Element& e = c_.mesh.elements[ei];
+      ElementIntegrals in;
+      integrate_from_node(c_, i, e, in);
+      for (int a = 0; a < 3; ++a)
+        if (e.nodes[a] == j) put(in.h[a], out, 3 * (q - rows.begin), 0, true);
+    }
+  }
+}
+
+void DisplacementKernel::row_strip(std::uint32_t row_position, const Cluster& cols,
+                                   Eigen::Ref<Eigen::MatrixXd> out) const {
+  const std::uint32_t i = nodes_.order[row_position];
+  for (std::uint32_t q = cols.begin; q < cols.end; ++q) {
+    ElementIntegrals in;
+    integrate_from_node(c_, i, c_.mesh.elements[elements_.order[q]], in);
+    put(in.g, out, 0, 6 * (q - cols.begin), false);
+    put(in.g_moment, out, 0, 6 * (q - cols.begin) + 3, false);
+  }
+}
+
+void DisplacementKernel::col_strip(std::uint32_t col_position, const Cluster& rows,
+                                   Eigen::Ref<Eigen::MatrixXd> out) const {
+  const Element& e = c_.mesh.elements[elements_.order[col_position]];
+  for (std::uint32_t q = rows.begin; q < rows.end; ++q) {
+    ElementIntegrals in;
+    integrate_from_node(c_, nodes_.order[q], e, in);
+    put(in.g, out, 3 * (q - rows.begin), 0, false);
+    put(in.g_moment, out, 3 * (q - rows.begin), 3, false);
+  }
+}
+
+}  // namespace adit::bem

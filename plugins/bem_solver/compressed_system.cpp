@@ -1,0 +1,172 @@
+#include "compressed_system.h"
+
+#include "collocation_kernels.h"
+#include "far_field_basis.h"
+#include "gmres.h"
+#include "hmatrix.h"
+
+#include <Eigen/LU>
+
+#include <chrono>
+#include <cmath>
+
+namespace adit::bem {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Rank an admissible block is expected to need at relative accuracy eps
+// (measured on spheres and openings with eta = 1, see bench/bem).
+double expected_rank(double eps) { return 3.0 * (4.0 + 1.5 * std::log10(1.0 / eps)); }
+
+double leaf_bytes(const ClusterTree& rows, const ClusterTree& cols, int row_dofs, int col_dofs,
+                  const std::vector<BlockLeaf>& leaves, double rank) {
+  double words = 0;
+  for (const BlockLeaf& l : leaves) {
+    const double m = row_dofs * double(rows.clusters[l.row].size()), n = col_dofs * double(cols.clusters[l.col].size());
+    words += l.admissible ? std::min(rank * (m + n), m * n) : m * n;
+  }
+  return 8 * words;
+}
+
+// Right-hand side densities per element (6 dofs: traction for int U, and
+// for int U (z - z_e)) of the twelve basis cases; see assembly.cpp.
+Eigen::MatrixXd basis_densities(const BoundaryMesh& mesh) {
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(6 * mesh.elements.size(), kBasisCount);
+  for (std::size_t e = 0; e < mesh.elements.size(); ++e) {
+    const Element& el = mesh.elements[e];
+    const double n[3] = {el.normal.x, el.normal.y, el.normal.z};
+    for (int k = 0; k < 6; ++k) {
+      const Mat3 E = full_from_sym(unit_tensor(k));
+      for (int c = 0; c < 3; ++c) {
+        double en = 0;
+        for (int q = 0; q < 3; ++q) en += E[3 * c + q] * n[q];
+        D(6 * e + c, k) = -en;                       // t = -E_k n
+        D(6 * e + c, k + 6) = el.centroid.z * en;    // t = E_k n z: centroid part
+        D(6 * e + 3 + c, k + 6) = en;                // and the part linear about it
+      }
+    }
+  }
+  return D;
+}
+
+// H_ii = I - sum_{j != i} H_ij (exterior domain), from three products with
+// the diagonal blocks still zero.
+void set_diagonal_from_row_sums(HMatrix& H, int threads) {
+  const ClusterTree& nodes = H.rows();
+  const Eigen::Index n = 3 * Eigen::Index(nodes.order.size());
+  Eigen::MatrixXd ones = Eigen::MatrixXd::Zero(n, 3);
+  for (Eigen::Index row = 0; row < n; ++row) ones(row, row % 3) = 1.0;
+  const Eigen::MatrixXd sums = H.apply(ones, threads);
+  for (HBlock& b : H.blocks()) {
+    if (b.row != b.col || b.low_rank) continue;
+    const Cluster& c = nodes.clusters[b.row];
+    for (std::uint32_t p = c.begin; p < c.end; ++p) {
+      const Eigen::Index local = 3 * Eigen::Index(p - c.begin), node = 3 * Eigen::Index(nodes.order[p]);
+      b.dense.block<3, 3>(local, local) = Eigen::Matrix3d::Identity() - sums.block<3, 3>(node, 0);
+    }
+  }
+}
+
+// Block Jacobi on the leaf clusters: LU of each dense diagonal block.
+struct ClusterJacobi {
+  struct Part {
+    const Cluster* cluster;
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  };
+  std::vector<Part> parts;
+  const ClusterTree* nodes = nullptr;
+
+  explicit ClusterJacobi(const HMatrix& H) : nodes(&H.rows()) {
+    for (const HBlock& b : H.blocks())
+      if (b.row == b.col && !b.low_rank) parts.push_back({&nodes->clusters[b.row], Eigen::PartialPivLU<Eigen::MatrixXd>(b.dense)});
+  }
+
+  void apply(const Eigen::VectorXd& v, Eigen::Ref<Eigen::VectorXd> out) const {
+    for (const Part& part : parts) {
+      const Cluster& c = *part.cluster;
+      Eigen::VectorXd local(3 * c.size());
+      for (std::uint32_t p = c.begin; p < c.end; ++p) local.segment<3>(3 * (p - c.begin)) = v.segment<3>(3 * nodes->order[p]);
+      local = part.lu.solve(local);
+      for (std::uint32_t p = c.begin; p < c.end; ++p) out.segment<3>(3 * nodes->order[p]) = local.segment<3>(3 * (p - c.begin));
+    }
+  }
+};
+
+}  // namespace
+
+CompressedPlan plan_compressed(const BoundaryMesh& mesh, const CompressedOptions& o) {
+  CompressedPlan plan;
+  std::vector<Box> element_boxes(mesh.elements.size());
+  std::vector<Vec3> centroids(mesh.elements.size());
+  for (std::size_t e = 0; e < mesh.elements.size(); ++e) {
+    for (std::uint32_t v : mesh.elements[e].nodes) element_boxes[e].add(mesh.nodes[v]);
+    centroids[e] = mesh.elements[e].centroid;
+  }
+  // A node's column of H integrates over the elements around it.
+  std::vector<Box> node_supports(mesh.nodes.size());
+  for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
+    node_supports[i].add(mesh.nodes[i]);
+    for (std::uint32_t e : mesh.node_elements[i]) node_supports[i].add(element_boxes[e]);
+  }
+  plan.nodes = build_cluster_tree(mesh.nodes, node_supports, o.leaf_size);
+  plan.elements = build_cluster_tree(centroids, element_boxes, o.leaf_size);
+  plan.h_leaves = build_block_leaves(plan.nodes, plan.nodes, o.eta);
+  plan.g_leaves = build_block_leaves(plan.nodes, plan.elements, o.eta);
+  const double rank = expected_rank(0.25 * o.tolerance);
+  const double n_dof = 3.0 * mesh.nodes.size();
+  const double h_bytes = leaf_bytes(plan.nodes, plan.nodes, 3, 3, plan.h_leaves, rank);
+  const double krylov_bytes = 8.0 * (o.restart + 3) * n_dof * kBasisCount;
+  double jacobi_bytes = 0;
+  for (int leaf : plan.nodes.leaves) jacobi_bytes += 8.0 * std::pow(3.0 * plan.nodes.clusters[leaf].size(), 2);
+  plan.estimated_bytes = h_bytes + krylov_bytes + jacobi_bytes;
+  return plan;
+}
+
+Eigen::MatrixXd solve_compressed(const CompressedPlan& plan, const BoundaryMesh& mesh, const ElasticConstants& elastic,
+                                 const QuadratureSettings& quadrature, const CompressedOptions& o, Progress& progress,
+                                 SolveReport& report, CompressedFigures& figures) {
+  auto t0 = std::chrono::steady_clock::now();
+  const double block_eps = 0.25 * o.tolerance;
+  const CollocationContext context{mesh, elastic, quadrature};
+  const TractionKernel h_kernel(context, plan.nodes);
+  HMatrix H = build_hmatrix(h_kernel, plan.nodes, plan.nodes, plan.h_leaves, block_eps, o.threads, progress,
+                            "assembling the compressed boundary-element matrix");
+  set_diagonal_from_row_sums(H, o.threads);
+  const DisplacementKernel g_kernel(context, plan.nodes, plan.elements);
+  const Eigen::MatrixXd B = apply_without_storing(g_kernel, plan.nodes, plan.elements, plan.g_leaves, block_eps,
+                                                  basis_densities(mesh), o.threads, progress,
+                                                  "integrating the far-field loads");
+  const HMatrixFigures hf = H.figures();
+  figures.matrix_bytes = hf.bytes;
+  figures.dense_bytes = hf.dense_equivalent_bytes;
+  figures.mean_rank = hf.mean_rank;
+  figures.max_rank = hf.max_rank;
+  figures.low_rank_blocks = hf.low_rank_blocks;
+  figures.dense_blocks = hf.dense_blocks;
+  figures.assembly_seconds = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  const ClusterJacobi jacobi(H);
+  GmresProblem problem;
+  problem.multiply = [&](const Eigen::MatrixXd& Z) { return H.apply(Z, o.threads); };
+  problem.precondition = [&](const Eigen::VectorXd& v, Eigen::Ref<Eigen::VectorXd> out) { jacobi.apply(v, out); };
+  GmresSettings settings;
+  settings.tolerance = 0.5 * o.tolerance;
+  settings.max_iterations = o.max_iterations;
+  settings.restart = o.restart;
+  settings.stage = "solving (compressed GMRES + cluster block Jacobi)";
+  GmresOutcome outcome;
+  Eigen::MatrixXd X = gmres(problem, B, settings, progress, outcome);
+  figures.solve_seconds = seconds_since(t0);
+  report.method = "compressed GMRES + cluster block Jacobi";
+  report.iterations = outcome.iterations;
+  report.residual = outcome.residual;
+  if (!outcome.converged) throw_not_converged(report, settings.tolerance);
+  return X;
+}
+
+}  // namespace adit::bem

@@ -1,0 +1,48 @@
+// The collocation system solved without forming it: H as a hierarchical
+// matrix (ACA+ far field, dense near field with the dense path's
+// quadrature), the right-hand sides by the single-layer operator applied
+// block by block, and GMRES preconditioned by block Jacobi on the leaf
+// clusters. One tolerance drives ACA, recompression and GMRES.
+#pragma once
+
+#include "bem_system.h"
+#include "cluster_tree.h"
+#include "linear_solvers.h"
+
+namespace adit::bem {
+
+struct CompressedOptions {
+  double tolerance = 1e-5;     // relative; ACA and recompression use tolerance / 4, GMRES tolerance / 2
+  double eta = 1.0;            // admissibility: min(diam) <= eta * dist
+  std::size_t leaf_size = 32;  // nodes (elements) per leaf cluster at most
+  int threads = 1;
+  int max_iterations = 1000;
+  int restart = 60;
+};
+
+// The cluster trees and block leaves: cheap to build, and enough to
+// estimate the memory before anything large is allocated.
+struct CompressedPlan {
+  ClusterTree nodes, elements;
+  std::vector<BlockLeaf> h_leaves, g_leaves;
+  double estimated_bytes = 0;
+};
+
+CompressedPlan plan_compressed(const BoundaryMesh& mesh, const CompressedOptions& options);
+
+struct CompressedFigures {
+  double matrix_bytes = 0, dense_bytes = 0;  // stored H, and H dense
+  double mean_rank = 0;
+  int max_rank = 0;
+  std::size_t low_rank_blocks = 0, dense_blocks = 0;
+  double assembly_seconds = 0, solve_seconds = 0;
+  double estimated_bytes = 0;  // the plan's estimate, for comparison
+};
+
+// Solution X (3N x 12) of H X = B; fills report (method, iterations,
+// residual) and figures. Throws like solve_system().
+Eigen::MatrixXd solve_compressed(const CompressedPlan& plan, const BoundaryMesh& mesh, const ElasticConstants& elastic,
+                                 const QuadratureSettings& quadrature, const CompressedOptions& options,
+                                 Progress& progress, SolveReport& report, CompressedFigures& figures);
+
+}  // namespace adit::bem

@@ -1,0 +1,160 @@
+#include "hmatrix.h"
+
+#include "parallel.h"
+
+#include <algorithm>
+#include <thread>
+
+namespace adit::bem {
+
+std::size_t HBlock::bytes() const {
+  return sizeof(double) * (low_rank ? factors.U.size() + factors.V.size() : dense.size());
+}
+
+HBlock build_block(const StripKernel& kernel, const ClusterTree& rows, const ClusterTree& cols, const BlockLeaf& leaf,
+                   double eps, bool recompress_factors) {
+  const Cluster& r = rows.clusters[leaf.row];
+  const Cluster& c = cols.clusters[leaf.col];
+  const Eigen::Index m = r.size() * kernel.row_dofs(), n = c.size() * kernel.col_dofs();
+  HBlock b;
+  b.row = leaf.row;
+  b.col = leaf.col;
+  if (leaf.admissible) {
+    const Eigen::Index max_rank = (m * n) / (m + n);
+    if (cross_approximation(kernel, r, c, eps, max_rank, b.factors)) {
+      if (recompress_factors) recompress(b.factors, eps);
+      b.low_rank = true;
+      return b;
+    }
+    b.factors = {};
+  }
+  b.dense.resize(m, n);
+  for (std::uint32_t p = r.begin; p < r.end; ++p)
+    kernel.row_strip(p, c, b.dense.middleRows(kernel.row_dofs() * (p - r.begin), kernel.row_dofs()));
+  return b;
+}
+
+Eigen::MatrixXd to_tree_order(const Eigen::MatrixXd& X, const ClusterTree& tree, int dofs) {
+  Eigen::MatrixXd Xt(X.rows(), X.cols());
+  for (std::size_t p = 0; p < tree.order.size(); ++p)
+    Xt.middleRows(dofs * p, dofs) = X.middleRows(dofs * tree.order[p], dofs);
+  return Xt;
+}
+
+Eigen::MatrixXd from_tree_order(const Eigen::MatrixXd& Xt, const ClusterTree& tree, int dofs) {
+  Eigen::MatrixXd X(Xt.rows(), Xt.cols());
+  for (std::size_t p = 0; p < tree.order.size(); ++p)
+    X.middleRows(dofs * tree.order[p], dofs) = Xt.middleRows(dofs * p, dofs);
+  return X;
+}
+
+namespace {
+
+// Reports one batch's progress as its share of the whole stage.
+class ScaledProgress final : public Progress {
+ public:
+  ScaledProgress(Progress& outer, double offset, double share) : outer_(outer), offset_(offset), share_(share) {}
+  void report(double fraction, const std::string& stage) override { outer_.report(offset_ + share_ * fraction, stage); }
+  bool cancelled() const override { return outer_.cancelled(); }
+
+ private:
+  Progress& outer_;
+  double offset_, share_;
+};
+
+// Adds the rows [lo, hi) (tree-order dofs) of block b times Xt to Yt.
+void add_block_rows(const HBlock& b, const Cluster& r, const Cluster& c, int row_dofs, int col_dofs,
+                    const Eigen::MatrixXd& Xt, Eigen::Index lo, Eigen::Index hi, Eigen::MatrixXd& Yt) {
+  const Eigen::Index r0 = row_dofs * Eigen::Index(r.begin), r1 = row_dofs * Eigen::Index(r.end);
+  const Eigen::Index a = std::max(lo, r0), z = std::min(hi, r1);
+  if (a >= z) return;
+  const auto x = Xt.middleRows(col_dofs * Eigen::Index(c.begin), col_dofs * Eigen::Index(c.size()));
+  if (b.low_rank) {
+    if (b.factors.rank() == 0) return;
+    const Eigen::MatrixXd w = b.factors.V.transpose() * x;
+    Yt.middleRows(a, z - a).noalias() += b.factors.U.middleRows(a - r0, z - a) * w;
+  } else {
+    Yt.middleRows(a, z - a).noalias() += b.dense.middleRows(a - r0, z - a) * x;
+  }
+}
+
+}  // namespace
+
+Eigen::MatrixXd HMatrix::apply(const Eigen::MatrixXd& X, int threads) const {
+  const Eigen::MatrixXd Xt = to_tree_order(X, cols_, col_dofs_);
+  const Eigen::Index m = row_dofs_ * Eigen::Index(rows_.order.size());
+  Eigen::MatrixXd Yt = Eigen::MatrixXd::Zero(m, X.cols());
+  const int t_count = std::max(1, std::min<int>(threads, static_cast<int>(m / 3000) + 1));
+  auto run = [&](int t) {
+    // Row ranges on entity boundaries.
+    const Eigen::Index lo = row_dofs_ * (Eigen::Index(rows_.order.size()) * t / t_count);
+    const Eigen::Index hi = row_dofs_ * (Eigen::Index(rows_.order.size()) * (t + 1) / t_count);
+    for (const HBlock& b : blocks_)
+      add_block_rows(b, rows_.clusters[b.row], cols_.clusters[b.col], row_dofs_, col_dofs_, Xt, lo, hi, Yt);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < t_count; ++t) pool.emplace_back(run, t);
+  run(0);
+  for (std::thread& th : pool) th.join();
+  return from_tree_order(Yt, rows_, row_dofs_);
+}
+
+HMatrixFigures HMatrix::figures() const {
+  HMatrixFigures f;
+  double rank_sum = 0;
+  for (const HBlock& b : blocks_) {
+    f.bytes += b.bytes();
+    if (b.low_rank) {
+      ++f.low_rank_blocks;
+      rank_sum += b.factors.rank();
+      f.max_rank = std::max<int>(f.max_rank, b.factors.rank());
+    } else {
+      ++f.dense_blocks;
+    }
+  }
+  f.mean_rank = f.low_rank_blocks ? rank_sum / f.low_rank_blocks : 0;
+  f.dense_equivalent_bytes = sizeof(double) * double(row_dofs_) * rows_.order.size() * double(col_dofs_) *
+                             cols_.order.size();
+  return f;
+}
+
+HMatrix build_hmatrix(const StripKernel& kernel, const ClusterTree& rows, const ClusterTree& cols,
+                      const std::vector<BlockLeaf>& leaves, double eps, int threads, Progress& progress,
+                      const std::string& stage) {
+  HMatrix h(rows, cols, kernel.row_dofs(), kernel.col_dofs());
+  h.blocks().resize(leaves.size());
+  parallel_chunks(leaves.size(), threads, progress, stage,
+                  [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
+                    for (std::size_t k = begin; k < end && !counter.stop; ++k) {
+                      h.blocks()[k] = build_block(kernel, rows, cols, leaves[k], eps, true);
+                      ++counter.done;
+                    }
+                  });
+  return h;
+}
+
+Eigen::MatrixXd apply_without_storing(const StripKernel& kernel, const ClusterTree& rows, const ClusterTree& cols,
+                                      const std::vector<BlockLeaf>& leaves, double eps, const Eigen::MatrixXd& X,
+                                      int threads, Progress& progress, const std::string& stage) {
+  const Eigen::MatrixXd Xt = to_tree_order(X, cols, kernel.col_dofs());
+  Eigen::MatrixXd Yt = Eigen::MatrixXd::Zero(kernel.row_dofs() * Eigen::Index(rows.order.size()), X.cols());
+  const std::size_t batch = 256;
+  std::vector<HBlock> built;
+  for (std::size_t first = 0; first < leaves.size(); first += batch) {
+    const std::size_t count = std::min(batch, leaves.size() - first);
+    built.assign(count, HBlock{});
+    ScaledProgress part(progress, double(first) / leaves.size(), double(count) / leaves.size());
+    parallel_chunks(count, threads, part, stage, [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
+      for (std::size_t k = begin; k < end && !counter.stop; ++k) {
+        built[k] = build_block(kernel, rows, cols, leaves[first + k], eps, false);
+        ++counter.done;
+      }
+    });
+    for (const HBlock& b : built)
+      add_block_rows(b, rows.clusters[b.row], cols.clusters[b.col], kernel.row_dofs(), kernel.col_dofs(), Xt, 0,
+                     Yt.rows(), Yt);
+  }
+  return from_tree_order(Yt, rows, kernel.row_dofs());
+}
+
+}  // namespace adit::bem

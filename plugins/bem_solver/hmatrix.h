@@ -1,0 +1,73 @@
+// A hierarchical matrix: the block leaves of two cluster trees, each stored
+// dense or as a low-rank product. Vectors are in the entities' own
+// numbering (dof entity * dofs + component); the tree order is internal.
+#pragma once
+
+#include "cluster_tree.h"
+#include "low_rank.h"
+
+#include <adit/progress.h>
+
+#include <string>
+#include <vector>
+
+namespace adit::bem {
+
+struct HBlock {
+  int row = 0, col = 0;   // clusters
+  bool low_rank = false;
+  Eigen::MatrixXd dense;  // row dofs x col dofs, when not low rank
+  LowRank factors;        // when low rank
+  std::size_t bytes() const;
+};
+
+// Builds one leaf: dense, or ACA+ recompressed to relative accuracy eps
+// (dense after all when the rank does not pay).
+HBlock build_block(const StripKernel& kernel, const ClusterTree& rows, const ClusterTree& cols, const BlockLeaf& leaf,
+                   double eps, bool recompress_factors);
+
+struct HMatrixFigures {
+  std::size_t dense_blocks = 0, low_rank_blocks = 0, bytes = 0;
+  double dense_equivalent_bytes = 0;
+  double mean_rank = 0;
+  int max_rank = 0;
+};
+
+class HMatrix {
+ public:
+  HMatrix(const ClusterTree& rows, const ClusterTree& cols, int row_dofs, int col_dofs)
+      : rows_(rows), cols_(cols), row_dofs_(row_dofs), col_dofs_(col_dofs) {}
+
+  std::vector<HBlock>& blocks() { return blocks_; }
+  const std::vector<HBlock>& blocks() const { return blocks_; }
+  const ClusterTree& rows() const { return rows_; }
+  const ClusterTree& cols() const { return cols_; }
+
+  // Y = A X. Rows are split over threads; every output row sums its blocks
+  // in block order, so the result does not depend on the thread count.
+  Eigen::MatrixXd apply(const Eigen::MatrixXd& X, int threads) const;
+  HMatrixFigures figures() const;
+
+ private:
+  const ClusterTree& rows_;
+  const ClusterTree& cols_;
+  int row_dofs_, col_dofs_;
+  std::vector<HBlock> blocks_;
+};
+
+// All leaves built on `threads` threads (deterministic: each leaf alone).
+HMatrix build_hmatrix(const StripKernel& kernel, const ClusterTree& rows, const ClusterTree& cols,
+                      const std::vector<BlockLeaf>& leaves, double eps, int threads, Progress& progress,
+                      const std::string& stage);
+
+// A X for an operator applied once: leaves are built in batches, applied
+// in leaf order and dropped, so only a batch is ever stored.
+Eigen::MatrixXd apply_without_storing(const StripKernel& kernel, const ClusterTree& rows, const ClusterTree& cols,
+                                      const std::vector<BlockLeaf>& leaves, double eps, const Eigen::MatrixXd& X,
+                                      int threads, Progress& progress, const std::string& stage);
+
+// Rows of X (entity numbering) permuted into tree order, and back.
+Eigen::MatrixXd to_tree_order(const Eigen::MatrixXd& X, const ClusterTree& tree, int dofs);
+Eigen::MatrixXd from_tree_order(const Eigen::MatrixXd& Xt, const ClusterTree& tree, int dofs);
+
+}  // namespace adit::bem
