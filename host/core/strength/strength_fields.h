@@ -29,7 +29,8 @@ struct StrengthOptions {
 
 // Strength factors for the items of a field set, from its "stress"
 // SymTensor field (compression positive), or, without one, from its "sigma1"
-// and "sigma3" scalar fields. NaN stays NaN. Throws adit::Error naming
+// and "sigma3" scalar fields (and "sigma2", which a criterion in which sigma2
+// matters requires). NaN stays NaN. Throws adit::Error naming
 // `owner` and the missing or malformed field.
 std::vector<double> strength_factors(const FieldSet& fields, const FailureEnvelope& envelope,
                                      const StrengthOptions& options, const std::string& owner);

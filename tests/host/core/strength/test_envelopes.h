@@ -69,4 +69,31 @@ class UnbreakableEnvelope : public FailureEnvelope {
   double sigma1_at_failure(double) const override { return std::numeric_limits<double>::infinity(); }
 };
 
+// A Drucker-Prager cone written out for the tests, sqrt(J2) = alpha I1 + k
+// (compression positive), alpha = 0.2, k = 3 MPa: sigma2 matters. Along any
+// path start + t d from a hydrostatic start the margin is linear in t,
+//   t (sqrt(J2(d)) - alpha I1(d)) - (alpha I1(start) + k),
+// so the crossing has the closed form cone_crossing() for the tests' truth.
+// Triaxial compression: sigma1f = (k + sigma3 (1/sqrt3 + 2 alpha)) / (1/sqrt3 - alpha).
+class ConeEnvelope : public PolyaxialEnvelope {
+ public:
+  static constexpr double alpha = 0.2, k = 3.0;
+  static double apex() { return -k / (3.0 * alpha); }  // sigma3 = -5 MPa
+  static double root_j2(double s1, double s2, double s3) {
+    return std::sqrt(((s1 - s2) * (s1 - s2) + (s2 - s3) * (s2 - s3) + (s3 - s1) * (s3 - s1)) / 6.0);
+  }
+  // t at which (h, h, h) + t (d1, d2, d3) meets the cone.
+  static double cone_crossing(double h, double d1, double d2, double d3) {
+    return (alpha * 3.0 * h + k) / (root_j2(d1, d2, d3) - alpha * (d1 + d2 + d3));
+  }
+  double sigma1_at_failure(double sigma3) const override {
+    if (sigma3 < apex()) return kNaN;
+    const double r = 1.0 / std::sqrt(3.0);
+    return (k + sigma3 * (r + 2.0 * alpha)) / (r - alpha);
+  }
+  double failure_margin(double s1, double s2, double s3) const override {
+    return root_j2(s1, s2, s3) - alpha * (s1 + s2 + s3) - k;
+  }
+};
+
 }  // namespace adit::core::test
