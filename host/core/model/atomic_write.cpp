@@ -3,6 +3,9 @@
 #include <adit/error.h>
 
 #include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -37,13 +40,49 @@ class TemporaryFile {
   bool released_ = false;
 };
 
+// ".NAME.<pid>-<random>.tmp": the writer's process id tells a temporary
+// file being written now from one a killed writer left behind.
 std::string temporary_name(const std::filesystem::path& target) {
   std::random_device device;
-  char suffix[32];
-  std::snprintf(suffix, sizeof suffix, ".%08x.tmp", static_cast<unsigned>(device()));
+  char suffix[48];
+  std::snprintf(suffix, sizeof suffix, ".%ld-%08x.tmp", static_cast<long>(::getpid()),
+                static_cast<unsigned>(device()));
   std::filesystem::path tmp = target;
   tmp.replace_filename("." + target.filename().string() + suffix);
   return tmp.string();
+}
+
+bool process_alive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
+
+// Removes temporary files of target that writers killed mid-save left (their
+// process is gone; files of the older ".NAME.<random>.tmp" form once they
+// are a minute old). Best effort: a failure here never fails the save.
+void remove_stale_temporaries(const std::filesystem::path& target) {
+  namespace fs = std::filesystem;
+  const std::string prefix = "." + target.filename().string() + ".";
+  fs::path folder = target.parent_path();
+  if (folder.empty()) folder = ".";
+  std::error_code error;
+  for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() + 4 || name.rfind(prefix, 0) != 0 ||
+        name.compare(name.size() - 4, 4, ".tmp") != 0)
+      continue;
+    const std::string middle = name.substr(prefix.size(), name.size() - prefix.size() - 4);
+    const std::size_t dash = middle.find('-');
+    bool stale = false;
+    if (dash != std::string::npos) {
+      char* end_of_pid = nullptr;
+      const long pid = std::strtol(middle.c_str(), &end_of_pid, 10);
+      stale = end_of_pid == middle.c_str() + dash && !process_alive(pid);
+    } else {
+      std::error_code time_error;
+      const auto written = fs::last_write_time(it->path(), time_error);
+      stale = !time_error && fs::file_time_type::clock::now() - written > std::chrono::minutes(1);
+    }
+    std::error_code remove_error;
+    if (stale) fs::remove(it->path(), remove_error);
+  }
 }
 
 void write_all(int fd, const std::string& bytes, const std::string& target) {
@@ -70,6 +109,7 @@ void atomic_write(const std::string& path, const std::string& bytes,
   std::filesystem::path folder = target.parent_path();
   if (folder.empty()) folder = ".";
 
+  remove_stale_temporaries(target);
   TemporaryFile tmp(temporary_name(target));
   tmp.fd() = ::open(tmp.path().c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (tmp.fd() < 0) throw Error(system_error("cannot create a file in " + folder.string(), path));

@@ -6,7 +6,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <csignal>
 #include <filesystem>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 using adit::Error;
 using adit::core::atomic_write;
@@ -86,4 +90,33 @@ TEST_CASE("a replaced file keeps its permissions", "[atomic_write]") {
   CHECK(read_text(path) == "two");
   CHECK(std::filesystem::status(path).permissions() ==
         (std::filesystem::perms::owner_read | std::filesystem::perms::owner_write));
+}
+
+TEST_CASE("the next save removes temporaries a killed save left, and no one else's", "[atomic_write]") {
+  TempFolder folder;
+  const std::string path = folder.file("model.adit");
+  atomic_write(path, "old");
+  // A writer killed mid-save: a child process writes a temporary of this
+  // file by the same code and dies (kill -9 leaves no chance to clean up).
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    atomic_write(path, "new", [] { ::raise(SIGKILL); });
+    _exit(1);
+  }
+  int status = 0;
+  REQUIRE(waitpid(child, &status, 0) == child);
+  REQUIRE(WIFSIGNALED(status));
+  CHECK(file_count(folder.path()) == 2);  // the model and the dead writer's temporary
+  // A temporary of a writer still running (this process) stays, and so does a
+  // dead writer's temporary of another file.
+  const std::string live = folder.file(".model.adit." + std::to_string(::getpid()) + "-0000abcd.tmp");
+  const std::string other = folder.file(".other.adit." + std::to_string(child) + "-0000abcd.tmp");
+  write_text(live, "being written");
+  write_text(other, "not ours");
+  atomic_write(path, "newer");
+  CHECK(read_text(path) == "newer");
+  CHECK(std::filesystem::exists(live));
+  CHECK(std::filesystem::exists(other));
+  CHECK(file_count(folder.path()) == 3);
 }
