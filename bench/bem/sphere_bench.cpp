@@ -14,7 +14,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <map>
 #include <string>
 
 namespace {
@@ -34,46 +33,6 @@ double peak_memory_mb() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss / 1024.0;  // kB on Linux
-}
-
-// Icosphere-like meshes between the subdivision levels: subdivide an
-// icosahedron by a factor f per edge (10 f^2 + 2 nodes) via level-wise
-// subdivision is limited to powers of two, so the sequence uses levels and
-// a geodesic sphere of frequency f.
-TriangleSurface geodesic_sphere(double radius, int frequency) {
-  // Class I geodesic subdivision of each icosahedron face into f^2 triangles.
-  const TriangleSurface ico = icosphere(1.0, 0);
-  TriangleSurface s;
-  s.name = "sphere";
-  std::vector<Vec3> verts;
-  auto key_of = [](Vec3 p) {
-    return std::to_string(std::lround(p.x * 1e9)) + "," + std::to_string(std::lround(p.y * 1e9)) + "," +
-           std::to_string(std::lround(p.z * 1e9));
-  };
-  std::map<std::string, std::uint32_t> index;
-  auto vertex = [&](Vec3 p) {
-    const double n = std::sqrt(dot(p, p));
-    p = (1.0 / n) * p;
-    const std::string k = key_of(p);
-    auto it = index.find(k);
-    if (it != index.end()) return it->second;
-    s.vertices.push_back(radius * p);
-    return index[k] = static_cast<std::uint32_t>(s.vertices.size() - 1);
-  };
-  for (const Triangle& t : ico.triangles) {
-    const Vec3 A = ico.vertices[t[0]], B = ico.vertices[t[1]], C = ico.vertices[t[2]];
-    auto point = [&](int i, int j) {  // i along AB, j along AC
-      const double f = frequency;
-      return (1.0 - (i + j) / f) * A + (i / f) * B + (j / f) * C;
-    };
-    for (int i = 0; i < frequency; ++i)
-      for (int j = 0; i + j < frequency; ++j) {
-        s.triangles.push_back({vertex(point(i, j)), vertex(point(i + 1, j)), vertex(point(i, j + 1))});
-        if (i + j + 1 < frequency)
-          s.triangles.push_back({vertex(point(i + 1, j)), vertex(point(i + 1, j + 1)), vertex(point(i, j + 1))});
-      }
-  }
-  return s;
 }
 
 }  // namespace

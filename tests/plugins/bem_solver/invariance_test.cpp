@@ -11,6 +11,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <string>
 
 namespace adit::bem::test {
 namespace {
@@ -53,19 +54,37 @@ FieldStress general_field() {
   return f;
 }
 
+// Both solvers. The dense one differs only by rounding; the compressed one
+// may also pick other ACA pivots on the moved model: 10x its tolerance.
+struct Method {
+  std::string name;
+  double rounding;  // relative difference allowed between equivalent models
+};
+
+Method method_named(const std::string& name) { return {name, name == "compressed" ? 1e-4 : 0.0}; }
+
+ParamValues params_for(const Method& m) {
+  ParamValues p;
+  p.set("method", m.name);
+  return p;
+}
+
 TEST_CASE("translating the model by 1e6 m changes nothing") {
-  const auto base = run_solver({odd_opening()}, general_field(), kRock);
-  const auto moved = run_solver({odd_opening({1e6, -2e6, 1e6})}, general_field(), kRock);
+  const Method method = method_named(GENERATE(as<std::string>{}, "dense", "compressed"));
+  CAPTURE(method.name);
+  const auto base = run_solver({odd_opening()}, general_field(), kRock, params_for(method));
+  const auto moved = run_solver({odd_opening({1e6, -2e6, 1e6})}, general_field(), kRock, params_for(method));
   const auto s0 = field_values(*base, "stress"), s1 = field_values(*moved, "stress");
   const auto u0 = field_values(*base, "displacement"), u1 = field_values(*moved, "displacement");
   // The solver works relative to the mesh centre, so only the rounding of
   // the input coordinates (1e6 * 2e-16 ~ 1e-10 m on 1 m elements) remains.
-  CHECK(max_diff(s0, s1) < 1e-6 * max_abs(s0));
-  CHECK(max_diff(u0, u1) < 1e-6 * max_abs(u0));
+  const double allowed = std::max(1e-6, method.rounding);
+  CHECK(max_diff(s0, s1) < allowed * max_abs(s0));
+  CHECK(max_diff(u0, u1) < allowed * max_abs(u0));
   SilentProgress progress;
   const Vec3 p{4.0, 1.0, -1.0};
   const auto r0 = base->evaluate({p}, progress), r1 = moved->evaluate({p + Vec3{1e6, -2e6, 1e6}}, progress);
-  for (int c = 0; c < 6; ++c) CHECK(r1[0].stress[c] == Approx(r0[0].stress[c]).margin(1e-6 * 30));
+  for (int c = 0; c < 6; ++c) CHECK(r1[0].stress[c] == Approx(r0[0].stress[c]).margin(allowed * 30));
 }
 
 TEST_CASE("rotating model and far field together rotates the result") {
@@ -76,8 +95,10 @@ TEST_CASE("rotating model and far field together rotates the result") {
   const FieldStress f = general_field();
   FieldStress fr = f;  // R sigma R^T for this rotation
   fr.stress = {f.stress[1], f.stress[0], f.stress[2], -f.stress[3], f.stress[5], -f.stress[4]};
-  const auto a = run_solver({odd_opening()}, f, kRock);
-  const auto b = run_solver({rotated}, fr, kRock);
+  const Method method = method_named(GENERATE(as<std::string>{}, "dense", "compressed"));
+  CAPTURE(method.name);
+  const auto a = run_solver({odd_opening()}, f, kRock, params_for(method));
+  const auto b = run_solver({rotated}, fr, kRock, params_for(method));
   const auto sa = field_values(*a, "stress"), sb = field_values(*b, "stress");
   const auto ua = field_values(*a, "displacement"), ub = field_values(*b, "displacement");
   double worst_s = 0, worst_u = 0;
@@ -90,12 +111,14 @@ TEST_CASE("rotating model and far field together rotates the result") {
     for (int c = 0; c < 3; ++c) worst_u = std::max(worst_u, std::fabs(ub[3 * n + c] - ue[c]));
   }
   // The mesh is rotated exactly (90 degrees), so only rounding differs.
-  CHECK(worst_s < 1e-8 * max_abs(sa));
-  CHECK(worst_u < 1e-8 * max_abs(ua));
+  CHECK(worst_s < std::max(1e-8, method.rounding) * max_abs(sa));
+  CHECK(worst_u < std::max(1e-8, method.rounding) * max_abs(ua));
 }
 
 TEST_CASE("results are linear in the far field and superposition equals a new solve") {
-  const auto solution = run_solver({odd_opening()}, general_field(), kRock);
+  const Method method = method_named(GENERATE(as<std::string>{}, "dense", "compressed"));
+  CAPTURE(method.name);
+  const auto solution = run_solver({odd_opening()}, general_field(), kRock, params_for(method));
   const auto s1 = field_values(*solution, "stress");
   FieldStress doubled = general_field();
   for (double& v : doubled.stress) v *= -2.5;
@@ -111,7 +134,7 @@ TEST_CASE("results are linear in the far field and superposition equals a new so
   solution->set_field_stress(gravity);
   const auto superposed = field_values(*solution, "stress");
   const auto superposed_u = field_values(*solution, "displacement");
-  const auto fresh = run_solver({odd_opening()}, gravity, kRock);
+  const auto fresh = run_solver({odd_opening()}, gravity, kRock, params_for(method));
   CHECK(max_diff(superposed, field_values(*fresh, "stress")) < 1e-9 * max_abs(superposed));
   CHECK(max_diff(superposed_u, field_values(*fresh, "displacement")) < 1e-9 * max_abs(superposed_u));
   // A reference elevation below the opening is refused, naming the problem.
@@ -126,7 +149,9 @@ TEST_CASE("gravitational far field: wall stress follows the depth gradient") {
   gravity.gravitational = true;
   gravity.reference_elevation = 1000.0;
   gravity.gradient = {0.027, 0.027, 0.027, 0, 0, 0};
-  const auto solution = run_solver({icosphere(2.0, 3)}, gravity, kRock);
+  const Method method = method_named(GENERATE(as<std::string>{}, "dense", "compressed"));
+  CAPTURE(method.name);
+  const auto solution = run_solver({icosphere(2.0, 3)}, gravity, kRock, params_for(method));
   const TriangleSurface wall = solution->wall_results()[0];
   const Field& s1 = *wall.point_fields.find("sigma1");
   // The linear part of the field changes the wall stress by O(gradient a),
@@ -164,8 +189,11 @@ TEST_CASE("GMRES and dense LU agree") {
 }
 
 TEST_CASE("two openings far apart each behave like the opening alone") {
-  const auto alone = run_solver({icosphere(1.0, 2)}, general_field(), kRock);
-  const auto pair = run_solver({icosphere(1.0, 2), icosphere(1.0, 2, {40.0, 0, 0})}, general_field(), kRock);
+  const Method method = method_named(GENERATE(as<std::string>{}, "dense", "compressed"));
+  CAPTURE(method.name);
+  const auto alone = run_solver({icosphere(1.0, 2)}, general_field(), kRock, params_for(method));
+  const auto pair = run_solver({icosphere(1.0, 2), icosphere(1.0, 2, {40.0, 0, 0})}, general_field(), kRock,
+                               params_for(method));
   const auto s_alone = field_values(*alone, "stress");
   const auto walls = pair->wall_results();
   REQUIRE(walls.size() == 2);

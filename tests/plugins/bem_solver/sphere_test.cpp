@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace adit::bem::test {
 namespace {
@@ -44,18 +45,29 @@ struct Case {
   Sym far;  // tension positive
 };
 
+// Both solvers: the dense matrix and the compressed one (the latter at its
+// default tolerance 1e-5, far below these discretisation errors).
+ParamValues method_params(const std::string& method) {
+  ParamValues p;
+  p.set("method", method);
+  return p;
+}
+
 TEST_CASE("sphere: wall and interior errors fall with refinement") {
+  const std::string method = GENERATE(as<std::string>{}, "dense", "compressed");
+  CAPTURE(method);
   const Case cases[] = {{"hydrostatic p = 10 MPa", {-10, -10, -10, 0, 0, 0}},
                         {"uniaxial sigma_zz = -10 MPa", {0, 0, -10, 0, 0, 0}}};
   for (const Case& c : cases) {
     auto exact = [&](Vec3 x) { return sphere_general(kRadius, c.far, kE, kNu, x); };
     double previous_wall = 1e9, previous_interior = 1e9, previous_u = 1e9;
     for (int level : {2, 3}) {
-      const auto solution = run_solver({icosphere(kRadius, level)}, constant_field_from_tension(c.far), {kE, kNu});
+      const auto solution =
+          run_solver({icosphere(kRadius, level)}, constant_field_from_tension(c.far), {kE, kNu}, method_params(method));
       const ErrorSummary wall = wall_error(*solution, exact, 10.0);
       const ErrorSummary inner = interior_error(*solution, shell_points(1.5 * kRadius, 40), exact, 10.0);
-      std::printf("sphere %-28s %5zu nodes: wall max %.4f rms %.4f, u max %.4f; interior(1.5a) max %.4f, u %.4f\n",
-                  c.name, solution->stats().nodes, wall.max_stress, wall.rms_stress, wall.max_displacement,
+      std::printf("sphere %-10s %-28s %5zu nodes: wall max %.4f rms %.4f, u max %.4f; interior(1.5a) max %.4f, u %.4f\n",
+                  method.c_str(), c.name, solution->stats().nodes, wall.max_stress, wall.rms_stress, wall.max_displacement,
                   inner.max_stress, inner.max_displacement);
       CHECK(wall.rms_stress < previous_wall);
       CHECK(inner.max_stress < previous_interior);
@@ -73,9 +85,12 @@ TEST_CASE("sphere: wall and interior errors fall with refinement") {
 }
 
 TEST_CASE("sphere: stresses close to the wall blend smoothly into the wall values") {
+  const std::string method = GENERATE(as<std::string>{}, "dense", "compressed");
+  CAPTURE(method);
   const Sym far = {0, 0, -10, 0, 0, 0};
   auto exact = [&](Vec3 x) { return sphere_general(kRadius, far, kE, kNu, x); };
-  const auto solution = run_solver({icosphere(kRadius, 3)}, constant_field_from_tension(far), {kE, kNu});
+  const auto solution =
+      run_solver({icosphere(kRadius, 3)}, constant_field_from_tension(far), {kE, kNu}, method_params(method));
   // 642 nodes, h ~ 0.15 a: 1.02 a and 1.05 a lie inside the blend zone
   // (half an element), 1.1 a just outside it. Errors there stay at the wall
   // level (4.5% of the far field, see above), not the blow-up of the bare

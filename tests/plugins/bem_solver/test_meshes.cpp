@@ -3,6 +3,7 @@
 #include <cmath>
 #include <algorithm>
 #include <map>
+#include <string>
 #include <utility>
 
 namespace adit::bem::test {
@@ -88,6 +89,41 @@ TriangleSurface cylinder(double radius, double z0, double z1, int segments) {
     for (int k = 0; k < segments; ++k)
       s.triangles.push_back(end == 0 ? Triangle{centre, id(ring, k + 1), id(ring, k)}
                                      : Triangle{centre, id(ring, k), id(ring, k + 1)});
+  }
+  return s;
+}
+
+TriangleSurface geodesic_sphere(double radius, int frequency, Vec3 centre) {
+  // Class I geodesic subdivision of each icosahedron face into f^2 triangles.
+  const TriangleSurface ico = icosphere(1.0, 0);
+  TriangleSurface s;
+  s.name = "sphere";
+  auto key_of = [](Vec3 p) {
+    return std::to_string(std::lround(p.x * 1e9)) + "," + std::to_string(std::lround(p.y * 1e9)) + "," +
+           std::to_string(std::lround(p.z * 1e9));
+  };
+  std::map<std::string, std::uint32_t> index;
+  auto vertex = [&](Vec3 p) {
+    const double n = std::sqrt(dot(p, p));
+    p = (1.0 / n) * p;
+    const std::string k = key_of(p);
+    auto it = index.find(k);
+    if (it != index.end()) return it->second;
+    s.vertices.push_back(centre + radius * p);
+    return index[k] = static_cast<std::uint32_t>(s.vertices.size() - 1);
+  };
+  for (const Triangle& t : ico.triangles) {
+    const Vec3 A = ico.vertices[t[0]], B = ico.vertices[t[1]], C = ico.vertices[t[2]];
+    auto point = [&](int i, int j) {  // i along AB, j along AC
+      const double f = frequency;
+      return (1.0 - (i + j) / f) * A + (i / f) * B + (j / f) * C;
+    };
+    for (int i = 0; i < frequency; ++i)
+      for (int j = 0; i + j < frequency; ++j) {
+        s.triangles.push_back({vertex(point(i, j)), vertex(point(i + 1, j)), vertex(point(i, j + 1))});
+        if (i + j + 1 < frequency)
+          s.triangles.push_back({vertex(point(i + 1, j)), vertex(point(i + 1, j + 1)), vertex(point(i, j + 1))});
+      }
   }
   return s;
 }

@@ -10,6 +10,10 @@ namespace adit::bem::test {
 // 10 * 4^level + 2 nodes.
 TriangleSurface icosphere(double radius, int level, Vec3 centre = {});
 
+// Class I geodesic sphere of frequency f (each icosahedron face split into
+// f^2 triangles, projected): 10 f^2 + 2 nodes, any size between the levels.
+TriangleSurface geodesic_sphere(double radius, int frequency, Vec3 centre = {});
+
 // Cylinder along z from z0 to z1, `segments` around, rings spaced so the
 // elements are near-equilateral, capped by fans at both ends.
 TriangleSurface cylinder(double radius, double z0, double z1, int segments);

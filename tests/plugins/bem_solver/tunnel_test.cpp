@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace adit::bem::test {
 namespace {
@@ -18,14 +19,16 @@ struct TunnelErrors {
 };
 
 // Far field: S = 10 MPa compression across the tunnel (x), 5 MPa along it.
-TunnelErrors tunnel_errors(int segments) {
+TunnelErrors tunnel_errors(int segments, const std::string& method) {
   const double a = 2.0, nu = 0.25, S = -10.0, szz = -5.0;
   // 6 diameters each side of the section: end effects there are far below
   // the discretisation error (checked with 10 diameters: same figures to 0.2%).
   const TriangleSurface tunnel = cylinder(a, -12 * a, 12 * a, segments);
   FieldStress field;
   field.stress = {-S, 0, -szz, 0, 0, 0};
-  const auto solution = run_solver({tunnel}, field, {20000.0, nu});
+  ParamValues params;
+  params.set("method", method);
+  const auto solution = run_solver({tunnel}, field, {20000.0, nu}, params);
   TunnelErrors e;
   e.nodes = solution->stats().nodes;
   const TriangleSurface wall = solution->wall_results()[0];
@@ -46,14 +49,16 @@ TunnelErrors tunnel_errors(int segments) {
     const Sym exact = kirsch_x(a, S, szz, nu, points[p]);
     for (int c = 0; c < 4; ++c) e.near_wall = std::max(e.near_wall, std::fabs(-results[p].stress[c] - exact[c]) / 10.0);
   }
-  std::printf("tunnel %2d segments (%4zu nodes): wall error %.4f, near-wall (1.5a, 2a) error %.4f of |S|\n",
-              segments, e.nodes, e.wall, e.near_wall);
+  std::printf("tunnel %-10s %2d segments (%4zu nodes): wall error %.4f, near-wall (1.5a, 2a) error %.4f of |S|\n",
+              method.c_str(), segments, e.nodes, e.wall, e.near_wall);
   return e;
 }
 
 TEST_CASE("long tunnel approaches Kirsch at mid-length") {
-  const TunnelErrors coarse = tunnel_errors(12);
-  const TunnelErrors fine = tunnel_errors(20);
+  const std::string method = GENERATE(as<std::string>{}, "dense", "compressed");
+  CAPTURE(method);
+  const TunnelErrors coarse = tunnel_errors(12, method);
+  const TunnelErrors fine = tunnel_errors(20, method);
   CHECK(fine.wall < coarse.wall);
   CHECK(fine.near_wall < coarse.near_wall);
   // The wall error is the O(h^2) bias of recovering nodal stress from
