@@ -1,5 +1,6 @@
 #include "render/document_scene.h"
 
+#include "render/colour_bars.h"
 #include "render/shapes.h"
 #include "render/surface_mesh.h"
 
@@ -31,11 +32,11 @@ glm::vec3 to_vec(Vec3 v) { return {float(v.x), float(v.y), float(v.z)}; }
 
 }  // namespace
 
-AxisFrame axis_frame(const core::Axes& axes) {
+AxisFrame axis_frame(const adit::Axes& axes) {
   AxisFrame frame;
-  frame.east = to_vec(core::from_enu(axes, {1, 0, 0}));
-  frame.north = to_vec(core::from_enu(axes, {0, 1, 0}));
-  frame.up = to_vec(core::from_enu(axes, {0, 0, 1}));
+  frame.east = to_vec(adit::from_enu(axes, {1, 0, 0}));
+  frame.north = to_vec(adit::from_enu(axes, {0, 1, 0}));
+  frame.up = to_vec(adit::from_enu(axes, {0, 0, 1}));
   return frame;
 }
 
@@ -100,7 +101,6 @@ Scene scene_from_document(const core::Document& document, const SceneOptions& op
           const auto [lo, hi] = std::minmax_element(field->values.begin(), field->values.end());
           layer.style.scalars = {options.colour_map, float(*lo),
                                  float(*hi > *lo ? *hi : *lo + 1.0), options.colour_bands};
-          scene.colour_bar = ColourBar{layer.style.scalars, field->name, field->unit};
         }
       }
       for (const PointSet& points : dataset->point_sets) {
@@ -122,7 +122,8 @@ Scene scene_from_document(const core::Document& document, const SceneOptions& op
       }
     }
   }
-  if (quality_shown) scene.colour_bar = quality_colour_bar(*options.quality, options.aspect_ratio_limit);
+  if (quality_shown) scene.colour_bars.push_back(quality_colour_bar(*options.quality, options.aspect_ratio_limit));
+  share_colour_bars(scene);  // one range for every surface of a field
   return scene;
 }
 

@@ -30,6 +30,6 @@ struct SceneOptions {
 Scene scene_from_document(const core::Document& document, const SceneOptions& options = {});
 
 // East, north and up in model coordinates for these axes.
-AxisFrame axis_frame(const core::Axes& axes);
+AxisFrame axis_frame(const adit::Axes& axes);
 
 }  // namespace adit::render

@@ -6,7 +6,7 @@
 #include "render/font.h"
 #include "render/gl_frame_targets.h"
 #include "render/gl_shaders.h"
-#include "render/mesh_checks.h"
+#include "render/render_geometry_checks.h"
 #include "render/overlay.h"
 #include "render/shapes.h"
 
@@ -627,7 +627,8 @@ void GlEngine::end_frame() {
 
   Overlay overlay(m.font);
   if (m.triad) m.draw_triad(*m.triad, overlay);
-  for (const ColourBar& bar : m.bars) add_colour_bar(overlay, bar, m.frame.width, m.frame.height);
+  float bars_right = 0;
+  for (const ColourBar& bar : m.bars) bars_right = add_colour_bar(overlay, bar, m.frame.width, m.frame.height, bars_right);
   m.draw_overlay(overlay);
 
   m.targets.resolve();

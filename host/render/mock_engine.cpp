@@ -1,7 +1,7 @@
 #include "render/mock_engine.h"
 
 #include "render/draw_order.h"
-#include "render/mesh_checks.h"
+#include "render/render_geometry_checks.h"
 
 #include <adit/error.h>
 

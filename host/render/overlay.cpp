@@ -69,7 +69,7 @@ std::vector<std::string> tick_labels(float min, float max, int intervals) {
   return labels;
 }
 
-void add_colour_bar(Overlay& overlay, const ColourBar& bar, int width, int height) {
+float add_colour_bar(Overlay& overlay, const ColourBar& bar, int width, int height, float right) {
   const ColourMap& map = colour_map(bar.mapping.map);
   const int bands = bar.mapping.bands > 0 ? bar.mapping.bands : 8;
   // Smooth mappings are drawn as many thin bands, labelled at 8 steps.
@@ -90,7 +90,7 @@ void add_colour_bar(Overlay& overlay, const ColourBar& bar, int width, int heigh
   const float content_width = std::max(bar_width + tick + 4 + label_width, title_width);
   const float panel_w = content_width + 2 * pad;
   const float panel_h = bar_height + line * 1.5f + 2 * pad + line * 0.5f;
-  const glm::vec2 panel0(float(width) - margin - panel_w, 0.5f * (float(height) - panel_h));
+  const glm::vec2 panel0(float(width) - right - margin - panel_w, 0.5f * (float(height) - panel_h));
   overlay.rect(panel0, panel0 + glm::vec2(panel_w, panel_h), {0.06f, 0.07f, 0.09f, 0.62f});
 
   const glm::vec4 text_colour(0.93f, 0.94f, 0.96f, 1.0f);
@@ -118,6 +118,7 @@ void add_colour_bar(Overlay& overlay, const ColourBar& bar, int width, int heigh
                edge);
   overlay.rect({bar0.x - 1, bar0.y}, {bar0.x, bar0.y + bar_height}, edge);
   overlay.rect({bar0.x + bar_width, bar0.y}, {bar0.x + bar_width + 1, bar0.y + bar_height}, edge);
+  return right + margin + panel_w;
 }
 
 }  // namespace adit::render

@@ -49,7 +49,9 @@ class Overlay {
 // tell neighbouring ticks apart ("-12.5", "0", "12.5").
 std::vector<std::string> tick_labels(float min, float max, int intervals);
 
-// Lays out the colour bar against the right edge of a width x height picture.
-void add_colour_bar(Overlay& overlay, const ColourBar& bar, int width, int height);
+// Lays out the colour bar against the right edge of a width x height
+// picture, `right` pixels further left (bars of several fields side by
+// side); returns how far left of `right` it reaches, gap included.
+float add_colour_bar(Overlay& overlay, const ColourBar& bar, int width, int height, float right = 0);
 
 }  // namespace adit::render

@@ -84,7 +84,7 @@ std::optional<PickHit> pick(const Scene& scene, const Ray& ray) {
       hit.distance = t;
       if (layer.style.use_scalars && mesh.scalars.size() == mesh.positions.size()) {
         hit.scalar = float((1.0 - u - v) * mesh.scalars[ia] + u * mesh.scalars[ib] + v * mesh.scalars[ic]);
-        if (scene.colour_bar) hit.scalar_name = scene.colour_bar->title;
+        hit.scalar_name = layer.field;
       }
       best = hit;
     }

@@ -95,6 +95,8 @@ SceneLayer& add_quality_surface(Scene& scene, const TriangleSurface& surface, Qu
   rated.cell_fields.set(field);
   SceneLayer& layer = scene.add_surface(rated, kQualityField);
   layer.style.scalars = quality_mapping(measure, aspect_limit);
+  // Its fixed mapping keeps its own bar (quality_colour_bar), not a shared range.
+  layer.field.clear();
   return layer;
 }
 

@@ -12,6 +12,9 @@ SceneLayer& Scene::add_surface(const TriangleSurface& surface, const std::string
   layer.kind = LayerKind::Triangles;
   layer.mesh = surface_render_mesh(surface, scalar_field);
   layer.style.use_scalars = !scalar_field.empty();
+  layer.field = scalar_field;
+  if (const Field* field = surface.point_fields.find(scalar_field)) layer.unit = field->unit;
+  else if (const Field* cells = surface.cell_fields.find(scalar_field)) layer.unit = cells->unit;
   layers.push_back(std::move(layer));
   return layers.back();
 }
@@ -28,25 +31,44 @@ SceneLayer& Scene::add_polylines(const std::vector<Polyline>& polylines, const s
   return layers.back();
 }
 
-void Scene::add_geometry(const RenderGeometry& geometry, const std::string& name) {
+void Scene::add_geometry(const RenderGeometry& geometry, const std::string& name, int bands) {
   ScalarMapping mapping;
   mapping.min = geometry.scalar_min;
   mapping.max = geometry.scalar_max > geometry.scalar_min ? geometry.scalar_max
                                                           : geometry.scalar_min + 1.0f;
+  mapping.bands = bands;
+  auto layer_of = [&](LayerKind kind) {
+    SceneLayer layer;
+    layer.name = name;
+    layer.kind = kind;
+    return layer;
+  };
   auto styled = [&](SceneLayer layer, bool has_scalars, float opacity) {
     layer.style.use_scalars = has_scalars;
     layer.style.scalars = mapping;
     layer.style.opacity = opacity;
+    if (has_scalars) {
+      layer.field = geometry.scalar_name;
+      layer.unit = geometry.scalar_unit;
+      layer.fixed_bands = bands;
+    }
     layers.push_back(std::move(layer));
   };
-  for (const RenderMesh& m : geometry.triangle_meshes)
-    styled({name, LayerKind::Triangles, m, {}, {}, true}, !m.scalars.empty(), m.opacity);
-  for (const RenderMesh& m : geometry.line_sets)
-    styled({name, LayerKind::Lines, m, {}, {}, true}, !m.scalars.empty(), m.opacity);
-  for (const GlyphSet& g : geometry.glyph_sets)
-    styled({name, LayerKind::Glyphs, {}, g, {}, true}, true, g.shape.opacity);
-  if (!geometry.scalar_name.empty())
-    colour_bar = ColourBar{mapping, geometry.scalar_name, geometry.scalar_unit};
+  for (const RenderMesh& m : geometry.triangle_meshes) {
+    SceneLayer layer = layer_of(LayerKind::Triangles);
+    layer.mesh = m;
+    styled(std::move(layer), !m.scalars.empty(), m.opacity);
+  }
+  for (const RenderMesh& m : geometry.line_sets) {
+    SceneLayer layer = layer_of(LayerKind::Lines);
+    layer.mesh = m;
+    styled(std::move(layer), !m.scalars.empty(), m.opacity);
+  }
+  for (const GlyphSet& g : geometry.glyph_sets) {
+    SceneLayer layer = layer_of(LayerKind::Glyphs);
+    layer.glyphs = g;
+    styled(std::move(layer), true, g.shape.opacity);
+  }
 }
 
 Vec3 Scene::centre() const {
@@ -97,7 +119,7 @@ void SceneRenderer::draw(const Scene& scene, FrameSettings frame) {
   engine_.begin_frame(frame);
   for (std::size_t i = 0; i < ids_.size() && i < scene.layers.size(); ++i)
     if (ids_[i] && scene.layers[i].visible) engine_.draw(ids_[i], scene.layers[i].style);
-  if (scene.colour_bar) engine_.draw_colour_bar(*scene.colour_bar);
+  for (const ColourBar& bar : scene.colour_bars) engine_.draw_colour_bar(bar);
   engine_.draw_axis_triad(scene.triad);
   engine_.end_frame();
 }

@@ -1,5 +1,5 @@
 // What a picture shows, independent of the backend: layers of render meshes
-// with their draw styles, an optional colour bar and the axis labels.
+// with their draw styles, a colour bar per field shown and the axis labels.
 // SceneRenderer uploads a scene to an engine once and draws it every frame.
 #pragma once
 
@@ -23,19 +23,29 @@ struct SceneLayer {
   GlyphSet glyphs;   // Glyphs
   DrawStyle style;
   bool visible = true;
+  // What the scalars of a scalar-coloured layer are ("sigma1", "MPa"):
+  // every layer of one field is coloured by one mapping, its colour bar's.
+  std::string field, unit;
+  // > 0: the scalars are band values of this many intervals over the
+  // layer's range, fixed by its visualizer, so the field's bar must use them.
+  int fixed_bands = 0;
 };
 
 struct Scene {
   std::vector<SceneLayer> layers;
-  std::optional<ColourBar> colour_bar;
+  // One bar per field shown, in the order the fields first appear; each
+  // scalar-coloured layer uses exactly its field's bar mapping
+  // (share_colour_bars in colour_bars.h makes it so).
+  std::vector<ColourBar> colour_bars;
   TriadLabels triad;
   AxisFrame axes;
 
   SceneLayer& add_surface(const TriangleSurface& surface, const std::string& scalar_field = "");
   SceneLayer& add_polylines(const std::vector<Polyline>& polylines, const std::string& name);
-  // Every mesh, line set and glyph set of a visualizer's output; sets the
-  // colour bar from its scalar name, unit and range.
-  void add_geometry(const RenderGeometry& geometry, const std::string& name);
+  // Every mesh, line set and glyph set of a visualizer's output, labelled
+  // with its scalar name and unit and mapped over its range; `bands` > 0
+  // when the visualizer drew that many discrete bands.
+  void add_geometry(const RenderGeometry& geometry, const std::string& name, int bands = 0);
   // Centre of all positions in model coordinates (double precision), the
   // origin to hand to RenderEngine::set_origin.
   Vec3 centre() const;

@@ -1,13 +1,16 @@
 #include "render/visual_layers.h"
 
+#include "render/colour_bars.h"
+
 #include "core/plugins/parameter_parsing.h"
 #include "core/plugins/plugin_boundary.h"
-#include "core/scalars/stored_scalar.h"
+#include <adit/viz/stored_scalar.h>
 
 #include <adit/error.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace adit::render {
@@ -15,6 +18,26 @@ namespace {
 
 bool same(const core::VisualLayerData& a, const core::VisualLayerData& b) {
   return a.plugin == b.plugin && a.parameters.all() == b.parameters.all();
+}
+
+// The visualizer contours over a range given as "min" / "max" text
+// parameters (empty: automatic), and the layer leaves both automatic.
+bool range_is_automatic(const ParamValues& values, const std::vector<ParamDesc>& descs) {
+  for (const char* name : {"min", "max"}) {
+    auto desc = std::find_if(descs.begin(), descs.end(), [&](const ParamDesc& d) { return d.name == name; });
+    if (desc == descs.end() || desc->type != ParamType::Text) return false;
+    if (!values.has(name)) continue;
+    const auto* text = std::get_if<std::string>(&values.all().at(name));
+    if (!text || !text->empty()) return false;
+  }
+  return true;
+}
+
+// Enough digits that the visualizer's range is the float range given.
+std::string number_text(float value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", double(value));
+  return text;
 }
 
 // The colour bar's interval count: the layer's own when it draws bands.
@@ -156,7 +179,6 @@ bool layers_draw_walls(const core::Document& document) {
 void VisualLayerBuilder::add_layers(Scene& scene, const core::Document& document,
                                     std::vector<std::string>& errors) {
   std::map<core::EntityId, Built> kept;
-  bool bar_from_layer = false;  // the first layer with scalars owns the colour bar
   // Layers wait quietly for data (a model opened before its analysis).
   bool no_data = true;
   for (core::EntityId id : document.ids(core::EntityKind::Dataset)) {
@@ -171,6 +193,8 @@ void VisualLayerBuilder::add_layers(Scene& scene, const core::Document& document
     inputs_changed();
     input_key_ = std::move(key);
   }
+  // Pass 1: every layer over its own range.
+  std::vector<core::EntityId> shown;
   for (core::EntityId id : document.ids(core::EntityKind::VisualLayer)) {
     const core::Entity& entity = document.at(id);
     const auto& layer = std::get<core::VisualLayerData>(entity.data);
@@ -184,9 +208,9 @@ void VisualLayerBuilder::add_layers(Scene& scene, const core::Document& document
       built.data = layer;
       try {
         const auto visualizer = registry_.create<Visualizer>(layer.plugin);
-        SilentProgress progress;
-        const VisualInput& input = input_for(document, layer.parameters);
-        built.geometry = core::call_plugin(layer.plugin, [&] { return visualizer->build(input, layer.parameters, progress); });
+        built.follows_shared_range = range_is_automatic(
+            layer.parameters, core::call_plugin(layer.plugin, [&] { return visualizer->parameters(); }));
+        built.geometry = build_layer(document, layer, layer.parameters);
       } catch (const std::exception& e) {
         built.error = "layer '" + entity.name + "' (" + layer.plugin + "): " + e.what();
       }
@@ -198,19 +222,57 @@ void VisualLayerBuilder::add_layers(Scene& scene, const core::Document& document
       continue;
     }
     const RenderGeometry& g = built.geometry;
-    // An empty result (a plane outside the grid) must not set the colour bar.
+    // An empty result (a plane outside the grid) takes no part in the colours.
     if (!layer.visible || (g.triangle_meshes.empty() && g.line_sets.empty() && g.glyph_sets.empty())) continue;
-    const bool bar_taken = bar_from_layer;
-    const std::optional<ColourBar> bar = scene.colour_bar;
-    scene.add_geometry(built.geometry, entity.name);
-    if (bar_taken) {
-      scene.colour_bar = bar;
-    } else if (!g.scalar_name.empty() && scene.colour_bar) {
-      scene.colour_bar->mapping.bands = bar_bands(layer.parameters);
-      bar_from_layer = true;
+    shown.push_back(id);
+  }
+  // The range each field spans over the scene (result walls included) and
+  // every shown layer.
+  std::vector<FieldRange> ranges = field_ranges(scene);
+  for (core::EntityId id : shown) {
+    const RenderGeometry& g = kept[id].geometry;
+    if (!g.scalar_name.empty()) include_range(ranges, {g.scalar_name, g.scalar_unit, g.scalar_min, g.scalar_max});
+  }
+  // Pass 2: a layer whose visualizer contours over a range it was given, and
+  // whose range the user left automatic, is built again over its field's
+  // shared range, so its bands are exactly the bar's.
+  for (core::EntityId id : shown) {
+    const core::Entity& entity = document.at(id);
+    const auto& layer = std::get<core::VisualLayerData>(entity.data);
+    Built& built = kept[id];
+    const RenderGeometry* geometry = &built.geometry;
+    auto range = std::find_if(ranges.begin(), ranges.end(), [&](const FieldRange& r) {
+      return r.field == built.geometry.scalar_name && r.unit == built.geometry.scalar_unit;
+    });
+    if (built.follows_shared_range && range != ranges.end() &&
+        (range->min < built.geometry.scalar_min || range->max > built.geometry.scalar_max)) {
+      const std::pair<float, float> wanted{range->min, range->max};
+      if (built.shared_range != wanted) {
+        built.shared.reset();
+        built.shared_range = wanted;
+        ParamValues over_range = layer.parameters;
+        over_range.set("min", number_text(range->min));
+        over_range.set("max", number_text(range->max));
+        try {
+          built.shared = build_layer(document, layer, over_range);
+        } catch (const std::exception& e) {
+          errors.push_back("layer '" + entity.name + "' (" + layer.plugin + "): " + e.what());
+        }
+      }
+      if (built.shared) geometry = &*built.shared;
     }
+    scene.add_geometry(*geometry, entity.name, bar_bands(layer.parameters));
   }
   cache_ = std::move(kept);
+  share_colour_bars(scene);
+}
+
+RenderGeometry VisualLayerBuilder::build_layer(const core::Document& document, const core::VisualLayerData& layer,
+                                               const ParamValues& parameters) {
+  const auto visualizer = registry_.create<Visualizer>(layer.plugin);
+  SilentProgress progress;
+  const VisualInput& input = input_for(document, parameters);
+  return core::call_plugin(layer.plugin, [&] { return visualizer->build(input, parameters, progress); });
 }
 
 const VisualInput& VisualLayerBuilder::input_for(const core::Document& document, const ParamValues& layer_parameters) {
@@ -220,7 +282,7 @@ const VisualInput& VisualLayerBuilder::input_for(const core::Document& document,
   // 150 ms, wasted on a layer that draws the walls.
   if (layer_parameters.has("field") && layer_parameters.has("grid"))
     if (const auto* field = std::get_if<std::string>(&layer_parameters.all().at("field")))
-      for (Grid3D& grid : input_->grids) core::store_derived_scalar(grid.fields, *field, grid.point_count());
+      for (Grid3D& grid : input_->grids) viz::store_derived_scalar(grid.fields, *field, grid.point_count());
   return *input_;
 }
 

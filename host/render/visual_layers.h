@@ -61,8 +61,10 @@ class VisualLayerBuilder {
   // nothing (and no error) while the document has no dataset to show.
   // A layer that fails adds nothing; its message ("layer 'x' (plugin):
   // ...") is appended to errors when it was built, not again from cache.
-  // The first layer with scalars sets the colour bar (with the layer's
-  // 'count' intervals when in bands mode).
+  // Every field shown gets one colour range over the scene and one bar (with
+  // a layer's 'count' intervals when in bands mode): a layer that contours
+  // over a range it is given ("min" / "max" left automatic) is built again
+  // over its field's shared range (colour_bars.h).
   void add_layers(Scene& scene, const core::Document& document, std::vector<std::string>& errors);
   // The datasets as the layers last read them (nullptr before any layer
   // was built or after the data changed), for tests.
@@ -71,13 +73,19 @@ class VisualLayerBuilder {
  private:
   struct Built {
     core::VisualLayerData data;
-    RenderGeometry geometry;
+    RenderGeometry geometry;  // over the layer's own range
     std::string error;
+    bool follows_shared_range = false;  // its range parameters are automatic
+    // Built again over the field's shared range, and that range.
+    std::optional<RenderGeometry> shared;
+    std::optional<std::pair<float, float>> shared_range;
   };
+  RenderGeometry build_layer(const core::Document& document, const core::VisualLayerData& layer,
+                             const ParamValues& parameters);
   // The datasets as visualizers read them, copied once per change of data
   // rather than once per rebuilt layer (a plane swept through a big grid
   // rebuilds many times a second), with the derived scalars the layers ask
-  // for stored in it (core::store_derived_scalar). `input_key_` (where each
+  // for stored in it (viz::store_derived_scalar). `input_key_` (where each
   // dataset's arrays live) also notices datasets added, removed or replaced
   // through Document::set_data without a call to inputs_changed().
   const VisualInput& input_for(const core::Document& document, const ParamValues& layer_parameters);

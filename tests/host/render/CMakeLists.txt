@@ -3,8 +3,8 @@ adit_add_test(render_engine_test
   LIBRARIES adit_render)
 
 # Visual layers (with the wall-contours plugin when built) and picking.
-adit_add_test(render_layers_test SOURCES visual_layers_test.cpp LIBRARIES adit_render)
-add_dependencies(render_layers_test wall_contours)
+adit_add_test(render_layers_test SOURCES visual_layers_test.cpp colour_bars_test.cpp LIBRARIES adit_render)
+add_dependencies(render_layers_test wall_contours cutting_plane)
 
 # OpenGL through EGL surfaceless: needs Mesa but no X display.
 adit_add_test(render_egl_test SOURCES egl_render_test.cpp LIBRARIES adit_render)

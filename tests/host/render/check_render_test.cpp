@@ -107,8 +107,8 @@ TEST_CASE("colour by quality: poor triangles red, good ones blue, with the bar",
 
 TEST_CASE("colour by minimum angle: slivers dark, good triangles bright", "[egl][quality]") {
   const Scene scene = quality_scene(QualityMeasure::MinAngle);  // the drift's 7.1 degrees: under 16.8
-  REQUIRE(scene.colour_bar);
-  CHECK(scene.colour_bar->title == "min angle (limit 16.8 deg)");
+  REQUIRE(scene.colour_bars.size() == 1);
+  CHECK(scene.colour_bars.front().title == "min angle (limit 16.8 deg)");
 
   const Image image = plan_picture(scene, ADIT_BINARY_DIR "/tests/check_quality_min_angle.png");
   // Inferno's first band is near black-purple, its upper bands red-orange

@@ -29,7 +29,7 @@ Scene sphere_scene(Vec3 centre) {
   Scene scene;
   SceneLayer& layer = scene.add_surface(sphere, "height");
   layer.style.scalars = {ColourMapId::Viridis, -5.0f, 5.0f, 10};
-  scene.colour_bar = ColourBar{layer.style.scalars, "height", "m"};
+  scene.colour_bars = {ColourBar{layer.style.scalars, "height", "m"}};
   return scene;
 }
 

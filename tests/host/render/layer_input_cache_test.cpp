@@ -81,12 +81,12 @@ TEST_CASE("a swept plane built from the cached input equals the plugin's own pla
 
   // New data through set_data, no inputs_changed(): the range follows
   // (sigma1 scales with the tensor).
-  const float before = scene_with_layers(document, builder, {}, errors).colour_bar->mapping.max;
+  const float before = scene_with_layers(document, builder, {}, errors).colour_bars.at(0).mapping.max;
   results.grids[0] = stress_grid(2.0);
   document.set_data(data_id, results);
   const Scene scene = scene_with_layers(document, builder, {}, errors);
-  REQUIRE(scene.colour_bar);
-  CHECK(scene.colour_bar->mapping.max == Approx(2 * before).epsilon(1e-5));
+  REQUIRE(scene.colour_bars.size() == 1);
+  CHECK(scene.colour_bars.front().mapping.max == Approx(2 * before).epsilon(1e-5));
 }
 
 TEST_CASE("a derived scalar is stored in the grids only for layers that read a grid", "[render][layers]") {

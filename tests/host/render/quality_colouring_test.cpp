@@ -116,8 +116,8 @@ TEST_CASE("the document scene colours excavations by quality on request", "[rend
   REQUIRE(rated.layers.size() == 1);
   CHECK(rated.layers[0].name == "drift");
   CHECK(rated.layers[0].mesh.scalars.size() == 36);
-  REQUIRE(rated.colour_bar);
-  CHECK(rated.colour_bar->title == "aspect ratio (limit 3)");
+  REQUIRE(rated.colour_bars.size() == 1);
+  CHECK(rated.colour_bars.front().title == "aspect ratio (limit 3)");
   // The 10 x 1 faces' triangles are over the limit, the 1 x 1 ends are not.
   int over = 0;
   for (std::size_t i = 0; i < rated.layers[0].mesh.scalars.size(); i += 3) over += rated.layers[0].mesh.scalars[i] > 3.0f;

@@ -92,7 +92,7 @@ TEST_CASE("a ray through the picture centre hits the sphere facing the camera", 
   Scene scene;
   scene.add_surface(sphere_with_height(centre, radius), "sigma1");
   scene.layers.back().style.scalars = {ColourMapId::Viridis, -10, 10, 0};
-  scene.colour_bar = ColourBar{scene.layers.back().style.scalars, "sigma1", "MPa"};
+  scene.colour_bars = {ColourBar{scene.layers.back().style.scalars, "sigma1", "MPa"}};
   Camera camera;
   camera.set_view(ViewPreset::Iso);
   Bounds bounds;
@@ -182,12 +182,12 @@ TEST_CASE("wall-contours layers build through the plugin and follow their parame
   builder.inputs_changed();
   scene = scene_with_layers(document, builder, {}, errors);
   CHECK(errors.empty());
-  REQUIRE(scene.colour_bar);
-  CHECK(scene.colour_bar->title == "sigma1");
-  CHECK(scene.colour_bar->mapping.bands == 5);
+  REQUIRE(scene.colour_bars.size() == 1);
+  CHECK(scene.colour_bars.front().title == "sigma1");
+  CHECK(scene.colour_bars.front().mapping.bands == 5);
   // The sphere's poles are at -10 and +10.
-  CHECK(scene.colour_bar->mapping.min == Approx(-10).margin(1e-4));
-  CHECK(scene.colour_bar->mapping.max == Approx(10).margin(1e-4));
+  CHECK(scene.colour_bars.front().mapping.min == Approx(-10).margin(1e-4));
+  CHECK(scene.colour_bars.front().mapping.max == Approx(10).margin(1e-4));
   for (const SceneLayer& layer : scene.layers) CHECK(layer.name == "walls");  // the raw walls are left out
 
   // A parameter edit rebuilds that layer.
@@ -195,16 +195,16 @@ TEST_CASE("wall-contours layers build through the plugin and follow their parame
   edited.parameters.set("count", 4LL);
   document.set_data(layer_id, edited);
   scene = scene_with_layers(document, builder, {}, errors);
-  REQUIRE(scene.colour_bar);
-  CHECK(scene.colour_bar->mapping.bands == 4);
+  REQUIRE(scene.colour_bars.size() == 1);
+  CHECK(scene.colour_bars.front().mapping.bands == 4);
 
   // New data with inputs_changed(): the range follows.
   for (double& v : results.surfaces[0].point_fields.find("sigma1")->values) v *= 3.0;
   document.set_data(data_id, results);
   builder.inputs_changed();
   scene = scene_with_layers(document, builder, {}, errors);
-  REQUIRE(scene.colour_bar);
-  CHECK(scene.colour_bar->mapping.max == Approx(30).margin(1e-3));
+  REQUIRE(scene.colour_bars.size() == 1);
+  CHECK(scene.colour_bars.front().mapping.max == Approx(30).margin(1e-3));
 
   // A failing layer reports once and draws nothing.
   document.add("bad", layer_data(registry, parse_layer_spec("wall-contours:field=no_such_field")));

@@ -85,6 +85,6 @@ TEST_CASE("per-vertex scalars through the default colour map, with its bar, matc
   layer.style.scalars.min = -1.0f;
   layer.style.scalars.max = 1.0f;
   layer.style.scalars.bands = 8;
-  scene.colour_bar = ColourBar{layer.style.scalars, "height", "m"};
+  scene.colour_bars = {ColourBar{layer.style.scalars, "height", "m"}};
   check_against_reference(render_picture(scene, small_picture(ViewPreset::Iso)), "scalar_sheet_iso");
 }

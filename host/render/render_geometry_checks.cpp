@@ -1,4 +1,4 @@
-#include "render/mesh_checks.h"
+#include "render/render_geometry_checks.h"
 
 #include <cmath>
 

@@ -1,4 +1,6 @@
-// Checks shared by every backend before a mesh is accepted.
+// Checks of render geometry (meshes, line sets, glyph sets) that every
+// render backend runs before accepting it; not the excavation mesh checks,
+// which are host/meshcheck/.
 #pragma once
 
 #include "render/bounds.h"

@@ -1,0 +1,35 @@
+// One colour mapping per field in a picture. Walls coloured by sigma1 next
+// to a cutting plane of sigma1 with its own range would show one bar and two
+// meanings for each colour, so every layer that shows a field takes one
+// shared range (the union of the layers' ranges) and the field gets one bar,
+// labelled with its name and unit; a second field gets a second bar.
+#pragma once
+
+#include "render/scene.h"
+
+#include <string>
+#include <vector>
+
+namespace adit::render {
+
+// The shared range of one field over the scalar-coloured layers.
+struct FieldRange {
+  std::string field, unit;
+  float min = 0, max = 1;
+};
+
+// Per field, in the order the fields first appear among the scalar-coloured
+// layers with a field name: the union of their mapping ranges.
+std::vector<FieldRange> field_ranges(const Scene& scene);
+// Widens the range of range.field (or adds it, last) to cover range.
+void include_range(std::vector<FieldRange>& ranges, const FieldRange& range);
+
+// Gives every scalar-coloured layer with a field name its field's shared
+// mapping and sets scene.colour_bars, one per field. The colour map, and the
+// interval count of the bar, are those of the field's first layer whose
+// visualizer fixed its bands (SceneLayer::fixed_bands), else of its first
+// layer. Bars already in the scene for unnamed colourings (mesh quality)
+// are kept after them.
+void share_colour_bars(Scene& scene);
+
+}  // namespace adit::render

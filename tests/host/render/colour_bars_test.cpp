@@ -1,0 +1,162 @@
+// One colour mapping per colour bar (issue: walls coloured 0-48 MPa beside a
+// cutting plane's 2.6-31.9 MPa bar, so wall values read off the bar were off
+// by up to 3x). Every layer showing a field uses exactly its bar's mapping,
+// a second field gets a second bar, and a banded plane is contoured at the
+// bar's own intervals.
+#include "render/colour_bars.h"
+#include "render/mock_engine.h"
+#include "render/shapes.h"
+#include "render/surface_mesh.h"
+#include "render/visual_layers.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace adit;
+using namespace adit::render;
+
+namespace {
+
+bool same_mapping(const ScalarMapping& a, const ScalarMapping& b) {
+  return a.map == b.map && a.min == b.min && a.max == b.max && a.bands == b.bands;
+}
+
+// Walls whose sigma1 runs from 0 (south pole) to 48 MPa (north pole), and
+// strength factor from 0.5 to 2.5.
+TriangleSurface walls() {
+  TriangleSurface s = uv_sphere({0, 0, 0}, 4.0, 16, 32);
+  s.name = "cavern";
+  Field sigma1{"sigma1", FieldKind::Scalar, "MPa", {}}, sf{"strength_factor", FieldKind::Scalar, "", {}};
+  for (Vec3 v : s.vertices) {
+    sigma1.values.push_back(24.0 + 6.0 * v.z);
+    sf.values.push_back(1.5 + 0.25 * v.z);
+  }
+  s.point_fields.set(sigma1);
+  s.point_fields.set(sf);
+  return s;
+}
+
+// A grid around the walls with a uniform stress plus a gradient: sigma1 on
+// a plane through it spans a narrower range than the walls.
+Grid3D grid() {
+  Grid3D g;
+  g.name = "box";
+  g.origin = {-10, -10, -10};
+  g.spacing = {1, 1, 1};
+  g.dims = {21, 21, 21};
+  Field stress{"stress", FieldKind::SymTensor, "MPa", {}};
+  for (int k = 0; k < g.dims[2]; ++k)
+    for (int j = 0; j < g.dims[1]; ++j)
+      for (int i = 0; i < g.dims[0]; ++i)
+        stress.values.insert(stress.values.end(), {10.0 + 0.4 * j, 8.0, 15.0 + 0.3 * i, 0.0, 0.0, 0.0});
+  g.fields.set(stress);
+  return g;
+}
+
+struct Fixture {
+  core::PluginRegistry registry{{ADIT_BUILD_PLUGIN_DIR}};
+  core::Document document;
+  Fixture() {
+    registry.rescan();
+    core::DatasetData results;
+    results.surfaces.push_back(walls());
+    results.grids.push_back(grid());
+    document.add("results", results);  // the analysis results dataset
+  }
+  Scene scene() {
+    VisualLayerBuilder builder(registry);
+    std::vector<std::string> errors;
+    Scene s = scene_with_layers(document, builder, {}, errors);
+    CHECK(errors.empty());
+    return s;
+  }
+};
+
+// Each scalar-coloured draw call of a frame and the bar drawn for its field
+// have one mapping: a wall point's colour is the bar's colour for its value.
+void check_frame_agrees(const Scene& scene) {
+  MockEngine engine;
+  SceneRenderer renderer(engine);
+  renderer.upload(scene);
+  renderer.draw(scene, FrameSettings{});
+  std::size_t scalar_draws = 0;
+  for (const MockEngine::Call& call : engine.last_frame()) {
+    if (call.kind != MockEngine::CallKind::Mesh || !call.style.use_scalars) continue;
+    ++scalar_draws;
+    bool agrees = false;
+    for (const MockEngine::Call& bar : engine.last_frame())
+      agrees |= bar.kind == MockEngine::CallKind::ColourBar && same_mapping(bar.bar.mapping, call.style.scalars);
+    CHECK(agrees);
+  }
+  CHECK(scalar_draws > 0);
+}
+
+}  // namespace
+
+TEST_CASE("shared ranges: two layers of one field take the union and one bar", "[render][colour_bars]") {
+  Scene scene;
+  scene.add_surface(walls(), "sigma1");
+  scene.layers.back().style.scalars = {ColourMapId::Viridis, 0.0f, 48.0f, 10};
+  RenderGeometry plane;
+  plane.triangle_meshes.push_back(surface_render_mesh(uv_sphere({20, 0, 0}, 1.0, 8, 16), ""));
+  plane.triangle_meshes.back().scalars.assign(plane.triangle_meshes.back().positions.size(), 10.0f);
+  plane.scalar_name = "sigma1";
+  plane.scalar_unit = "MPa";
+  plane.scalar_min = 2.6f;
+  plane.scalar_max = 31.9f;
+  scene.add_geometry(plane, "plane", 8);
+  share_colour_bars(scene);
+  REQUIRE(scene.colour_bars.size() == 1);
+  const ColourBar& bar = scene.colour_bars.front();
+  CHECK(bar.title == "sigma1");
+  CHECK(bar.unit == "MPa");
+  CHECK(bar.mapping.min == 0.0f);
+  CHECK(bar.mapping.max == 48.0f);
+  CHECK(bar.mapping.bands == 8);  // the plugin's bands are fixed in its scalars
+  for (const SceneLayer& layer : scene.layers) CHECK(same_mapping(layer.style.scalars, bar.mapping));
+}
+
+TEST_CASE("result walls beside a cutting plane: one bar, the plane contoured at its intervals",
+          "[render][colour_bars]") {
+  Fixture f;
+  REQUIRE(f.registry.find("cutting-plane"));  // built with the tests (add_dependencies)
+  f.document.add("plane", layer_data(f.registry, parse_layer_spec(
+                                                     "cutting-plane:field=sigma1,orientation=north-south,"
+                                                     "positions=6,count=8")));
+  const Scene scene = f.scene();
+  REQUIRE(scene.colour_bars.size() == 1);
+  const ScalarMapping& bar = scene.colour_bars.front().mapping;
+  // The walls span 0-48 MPa; the plane alone would span about 15-29.
+  CHECK(bar.min == Approx(0.0).margin(1e-3));
+  CHECK(bar.max == Approx(48.0).margin(1e-3));
+  CHECK(bar.bands == 8);
+  std::size_t plane_values = 0;
+  for (const SceneLayer& layer : scene.layers) {
+    if (!layer.style.use_scalars) continue;
+    INFO(layer.name);
+    CHECK(same_mapping(layer.style.scalars, bar));
+    if (layer.name != "plane") continue;
+    // Band values are the middles of the bar's own bands.
+    for (float v : layer.mesh.scalars) {
+      const double t = (double(v) - bar.min) / (bar.max - bar.min) * bar.bands;
+      CHECK(std::abs(t - std::floor(t) - 0.5) < 1e-3);
+      ++plane_values;
+    }
+  }
+  CHECK(plane_values > 0);
+  check_frame_agrees(scene);
+}
+
+TEST_CASE("a second field shown gets a second bar, each layer mapped by its own", "[render][colour_bars]") {
+  Fixture f;
+  REQUIRE(f.registry.find("cutting-plane"));
+  f.document.add("plane", layer_data(f.registry, parse_layer_spec(
+                                                     "cutting-plane:field=sxx,orientation=plan,positions=0")));
+  const Scene scene = f.scene();
+  REQUIRE(scene.colour_bars.size() == 2);
+  CHECK(scene.colour_bars[0].title == "sigma1");  // the walls come first
+  CHECK(scene.colour_bars[1].title == "sxx");
+  CHECK(scene.colour_bars[1].unit == "MPa");
+  check_frame_agrees(scene);
+}
