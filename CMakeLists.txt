@@ -1,5 +1,21 @@
 cmake_minimum_required(VERSION 3.21)
-project(Adit VERSION 0.1.0 DESCRIPTION "3D stress analysis of underground excavations" LANGUAGES CXX)
+# One version number, defined once in sdk/include/adit/version.h: the SDK's,
+# the CMake package's (sdk/CMakeLists.txt) and the programs'.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/sdk/include/adit/version.h adit_version_defines
+     REGEX "^#define ADIT_SDK_VERSION_(MAJOR|MINOR|PATCH) [0-9]+$")
+foreach(part MAJOR MINOR PATCH)
+  set(adit_version_${part} "")
+  foreach(line ${adit_version_defines})
+    if(line MATCHES "^#define ADIT_SDK_VERSION_${part} ([0-9]+)$")
+      set(adit_version_${part} ${CMAKE_MATCH_1})
+    endif()
+  endforeach()
+  if(adit_version_${part} STREQUAL "")
+    message(FATAL_ERROR "sdk/include/adit/version.h defines no ADIT_SDK_VERSION_${part}")
+  endif()
+endforeach()
+project(Adit VERSION ${adit_version_MAJOR}.${adit_version_MINOR}.${adit_version_PATCH} DESCRIPTION "3D stress analysis of underground excavations" LANGUAGES CXX)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sdk/include/adit/version.h)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)

@@ -18,7 +18,8 @@
 //
 // A 3D grid around the caverns is added for the planes and the isosurface
 // (the example itself only has a flat section).
-#include "render/analysis.h"
+#include "core/analysis/analysis_pipeline.h"
+#include "core/analysis/document_analysis.h"
 #include "render/document_loading.h"
 #include "render/gl_engine.h"
 #include "render/offscreen_context.h"
@@ -93,12 +94,11 @@ int main(int argc, char** argv) {
     render::open_model(model, registry, document, progress);
     const core::GridSpec spec = grid_around(document, spacing);
     document.add(spec.name, core::GridData{spec, core::make_grid(spec)});
-    const render::SolvedAnalysis analysis =
-        render::run_analysis(registry, document.settings(), render::solve_problem(document), progress);
+    const core::AnalysisRequest request = core::document_analysis_request(document);
+    const core::SolvedAnalysis analysis = core::solve_analysis(registry, request, progress);
     const double solve_ms = ms_since(t0);
     t0 = Clock::now();
-    render::store_results(document,
-                          render::results_dataset(*analysis.solution, render::document_grids(document), progress));
+    core::store_results(document, core::analysis_results(*analysis.solution, request.grids, nullptr, progress));
     const double grid_ms = ms_since(t0);
 
     const double mid_y = spec.origin.y + 0.5 * spec.size.y;

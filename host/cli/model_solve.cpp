@@ -3,23 +3,25 @@
 #include "command.h"
 #include "terminal_progress.h"
 
-#include "core/mesh/model_excavations.h"
-#include "core/model/field_stress.h"
+#include "core/analysis/analysis_pipeline.h"
+#include "core/analysis/model_analysis.h"
 #include "core/model/model_file.h"
 #include "core/plugins/parameter_parsing.h"
-#include "core/plugins/plugin_boundary.h"
 #include "core/plugins/plugin_registry.h"
 
-#include <adit/importer.h>
-#include <adit/mesher.h>
-
 #include <iostream>
-#include <map>
-#include <tuple>
 
 namespace adit::cli {
 
 namespace {
+
+// --threads N as the solver's own "threads" parameter, checked against its
+// description.
+void apply_threads(const core::PluginRegistry& registry, core::AnalysisRequest& request, const std::string& threads) {
+  const core::ComponentEntry* entry = registry.find(request.solver_id);
+  if (!entry || entry->kind != Kind::Solver) registry.create<Solver>(request.solver_id);  // throws, listing solvers
+  core::apply_assignment(entry->parameters, request.solver_parameters, "threads=" + threads);
+}
 
 }  // namespace
 
@@ -29,25 +31,15 @@ void with_solved_model(const SolveRequest& request, const SolvedModelUse& use) {
   const core::Model model = core::load_model(request.model_path, options);
   core::PluginRegistry registry(core::PluginRegistry::standard_folders());
   registry.rescan();
-  const std::unique_ptr<MaterialStrength> strength =
-      core::configure_material_strength(registry, model.material.criterion, model.analysis.strength_factor);
-  const std::string solver_id =
-      request.plugin ? *request.plugin : (model.analysis.solver.empty() ? std::string("bem-solver") : model.analysis.solver);
-  const std::shared_ptr<Solver> solver = registry.create<Solver>(solver_id);
-  ParamValues params = model.analysis.parameters;
-  if (request.threads) {
-    std::vector<ParamDesc> descs = core::call_plugin(solver_id, [&] { return solver->parameters(); });
-    core::apply_assignment(descs, params, "threads=" + *request.threads);
-  }
   TerminalProgress progress;
-  SolveProblem problem;
-  problem.excavations = core::model_excavation_surfaces(model, registry, progress);
-  problem.material = {model.material.E, model.material.nu};
-  problem.field_stress = core::to_field_stress(model.field_stress, model.axes);
-  std::unique_ptr<Solution> solution =
-      core::call_plugin(solver_id, [&] { return solver->solve(problem, params, progress); });
   try {
-    core::call_plugin(solver_id, [&] { use(SolvedModel{model, *solution, strength.get()}, progress); });
+    core::AnalysisRequest analysis = core::model_analysis_request(model, registry, progress);
+    if (request.plugin) analysis.solver_id = *request.plugin;
+    if (request.threads) apply_threads(registry, analysis, *request.threads);
+    if (!request.evaluate_grids) analysis.grids.clear();
+    const std::unique_ptr<MaterialStrength> strength = core::request_strength(registry, analysis);
+    const core::AnalysisRun run = core::run_analysis(registry, analysis, strength.get(), progress);
+    use(SolvedModel{model, *run.solved.solution, strength.get(), run.results, run.results_seconds}, progress);
   } catch (...) {
     progress.finish();
     throw;

@@ -1,7 +1,7 @@
-// The model-to-solution pipeline that `adit solve`, `adit probe` and
-// `adit viz` share: load a model (with --set overrides), configure the
-// material's failure criterion, build the excavation surfaces, solve, and
-// hand the results to the command.
+// How `adit solve`, `adit probe` and `adit viz` run a model: load it (with
+// --set overrides), apply --plugin and --threads, run the analysis pipeline
+// (core/analysis/analysis_pipeline.h) with terminal progress, and hand the
+// results to the command.
 //
 //   SolveRequest request{model_path, overrides, plugin, threads};
 //   return exit_code_of("probe", [&] {
@@ -10,6 +10,7 @@
 //   });
 #pragma once
 
+#include "core/document/entity.h"
 #include "core/model/model.h"
 #include "core/strength/material_strength.h"
 #include "core/strength/strength_fields.h"
@@ -35,6 +36,7 @@ struct SolveRequest {
   std::vector<std::string> overrides;  // --set key=value
   std::optional<std::string> plugin;   // --plugin ID (solver component)
   std::optional<std::string> threads;  // --threads N
+  bool evaluate_grids = true;          // false: walls only (probe evaluates its own points)
 };
 
 // The failure criterion the model's material assigns, configured with the
@@ -44,8 +46,11 @@ using MaterialStrength = core::MaterialStrength;
 
 struct SolvedModel {
   const core::Model& model;
-  const Solution& solution;
+  const Solution& solution;          // a guarded proxy of the solver's solution
   const MaterialStrength* strength;  // nullptr when the material has no criterion
+  // Walls and the model's grids with stresses (and strength_factor).
+  const core::DatasetData& results;
+  double results_seconds;            // time to evaluate them after the solve
 };
 
 using SolvedModelUse = std::function<void(const SolvedModel&, Progress&)>;

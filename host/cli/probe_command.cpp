@@ -102,6 +102,7 @@ int run_probe(const std::vector<std::string>& args) {
   request.overrides = arguments.repeated("--set");
   request.plugin = arguments.option("--plugin");
   request.threads = arguments.option("--threads");
+  request.evaluate_grids = false;
   const std::vector<Vec3> points = read_points(*points_path);
 
   return exit_code_of("probe", [&] {

@@ -6,10 +6,11 @@
 #include "command.h"
 #include "terminal_progress.h"
 
+#include "core/analysis/analysis_pipeline.h"
+#include "core/analysis/document_analysis.h"
 #include "core/io/vtk_reader.h"
 #include "core/model/model_file.h"
 #include "core/plugins/plugin_registry.h"
-#include "render/analysis.h"
 #include "render/document_loading.h"
 #include "render/document_scene.h"
 #include "render/offscreen_render.h"
@@ -41,26 +42,29 @@ bool is_result_file(const std::string& path) {
 }
 
 bool has_results(const core::Document& document) {
-  return document.find_by_name(core::EntityKind::Dataset, render::kResultsDatasetName) != core::kNoEntity;
+  return document.find_by_name(core::EntityKind::Dataset, core::kResultsDatasetName) != core::kNoEntity;
 }
 
 // The first display when no layer is named: wall contours of sigma1 (or a
 // cutting plane through a grid-only result), when that plugin is loaded.
 void add_default_layer(const core::PluginRegistry& registry, core::Document& document) {
   const core::DatasetData& results =
-      std::get<core::DatasetData>(document.at(document.find_by_name(core::EntityKind::Dataset, render::kResultsDatasetName)).data);
+      std::get<core::DatasetData>(document.at(document.find_by_name(core::EntityKind::Dataset, core::kResultsDatasetName)).data);
   const char* plugin = !results.surfaces.empty() ? "wall-contours" : !results.grids.empty() ? "cutting-plane" : nullptr;
   if (!plugin || !registry.find(plugin)) return;  // scene_from_document colours the walls instead
   document.add(plugin, render::layer_data(registry, {plugin, {"field=sigma1"}}));
 }
 
+// The document's analysis, with strength factors when its material has a
+// criterion, stored as its results.
 void solve_into(const core::PluginRegistry& registry, core::Document& document) {
   TerminalProgress progress;
-  const SolveProblem problem = render::solve_problem(document);
-  const render::SolvedAnalysis analysis = render::run_analysis(registry, document.settings(), problem, progress);
-  render::store_results(document, render::results_dataset(*analysis.solution, render::document_grids(document), progress));
+  const core::AnalysisRequest request = core::document_analysis_request(document);
+  const std::unique_ptr<core::MaterialStrength> strength = core::request_strength(registry, request);
+  core::AnalysisRun run = core::run_analysis(registry, request, strength.get(), progress);
+  core::store_results(document, std::move(run.results));
   progress.finish();
-  const SolveStats stats = analysis.solution->stats();
+  const SolveStats stats = run.solved.solution->stats();
   std::cout << "solved " << stats.nodes << " nodes (" << stats.method << ", " << stats.iterations << " iterations)\n";
 }
 
@@ -125,7 +129,7 @@ int run_render(const std::vector<std::string>& args) {
       core::DatasetData dataset;
       dataset.surfaces = result.surfaces;
       dataset.grids = result.grids;
-      document.add(render::kResultsDatasetName, std::move(dataset));
+      document.add(core::kResultsDatasetName, std::move(dataset));
     } else {
       TerminalProgress progress;
       const ImportedData data = render::import_file(registry, input, "", progress);

@@ -1,14 +1,12 @@
 // `adit solve MODEL --out DIR [--set key=value]... [--plugin ID] [--threads N]`:
 // runs the stress analysis of a model and writes walls.vtu, one .vti per
 // grid and summary.json, with strength factors when the material has a
-// failure criterion. The model-to-solution pipeline is model_solve.h.
+// failure criterion. The model-to-results pipeline is model_solve.h.
 #include "arguments.h"
 #include "command.h"
 #include "model_solve.h"
 
-#include "core/analysis/grid_evaluation.h"
 #include "core/io/vtk_writer.h"
-#include "core/model/grid_lattice.h"
 #include "core/model/param_json.h"
 #include "core/scalars/principal_stress.h"
 #include "core/strength/strength_factor.h"
@@ -83,20 +81,11 @@ int run_solve(const std::vector<std::string>& args) {
 
   const auto t_start = std::chrono::steady_clock::now();
   return exit_code_of("solve", [&] {
-  with_solved_model(request, [&](const SolvedModel& solved, Progress& progress) {
+  with_solved_model(request, [&](const SolvedModel& solved, Progress&) {
     const Solution& solution = solved.solution;
-    std::vector<TriangleSurface> walls = solution.wall_results();
-    if (solved.strength)
-      for (TriangleSurface& wall : walls) solved.strength->add_to(wall);
-    std::vector<Grid3D> grids;
-    const auto t_grid = std::chrono::steady_clock::now();
-    for (const core::GridSpec& spec : solved.model.grids) {
-      Grid3D grid = core::make_grid(spec);
-      core::evaluate_grid(grid, solution, progress);
-      if (solved.strength) solved.strength->add_to(grid);
-      grids.push_back(std::move(grid));
-    }
-    const double grid_seconds = seconds_since(t_grid);
+    const std::vector<TriangleSurface>& walls = solved.results.surfaces;
+    const std::vector<Grid3D>& grids = solved.results.grids;
+    const double grid_seconds = solved.results_seconds;
     // Everything is computed: only now touch the output folder.
     std::filesystem::create_directories(*out_dir);
     const std::filesystem::path dir(*out_dir);

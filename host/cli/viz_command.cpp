@@ -7,16 +7,12 @@
 #include "model_solve.h"
 #include "terminal_progress.h"
 
-#include "core/analysis/grid_evaluation.h"
 #include "core/io/vtk_reader.h"
 #include "core/io/vtp_writer.h"
-#include "core/model/grid_lattice.h"
 #include "core/model/model_file.h"
 #include "core/plugins/parameter_parsing.h"
-#include "core/plugins/plugin_boundary.h"
 #include "core/plugins/plugin_registry.h"
 
-#include <adit/solver.h>
 #include <adit/visualizer.h>
 
 #include <algorithm>
@@ -44,13 +40,6 @@ void append(VisualInput& to, VisualInput&& from) {
   for (auto& p : from.point_sets) to.point_sets.push_back(std::move(p));
 }
 
-// The stress and displacement the visualizers derive everything from.
-Grid3D evaluated_grid(const core::GridSpec& spec, const Solution& solution, Progress& progress) {
-  Grid3D grid = core::make_grid(spec);
-  core::evaluate_grid(grid, solution, progress);
-  return grid;
-}
-
 VisualInput read_input(const std::string& path, const std::vector<std::string>& overrides) {
   std::error_code error;
   const std::filesystem::path p(path);
@@ -72,15 +61,10 @@ VisualInput read_input(const std::string& path, const std::vector<std::string>& 
   SolveRequest request;
   request.model_path = path;
   request.overrides = overrides;
-  with_solved_model(request, [&](const SolvedModel& solved, Progress& progress) {
-    input.surfaces = solved.solution.wall_results();
-    for (const core::GridSpec& spec : solved.model.grids)
-      input.grids.push_back(evaluated_grid(spec, solved.solution, progress));
-    // The same strength factor fields `adit solve` writes.
-    if (solved.strength) {
-      for (TriangleSurface& wall : input.surfaces) solved.strength->add_to(wall);
-      for (Grid3D& grid : input.grids) solved.strength->add_to(grid);
-    }
+  // The same walls and grids, with strength factors, that `adit solve` writes.
+  with_solved_model(request, [&](const SolvedModel& solved, Progress&) {
+    input.surfaces = solved.results.surfaces;
+    input.grids = solved.results.grids;
   });
   return input;
 }
@@ -132,7 +116,7 @@ int run_viz(const std::vector<std::string>& args) {
   RenderGeometry geometry;
   {
     TerminalProgress progress;
-    geometry = core::call_plugin(entry.id, [&] { return visualizer->build(input, params, progress); });
+    geometry = visualizer->build(input, params, progress);
     progress.finish();
   }
   core::write_vtp_file(geometry, *out);

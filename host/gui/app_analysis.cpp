@@ -2,8 +2,9 @@
 // the "results" dataset, the first display, and far-field superposition.
 #include "gui/app.h"
 
+#include "core/analysis/analysis_pipeline.h"
+#include "core/analysis/document_analysis.h"
 #include "core/document/commands.h"
-#include "core/plugins/plugin_boundary.h"
 
 #include <adit/error.h>
 
@@ -47,12 +48,12 @@ void App::forget_solution() {
   field_stress_pending_ = false;
 }
 
-std::shared_ptr<const render::MaterialStrength> App::configured_strength() {
+std::shared_ptr<const core::MaterialStrength> App::configured_strength() {
   const core::DocumentSettings& settings = document.settings();
   results_criterion_ = settings.material.criterion;
   results_method_ = settings.analysis.strength_factor;
   try {
-    return render::material_strength(registry, settings);
+    return core::document_strength(registry, settings);
   } catch (const std::exception& e) {
     log.error(std::string("no strength factor: ") + e.what());
     return nullptr;
@@ -64,7 +65,7 @@ void App::follow_criterion() {
   if (!analysis_ || worker.busy() || (settings.material.criterion == results_criterion_ &&
                      settings.analysis.strength_factor == results_method_))
     return;
-  const core::EntityId id = document.find_by_name(core::EntityKind::Dataset, render::kResultsDatasetName);
+  const core::EntityId id = document.find_by_name(core::EntityKind::Dataset, core::kResultsDatasetName);
   if (id == core::kNoEntity) return;
   // Cheap next to a solve: done at once on this thread, from the stresses
   // already in the results.
@@ -76,12 +77,12 @@ void App::follow_criterion() {
   for (Grid3D& grid : results.grids) drop_field(grid.fields, core::kStrengthFactorField);
   if (const auto strength = configured_strength()) {
     try {
-      render::add_strength_factor(results, *strength);
+      core::add_strength_factor(results, *strength);
     } catch (const std::exception& e) {
       log.error(std::string("no strength factor: ") + e.what());
     }
   }
-  render::store_results(document, std::move(results));
+  core::store_results(document, std::move(results));
 }
 
 void App::run_analysis() {
@@ -89,32 +90,26 @@ void App::run_analysis() {
     log.warning("busy: wait for '" + worker.label() + "' or cancel it");
     return;
   }
-  SolveProblem problem;
+  core::AnalysisRequest request;
   try {
-    problem = render::solve_problem(document);
+    request = core::document_analysis_request(document);
   } catch (const std::exception& e) {
     log.error(std::string("cannot run the analysis: ") + e.what());
     return;
   }
-  auto solved = std::make_shared<render::SolvedAnalysis>();
-  auto results = std::make_shared<core::DatasetData>();
-  const core::DocumentSettings settings = document.settings();
-  std::vector<Grid3D> grids = render::document_grids(document);
+  auto run = std::make_shared<core::AnalysisRun>();
   const int generation = analysis_generation_;
   // Configured before the solve, so a bad parameter shows at once.
-  std::shared_ptr<const render::MaterialStrength> strength = configured_strength();
+  std::shared_ptr<const core::MaterialStrength> strength = configured_strength();
   worker.start(
       "Analysis",
-      [this, solved, results, settings, strength, problem = std::move(problem),
-       grids = std::move(grids)](Progress& progress) mutable {
-        *solved = render::run_analysis(registry, settings, problem, progress);
-        *results = render::results_dataset(*solved->solution, std::move(grids), progress);
-        if (strength) render::add_strength_factor(*results, *strength);
+      [this, run, strength, request = std::move(request)](Progress& progress) {
+        *run = core::run_analysis(registry, request, strength.get(), progress);
       },
-      [this, solved, results, generation] {
+      [this, run, generation] {
         if (generation != analysis_generation_) return;  // the document was replaced meanwhile
-        analysis_ = solved;
-        render::store_results(document, std::move(*results));
+        analysis_ = std::make_shared<core::SolvedAnalysis>(std::move(run->solved));
+        core::store_results(document, std::move(run->results));
         const SolveStats stats = analysis_->solution->stats();
         log.info("analysis: " + std::to_string(stats.nodes) + " nodes, " + stats.method + ", " +
                  std::to_string(stats.iterations) + " iterations, " +
@@ -128,7 +123,7 @@ void App::run_analysis() {
 
 void App::clear_results() {
   forget_solution();
-  const core::EntityId id = document.find_by_name(core::EntityKind::Dataset, render::kResultsDatasetName);
+  const core::EntityId id = document.find_by_name(core::EntityKind::Dataset, core::kResultsDatasetName);
   if (id != core::kNoEntity) document.remove(id);
 }
 
@@ -137,7 +132,7 @@ void App::follow_field_stress() {
   field_stress_pending_ = false;
   FieldStress field;
   try {
-    field = render::document_field_stress(document.settings());
+    field = core::document_field_stress(document.settings());
   } catch (const std::exception& e) {
     log.error(std::string("results not updated: ") + e.what());
     return;
@@ -145,19 +140,17 @@ void App::follow_field_stress() {
   if (same_field(field, analysis_->field_stress)) return;
   auto analysis = analysis_;
   auto results = std::make_shared<core::DatasetData>();
-  std::vector<Grid3D> grids = render::document_grids(document);
-  std::shared_ptr<const render::MaterialStrength> strength = configured_strength();
+  std::vector<Grid3D> grids = core::document_grids(document);
+  std::shared_ptr<const core::MaterialStrength> strength = configured_strength();
   worker.start(
       "Update results",
       [analysis, results, field, strength, grids = std::move(grids)](Progress& progress) mutable {
-        core::call_plugin(analysis->solver_id, [&] { analysis->solution->set_field_stress(field); });
-        analysis->field_stress = field;
-        *results = render::results_dataset(*analysis->solution, std::move(grids), progress);
-        if (strength) render::add_strength_factor(*results, *strength);
+        core::set_field_stress(*analysis, field);
+        *results = core::analysis_results(*analysis->solution, std::move(grids), strength.get(), progress);
       },
       [this, analysis, results] {
         if (analysis != analysis_) return;  // a new solve or document since
-        render::store_results(document, std::move(*results));
+        core::store_results(document, std::move(*results));
         field_stress_pending_ = true;  // edits made meanwhile
       });
 }

@@ -7,6 +7,7 @@
 #include "gui/panels.h"
 #include "gui/param_form.h"
 
+#include "core/analysis/document_analysis.h"
 #include "core/document/commands.h"
 #include "core/strength/envelope_curve.h"
 #include "core/strength/material_strength.h"
@@ -24,7 +25,7 @@ namespace {
 // choice changes (configuring loads the component).
 struct EnvelopeCache {
   std::optional<core::PluginChoice> choice;
-  std::shared_ptr<const render::MaterialStrength> strength;
+  std::shared_ptr<const core::MaterialStrength> strength;
   std::string error;
 };
 
@@ -34,7 +35,7 @@ const EnvelopeCache& material_envelope(App& app) {
   if (cache.choice == choice && (cache.strength || !cache.error.empty() || !choice)) return cache;
   cache = {choice, nullptr, ""};
   try {
-    cache.strength = render::material_strength(app.registry, app.document.settings());
+    cache.strength = core::document_strength(app.registry, app.document.settings());
   } catch (const std::exception& e) {
     cache.error = e.what();
   }

@@ -627,8 +627,7 @@ void GlEngine::end_frame() {
 
   Overlay overlay(m.font);
   if (m.triad) m.draw_triad(*m.triad, overlay);
-  float bars_right = 0;
-  for (const ColourBar& bar : m.bars) bars_right = add_colour_bar(overlay, bar, m.frame.width, m.frame.height, bars_right);
+  for (const ColourBar& bar : m.bars) add_colour_bar(overlay, bar, m.frame.width, m.frame.height);
   m.draw_overlay(overlay);
 
   m.targets.resolve();

@@ -52,7 +52,7 @@ ConformanceRun run_conformance(const std::string& plugin_file, BatteryContext co
 
   int index = 0;
   for (const ComponentEntry& entry : components) {
-    ComponentFactory make = [&registry, &entry] { return registry.create_component(entry.id, entry.kind); };
+    ComponentFactory make = [&registry, &entry] { return registry.create_unguarded(entry.id, entry.kind); };
     check_component(entry, make, report);
     std::vector<Battery> batteries = batteries_for(entry.kind);
     if (batteries.empty()) report.note(std::string("no conformance battery for ") + kind_name(entry.kind) + " yet");

@@ -8,10 +8,4 @@ const std::vector<Kind>& all_kinds() {
   return kinds;
 }
 
-std::optional<Kind> kind_from_name(const std::string& name) {
-  for (Kind kind : all_kinds())
-    if (name == kind_name(kind)) return kind;
-  return std::nullopt;
-}
-
 }  // namespace adit::core

@@ -1,5 +1,6 @@
 #include "core/plugins/plugin_registry.h"
 
+#include "core/plugins/guarded_components.h"
 #include "core/plugins/handshake.h"
 #include "core/plugins/kind_names.h"
 #include "core/plugins/loaded_library.h"
@@ -109,8 +110,6 @@ std::vector<ComponentEntry> describe(const std::vector<Registration>& registrati
 PluginRegistry::PluginRegistry(std::vector<std::string> folders) : folders_(std::move(folders)) {}
 
 PluginRegistry::~PluginRegistry() = default;
-
-void PluginRegistry::add_folder(const std::string& folder) { folders_.push_back(folder); }
 
 void PluginRegistry::forget_refused() {
   libraries_.erase(std::remove_if(libraries_.begin(), libraries_.end(),
@@ -239,20 +238,34 @@ const ComponentEntry& PluginRegistry::importer_for_file(const std::string& path)
               "' files (" + path + "); importers read: " + (known.empty() ? "none loaded" : known));
 }
 
-std::shared_ptr<Component> PluginRegistry::create_component(const std::string& component_id,
-                                                            Kind kind) const {
+Component* PluginRegistry::make_object(const std::string& component_id, Kind kind,
+                                       std::shared_ptr<LoadedLibrary>& library) const {
   for (std::size_t i = 0; i < components_.size(); ++i) {
     const ComponentEntry& entry = components_[i];
     if (entry.id != component_id || entry.kind != kind) continue;
     const Factory& factory = factories_[i];
     Component* raw = call_plugin(component_id, [&] { return factory.make(); });
     if (!raw) throw Error("'" + component_id + "' could not be created (its factory returned null)");
-    // The deleter keeps the library loaded for as long as the object lives.
-    std::shared_ptr<LoadedLibrary> keep_loaded = factory.library;
-    return std::shared_ptr<Component>(raw, [keep_loaded](Component* object) { delete object; });
+    library = factory.library;
+    return raw;
   }
   throw Error("no " + std::string(kind_name(kind)) + " '" + component_id +
               "'; available: " + id_list(components(kind)));
+}
+
+std::shared_ptr<Component> PluginRegistry::create_component(const std::string& component_id,
+                                                            Kind kind) const {
+  std::shared_ptr<LoadedLibrary> library;
+  std::unique_ptr<Component> object(make_object(component_id, kind, library));
+  return guard_component(kind, std::move(object), PluginLink{component_id, std::move(library)});
+}
+
+std::shared_ptr<Component> PluginRegistry::create_unguarded(const std::string& component_id,
+                                                            Kind kind) const {
+  std::shared_ptr<LoadedLibrary> library;
+  Component* object = make_object(component_id, kind, library);
+  // The deleter keeps the library loaded for as long as the object lives.
+  return std::shared_ptr<Component>(object, [library](Component* c) { delete c; });
 }
 
 }  // namespace adit::core

@@ -5,10 +5,11 @@
 //
 //   PluginRegistry registry(PluginRegistry::standard_folders());
 //   registry.rescan();
-//   auto importer = registry.create<adit::Importer>("surface-io.obj");
+//   auto importer = registry.create<adit::Importer>("adit.importer.surface");
 //
-// Objects from create() hold their library loaded until the last of them is
-// destroyed, so a library is never unloaded while its code is in use.
+// Objects from create() are host-side proxies that guard every call and hold
+// their library loaded until the last of them is destroyed, so a library is
+// never unloaded while its code is in use.
 #pragma once
 
 #include "core/plugins/plugin_entries.h"
@@ -40,8 +41,6 @@ class PluginRegistry {
   // ADIT_PLUGIN_PATH (colon-separated). exe_dir is the running program's.
   static std::vector<std::string> standard_folders();
 
-  // Appended after the folders already known; takes effect at rescan().
-  void add_folder(const std::string& folder);
   const std::vector<std::string>& folders() const { return folders_; }
 
   // Scans every folder for *.so files. Libraries already loaded stay loaded
@@ -66,9 +65,11 @@ class PluginRegistry {
   // importers available.
   const ComponentEntry& importer_for_file(const std::string& path) const;
 
-  // A new object of the component. Throws adit::Error when there is no
-  // component of that id and kind ("no importer 'x'; available: a, b") or
-  // when the plugin's constructor throws (the message names the plugin).
+  // A new object of the component, as its host-side proxy
+  // (guarded_components.h): every call into it goes through the plugin
+  // boundary and it holds its library loaded. Throws adit::Error when there
+  // is no component of that id and kind ("no importer 'x'; available: a, b")
+  // or when the plugin's constructor throws (the message names the plugin).
   template <class T>
   std::shared_ptr<T> create(const std::string& component_id) const {
     std::shared_ptr<T> object =
@@ -77,6 +78,9 @@ class PluginRegistry {
     return object;
   }
   std::shared_ptr<Component> create_component(const std::string& component_id, Kind kind) const;
+  // The plugin's own object without a proxy (it still holds its library):
+  // only for `adit conformance`, which checks what the plugin itself throws.
+  std::shared_ptr<Component> create_unguarded(const std::string& component_id, Kind kind) const;
 
  private:
   template <class T>
@@ -93,6 +97,10 @@ class PluginRegistry {
   }
   struct Factory;
 
+  // The plugin's new object (the caller owns it) and, in `library`, the
+  // library it must not outlive.
+  Component* make_object(const std::string& component_id, Kind kind,
+                         std::shared_ptr<LoadedLibrary>& library) const;
   void examine(const std::string& path);
   void forget_refused();
 

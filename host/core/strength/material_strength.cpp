@@ -51,17 +51,14 @@ std::unique_ptr<MaterialStrength> configure_material_strength(const PluginRegist
   strength->parameters = default_values(entry.parameters);
   for (const auto& [name, value] : choice->parameters.all()) strength->parameters.set(name, value);
   strength->options.method = parse_strength_method(strength_factor_method_name(method));
-  strength->component = registry.create<FailureCriterion>(entry.id);
   try {
-    strength->envelope =
-        call_plugin(entry.id, [&] { return strength->component->configure(strength->parameters); });
+    strength->envelope = registry.create<FailureCriterion>(entry.id)->configure(strength->parameters);
   } catch (const Cancelled&) {
     throw;
   } catch (const Error& e) {
     // The criterion's own message names the parameter; add where it came from.
     throw Error("material.criterion ('" + entry.id + "'): " + e.what());
   }
-  if (!strength->envelope) throw Error("material.criterion: '" + entry.id + "' returned no envelope");
   return strength;
 }
 

@@ -20,9 +20,8 @@ struct MaterialStrength {
   std::string plugin;     // the library's plugin id, "adit.mohr-coulomb"
   ParamValues parameters;  // the model's values over the described defaults
   StrengthOptions options;
-  // Declared before the envelope so it is destroyed after it: the component
-  // keeps the plugin library loaded while the envelope's code may run.
-  std::shared_ptr<FailureCriterion> component;
+  // A guarded proxy (core/plugins/guarded_results.h): it holds the plugin
+  // library itself, so nothing here depends on member order.
   std::unique_ptr<FailureEnvelope> envelope;
 
   // Adds the "strength_factor" field (docs/strength-factor.md).

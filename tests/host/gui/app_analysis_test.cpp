@@ -37,7 +37,10 @@ std::vector<double> wall_sigma1(const App& app) {
 TEST_CASE("Analysis > Run makes results; a far-field edit superposes without a new solve", "[gui][analysis]") {
   test::fresh_app_home("gui_analysis_home");
   App app(test::quiet_options());
-  REQUIRE(app.registry.find("bem-solver"));  // built with the tests (add_dependencies)
+  // All built with the tests (add_dependencies): a missing one fails here.
+  REQUIRE(app.registry.find("bem-solver"));
+  REQUIRE(app.registry.find("wall-contours"));
+  REQUIRE(app.registry.find("cutting-plane"));
   app.open(std::string(ADIT_SOURCE_DIR) + "/assets/examples/sphere.adit");
   app.worker.wait();
   // Only the small plan grid, to keep the test quick.
@@ -63,11 +66,9 @@ TEST_CASE("Analysis > Run makes results; a far-field edit superposes without a n
   CHECK(masked < plan.point_count());
   // The first display, as one undo step.
   const std::vector<core::EntityId> layers = app.document.ids(core::EntityKind::VisualLayer);
-  if (app.registry.find("wall-contours")) {
-    REQUIRE(layers.size() == 1);
-    CHECK(std::get<core::VisualLayerData>(app.document.at(layers[0]).data).plugin == "wall-contours");
-    CHECK(app.undo_stack.can_undo());
-  }
+  REQUIRE(layers.size() == 1);
+  CHECK(std::get<core::VisualLayerData>(app.document.at(layers[0]).data).plugin == "wall-contours");
+  CHECK(app.undo_stack.can_undo());
   const std::vector<double> before = wall_sigma1(app);
   const int undo_steps_before = app.undo_stack.count();
 
@@ -93,7 +94,7 @@ TEST_CASE("Analysis > Run makes results; a far-field edit superposes without a n
 
   // A cutting plane swept by the offset slider: each drag frame pushes a
   // SetParameterCommand; they merge into one undo step until the drag ends.
-  if (app.registry.find("cutting-plane")) {
+  {
     app.add_visual_layer("cutting-plane");
     const core::EntityId plane = app.selected;
     REQUIRE(app.document.contains(plane));

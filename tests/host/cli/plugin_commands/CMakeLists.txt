@@ -4,7 +4,7 @@
 # tests/host/core, where the fixtures are defined.
 find_package(nlohmann_json REQUIRED)
 adit_add_test(plugin_commands_test SOURCES plugin_commands_test.cpp run_adit.cpp
-  LIBRARIES nlohmann_json::nlohmann_json)
+  LIBRARIES nlohmann_json::nlohmann_json Adit::sdk)
 add_dependencies(plugin_commands_test adit good_plugin not_a_plugin other_sdk_plugin faulty_importer_plugin)
 target_compile_definitions(plugin_commands_test PRIVATE
   ADIT_FIXTURE_PLUGIN_DIR="$<TARGET_FILE_DIR:good_plugin>"

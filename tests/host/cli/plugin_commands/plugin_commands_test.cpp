@@ -3,6 +3,8 @@
 // unreadable input).
 #include "run_adit.h"
 
+#include <adit/version.h>
+
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -47,7 +49,7 @@ TEST_CASE("adit plugins --json lists loaded and refused libraries in the documen
   CHECK((*good)["name"] == "Good fixture");
   CHECK((*good)["version"] == "1.2.3");
   CHECK((*good)["kinds"] == json::array({"importer"}));
-  CHECK((*good)["sdk_version"] == "1.0");
+  CHECK((*good)["sdk_version"] == ADIT_SDK_VERSION_STRING);
   CHECK((*good)["components"] == json::array({"test.good.reader"}));
 
   const json* not_plugin = library_named(listing, "/not_a_plugin.so");
@@ -56,7 +58,7 @@ TEST_CASE("adit plugins --json lists loaded and refused libraries in the documen
   CHECK((*not_plugin)["reason"] == "not an Adit plugin (no .adit_plugin section)");
   const json* other_sdk = library_named(listing, "/other_sdk_plugin.so");
   REQUIRE(other_sdk);
-  CHECK((*other_sdk)["reason"] == "built for SDK 99.0, host has 1.0");
+  CHECK((*other_sdk)["reason"] == "built for SDK 99.0, host has " ADIT_SDK_VERSION_STRING);
 
   const json* reader = nullptr;
   for (const json& c : listing["components"])

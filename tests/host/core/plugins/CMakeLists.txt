@@ -6,7 +6,11 @@ set(ADIT_FIXTURE_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
 # defined; unset here (function scope only) so `cmake --install` skips fixtures.
 function(adit_add_fixture_plugin name)
   unset(ADIT_INSTALL_PLUGIN_DIR)
-  adit_add_plugin(${name} SOURCES fixtures/${name}.cpp OUTPUT_DIRECTORY ${ADIT_FIXTURE_PLUGIN_DIR})
+  set(folder ${ADIT_FIXTURE_PLUGIN_DIR})
+  if(ARGC GREATER 1)
+    set(folder ${ARGV1})
+  endif()
+  adit_add_plugin(${name} SOURCES fixtures/${name}.cpp OUTPUT_DIRECTORY ${folder})
   # Without GNU unique symbols (std::to_string's tables, for one) a library
   # can really be unloaded, which the keep-alive test observes.
   target_compile_options(${name} PRIVATE -fno-gnu-unique)
@@ -18,15 +22,22 @@ foreach(fixture ${fixture_plugins})
   adit_add_fixture_plugin(${fixture})
 endforeach()
 
+# Objects that throw standard exceptions, for the host-side proxies; in a
+# folder of its own so the registry tests' fixture folder stays as it is.
+set(ADIT_RESULTS_FIXTURE_DIR ${CMAKE_CURRENT_BINARY_DIR}/results_fixture)
+adit_add_fixture_plugin(faulty_results_plugin ${ADIT_RESULTS_FIXTURE_DIR})
+
 # A plain shared library, not a plugin: no handshake record, no entry point.
 add_library(not_a_plugin SHARED fixtures/not_a_plugin.cpp)
 set_target_properties(not_a_plugin PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${ADIT_FIXTURE_PLUGIN_DIR})
 target_link_libraries(not_a_plugin PRIVATE adit_warnings)
 
 adit_add_test(plugin_registry_test
-  SOURCES plugin_registry_test.cpp handshake_test.cpp standard_folders_test.cpp test_folders.cpp
+  SOURCES plugin_registry_test.cpp handshake_test.cpp standard_folders_test.cpp guarded_components_test.cpp
+          test_folders.cpp
   LIBRARIES adit_core)
 adit_add_test(parameter_parsing_test SOURCES parameter_parsing_test.cpp parameter_json_test.cpp LIBRARIES adit_core)
-add_dependencies(plugin_registry_test ${fixture_plugins} not_a_plugin)
+add_dependencies(plugin_registry_test ${fixture_plugins} not_a_plugin faulty_results_plugin)
+target_compile_definitions(plugin_registry_test PRIVATE ADIT_RESULTS_FIXTURE_DIR="${ADIT_RESULTS_FIXTURE_DIR}")
 target_compile_definitions(plugin_registry_test PRIVATE ADIT_FIXTURE_PLUGIN_DIR="${ADIT_FIXTURE_PLUGIN_DIR}")
 target_compile_definitions(plugin_registry_test PRIVATE ADIT_INSTALL_PLUGIN_DIR_REL="${ADIT_INSTALL_PLUGIN_DIR}")

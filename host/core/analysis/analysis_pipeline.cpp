@@ -1,0 +1,69 @@
+#include "core/analysis/analysis_pipeline.h"
+
+#include "core/analysis/grid_evaluation.h"
+
+#include <adit/error.h>
+
+#include <chrono>
+
+namespace adit::core {
+
+std::string solver_id_or_default(const std::string& chosen) {
+  return chosen.empty() ? std::string(kDefaultSolverId) : chosen;
+}
+
+void validate_problem(const SolveProblem& problem) {
+  if (problem.excavations.empty()) throw Error("the model has no excavations to analyse");
+  for (const TriangleSurface& excavation : problem.excavations)
+    if (excavation.triangles.empty())
+      throw Error("excavation '" + excavation.name + "' has no triangles to analyse");
+}
+
+SolvedAnalysis solve_analysis(const PluginRegistry& registry, const AnalysisRequest& request, Progress& progress) {
+  validate_problem(request.problem);
+  SolvedAnalysis solved;
+  solved.solver_id = request.solver_id;
+  const std::shared_ptr<Solver> solver = registry.create<Solver>(request.solver_id);
+  solved.solution = solver->solve(request.problem, request.solver_parameters, progress);
+  solved.field_stress = request.problem.field_stress;
+  return solved;
+}
+
+void set_field_stress(SolvedAnalysis& solved, const FieldStress& field) {
+  solved.solution->set_field_stress(field);
+  solved.field_stress = field;
+}
+
+std::unique_ptr<MaterialStrength> request_strength(const PluginRegistry& registry, const AnalysisRequest& request) {
+  return configure_material_strength(registry, request.criterion, request.strength_method);
+}
+
+void add_strength_factor(DatasetData& results, const MaterialStrength& strength) {
+  for (TriangleSurface& wall : results.surfaces) strength.add_to(wall);
+  for (Grid3D& grid : results.grids) strength.add_to(grid);
+}
+
+DatasetData analysis_results(const Solution& solution, std::vector<Grid3D> grids, const MaterialStrength* strength,
+                             Progress& progress) {
+  DatasetData results;
+  results.surfaces = solution.wall_results();
+  for (Grid3D& grid : grids) {
+    progress.check();
+    evaluate_grid(grid, solution, progress);
+    results.grids.push_back(std::move(grid));
+  }
+  if (strength) add_strength_factor(results, *strength);
+  return results;
+}
+
+AnalysisRun run_analysis(const PluginRegistry& registry, const AnalysisRequest& request,
+                         const MaterialStrength* strength, Progress& progress) {
+  AnalysisRun run;
+  run.solved = solve_analysis(registry, request, progress);
+  const auto start = std::chrono::steady_clock::now();
+  run.results = analysis_results(*run.solved.solution, request.grids, strength, progress);
+  run.results_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+}  // namespace adit::core
