@@ -1,6 +1,7 @@
 # adit_core: everything the command line and the desktop program share.
 find_package(Boost 1.74 REQUIRED CONFIG)
 find_package(nlohmann_json REQUIRED)
+find_package(ZLIB REQUIRED)  # compressed VTK output (host/core/io)
 
 file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(SORT core_sources)
@@ -8,7 +9,7 @@ add_library(adit_core STATIC ${core_sources})
 target_include_directories(adit_core PUBLIC ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(adit_core
   PUBLIC Adit::sdk nlohmann_json::nlohmann_json
-  PRIVATE Boost::headers ${CMAKE_DL_LIBS} adit_warnings)
+  PRIVATE Boost::headers ZLIB::ZLIB ${CMAKE_DL_LIBS} adit_warnings)
 target_compile_definitions(adit_core
   PRIVATE BOOST_DLL_USE_STD_FS
   ADIT_INSTALL_PLUGIN_DIR_REL="${ADIT_INSTALL_PLUGIN_DIR}"

@@ -8,6 +8,6 @@ project(AditMeshGenerators LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 add_executable(generate_surfaces generate_surfaces.cpp shapes.cpp
-  ${root}/host/core/surface_writers/surface_writers.cpp)
+  ${root}/host/core/surface_writers/surface_writers.cpp ${root}/host/core/model/atomic_write.cpp)
 target_include_directories(generate_surfaces PRIVATE ${root}/sdk/include ${root}/host)
 target_compile_options(generate_surfaces PRIVATE -Wall -Wextra)

@@ -1,11 +1,15 @@
 #include "core/io/vtk_reader.h"
 
+#include "core/io/vtk_data_arrays.h"
+
 #include <adit/error.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -49,27 +53,48 @@ class VtkText {
 
   // The numbers of a DataArray: exactly `expected` of them (any if 0).
   std::vector<double> numbers(const Element& e, std::size_t expected) const {
-    const auto format = e.attributes.find("format");
-    if (format != e.attributes.end() && format->second != "ascii")
-      fail(e.content_begin, "DataArray '" + attribute(e, "Name", "") + "' is '" + format->second +
-                                "'; only ASCII VTK files (as adit writes them) are read");
+    const std::string format = attribute(e, "format", "ascii");
     std::vector<double> values;
-    values.reserve(expected);
-    const char* p = text_.data() + e.content_begin;
-    const char* end = text_.data() + e.content_end;
-    while (true) {
-      while (p < end && std::isspace(static_cast<unsigned char>(*p))) ++p;
-      if (p >= end) break;
-      char* next = nullptr;
-      const double v = std::strtod(p, &next);
-      if (next == p || next > end) fail(static_cast<std::size_t>(p - text_.data()), "'" + std::string(p, std::min<std::size_t>(20, end - p)) + "' is not a number");
-      values.push_back(v);
-      p = next;
-    }
+    if (format == "appended") values = appended_numbers(e);
+    else if (format == "ascii") values = ascii_numbers(e, expected);
+    else fail(e.content_begin, "DataArray '" + attribute(e, "Name", "") + "' is '" + format +
+                                   "'; only ASCII and raw appended VTK files (as adit writes them) are read");
     if (expected != 0 && values.size() != expected)
       fail(e.content_begin, "DataArray '" + attribute(e, "Name", "") + "' has " + std::to_string(values.size()) +
                                 " values, expected " + std::to_string(expected));
     return values;
+  }
+
+  // The strings of a field data string array (ASCII: each string's bytes
+  // as numbers, each ended by 0).
+  std::vector<std::string> strings(const Element& e) const {
+    std::vector<std::string> out(1);
+    for (double code : ascii_numbers(e, 0)) {
+      if (code == 0) out.emplace_back();
+      else out.back() += static_cast<char>(static_cast<int>(code));
+    }
+    out.pop_back();
+    return out;
+  }
+
+  // Where the raw appended data starts and ends, and how it is packed
+  // (from the VTKFile element's attributes).
+  void set_appended(const Element& root) {
+    for (const Element& c : root.children)
+      if (c.name == "AppendedData") {
+        if (attribute(c, "encoding", "") != "raw")
+          fail(c.content_begin, "AppendedData is '" + attribute(c, "encoding", "") +
+                                    "'; only raw appended data (as adit writes it) is read");
+        appended_begin_ = c.content_begin;
+        appended_end_ = c.content_end;
+      }
+    const std::string compressor = attribute(root, "compressor", "");
+    if (!compressor.empty() && compressor != "vtkZLibDataCompressor")
+      fail(root.content_begin, "compressor '" + compressor + "' is not supported (only vtkZLibDataCompressor)");
+    compressed_ = !compressor.empty();
+    const std::string header = attribute(root, "header_type", "UInt32");
+    if (appended_end_ > 0 && header != "UInt64")
+      fail(root.content_begin, "header_type '" + header + "' is not supported for appended data (only UInt64)");
   }
 
   std::string attribute(const Element& e, const std::string& name, const std::string& fallback) const {
@@ -88,6 +113,66 @@ class VtkText {
     const std::size_t end = text_.find(marker, at);
     if (end == std::string::npos) fail(at, "unterminated markup");
     return end + std::char_traits<char>::length(marker);
+  }
+
+  std::vector<double> ascii_numbers(const Element& e, std::size_t expected) const {
+    std::vector<double> values;
+    values.reserve(expected);
+    const char* p = text_.data() + e.content_begin;
+    const char* end = text_.data() + e.content_end;
+    while (true) {
+      while (p < end && std::isspace(static_cast<unsigned char>(*p))) ++p;
+      if (p >= end) break;
+      char* next = nullptr;
+      const double v = std::strtod(p, &next);  // reads VTK's "NaN" too
+      if (next == p || next > end) fail(static_cast<std::size_t>(p - text_.data()), "'" + std::string(p, std::min<std::size_t>(20, end - p)) + "' is not a number");
+      values.push_back(v);
+      p = next;
+    }
+    return values;
+  }
+
+  template <class T>
+  static std::vector<double> convert(const std::string& bytes) {
+    std::vector<double> out(bytes.size() / sizeof(T));
+    for (std::size_t n = 0; n < out.size(); ++n) {
+      T v;
+      std::memcpy(&v, bytes.data() + n * sizeof(T), sizeof(T));
+      out[n] = static_cast<double>(v);
+    }
+    return out;
+  }
+
+  std::vector<double> appended_numbers(const Element& e) const {
+    const std::string name = attribute(e, "Name", "");
+    if (appended_begin_ == 0) fail(e.content_begin, "DataArray '" + name + "' is appended but there is no AppendedData");
+    const std::size_t offset = std::strtoull(required(e, "offset").c_str(), nullptr, 10);
+    if (offset >= appended_end_ - appended_begin_) fail(e.content_begin, "DataArray '" + name + "' has an offset past the data");
+    const char* data = text_.data() + appended_begin_ + offset;
+    const std::size_t available = appended_end_ - appended_begin_ - offset;
+    std::string bytes;
+    const std::string what = path_ + ": DataArray '" + name + "'";
+    if (compressed_) {
+      bytes = unzip_blocks(data, available, what);
+    } else {
+      std::uint64_t size = 0;
+      if (available < 8) fail(e.content_begin, "DataArray '" + name + "' ends inside its header");
+      std::memcpy(&size, data, 8);
+      if (size > available - 8) fail(e.content_begin, "DataArray '" + name + "' runs past the end of the file");
+      bytes.assign(data + 8, size);
+    }
+    const std::string type = required(e, "type");
+    if (type == "Float64") return convert<double>(bytes);
+    if (type == "Float32") return convert<float>(bytes);
+    if (type == "Int64") return convert<std::int64_t>(bytes);
+    if (type == "UInt64") return convert<std::uint64_t>(bytes);
+    if (type == "Int32") return convert<std::int32_t>(bytes);
+    if (type == "UInt32") return convert<std::uint32_t>(bytes);
+    if (type == "Int16") return convert<std::int16_t>(bytes);
+    if (type == "UInt16") return convert<std::uint16_t>(bytes);
+    if (type == "Int8") return convert<std::int8_t>(bytes);
+    if (type == "UInt8") return convert<std::uint8_t>(bytes);
+    fail(e.content_begin, "DataArray '" + name + "' has type '" + type + "', which is not read");
   }
 
   static std::string unescape(const std::string& s) {
@@ -132,6 +217,18 @@ class VtkText {
       p = close + 1;
     }
     e.content_begin = p + 1;
+    if (e.name == "AppendedData") {
+      // Raw bytes follow an '_' up to the closing tag, which only the end
+      // of the file can locate.
+      const std::size_t underscore = text_.find('_', p + 1);
+      const std::size_t closing = text_.rfind("</AppendedData>");
+      if (underscore == std::string::npos || closing == std::string::npos || closing < underscore)
+        fail(at, "AppendedData has no '_' marker or is not closed");
+      e.content_begin = underscore + 1;
+      e.content_end = closing;
+      pos_ = closing + std::char_traits<char>::length("</AppendedData>");
+      return e;
+    }
     std::size_t q = p + 1;
     while (true) {
       q = text_.find('<', q);
@@ -156,6 +253,8 @@ class VtkText {
   const std::string& text_;
   std::string path_;
   std::size_t pos_ = 0;
+  std::size_t appended_begin_ = 0, appended_end_ = 0;
+  bool compressed_ = false;
 };
 
 const Element* child(const Element& e, const std::string& name) {
@@ -192,6 +291,9 @@ Field to_field(const VtkText& vtk, const Element& array, std::size_t items) {
   return f;
 }
 
+// vtkDataSetAttributes::HIDDENPOINT.
+constexpr int kHiddenPointBit = 2;
+
 std::string stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
 Grid3D grid_from(const VtkText& vtk, const Element& root, const std::string& path) {
@@ -211,19 +313,39 @@ Grid3D grid_from(const VtkText& vtk, const Element& root, const std::string& pat
   g.origin = {origin[0] + extent[0] * spacing[0], origin[1] + extent[2] * spacing[1], origin[2] + extent[4] * spacing[2]};
   if (static_cast<double>(g.dims[0]) * g.dims[1] * g.dims[2] > 2e9) vtk.fail(image.content_begin, "grid too large");
   const Element& piece = need(vtk, image, "Piece");
+  // Openings: inside_opening (older files: mask), the HIDDENPOINT ghost
+  // flag, or NaN values. Values there go back to 0, as grids hold them.
+  std::vector<std::uint8_t> hidden(g.point_count(), 0);
   if (const Element* data = child(piece, "PointData")) {
     for (const Element& array : data->children) {
       if (array.name != "DataArray") continue;
-      if (vtk.attribute(array, "Name", "") == "mask") {
+      const std::string name = vtk.attribute(array, "Name", "");
+      if (name == "inside_opening" || name == "mask" || name == "vtkGhostType") {
         const auto values = vtk.numbers(array, g.point_count());
-        g.mask.resize(values.size());
-        for (std::size_t n = 0; n < values.size(); ++n) g.mask[n] = values[n] != 0;
+        const int bit = name == "vtkGhostType" ? kHiddenPointBit : ~0;
+        for (std::size_t n = 0; n < values.size(); ++n)
+          if (static_cast<int>(values[n]) & bit) hidden[n] = 1;
         continue;
       }
       g.fields.set(to_field(vtk, array, g.point_count()));
     }
   }
+  for (const Field& f : g.fields.fields)
+    for (std::size_t n = 0; n < f.values.size(); ++n)
+      if (std::isnan(f.values[n])) hidden[n / f.components()] = 1;
+  for (Field& f : g.fields.fields)
+    for (std::size_t n = 0; n < f.values.size(); ++n)
+      if (hidden[n / f.components()]) f.values[n] = 0;
+  g.mask = std::move(hidden);
   return g;
+}
+
+// The field data string array `name` of a dataset element, if any.
+std::vector<std::string> field_strings(const VtkText& vtk, const Element& dataset, const std::string& name) {
+  if (const Element* data = child(dataset, "FieldData"))
+    for (const Element& a : data->children)
+      if (a.name == "Array" && vtk.attribute(a, "Name", "") == name) return vtk.strings(a);
+  return {};
 }
 
 std::vector<TriangleSurface> surfaces_from(const VtkText& vtk, const Element& root, const std::string& path) {
@@ -262,11 +384,13 @@ std::vector<TriangleSurface> surfaces_from(const VtkText& vtk, const Element& ro
   if (const Element* data = child(piece, "CellData"))
     for (const Element& a : data->children) {
       if (a.name != "DataArray") continue;
-      if (vtk.attribute(a, "Name", "") == "surface") surface_of = vtk.numbers(a, cells);
+      const std::string name = vtk.attribute(a, "Name", "");
+      if (name == "surface_index" || name == "surface") surface_of = vtk.numbers(a, cells);
       else cell_fields.push_back(to_field(vtk, a, cells));
     }
 
-  // One surface per "surface" value, vertices renumbered in first-use order.
+  const std::vector<std::string> names = field_strings(vtk, grid, "surface_names");
+  // One surface per "surface_index" value, vertices renumbered in first-use order.
   std::map<long long, std::size_t> slot;
   std::vector<TriangleSurface> surfaces;
   std::vector<std::vector<std::size_t>> cell_ids, point_ids;
@@ -276,7 +400,9 @@ std::vector<TriangleSurface> surfaces_from(const VtkText& vtk, const Element& ro
     auto [it, inserted] = slot.emplace(key, surfaces.size());
     if (inserted) {
       surfaces.emplace_back();
-      surfaces.back().name = stem(path) + " " + std::to_string(key);
+      surfaces.back().name = key >= 0 && key < static_cast<long long>(names.size()) && !names[key].empty()
+                                 ? names[key]
+                                 : stem(path) + " " + std::to_string(key);
       cell_ids.emplace_back();
       point_ids.emplace_back();
       local.emplace_back();
@@ -325,6 +451,7 @@ std::string read_all(const std::string& path) {
 VisualInput parse_vtk_result(const std::string& text, const std::string& path) {
   VtkText vtk(text, path);
   const Element root = vtk.parse_root();
+  vtk.set_appended(root);
   const std::string type = vtk.attribute(root, "type", "");
   VisualInput input;
   if (type == "ImageData") input.grids.push_back(grid_from(vtk, root, path));

@@ -1,7 +1,10 @@
-// Reads the VTK XML files `adit solve` writes (see vtk_writer.h): image data
-// (.vti) as a Grid3D with its point fields and opening mask, unstructured
-// grids (.vtu) of triangles as excavation surfaces with point and cell
-// fields, split again by the "surface" cell array. ASCII encoding only.
+// Reads the VTK XML files `adit solve` writes (see vtk_writer.h), ASCII or
+// raw appended (zlib-compressed or not, UInt64 headers): image data (.vti)
+// as a Grid3D with its point fields and opening mask (from inside_opening,
+// the vtkGhostType hidden-point flag or NaN values, which come back as 0),
+// unstructured grids (.vtu) of triangles as excavation surfaces with point
+// and cell fields, split again by the "surface_index" cell array and named
+// by the "surface_names" field data (older files: "surface", "mask").
 // Field kinds follow the component count: 1 scalar, 3 vector, 6 symmetric
 // tensor (xx yy zz xy yz xz, the SDK order). Units are not stored in these
 // files, so fields come back without one.
@@ -18,7 +21,8 @@ namespace adit::core {
 // file and line on anything unexpected.
 Grid3D read_vti(const std::string& path);
 
-// Surfaces are named "<stem> <n>" for the n-th value of "surface".
+// Surfaces are named from "surface_names", else "<stem> <n>" for the n-th
+// value of "surface_index".
 std::vector<TriangleSurface> read_vtu(const std::string& path);
 
 // Either of the above by the file's VTKFile type, as visualizer input.

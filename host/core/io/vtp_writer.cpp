@@ -1,10 +1,13 @@
 #include "core/io/vtp_writer.h"
 
+#include "core/io/finite_values.h"
+#include "core/io/string_output.h"
+#include "core/model/atomic_write.h"
+
 #include <adit/error.h>
 
 #include <cmath>
-#include <fstream>
-#include <iomanip>
+#include <sstream>
 #include <vector>
 
 namespace adit::core {
@@ -73,7 +76,8 @@ RenderMesh expand_glyphs(const GlyphSet& glyphs) {
   return out;
 }
 
-void write_vtp(const RenderGeometry& geometry, std::ostream& out) {
+void write_vtp(const RenderGeometry& geometry, std::ostream& out, const ResultMetadata& metadata,
+               VtkEncoding encoding) {
   std::vector<RenderMesh> expanded;
   expanded.reserve(geometry.glyph_sets.size());
   for (const GlyphSet& g : geometry.glyph_sets) expanded.push_back(expand_glyphs(g));
@@ -99,74 +103,103 @@ void write_vtp(const RenderGeometry& geometry, std::ostream& out) {
   for (const Part& p : polys) poly_count += p.mesh->indices.size() / 3;
   for (const Part& p : lines) line_count += p.mesh->indices.size() / 2;
   const std::string scalar_name = geometry.scalar_name.empty() ? std::string("scalar") : geometry.scalar_name;
+  if (!std::isfinite(geometry.scalar_min) || !std::isfinite(geometry.scalar_max))
+    throw Error("the scalar range is not finite");
 
+  VtkArrayWriter arrays(encoding);
   out << "<?xml version=\"1.0\"?>\n"
-      << "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n"
-      << "<FieldData>\n<DataArray type=\"Float32\" Name=\"scalar_range\" NumberOfTuples=\"2\" format=\"ascii\">"
-      << geometry.scalar_min << " " << geometry.scalar_max << "</DataArray>\n</FieldData>\n"
-      << "<Piece NumberOfPoints=\"" << points << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << line_count
+      << "<VTKFile type=\"PolyData\" version=\"1.0\" " << arrays.file_attributes() << ">\n<PolyData>\n";
+  std::vector<std::string> part_names;
+  for (std::size_t n = 0; n < geometry.triangle_meshes.size(); ++n) part_names.push_back("triangle mesh " + std::to_string(n));
+  for (std::size_t n = 0; n < geometry.glyph_sets.size(); ++n) part_names.push_back("glyph set " + std::to_string(n));
+  for (std::size_t n = 0; n < geometry.line_sets.size(); ++n) part_names.push_back("line set " + std::to_string(n));
+  std::vector<StringArray> extra = {{"part_names", part_names}};
+  if (!geometry.scalar_unit.empty()) extra.push_back({"scalar_unit", {geometry.scalar_unit}});
+  std::ostringstream field_data;
+  write_field_data(field_data, metadata, extra);
+  std::string fields = field_data.str();
+  // The suggested colour range beside the metadata, as before.
+  std::ostringstream range;
+  range << "<DataArray type=\"Float32\" Name=\"scalar_range\" NumberOfTuples=\"2\" format=\"ascii\">"
+        << geometry.scalar_min << " " << geometry.scalar_max << "</DataArray>\n";
+  fields.insert(fields.rfind("</FieldData>"), range.str());
+  out << fields << "<Piece NumberOfPoints=\"" << points << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << line_count
       << "\" NumberOfStrips=\"0\" NumberOfPolys=\"" << poly_count << "\">\n";
 
-  out << "<PointData Scalars=\"" << scalar_name << "\" Normals=\"Normals\">\n"
-      << "<DataArray type=\"Float32\" Name=\"" << scalar_name << "\" format=\"ascii\">\n";
-  out << std::setprecision(9);
+  std::vector<float> scalars, normals;
+  std::vector<double> xyz;
+  scalars.reserve(points);
   for (const Part* p : parts)
-    for (std::size_t v = 0; v < p->mesh->positions.size(); ++v)
-      out << (v < p->mesh->scalars.size() && std::isfinite(p->mesh->scalars[v]) ? p->mesh->scalars[v] : 0.0f) << "\n";
-  out << "</DataArray>\n<DataArray type=\"Float32\" Name=\"Normals\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+    for (std::size_t v = 0; v < p->mesh->positions.size(); ++v) {
+      const float s = v < p->mesh->scalars.size() ? p->mesh->scalars[v] : 0.0f;
+      if (!std::isfinite(s))
+        throw Error("point field '" + scalar_name + "' is " + (std::isnan(s) ? "NaN" : "infinite") + " at point " +
+                    std::to_string(scalars.size()));
+      scalars.push_back(s);
+    }
   for (const Part* p : parts)
     for (const Vec3& n : normals_of(*p->mesh, p->triangles))
-      out << static_cast<float>(n.x) << " " << static_cast<float>(n.y) << " " << static_cast<float>(n.z) << "\n";
-  out << "</DataArray>\n</PointData>\n";
+      normals.insert(normals.end(), {static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z)});
+  // Double precision keeps mine coordinates (millions of metres) to the mm.
+  for (const Part* p : parts)
+    for (const Vec3& v : p->mesh->positions) xyz.insert(xyz.end(), {v.x, v.y, v.z});
+  require_finite(xyz, 3, "a point coordinate", "point");
+
+  out << "<PointData Scalars=\"" << xml_escape(scalar_name) << "\" Normals=\"Normals\">\n";
+  arrays.write(out, scalar_name, 1, scalars);
+  arrays.write(out, "Normals", 3, normals);
+  out << "</PointData>\n";
 
   // Cell data follows VTK's cell order: verts, lines, strips, polys.
-  out << "<CellData Scalars=\"part\">\n<DataArray type=\"Int32\" Name=\"part\" format=\"ascii\">\n";
-  for (const Part& p : lines)
-    for (std::size_t c = 0; c < p.mesh->indices.size() / 2; ++c) out << p.id << "\n";
-  for (const Part& p : polys)
-    for (std::size_t c = 0; c < p.mesh->indices.size() / 3; ++c) out << p.id << "\n";
-  out << "</DataArray>\n<DataArray type=\"Float32\" Name=\"opacity\" format=\"ascii\">\n";
-  for (const Part& p : lines)
-    for (std::size_t c = 0; c < p.mesh->indices.size() / 2; ++c) out << p.mesh->opacity << "\n";
-  for (const Part& p : polys)
-    for (std::size_t c = 0; c < p.mesh->indices.size() / 3; ++c) out << p.mesh->opacity << "\n";
-  out << "</DataArray>\n</CellData>\n";
-
-  // Double precision keeps mine coordinates (millions of metres) to the mm.
-  out << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n"
-      << std::setprecision(17);
-  for (const Part* p : parts)
-    for (const Vec3& v : p->mesh->positions) out << v.x << " " << v.y << " " << v.z << "\n";
-  out << "</DataArray>\n</Points>\n";
+  std::vector<std::int32_t> part;
+  std::vector<float> opacity;
+  for (const std::vector<Part>* group : {&lines, &polys})
+    for (const Part& p : *group) {
+      const std::size_t cells = p.mesh->indices.size() / (p.triangles ? 3 : 2);
+      part.insert(part.end(), cells, p.id);
+      opacity.insert(opacity.end(), cells, p.mesh->opacity);
+    }
+  out << "<CellData Scalars=\"part\">\n";
+  arrays.write(out, "part", 1, part);
+  arrays.write(out, "opacity", 1, opacity);
+  out << "</CellData>\n<Points>\n";
+  arrays.write(out, "", 3, xyz);
+  out << "</Points>\n";
 
   auto cells = [&](const char* tag, const std::vector<Part>& group, std::size_t first_point, std::size_t per_cell) {
-    out << "<" << tag << ">\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+    std::vector<std::int64_t> connectivity, offsets;
     std::size_t base = first_point;
     for (const Part& p : group) {
       for (std::size_t n = 0; n + per_cell <= p.mesh->indices.size(); n += per_cell) {
-        for (std::size_t c = 0; c < per_cell; ++c) out << base + p.mesh->indices[n + c] << (c + 1 < per_cell ? " " : "\n");
+        for (std::size_t c = 0; c < per_cell; ++c)
+          connectivity.push_back(static_cast<std::int64_t>(base + p.mesh->indices[n + c]));
+        offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
       }
       base += p.mesh->positions.size();
     }
-    out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-    std::size_t offset = 0;
-    for (const Part& p : group)
-      for (std::size_t n = 0; n + per_cell <= p.mesh->indices.size(); n += per_cell) out << (offset += per_cell) << "\n";
-    out << "</DataArray>\n</" << tag << ">\n";
+    out << "<" << tag << ">\n";
+    arrays.write(out, "connectivity", 1, connectivity);
+    arrays.write(out, "offsets", 1, offsets);
+    out << "</" << tag << ">\n";
   };
   std::size_t poly_points = 0;
   for (const Part& p : polys) poly_points += p.mesh->positions.size();
   cells("Lines", lines, poly_points, 2);
   cells("Polys", polys, 0, 3);
-  out << "</Piece>\n</PolyData>\n</VTKFile>\n";
+  out << "</Piece>\n</PolyData>\n";
+  arrays.write_appended(out);
+  out << "</VTKFile>\n";
 }
 
-void write_vtp_file(const RenderGeometry& geometry, const std::string& path) {
-  std::ofstream file(path);
-  if (!file) throw Error("cannot write '" + path + "'");
-  write_vtp(geometry, file);
-  file.flush();
-  if (!file) throw Error("error while writing '" + path + "'");
+void write_vtp_file(const RenderGeometry& geometry, const std::string& path, const ResultMetadata& metadata,
+                    VtkEncoding encoding) {
+  StringOutput out;
+  try {
+    write_vtp(geometry, out, metadata, encoding);
+  } catch (const Error& e) {
+    throw Error("cannot write '" + path + "': " + e.what());
+  }
+  atomic_write(path, out.take());
 }
 
 }  // namespace adit::core

@@ -1,9 +1,14 @@
-// Render geometry as VTK XML PolyData (.vtp, ASCII), which ParaView opens:
-// triangle meshes and expanded glyph instances as polys, line sets as lines,
-// point data "<scalar_name>" and "Normals", cell data "part" (which mesh,
-// line set or glyph set a cell came from: meshes first, then glyph sets,
-// then line sets) and field data "scalar_range".
+// Render geometry as VTK XML PolyData (.vtp), which ParaView opens: triangle
+// meshes and expanded glyph instances as polys, line sets as lines, point
+// data "<scalar_name>" and "Normals", cell data "part" (which mesh, line set
+// or glyph set a cell came from: meshes first, then glyph sets, then line
+// sets; named in the field data "part_names") and "opacity", field data
+// "scalar_range", "scalar_unit" and the metadata (result_metadata.h).
+// Binary (appended, zlib) by default, ASCII on request (vtk_data_arrays.h).
 #pragma once
+
+#include "core/io/result_metadata.h"
+#include "core/io/vtk_data_arrays.h"
 
 #include <adit/render_geometry.h>
 
@@ -13,11 +18,15 @@
 namespace adit::core {
 
 // Missing normals are computed from the triangles (zero on lines), missing
-// scalars written as 0. Throws adit::Error if an index is out of range.
-void write_vtp(const RenderGeometry& geometry, std::ostream& out);
+// scalars written as 0. Throws adit::Error if an index is out of range or a
+// scalar or coordinate is NaN or infinite (naming the point).
+void write_vtp(const RenderGeometry& geometry, std::ostream& out, const ResultMetadata& metadata = {},
+               VtkEncoding encoding = VtkEncoding::Binary);
 
-// Same, to a file; throws adit::Error naming the path if it cannot be written.
-void write_vtp_file(const RenderGeometry& geometry, const std::string& path);
+// Same, to a file, atomically (a failure leaves the old file); throws
+// adit::Error naming the path.
+void write_vtp_file(const RenderGeometry& geometry, const std::string& path, const ResultMetadata& metadata = {},
+                    VtkEncoding encoding = VtkEncoding::Binary);
 
 // The glyph set's shape placed at every instance: positions mapped by the
 // instance axes, normals by their inverse transpose, scalars the instance's.

@@ -1,5 +1,6 @@
 #include "surface_writers.h"
 #include "core/surface_writers/file_axes.h"
+#include "core/model/atomic_write.h"
 
 #include <adit/error.h>
 
@@ -11,7 +12,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 
 namespace adit::core {
 
@@ -151,8 +152,9 @@ void write_surface_file(const std::string& path, const std::vector<TriangleSurfa
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext != ".obj" && ext != ".stl" && ext != ".off")
     throw Error(path + ": cannot write surfaces as '" + ext + "' (use .obj, .stl or .off)");
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw Error(path + ": cannot open for writing");
+  // Built in memory and renamed into place: an interrupted write never
+  // leaves a truncated or empty file.
+  std::ostringstream out;
   try {
     if (ext == ".obj") write_obj(out, surfaces);
     else if (ext == ".stl") write_stl_ascii(out, surfaces);
@@ -160,8 +162,7 @@ void write_surface_file(const std::string& path, const std::vector<TriangleSurfa
   } catch (const Error& e) {
     throw Error(path + ": " + e.what());
   }
-  out.flush();
-  if (!out) throw Error(path + ": write failed");
+  atomic_write(path, out.str());
 }
 
 void write_surface_file(const std::string& path, const std::vector<TriangleSurface>& surfaces,

@@ -17,7 +17,7 @@ std::string temp_path(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("a grid written by the solver's writer reads back identically", "[vtk_reader]") {
+TEST_CASE("a grid written by the solver's writer reads back identically, binary or ASCII", "[vtk_reader]") {
   Grid3D g;
   g.name = "whatever";
   g.dims = {3, 2, 4};
@@ -26,36 +26,47 @@ TEST_CASE("a grid written by the solver's writer reads back identically", "[vtk_
   Field s{"strength_factor", FieldKind::Scalar, "", {}};
   Field u{"displacement", FieldKind::Vector, "m", {}};
   Field t{"stress", FieldKind::SymTensor, "MPa", {}};
+  g.mask.assign(g.point_count(), 0);
+  g.mask[7] = g.mask[8] = 1;
   for (std::size_t n = 0; n < g.point_count(); ++n) {
-    s.values.push_back(n == 5 ? std::nan("") : 1.0 / (n + 3));
-    u.values.insert(u.values.end(), {1e-3 * n, -2e-3 * n, M_PI * n});
-    t.values.insert(t.values.end(), {1.0 * n, 2.0, 3.0, 0.1, 0.2, std::sqrt(2.0) * n});
+    // Grids hold 0 inside openings; the file holds NaN there.
+    const double k = g.mask[n] ? 0.0 : 1.0;
+    s.values.push_back(k / (n + 3));
+    u.values.insert(u.values.end(), {k * 1e-3 * n, k * -2e-3 * n, k * M_PI * n});
+    t.values.insert(t.values.end(), {k * n, k * 2.0, k * 3.0, k * 0.1, k * 0.2, k * std::sqrt(2.0) * n});
   }
   g.fields.set(s);
   g.fields.set(u);
   g.fields.set(t);
-  g.mask.assign(g.point_count(), 0);
-  g.mask[7] = g.mask[8] = 1;
-  const std::string path = temp_path("grid.vti");
-  core::write_vti(path, g);
-  const Grid3D r = core::read_vti(path);
-  CHECK(r.name == "adit_vtk_reader_grid");
-  CHECK(r.dims == g.dims);
-  CHECK(r.origin == g.origin);
-  CHECK(r.spacing == g.spacing);
-  CHECK(r.mask == g.mask);
-  REQUIRE(r.fields.fields.size() == 3);
-  for (const Field& f : g.fields.fields) {
-    const Field* back = r.fields.find(f.name);
-    REQUIRE(back);
-    CHECK(back->kind == f.kind);
-    REQUIRE(back->values.size() == f.values.size());
-    for (std::size_t n = 0; n < f.values.size(); ++n) {
-      if (std::isnan(f.values[n])) REQUIRE(std::isnan(back->values[n]));
-      else REQUIRE(back->values[n] == f.values[n]);  // max_digits10 text: exact
+  for (const core::VtkEncoding encoding : {core::VtkEncoding::Binary, core::VtkEncoding::Ascii}) {
+    const std::string path = temp_path("grid.vti");
+    core::write_vti(path, g, {}, encoding);
+    const Grid3D r = core::read_vti(path);
+    CHECK(r.name == "adit_vtk_reader_grid");
+    CHECK(r.dims == g.dims);
+    CHECK(r.origin == g.origin);
+    CHECK(r.spacing == g.spacing);
+    CHECK(r.mask == g.mask);
+    REQUIRE(r.fields.fields.size() == 3);  // inside_opening and vtkGhostType are the mask
+    for (const Field& f : g.fields.fields) {
+      const Field* back = r.fields.find(f.name);
+      REQUIRE(back);
+      CHECK(back->kind == f.kind);
+      REQUIRE(back->values == f.values);  // exact: raw doubles, or shortest round-trip text
     }
+    std::filesystem::remove(path);
   }
-  std::filesystem::remove(path);
+}
+
+TEST_CASE("a NaN point in a file without the mask arrays is read as inside an opening", "[vtk_reader]") {
+  const std::string text =
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\">\n<ImageData WholeExtent=\"0 2 0 0 0 0\" "
+      "Origin=\"0 0 0\" Spacing=\"1 1 1\">\n<Piece Extent=\"0 2 0 0 0 0\">\n<PointData>\n"
+      "<DataArray type=\"Float64\" Name=\"v\" format=\"ascii\">\n1 NaN 3\n</DataArray>\n"
+      "</PointData>\n</Piece>\n</ImageData>\n</VTKFile>\n";
+  const Grid3D g = core::parse_vtk_result(text, "nan.vti").grids.at(0);
+  CHECK(g.mask == std::vector<std::uint8_t>{0, 1, 0});
+  CHECK(g.fields.find("v")->values == std::vector<double>{1, 0, 3});
 }
 
 TEST_CASE("surfaces written together come back as separate surfaces with their fields", "[vtk_reader]") {
@@ -76,6 +87,7 @@ TEST_CASE("surfaces written together come back as separate surfaces with their f
   const std::vector<TriangleSurface> r = core::read_vtu(path);
   REQUIRE(r.size() == 2);
   for (int s = 0; s < 2; ++s) {
+    CHECK(r[s].name == surfaces[s].name);  // from the surface_names field data
     CHECK(r[s].vertices.size() == 4);
     REQUIRE(r[s].triangles.size() == 2);
     // Same geometry triangle by triangle (vertices may be renumbered).
@@ -91,7 +103,7 @@ TEST_CASE("surfaces written together come back as separate surfaces with their f
     REQUIRE(c);
     CHECK(c->kind == FieldKind::SymTensor);
     CHECK(c->values == surfaces[s].cell_fields.find("stress")->values);
-    CHECK(r[s].cell_fields.find("surface") == nullptr);
+    CHECK(r[s].cell_fields.find("surface_index") == nullptr);
   }
   std::filesystem::remove(path);
 }

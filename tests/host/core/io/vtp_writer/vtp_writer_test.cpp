@@ -3,6 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <regex>
 #include <sstream>
 
@@ -94,7 +97,7 @@ TEST_CASE("glyph instances expand through their frames", "[vtp_writer]") {
 
 TEST_CASE("vtp holds every part with consistent counts, indices and data", "[vtp_writer]") {
   std::ostringstream out;
-  core::write_vtp(sample_geometry(), out);
+  core::write_vtp(sample_geometry(), out, {}, core::VtkEncoding::Ascii);
   const std::string text = out.str();
   // Points: square 4 + glyphs 2 x 3 + line 2.
   CHECK(attribute(text, "NumberOfPoints") == 12);
@@ -133,4 +136,40 @@ TEST_CASE("vtp writer rejects bad indices and unwritable paths", "[vtp_writer]")
   std::ostringstream empty;
   CHECK_NOTHROW(core::write_vtp(RenderGeometry{}, empty));
   CHECK(empty.str().find("NumberOfPoints=\"0\"") != std::string::npos);
+}
+
+TEST_CASE("vtp refuses NaN and inf values, naming the point, and keeps the old file", "[vtp_writer]") {
+  const std::string path = (std::filesystem::temp_directory_path() / "adit_vtp_writer_refused.vtp").string();
+  core::write_vtp_file(sample_geometry(), path);
+  std::ifstream first(path, std::ios::binary);
+  const std::string before((std::istreambuf_iterator<char>(first)), std::istreambuf_iterator<char>());
+  RenderGeometry g = sample_geometry();
+  g.triangle_meshes[0].scalars[2] = std::nanf("");
+  CHECK_THROWS_WITH(core::write_vtp_file(g, path),
+                    Catch::Contains(path) && Catch::Contains("'sigma1'") && Catch::Contains("NaN") && Catch::Contains("point 2"));
+  g = sample_geometry();
+  g.line_sets[0].positions[1].y = INFINITY;
+  CHECK_THROWS_WITH(core::write_vtp_file(g, path), Catch::Contains("coordinate") && Catch::Contains("point 11"));
+  std::ifstream after(path, std::ios::binary);
+  CHECK(std::string((std::istreambuf_iterator<char>(after)), std::istreambuf_iterator<char>()) == before);
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("vtp carries units, part names and metadata as field data; binary by default", "[vtp_writer]") {
+  RenderGeometry g = sample_geometry();
+  g.scalar_unit = "MPa";
+  core::ResultMetadata m;
+  m.model_name = "sphere.adit";
+  std::ostringstream ascii, binary;
+  core::write_vtp(g, ascii, m, core::VtkEncoding::Ascii);
+  core::write_vtp(g, binary, m);
+  for (const std::string& text : {ascii.str(), binary.str()}) {
+    const std::size_t field_data = text.find("<FieldData>");
+    REQUIRE(field_data < text.find("<Piece"));
+    for (const char* name : {"stress_unit", "sign_convention", "model_name", "part_names", "scalar_unit", "scalar_range"})
+      CHECK(text.find("Name=\"" + std::string(name) + "\"", field_data) < text.find("</FieldData>"));
+  }
+  CHECK(binary.str().find("compressor=\"vtkZLibDataCompressor\"") != std::string::npos);
+  CHECK(binary.str().find("<AppendedData encoding=\"raw\">") != std::string::npos);
+  CHECK(ascii.str().find("AppendedData") == std::string::npos);
 }

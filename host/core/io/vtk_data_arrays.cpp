@@ -1,0 +1,166 @@
+#include "core/io/vtk_data_arrays.h"
+
+#include <adit/error.h>
+
+#include <zlib.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <type_traits>
+
+namespace adit::core {
+namespace {
+
+// Fast over best: stress fields are doubles that compress little anyway,
+// and a 128^3 grid should not take minutes to write.
+constexpr int kCompressionLevel = Z_BEST_SPEED;
+
+void put_u64(std::string& out, std::uint64_t v) {
+  char b[8];
+  for (int k = 0; k < 8; ++k) b[k] = static_cast<char>((v >> (8 * k)) & 0xFF);
+  out.append(b, 8);
+}
+
+std::uint64_t get_u64(const char* p) {
+  std::uint64_t v = 0;
+  for (int k = 7; k >= 0; --k) v = (v << 8) | static_cast<unsigned char>(p[k]);
+  return v;
+}
+
+template <class T>
+void put_ascii(std::ostream& out, T v) {
+  if constexpr (std::is_floating_point_v<T>) {
+    put_vtk_number(out, static_cast<double>(v));
+  } else {
+    char buffer[24];
+    const auto r = std::to_chars(buffer, buffer + sizeof buffer, static_cast<long long>(v));
+    out.write(buffer, r.ptr - buffer);
+  }
+}
+
+}  // namespace
+
+std::string xml_escape(const std::string& text) {
+  std::string r;
+  for (char c : text) {
+    switch (c) {
+      case '&': r += "&amp;"; break;
+      case '<': r += "&lt;"; break;
+      case '>': r += "&gt;"; break;
+      case '"': r += "&quot;"; break;
+      default: r += c;
+    }
+  }
+  return r;
+}
+
+void put_vtk_number(std::ostream& out, double value) {
+  if (std::isnan(value)) {
+    out << "NaN";
+    return;
+  }
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.write(buffer, r.ptr - buffer);
+}
+
+std::string zlib_blocks(const void* bytes, std::size_t size) {
+  const std::size_t blocks = (size + kVtkBlockSize - 1) / kVtkBlockSize;
+  std::string header, body;
+  put_u64(header, blocks);
+  put_u64(header, kVtkBlockSize);
+  put_u64(header, size % kVtkBlockSize);
+  std::vector<unsigned char> buffer(compressBound(kVtkBlockSize));
+  const auto* in = static_cast<const unsigned char*>(bytes);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t length = std::min(kVtkBlockSize, size - b * kVtkBlockSize);
+    uLongf packed = static_cast<uLongf>(buffer.size());
+    if (compress2(buffer.data(), &packed, in + b * kVtkBlockSize, static_cast<uLong>(length), kCompressionLevel) != Z_OK)
+      throw Error("zlib could not compress a block");
+    put_u64(header, packed);
+    body.append(reinterpret_cast<const char*>(buffer.data()), packed);
+  }
+  return header + body;
+}
+
+std::string unzip_blocks(const char* data, std::size_t available, const std::string& what) {
+  auto fail = [&](const std::string& why) -> void { throw Error(what + ": " + why); };
+  if (available < 24) fail("compressed data ends inside its header");
+  const std::uint64_t blocks = get_u64(data), block_size = get_u64(data + 8), last = get_u64(data + 16);
+  if (block_size == 0 || block_size > (std::uint64_t{1} << 30) || last > block_size ||
+      blocks > (available - 24) / 8)
+    fail("the compressed data's header is invalid");
+  const char* sizes = data + 24;
+  std::size_t at = 24 + 8 * blocks;
+  std::string out;
+  for (std::uint64_t b = 0; b < blocks; ++b) {
+    const std::uint64_t packed = get_u64(sizes + 8 * b);
+    if (packed > available - at) fail("compressed block " + std::to_string(b) + " runs past the end of the file");
+    const std::uint64_t expected = (b + 1 == blocks && last != 0) ? last : block_size;
+    const std::size_t start = out.size();
+    out.resize(start + expected);
+    uLongf length = static_cast<uLongf>(expected);
+    if (uncompress(reinterpret_cast<unsigned char*>(&out[start]), &length,
+                   reinterpret_cast<const unsigned char*>(data + at), static_cast<uLong>(packed)) != Z_OK ||
+        length != expected)
+      fail("compressed block " + std::to_string(b) + " is corrupt");
+    at += packed;
+  }
+  return out;
+}
+
+std::string VtkArrayWriter::file_attributes() const {
+  std::string a = "byte_order=\"LittleEndian\" header_type=\"UInt64\"";
+  if (encoding_ == VtkEncoding::Binary) a += " compressor=\"vtkZLibDataCompressor\"";
+  return a;
+}
+
+template <class T>
+void VtkArrayWriter::write_array(std::ostream& xml, const char* type, const std::string& name, int components,
+                                 const std::vector<T>& values) {
+  xml << "<DataArray type=\"" << type << "\"";
+  if (!name.empty()) xml << " Name=\"" << xml_escape(name) << "\"";
+  xml << " NumberOfComponents=\"" << components << "\"";
+  if (encoding_ == VtkEncoding::Binary) {
+    xml << " format=\"appended\" offset=\"" << appended_.size() << "\"/>\n";
+    appended_ += zlib_blocks(values.data(), values.size() * sizeof(T));
+    return;
+  }
+  xml << " format=\"ascii\">\n";
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    put_ascii(xml, values[i]);
+    xml << ((i + 1) % static_cast<std::size_t>(components) == 0 ? '\n' : ' ');
+  }
+  xml << "</DataArray>\n";
+}
+
+void VtkArrayWriter::write(std::ostream& xml, const std::string& name, int components,
+                           const std::vector<double>& values) {
+  write_array(xml, "Float64", name, components, values);
+}
+void VtkArrayWriter::write(std::ostream& xml, const std::string& name, int components,
+                           const std::vector<float>& values) {
+  write_array(xml, "Float32", name, components, values);
+}
+void VtkArrayWriter::write(std::ostream& xml, const std::string& name, int components,
+                           const std::vector<std::int64_t>& values) {
+  write_array(xml, "Int64", name, components, values);
+}
+void VtkArrayWriter::write(std::ostream& xml, const std::string& name, int components,
+                           const std::vector<std::int32_t>& values) {
+  write_array(xml, "Int32", name, components, values);
+}
+void VtkArrayWriter::write(std::ostream& xml, const std::string& name, int components,
+                           const std::vector<std::uint8_t>& values) {
+  write_array(xml, "UInt8", name, components, values);
+}
+
+void VtkArrayWriter::write_appended(std::ostream& xml) const {
+  if (encoding_ != VtkEncoding::Binary) return;
+  xml << "<AppendedData encoding=\"raw\">\n_";
+  xml.write(appended_.data(), static_cast<std::streamsize>(appended_.size()));
+  xml << "\n</AppendedData>\n";
+}
+
+}  // namespace adit::core
