@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   SilentProgress progress;
   const TriangleSurface sphere =
       surface_io::read_surface_file(std::string(ADIT_SOURCE_DIR) + "/assets/examples/surfaces/icosphere_3.obj",
-                                    surface_io::AxisMapping(), progress)
+                                    viz::AxisMapping(), progress)
           .surfaces.at(0);
   std::vector<TriangleSurface> model;
   std::size_t triangles = 0;

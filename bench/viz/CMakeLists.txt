@@ -9,7 +9,7 @@ if(TARGET adit_marching_cubes_algo AND TARGET adit_ribbons_algo)
     ${PROJECT_SOURCE_DIR}/plugins/cutting_plane/plane_section.cpp
     ${PROJECT_SOURCE_DIR}/plugins/cutting_plane/cutting_plane_visualizer.cpp)
   target_include_directories(bench_viz PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cutting_plane)
-  target_link_libraries(bench_viz PRIVATE adit_marching_cubes_algo adit_viz_scalars adit_warnings)
+  target_link_libraries(bench_viz PRIVATE adit_marching_cubes_algo Adit::viz adit_warnings)
   target_compile_definitions(bench_viz PRIVATE ADIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   add_executable(bench_viz_ribbons ribbons_bench.cpp ${PROJECT_SOURCE_DIR}/plugins/trajectory_ribbons/ribbon_visualizer.cpp)

@@ -7,7 +7,7 @@
 #include "isosurface.h"
 #include "kirsch_grid.h"
 
-#include "core/scalars/stored_scalar.h"
+#include <adit/viz/stored_scalar.h>
 
 #include <algorithm>
 #include <chrono>
@@ -111,13 +111,13 @@ int main(int argc, char** argv) {
 
   // Cutting planes on a 128^3 grid result of a scalar and of sigma1: the
   // latter derived per sample, and stored once per dataset as the desktop's
-  // layer builder does (core::store_derived_scalar), which is the refresh a
+  // layer builder does (viz::store_derived_scalar), which is the refresh a
   // slider sweep pays for.
   const VisualInput input = bench::kirsch_input(kN, &values);
   VisualInput stored = input;
   Grid3D& stored_grid = stored.grids.front();
   const double store_ms = best_ms(1, [&] {
-    core::store_derived_scalar(stored_grid.fields, "sigma1", stored_grid.point_count());
+    viz::store_derived_scalar(stored_grid.fields, "sigma1", stored_grid.point_count());
   });
   std::printf("sigma1 stored once for the 128^3 grid: %.1f ms CPU (per dataset, not per refresh)\n", store_ms);
   const cutting_plane::CuttingPlaneVisualizer planes;

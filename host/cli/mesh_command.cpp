@@ -1,7 +1,7 @@
 // `adit mesh MODEL -o OUT.{obj,stl,vtu}`: builds every excavation's surface
 // from its recipe (core/mesh/excavation_builder.h) and writes them all;
 // excavations given as surface files are imported and written along.
-// --file-axes writes them in another axis convention (core/model/axes.h).
+// --file-axes writes them in another axis convention (<adit/viz/axes.h>).
 #include "arguments.h"
 #include "command.h"
 #include "terminal_progress.h"
@@ -49,9 +49,9 @@ int run_mesh(const std::vector<std::string>& args) {
     std::cerr << e.what() << "\n";
     return kExitUsage;
   }
-  core::FileAxisMapping file_axes;
+  adit::FileAxisMapping file_axes;
   try {
-    if (a.option("--file-axes")) file_axes = core::parse_file_axis_mapping(*a.option("--file-axes"), model.axes);
+    if (a.option("--file-axes")) file_axes = adit::parse_file_axis_mapping(*a.option("--file-axes"), model.axes);
   } catch (const Error& e) {
     throw UsageError(std::string("mesh: --file-axes: ") + e.what());
   }
@@ -101,9 +101,9 @@ int run_mesh(const std::vector<std::string>& args) {
     return kExitUsage;
   }
   std::cout << "wrote " << *out << "\n";
-  if (!core::is_identity(file_axes))
-    std::cout << "file axes: " << core::mapping_text(file_axes) << " (read it back with --param axes='"
-              << core::mapping_text(file_axes) << "')\n";
+  if (!adit::is_identity(file_axes))
+    std::cout << "file axes: " << adit::mapping_text(file_axes) << " (read it back with --param axes='"
+              << adit::mapping_text(file_axes) << "')\n";
   return kExitOk;
 }
 

@@ -6,7 +6,7 @@
 #include "model_solve.h"
 
 #include "core/model/model.h"
-#include "core/scalars/principal_stress.h"
+#include <adit/viz/principal_stress.h>
 
 #include <adit/error.h>
 #include <adit/solver.h>
@@ -121,7 +121,7 @@ int run_probe(const std::vector<std::string>& args) {
         out << ",,,,,,,,,,,,,1" << (solved.strength ? "," : "") << "\n";  // no values inside an opening
         continue;
       }
-      const core::PrincipalStresses p = core::principal_stresses(r.stress);
+      const viz::PrincipalStresses p = viz::principal_stresses(r.stress);
       for (double s : r.stress) out << ',' << s;
       for (double s : p.values) out << ',' << s;
       out << ',' << r.displacement.x << ',' << r.displacement.y << ',' << r.displacement.z << ",0";

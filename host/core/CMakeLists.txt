@@ -8,7 +8,7 @@ list(SORT core_sources)
 add_library(adit_core STATIC ${core_sources})
 target_include_directories(adit_core PUBLIC ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(adit_core
-  PUBLIC Adit::sdk nlohmann_json::nlohmann_json
+  PUBLIC Adit::sdk Adit::viz nlohmann_json::nlohmann_json
   PRIVATE Boost::headers ZLIB::ZLIB ${CMAKE_DL_LIBS} adit_warnings)
 target_compile_definitions(adit_core
   PRIVATE BOOST_DLL_USE_STD_FS

@@ -181,7 +181,7 @@ void finish_drawing(App& app) {
 
 void draw_modelling_overlay(App& app, Viewport& viewport) {
   WorkPlaneTool& tool = app.modelling.tool;
-  const core::Axes& axes = app.document.settings().axes;
+  const adit::Axes& axes = app.document.settings().axes;
   const Projector project(viewport);
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const std::array<float, 4> rect = viewport.image_rect();

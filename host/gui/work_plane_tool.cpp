@@ -36,23 +36,23 @@ std::optional<PlaneKind> parse_plane_kind(const std::string& name) {
   return std::nullopt;
 }
 
-core::WorkPlane work_plane(const WorkPlaneSettings& settings, const core::Axes& axes) {
+core::WorkPlane work_plane(const WorkPlaneSettings& settings, const adit::Axes& axes) {
   switch (settings.kind) {
     case PlaneKind::Plan: return core::plan_plane(axes, settings.offset);
-    case PlaneKind::NorthSouth: return core::north_south_section(axes, core::from_enu(axes, {settings.offset, 0, 0}));
-    case PlaneKind::EastWest: return core::east_west_section(axes, core::from_enu(axes, {0, settings.offset, 0}));
+    case PlaneKind::NorthSouth: return core::north_south_section(axes, adit::from_enu(axes, {settings.offset, 0, 0}));
+    case PlaneKind::EastWest: return core::east_west_section(axes, adit::from_enu(axes, {0, settings.offset, 0}));
     case PlaneKind::PointNormal: {
       const Vec3 n = settings.normal;
       const double n2 = dot(n, n);
-      if (!(n2 > 0) || !std::isfinite(n2)) return core::plan_plane(axes, core::to_enu(axes, settings.point).z);
+      if (!(n2 > 0) || !std::isfinite(n2)) return core::plan_plane(axes, adit::to_enu(axes, settings.point).z);
       return core::plane_through(axes, settings.point, n);
     }
   }
   return core::plan_plane(axes, settings.offset);
 }
 
-core::WorkPlane work_plane_through(const WorkPlaneSettings& settings, const core::Axes& axes, Vec3 point) {
-  const Vec3 enu = core::to_enu(axes, point);
+core::WorkPlane work_plane_through(const WorkPlaneSettings& settings, const adit::Axes& axes, Vec3 point) {
+  const Vec3 enu = adit::to_enu(axes, point);
   WorkPlaneSettings through = settings;
   through.point = point;
   through.offset = settings.kind == PlaneKind::Plan ? enu.z : settings.kind == PlaneKind::NorthSouth ? enu.x : enu.y;
@@ -80,7 +80,7 @@ std::optional<Vec3> WorkPlaneTool::vertex_snap(const core::Document* document, V
   return core::nearest_vertex_on_ray(candidates, eye, direction, vertex_snap_angle);
 }
 
-std::optional<Vec3> WorkPlaneTool::vertex_for(const core::Axes& axes, Vec3 eye, Vec3 direction,
+std::optional<Vec3> WorkPlaneTool::vertex_for(const adit::Axes& axes, Vec3 eye, Vec3 direction,
                                               const core::Document* document) const {
   if (std::optional<Vec3> existing = vertex_snap(document, eye, direction)) return existing;
   const core::WorkPlane plane = work_plane(settings, axes);
@@ -89,7 +89,7 @@ std::optional<Vec3> WorkPlaneTool::vertex_for(const core::Axes& axes, Vec3 eye, 
   return core::snap_to_grid(plane, *hit, settings.snap ? settings.spacing : 0.0);
 }
 
-bool WorkPlaneTool::click(const core::Axes& axes, Vec3 eye, Vec3 direction, const core::Document* document) {
+bool WorkPlaneTool::click(const adit::Axes& axes, Vec3 eye, Vec3 direction, const core::Document* document) {
   const std::optional<Vec3> vertex = vertex_for(axes, eye, direction, document);
   if (!vertex) return false;
   if (points_.empty() || !(points_.back() == *vertex)) points_.push_back(*vertex);
@@ -130,7 +130,7 @@ void WorkPlaneTool::begin_drag(const Handle& handle, Vec3 start) {
 
 void WorkPlaneTool::drag(core::UndoStack& stack, core::Document& document, Vec3 eye, Vec3 direction) {
   if (!drag_) return;
-  const core::Axes& axes = document.settings().axes;
+  const adit::Axes& axes = document.settings().axes;
   const core::PolylineSetData& set = core::polyline_set(document, drag_->set);
   if (!drag_plane_) {
     if (drag_->polyline < set.polylines.size())

@@ -37,9 +37,9 @@ struct WorkPlaneSettings {
 
 // A zero or non-finite normal of a point-normal plane falls back to a plan
 // through the point (the form is being typed).
-core::WorkPlane work_plane(const WorkPlaneSettings& settings, const core::Axes& axes);
+core::WorkPlane work_plane(const WorkPlaneSettings& settings, const adit::Axes& axes);
 // The same orientation through `point` (the plane a vertex is dragged on).
-core::WorkPlane work_plane_through(const WorkPlaneSettings& settings, const core::Axes& axes, Vec3 point);
+core::WorkPlane work_plane_through(const WorkPlaneSettings& settings, const adit::Axes& axes, Vec3 point);
 
 class WorkPlaneTool {
  public:
@@ -65,11 +65,11 @@ class WorkPlaneTool {
   std::optional<Vec3> vertex_snap(const core::Document* document, Vec3 eye, Vec3 direction) const;
   // Where a click along this ray would put a vertex: that snapped vertex,
   // else the plane's grid node (nullopt: the ray misses the plane).
-  std::optional<Vec3> vertex_for(const core::Axes& axes, Vec3 eye, Vec3 direction,
+  std::optional<Vec3> vertex_for(const adit::Axes& axes, Vec3 eye, Vec3 direction,
                                  const core::Document* document = nullptr) const;
   // Adds that vertex; false when the ray misses. A click on the last
   // vertex again (a double click) adds nothing.
-  bool click(const core::Axes& axes, Vec3 eye, Vec3 direction, const core::Document* document = nullptr);
+  bool click(const adit::Axes& axes, Vec3 eye, Vec3 direction, const core::Document* document = nullptr);
   void remove_last();
   // Adds the drawing as a new polyline set named `name`, or to the target
   // set when it still exists, as one undo step, and stops drawing; returns

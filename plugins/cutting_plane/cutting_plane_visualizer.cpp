@@ -2,9 +2,9 @@
 
 #include "plane_section.h"
 
-#include "core/scalars/contour_display.h"
-#include "core/scalars/param_access.h"
-#include "core/scalars/value_list.h"
+#include <adit/viz/contour_display.h>
+#include <adit/parameter_reading.h>
+#include <adit/viz/value_list.h>
 
 #include <adit/plugin.h>
 
@@ -14,15 +14,12 @@
 namespace adit::cutting_plane {
 namespace {
 
-Vec3 plane_normal(const ParamValues& params) {
-  const std::string orientation = core::text_or(params, "orientation", "plan");
+Vec3 plane_normal(const ParameterReader& param) {
+  const std::string orientation = param.choice("orientation");
   if (orientation == "plan") return {0, 0, 1};
   if (orientation == "north-south") return {1, 0, 0};  // the plane runs north-south: its normal points east
   if (orientation == "east-west") return {0, 1, 0};
-  if (orientation != "normal")
-    throw Error("parameter 'orientation': '" + orientation + "' is not plan, north-south, east-west or normal");
-  const Vec3 n{core::real_or(params, "normal_x", 0), core::real_or(params, "normal_y", 0),
-               core::real_or(params, "normal_z", 1)};
+  const Vec3 n{param.real("normal_x"), param.real("normal_y"), param.real("normal_z")};
   const double length = std::sqrt(dot(n, n));
   if (!(length > 0) || !std::isfinite(length)) throw Error("parameters 'normal_x/y/z': the normal must not be zero");
   return (1.0 / length) * n;
@@ -36,7 +33,6 @@ std::string CuttingPlaneVisualizer::description() const {
 }
 
 std::vector<ParamDesc> CuttingPlaneVisualizer::parameters() const {
-  using namespace core;
   return {
       text_param("field", "sigma1", "Scalar to show: sigma1, sigma3, max_shear, strength_factor, sxx, ... or any grid field."),
       choice_param("orientation", "plan", {"plan", "north-south", "east-west", "normal"},
@@ -59,19 +55,20 @@ std::vector<ParamDesc> CuttingPlaneVisualizer::parameters() const {
 
 RenderGeometry CuttingPlaneVisualizer::build(const VisualInput& input, const ParamValues& params,
                                              Progress& progress) const {
-  const Grid3D& grid = core::select_grid(input, core::text_or(params, "grid", ""));
-  const core::GridSampler sampler(grid);
-  const auto source = core::ScalarSource::resolve(grid.fields, core::text_or(params, "field", "sigma1"),
+  const ParameterReader param(*this, params);
+  const Grid3D& grid = viz::select_grid(input, param.text("grid"));
+  const viz::GridSampler sampler(grid);
+  const auto source = viz::ScalarSource::resolve(grid.fields, param.text("field"),
                                                   grid.point_count(), "grid '" + grid.name + "'");
-  const Vec3 normal = plane_normal(params);
-  std::vector<double> positions = core::parse_value_list(core::text_or(params, "positions", ""), "parameter 'positions'");
+  const Vec3 normal = plane_normal(param);
+  std::vector<double> positions = viz::parse_value_list(param.text("positions"), "parameter 'positions'");
   if (positions.empty()) {
     const Vec3 centre = grid.origin + 0.5 * (grid.point(grid.dims[0] - 1, grid.dims[1] - 1, grid.dims[2] - 1) - grid.origin);
     positions.push_back(dot(normal, centre));
   }
-  double step = core::real_or(params, "step", 0);
+  double step = param.real("step");
   if (!(step > 0)) step = std::min({grid.spacing.x, grid.spacing.y, grid.spacing.z});
-  const core::ContourDisplay display = core::contour_display(params);
+  const viz::ContourDisplay display = viz::contour_display(param);
 
   thread_local std::vector<Section> sections;  // storage reused from refresh to refresh
   sections.resize(positions.size());
@@ -81,7 +78,7 @@ RenderGeometry CuttingPlaneVisualizer::build(const VisualInput& input, const Par
     cut(sampler, source, Plane{normal, positions[n]}, step, sections[n]);
   }
   // Smallest and largest finite value over every plane; {0, 1} when there
-  // is none, as core::finite_range gives.
+  // is none, as viz::finite_range gives.
   double lo = INFINITY, hi = -INFINITY;
   for (std::size_t n = 0; n < positions.size(); ++n)
     for (double v : sections[n].values)
@@ -90,7 +87,7 @@ RenderGeometry CuttingPlaneVisualizer::build(const VisualInput& input, const Par
         hi = std::max(hi, v);
       }
   if (lo > hi) lo = 0.0, hi = 1.0;
-  const core::ContourLevels levels = core::contour_levels(params, lo, hi, display.count);
+  const viz::ContourLevels levels = viz::contour_levels(param, lo, hi, display.count);
 
   RenderGeometry out;
   out.scalar_name = source.name();
@@ -102,9 +99,9 @@ RenderGeometry CuttingPlaneVisualizer::build(const VisualInput& input, const Par
     const Section& s = sections[n];
     RenderMesh mesh, contour_lines;
     mesh.opacity = display.opacity;
-    const core::ScalarTriangles triangles{s.positions, plane_normal_only, s.values, s.triangles.data(),
+    const viz::ScalarTriangles triangles{s.positions, plane_normal_only, s.values, s.triangles.data(),
                                           s.triangles.size() / 3};
-    core::contour_triangles(triangles, levels, display.mode, mesh, display.lines ? &contour_lines : nullptr);
+    viz::contour_triangles(triangles, levels, display.mode, mesh, display.lines ? &contour_lines : nullptr);
     out.triangle_meshes.push_back(std::move(mesh));
     if (display.lines) out.line_sets.push_back(std::move(contour_lines));
   }

@@ -54,7 +54,7 @@ void plane_axes(Vec3 n, Vec3& u, Vec3& v) {
   v = cross(n, u);
 }
 
-void cut(const core::GridSampler& sampler, const core::ScalarSource& source, const Plane& plane, double step,
+void cut(const viz::GridSampler& sampler, const viz::ScalarSource& source, const Plane& plane, double step,
          Section& s, std::size_t max_cells) {
   s.positions.clear();
   s.values.clear();
@@ -95,11 +95,11 @@ void cut(const core::GridSampler& sampler, const core::ScalarSource& source, con
     return std::min({p.x - lo.x, hi.x - p.x, p.y - lo.y, hi.y - p.y, p.z - lo.z, hi.z - p.z}) + slack;
   };
   auto rock_at = [&](const Vec3& p) {
-    core::GridSampler::Cell cell;
+    viz::GridSampler::Cell cell;
     return sampler.locate(p, cell) ? sampler.rock_fraction(cell) : 1.0;
   };
   auto value_at = [&](const Vec3& p) {
-    core::GridSampler::Cell cell;
+    viz::GridSampler::Cell cell;
     return sampler.locate(p, cell) ? sampler.interpolate(cell, value) : std::nan("");
   };
   // Lattice corners: position, rock fraction and value, computed once; scratch
@@ -116,7 +116,7 @@ void cut(const core::GridSampler& sampler, const core::ScalarSource& source, con
       if (box_distance(p) < slack) outside |= 1u << 6;  // bit 6: not strictly inside
       // Located once for both: the rock fraction and, where it is all rock
       // (the corner may become a shared vertex), the value.
-      core::GridSampler::Cell cell;
+      viz::GridSampler::Cell cell;
       double rock = 1.0, x = std::nan("");
       if (sampler.locate(p, cell)) {
         rock = sampler.rock_fraction(cell);

@@ -3,8 +3,8 @@
 // trilinearly interpolated from the grid.
 #pragma once
 
-#include "core/scalars/grid_sampler.h"
-#include "core/scalars/scalar_source.h"
+#include <adit/viz/grid_sampler.h>
+#include <adit/viz/scalar_source.h>
 
 #include <adit/geometry.h>
 
@@ -31,7 +31,7 @@ struct Section {
 // an axis) into `out`, whose storage is reused (a slider sweep cuts many
 // planes in a row); throws adit::Error when the lattice would exceed
 // max_cells.
-void cut(const core::GridSampler& sampler, const core::ScalarSource& source, const Plane& plane, double step,
+void cut(const viz::GridSampler& sampler, const viz::ScalarSource& source, const Plane& plane, double step,
          Section& out, std::size_t max_cells = 4'000'000);
 
 // Two unit vectors completing the normal to a right-handed frame; for the

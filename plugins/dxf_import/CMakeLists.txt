@@ -18,6 +18,6 @@ add_library(adit_dxf_formats STATIC
   dxf_flatten.cpp
   dxf_reader.cpp)
 target_include_directories(adit_dxf_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(adit_dxf_formats PUBLIC Adit::sdk adit_surface_formats PRIVATE Dxflib::Dxflib Eigen3::Eigen adit_warnings)
+target_link_libraries(adit_dxf_formats PUBLIC Adit::sdk Adit::viz PRIVATE Dxflib::Dxflib Eigen3::Eigen adit_warnings)
 
 adit_add_plugin(dxf_import SOURCES dxf_importer.cpp LIBRARIES adit_dxf_formats)

@@ -5,9 +5,9 @@
 #include "line_chains.h"
 #include "nurbs.h"
 #include "transform.h"
-#include "vertex_welder.h"
 
 #include <adit/error.h>
+#include <adit/viz/vertex_welder.h>
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +20,7 @@ namespace {
 bool finite(Vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 struct LayerMesh {
-  surface_io::VertexWelder welder;
+  viz::VertexWelder welder;
   TriangleSurface surface;
 };
 

@@ -1,11 +1,11 @@
 #include "dxf_reader.h"
 
-#include "axis_mapping.h"
 #include "dxf_collector.h"
 #include "dxf_flatten.h"
 #include "dxf_units.h"
 
 #include <adit/error.h>
+#include <adit/viz/axis_mapping.h>
 
 #include <cmath>
 
@@ -32,7 +32,7 @@ ImportedData read_dxf(const std::string& label, std::string_view bytes, const Dx
                       "; coordinates taken as metres");
     }
   } else {
-    metres = surface_io::metres_per_unit(options.unit);
+    metres = viz::metres_per_unit(options.unit);
   }
 
   FlattenOptions flat;
@@ -41,10 +41,10 @@ ImportedData read_dxf(const std::string& label, std::string_view bytes, const Dx
   flat.max_points = options.max_points;
   ImportedData data = flatten(label, drawing, flat, progress);
 
-  const surface_io::AxisMapping mapping = surface_io::AxisMapping::parse(options.axes, metres);
+  const viz::AxisMapping mapping = viz::AxisMapping::parse(options.axes, metres);
   for (Polyline& p : data.polylines)
     for (Vec3& v : p.points) v = mapping.to_model(v);
-  for (TriangleSurface& s : data.surfaces) surface_io::map_surface(s, mapping);
+  for (TriangleSurface& s : data.surfaces) viz::map_surface(s, mapping);
   data.length_unit = "m";
   data.warnings.insert(data.warnings.begin(), notes.begin(), notes.end());
   progress.report(1, "reading " + label);

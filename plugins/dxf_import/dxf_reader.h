@@ -13,7 +13,7 @@ namespace adit::dxf {
 struct DxfReadOptions {
   double chord_tolerance_m = 0.01;  // arcs, bulges, ellipses, splines: largest chord-to-curve distance
   std::string unit = "auto";        // "auto": from $INSUNITS (metres when absent); or m, mm, ft, ...
-  std::string axes = "x y z";       // see surface_io/axis_mapping.h
+  std::string axes = "x y z";       // see <adit/viz/axis_mapping.h>
   int max_arc_segments = 1024;
   std::size_t max_points = 20000000;
 };

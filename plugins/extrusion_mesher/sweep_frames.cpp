@@ -1,8 +1,7 @@
 #include "sweep_frames.h"
 
-#include "polyline_tools.h"
-
 #include <adit/error.h>
+#include <adit/meshing/polyline_tools.h>
 
 #include <cmath>
 #include <string>

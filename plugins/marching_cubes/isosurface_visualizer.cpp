@@ -2,11 +2,11 @@
 
 #include "isosurface.h"
 
-#include "core/scalars/contour_bands.h"
-#include "core/scalars/grid_sampler.h"
-#include "core/scalars/param_access.h"
-#include "core/scalars/scalar_source.h"
-#include "core/scalars/value_list.h"
+#include <adit/viz/contour_bands.h>
+#include <adit/viz/grid_sampler.h>
+#include <adit/parameter_reading.h>
+#include <adit/viz/scalar_source.h>
+#include <adit/viz/value_list.h>
 
 #include <adit/plugin.h>
 
@@ -21,7 +21,6 @@ std::string IsosurfaceVisualizer::description() const {
 }
 
 std::vector<ParamDesc> IsosurfaceVisualizer::parameters() const {
-  using namespace core;
   return {text_param("field", "sigma1", "Scalar to show: sigma1, sigma3, max_shear, strength_factor, sxx, ... or any grid field."),
           text_param("values", "", "Iso values separated by commas; empty: 'count' values spread over the field's range."),
           integer_param("count", 1, 1, 64, "How many evenly spaced iso values to use when 'values' is empty."),
@@ -31,10 +30,11 @@ std::vector<ParamDesc> IsosurfaceVisualizer::parameters() const {
 
 RenderGeometry IsosurfaceVisualizer::build(const VisualInput& input, const ParamValues& params,
                                            Progress& progress) const {
-  const Grid3D& grid = core::select_grid(input, core::text_or(params, "grid", ""));
-  const core::GridSampler sampler(grid);
-  const std::string field = core::text_or(params, "field", "sigma1");
-  const auto source = core::ScalarSource::resolve(grid.fields, field, grid.point_count(), "grid '" + grid.name + "'");
+  const ParameterReader param(*this, params);
+  const Grid3D& grid = viz::select_grid(input, param.text("grid"));
+  const viz::GridSampler sampler(grid);
+  const std::string field = param.text("field");
+  const auto source = viz::ScalarSource::resolve(grid.fields, field, grid.point_count(), "grid '" + grid.name + "'");
 
   // Rock values as they are; opening points next to rock extrapolated; the
   // rest NaN (their voxels are skipped).
@@ -49,15 +49,14 @@ RenderGeometry IsosurfaceVisualizer::build(const VisualInput& input, const Param
         values[n] = sampler.value_or_extrapolated(i, j, k, value);
         if (!sampler.masked(n)) rock_values.push_back(values[n]);
       }
-  const auto [lo, hi] = core::finite_range(rock_values);
+  const auto [lo, hi] = viz::finite_range(rock_values);
 
-  std::vector<double> isos = core::parse_value_list(core::text_or(params, "values", ""), "parameter 'values'");
+  std::vector<double> isos = viz::parse_value_list(param.text("values"), "parameter 'values'");
   if (isos.empty()) {
-    const long long count = core::integer_or(params, "count", 1);
-    if (count < 1 || count > 64) throw Error("parameter 'count' must be between 1 and 64");
+    const long long count = param.integer("count");  // 1 to 64, as described
     for (long long n = 0; n < count; ++n) isos.push_back(lo + (hi - lo) * (n + 1.0) / (count + 1.0));
   }
-  const double opacity = core::real_or(params, "opacity", 0.5);
+  const double opacity = param.real("opacity");
 
   ScalarVolume volume;
   volume.dims = grid.dims;

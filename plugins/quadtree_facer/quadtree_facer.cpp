@@ -3,9 +3,9 @@
 #include "face_geometry.h"
 #include "face_triangulation.h"
 #include "node_insertion.h"
-#include "polyline_tools.h"
 
 #include <adit/error.h>
+#include <adit/meshing/polyline_tools.h>
 #include <adit/parameter_reading.h>
 
 #include <algorithm>

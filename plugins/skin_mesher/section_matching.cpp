@@ -1,6 +1,6 @@
 #include "section_matching.h"
 
-#include "polyline_tools.h"
+#include <adit/meshing/polyline_tools.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
 #include "skin_mesher.h"
 
-#include "polyline_tools.h"
 #include "section_matching.h"
 
 #include <adit/error.h>
+#include <adit/meshing/polyline_tools.h>
 #include <adit/parameter_reading.h>
 
 #include <algorithm>

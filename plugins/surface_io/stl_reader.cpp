@@ -4,7 +4,8 @@
 // checked against the size before anything is allocated.
 #include "readers.h"
 #include "text_source.h"
-#include "vertex_welder.h"
+
+#include <adit/viz/vertex_welder.h>
 
 #include <algorithm>
 #include <cctype>
@@ -31,7 +32,7 @@ float read_f32(const char* p) {
 }
 
 // Adds a triangle to the surface unless welding made two corners the same.
-bool add_triangle(VertexWelder& welder, TriangleSurface& s, const Vec3 (&corner)[3]) {
+bool add_triangle(viz::VertexWelder& welder, TriangleSurface& s, const Vec3 (&corner)[3]) {
   Triangle t{welder.add(corner[0]), welder.add(corner[1]), welder.add(corner[2])};
   if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return false;
   s.triangles.push_back(t);
@@ -56,7 +57,7 @@ ImportedData read_binary(const std::string& label, std::string_view bytes, Progr
     data.warnings.push_back(label + ": " + std::to_string(bytes.size() - needed) +
                             " bytes after the last triangle ignored");
   if (count == 0) throw Error(label + ": binary STL holds no triangles");
-  VertexWelder welder;
+  viz::VertexWelder welder;
   TriangleSurface surface;
   surface.triangles.reserve(count);
   std::size_t skipped = 0;
@@ -98,7 +99,7 @@ ImportedData read_ascii(const std::string& label, std::string_view bytes, Progre
   TextSource src(label, bytes);
   ImportedData data;
   enum class State { OutsideSolid, InSolid, InFacet, InLoop, AfterLoop } state = State::OutsideSolid;
-  VertexWelder welder;
+  viz::VertexWelder welder;
   TriangleSurface surface;
   Vec3 corner[3];
   int corners = 0;
@@ -119,7 +120,7 @@ ImportedData read_ascii(const std::string& label, std::string_view bytes, Progre
       case State::OutsideSolid:
         expect(key == "solid", "'solid'");
         surface = TriangleSurface{};
-        welder = VertexWelder{};
+        welder = viz::VertexWelder{};
         for (std::size_t k = 1; k < words.size(); ++k) {
           if (k > 1) surface.name += ' ';
           surface.name.append(words[k]);

@@ -3,6 +3,8 @@
 #include "readers.h"
 #include "text_source.h"
 
+#include <adit/viz/file_bytes.h>
+
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
@@ -14,13 +16,13 @@ const std::vector<std::string>& surface_extensions() {
   return extensions;
 }
 
-ImportedData read_surface_file(const std::string& path, const AxisMapping& mapping,
+ImportedData read_surface_file(const std::string& path, const viz::AxisMapping& mapping,
                                Progress& progress) {
   std::filesystem::path file(path);
   std::string ext = file.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  std::string bytes = read_file_bytes(path);
+  std::string bytes = viz::read_file_bytes(path);
   ImportedData data;
   if (ext == ".obj") data = read_obj(path, bytes, progress);
   else if (ext == ".stl") data = read_stl(path, bytes, progress);
@@ -28,7 +30,7 @@ ImportedData read_surface_file(const std::string& path, const AxisMapping& mappi
   else throw Error(path + ": not a surface file (expected .obj, .stl or .off)");
   for (TriangleSurface& s : data.surfaces) {
     if (s.name.empty()) s.name = file.stem().string();
-    map_surface(s, mapping);
+    viz::map_surface(s, mapping);
   }
   return data;
 }

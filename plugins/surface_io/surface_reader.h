@@ -2,7 +2,7 @@
 // axis mapping and unit scale. What the plugin and `adit check` call.
 #pragma once
 
-#include "axis_mapping.h"
+#include <adit/viz/axis_mapping.h>
 
 #include <adit/importer.h>
 
@@ -14,7 +14,7 @@ namespace adit::surface_io {
 const std::vector<std::string>& surface_extensions();
 
 // Surfaces without a name in the file are named after the file's stem.
-ImportedData read_surface_file(const std::string& path, const AxisMapping& mapping,
+ImportedData read_surface_file(const std::string& path, const viz::AxisMapping& mapping,
                                Progress& progress);
 
 }  // namespace adit::surface_io

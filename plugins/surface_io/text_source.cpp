@@ -1,26 +1,10 @@
 #include "text_source.h"
 
-#include <adit/file_checks.h>
-
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <iterator>
-#include <optional>
-#include <sstream>
 
 namespace adit::surface_io {
-
-std::string read_file_bytes(const std::string& path) {
-  // Before opening: /dev/zero or a FIFO would be read forever.
-  if (const std::optional<std::string> problem = not_a_data_file(path)) throw Error(path + ": " + *problem);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw Error(path + ": read error");
-  return std::move(buffer).str();
-}
 
 TextSource::TextSource(std::string label, std::string_view text)
     : label_(std::move(label)), text_(text) {}

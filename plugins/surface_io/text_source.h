@@ -12,10 +12,6 @@
 
 namespace adit::surface_io {
 
-// Reads the whole file (binary-safe); throws adit::Error naming the path
-// when it cannot be opened.
-std::string read_file_bytes(const std::string& path);
-
 class TextSource {
  public:
   // `label` names the file in messages (usually its path).

@@ -2,10 +2,10 @@
 
 #include "glyph_shapes.h"
 
-#include "core/scalars/grid_sampler.h"
-#include "core/scalars/param_access.h"
-#include "core/scalars/principal_stress.h"
-#include "core/scalars/value_list.h"
+#include <adit/viz/grid_sampler.h>
+#include <adit/parameter_reading.h>
+#include <adit/viz/principal_stress.h>
+#include <adit/viz/value_list.h>
 
 #include <adit/plugin.h>
 
@@ -25,7 +25,7 @@ struct Sample {
 };
 
 std::vector<Sample> subsample(const Grid3D& g, int stride) {
-  const core::GridSampler sampler(g);  // validates dims and mask
+  const viz::GridSampler sampler(g);  // validates dims and mask
   std::vector<Sample> samples;
   for (int k = 0; k < g.dims[2]; k += stride)
     for (int j = 0; j < g.dims[1]; j += stride)
@@ -62,7 +62,6 @@ std::string GlyphVisualizer::description() const {
 }
 
 std::vector<ParamDesc> GlyphVisualizer::parameters() const {
-  using namespace core;
   return {choice_param("mode", "plates", {"plates", "arrows", "displacement"},
                        "Stress plates, stress arrows with elliptical section, or displacement arrows."),
           text_param("field", "", "Tensor field (plates, arrows) or vector field (displacement); empty: "
@@ -73,19 +72,17 @@ std::vector<ParamDesc> GlyphVisualizer::parameters() const {
 }
 
 RenderGeometry GlyphVisualizer::build(const VisualInput& input, const ParamValues& params, Progress& progress) const {
-  const Grid3D& grid = core::select_grid(input, core::text_or(params, "grid", ""));
-  const std::string mode = core::text_or(params, "mode", "plates");
-  if (mode != "plates" && mode != "arrows" && mode != "displacement")
-    throw Error("parameter 'mode': '" + mode + "' is not plates, arrows or displacement");
+  const ParameterReader param(*this, params);
+  const Grid3D& grid = viz::select_grid(input, param.text("grid"));
+  const std::string mode = param.choice("mode");
   const bool displacement = mode == "displacement";
-  std::string name = core::text_or(params, "field", "");
+  std::string name = param.text("field");
   if (name.empty()) name = displacement ? "displacement" : "stress";
   const Field& field = field_of_kind(grid, name, displacement ? FieldKind::Vector : FieldKind::SymTensor);
 
-  long long stride = core::integer_or(params, "stride", 0);
-  if (stride < 0) throw Error("parameter 'stride' must not be negative");
+  long long stride = param.integer("stride");  // 0 to 1000, as described
   if (stride == 0) stride = std::max(1, *std::max_element(grid.dims.begin(), grid.dims.end()) / 10);
-  double size = core::real_or(params, "size", 0);
+  double size = param.real("size");
   if (size < 0 || !std::isfinite(size)) throw Error("parameter 'size' must be positive");
   if (size == 0) size = 0.9 * stride * std::min({grid.spacing.x, grid.spacing.y, grid.spacing.z});
   const std::vector<Sample> samples = subsample(grid, static_cast<int>(stride));
@@ -115,13 +112,13 @@ RenderGeometry GlyphVisualizer::build(const VisualInput& input, const ParamValue
     out.scalar_min = 0;
     out.scalar_max = static_cast<float>(largest);
   } else {
-    std::vector<core::PrincipalStresses> principal;
+    std::vector<viz::PrincipalStresses> principal;
     principal.reserve(samples.size());
     double largest = 0;
     for (std::size_t n = 0; n < samples.size(); ++n) {
       if (n % 4096 == 0) progress.check();
       const double* t = &field.values[6 * samples[n].index];
-      principal.push_back(core::principal_stresses({t[0], t[1], t[2], t[3], t[4], t[5]}));
+      principal.push_back(viz::principal_stresses({t[0], t[1], t[2], t[3], t[4], t[5]}));
       for (double s : principal.back().values) largest = std::max(largest, std::abs(s));
     }
     const bool plates = mode == "plates";

@@ -2,8 +2,8 @@
 
 #include "trajectory.h"
 
-#include "core/scalars/param_access.h"
-#include "core/scalars/value_list.h"
+#include <adit/parameter_reading.h>
+#include <adit/viz/value_list.h>
 
 #include <adit/plugin.h>
 
@@ -71,7 +71,6 @@ std::string RibbonVisualizer::description() const {
 }
 
 std::vector<ParamDesc> RibbonVisualizer::parameters() const {
-  using namespace core;
   return {text_param("field", "stress", "Tensor field to follow."),
           text_param("start", "", "Rake line start 'x, y, z' (m); empty: the grid's west side at mid height."),
           text_param("end", "", "Rake line end 'x, y, z' (m); empty: the grid's east side at mid height."),
@@ -85,23 +84,23 @@ std::vector<ParamDesc> RibbonVisualizer::parameters() const {
 }
 
 RenderGeometry RibbonVisualizer::build(const VisualInput& input, const ParamValues& params, Progress& progress) const {
-  const Grid3D& grid = core::select_grid(input, core::text_or(params, "grid", ""));
-  const TensorSampler field(grid, core::text_or(params, "field", "stress"));
+  const ParameterReader param(*this, params);
+  const Grid3D& grid = viz::select_grid(input, param.text("grid"));
+  const TensorSampler field(grid, param.text("field"));
   const double h = std::min({grid.spacing.x, grid.spacing.y, grid.spacing.z});
   const Vec3 lo = grid.origin, hi = grid.point(grid.dims[0] - 1, grid.dims[1] - 1, grid.dims[2] - 1);
   const Vec3 mid = lo + 0.5 * (hi - lo);
   auto point = [&](const char* name, Vec3 fallback) {
-    const std::vector<double> v = core::parse_value_list(core::text_or(params, name, ""), std::string("parameter '") + name + "'");
+    const std::vector<double> v = viz::parse_value_list(param.text(name), std::string("parameter '") + name + "'");
     if (v.empty()) return fallback;
     if (v.size() != 3) throw Error(std::string("parameter '") + name + "' needs three coordinates 'x, y, z'");
     return Vec3{v[0], v[1], v[2]};
   };
   const Vec3 start = point("start", {lo.x, mid.y, mid.z});
   const Vec3 end = point("end", {hi.x, mid.y, mid.z});
-  const long long count = core::integer_or(params, "count", 10);
-  if (count < 1 || count > 10000) throw Error("parameter 'count' must be between 1 and 10000");
+  const long long count = param.integer("count");  // 1 to 10000, as described
   auto positive_or = [&](const char* name, double fallback) {
-    const double v = core::real_or(params, name, 0);
+    const double v = param.real(name);
     if (v < 0 || !std::isfinite(v)) throw Error(std::string("parameter '") + name + "' must be positive");
     return v > 0 ? v : fallback;
   };
@@ -112,7 +111,7 @@ RenderGeometry RibbonVisualizer::build(const VisualInput& input, const ParamValu
   settings.min_step = 1e-4 * h;
   settings.tolerance = positive_or("tolerance", 1e-3 * h);
   settings.max_length = positive_or("max_length", 2 * std::sqrt(dot(diagonal, diagonal)));
-  settings.hydrostatic = core::real_or(params, "hydrostatic", 0.01);
+  settings.hydrostatic = param.real("hydrostatic");
   const double width = positive_or("width", 0.5 * h);
 
   RenderGeometry out;

@@ -22,8 +22,8 @@ TensorSampler::TensorSampler(const Grid3D& grid, const std::string& field) : sam
   unit_ = f->unit;
 }
 
-bool TensorSampler::sample(Vec3 p, core::SymTensor& t) const {
-  core::GridSampler::Cell cell;
+bool TensorSampler::sample(Vec3 p, viz::SymTensor& t) const {
+  viz::GridSampler::Cell cell;
   if (!sampler_.locate(p, cell)) return false;
   if (sampler_.rock_fraction(cell) < 0.5) return false;
   for (int c = 0; c < 6; ++c) {
@@ -33,8 +33,8 @@ bool TensorSampler::sample(Vec3 p, core::SymTensor& t) const {
   return true;
 }
 
-Vec3 major_direction(const core::SymTensor& t, std::array<double, 3>& values) {
-  values = core::principal_values(t);
+Vec3 major_direction(const viz::SymTensor& t, std::array<double, 3>& values) {
+  values = viz::principal_values(t);
   const double s = values[0];
   const Vec3 r0{t[0] - s, t[3], t[5]}, r1{t[3], t[1] - s, t[4]}, r2{t[5], t[4], t[2] - s};
   // The eigenvector is orthogonal to every row; the largest cross product of

@@ -3,8 +3,8 @@
 // eigenvectors, which have no consistent sign to interpolate.
 #pragma once
 
-#include "core/scalars/grid_sampler.h"
-#include "core/scalars/principal_stress.h"
+#include <adit/viz/grid_sampler.h>
+#include <adit/viz/principal_stress.h>
 
 #include <adit/grid.h>
 
@@ -15,12 +15,12 @@ class TensorSampler {
   // Throws adit::Error naming the grid if `field` is not a tensor field of it.
   TensorSampler(const Grid3D& grid, const std::string& field);
   // False outside the grid or inside an opening (rock fraction below 0.5).
-  bool sample(Vec3 p, core::SymTensor& t) const;
-  const core::GridSampler& grid_sampler() const { return sampler_; }
+  bool sample(Vec3 p, viz::SymTensor& t) const;
+  const viz::GridSampler& grid_sampler() const { return sampler_; }
   const std::string& unit() const { return unit_; }
 
  private:
-  core::GridSampler sampler_;
+  viz::GridSampler sampler_;
   const double* values_;
   std::string unit_;
 };
@@ -28,6 +28,6 @@ class TensorSampler {
 // The unit major principal direction of t (sign arbitrary), computed in
 // closed form from the null space of t - sigma1 I; `values` gets the
 // principal stresses. Cheap: the integrator calls it at every stage.
-Vec3 major_direction(const core::SymTensor& t, std::array<double, 3>& values);
+Vec3 major_direction(const viz::SymTensor& t, std::array<double, 3>& values);
 
 }  // namespace adit::trajectory_ribbons

@@ -14,7 +14,7 @@ class DirectionField {
 
   // Unit major direction at p with dot(result, reference) >= 0.
   Probe at(Vec3 p, Vec3 reference, Vec3& direction) const {
-    core::SymTensor t;
+    viz::SymTensor t;
     if (!field_.sample(p, t)) return Probe::Outside;
     std::array<double, 3> s;
     direction = major_direction(t, s);
@@ -42,9 +42,9 @@ Probe rk4(const DirectionField& f, Vec3 p, Vec3 reference, double h, Vec3& out) 
 }
 
 TrajectoryPoint point_at(const TensorSampler& field, Vec3 p, Vec3 direction) {
-  core::SymTensor t;
+  viz::SymTensor t;
   field.sample(p, t);
-  TrajectoryPoint point{p, core::principal_stresses(t)};
+  TrajectoryPoint point{p, viz::principal_stresses(t)};
   if (dot(point.principal.axes[0], direction) < 0) {
     point.principal.axes[0] = -1.0 * point.principal.axes[0];
     point.principal.axes[2] = -1.0 * point.principal.axes[2];  // stays right-handed
@@ -102,7 +102,7 @@ std::vector<TrajectoryPoint> trace(const TensorSampler& field, Vec3 seed, Vec3 d
   }
   if (stop == StopReason::Bounds) {
     const auto& g = field.grid_sampler();
-    core::GridSampler::Cell cell;
+    viz::GridSampler::Cell cell;
     if (g.locate(p, cell) && g.rock_fraction(cell) < 1.0) stop = StopReason::Opening;
   }
   if (reason) *reason = stop;

@@ -23,7 +23,7 @@ enum class StopReason { Length, Bounds, Opening, Hydrostatic, Singular, Steps };
 
 struct TrajectoryPoint {
   Vec3 position;
-  core::PrincipalStresses principal;  // axes[0] aligned with the direction of travel
+  viz::PrincipalStresses principal;  // axes[0] aligned with the direction of travel
 };
 
 // Points from the seed (first) onwards, following +direction first (the

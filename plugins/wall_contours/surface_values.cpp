@@ -1,6 +1,6 @@
 #include "surface_values.h"
 
-#include "core/scalars/scalar_source.h"
+#include <adit/viz/scalar_source.h>
 
 #include <adit/error.h>
 
@@ -23,7 +23,7 @@ Vec3 area_normal(const TriangleSurface& s, std::size_t t) {
 }
 
 bool names_field(const FieldSet& fields, const std::string& name) {
-  for (const std::string& n : core::scalar_names(fields))
+  for (const std::string& n : viz::scalar_names(fields))
     if (n == name) return true;
   return false;
 }
@@ -35,12 +35,12 @@ std::vector<double> vertex_values(const TriangleSurface& s, const std::string& n
   const std::string where = "surface '" + s.name + "'";
   std::vector<double> values(s.vertices.size(), std::nan(""));
   if (names_field(s.point_fields, name) || !names_field(s.cell_fields, name)) {
-    const auto source = core::ScalarSource::resolve(s.point_fields, name, s.vertices.size(), where);
+    const auto source = viz::ScalarSource::resolve(s.point_fields, name, s.vertices.size(), where);
     for (std::size_t v = 0; v < values.size(); ++v) values[v] = source.at(v);
     unit = source.unit();
     return values;
   }
-  const auto source = core::ScalarSource::resolve(s.cell_fields, name, s.triangles.size(), where);
+  const auto source = viz::ScalarSource::resolve(s.cell_fields, name, s.triangles.size(), where);
   unit = source.unit();
   std::vector<double> sum(s.vertices.size(), 0.0), weight(s.vertices.size(), 0.0);
   for (std::size_t t = 0; t < s.triangles.size(); ++t) {

@@ -2,8 +2,8 @@
 
 #include "surface_values.h"
 
-#include "core/scalars/contour_display.h"
-#include "core/scalars/param_access.h"
+#include <adit/viz/contour_display.h>
+#include <adit/parameter_reading.h>
 
 #include <adit/plugin.h>
 
@@ -18,7 +18,6 @@ std::string WallContoursVisualizer::description() const {
 }
 
 std::vector<ParamDesc> WallContoursVisualizer::parameters() const {
-  using namespace core;
   return {text_param("field", "sigma1", "Scalar to show: sigma1, sigma3, max_shear, strength_factor, ... or any surface field."),
           integer_param("count", 10, 1, 256, "Number of contour intervals."),
           text_param("min", "", "Lower end of the contour range; empty: the smallest value shown."),
@@ -31,15 +30,16 @@ std::vector<ParamDesc> WallContoursVisualizer::parameters() const {
 
 RenderGeometry WallContoursVisualizer::build(const VisualInput& input, const ParamValues& params,
                                              Progress& progress) const {
-  const std::string field = core::text_or(params, "field", "sigma1");
-  const std::string only = core::text_or(params, "surface", "");
+  const ParameterReader param(*this, params);
+  const std::string field = param.text("field");
+  const std::string only = param.text("surface");
   std::vector<const TriangleSurface*> surfaces;
   for (const TriangleSurface& s : input.surfaces)
     if (only.empty() || s.name == only || s.layer == only) surfaces.push_back(&s);
   if (surfaces.empty())
     throw Error(only.empty() ? std::string("the input has no excavation surfaces")
                              : "no surface or layer named '" + only + "'");
-  const core::ContourDisplay display = core::contour_display(params);
+  const viz::ContourDisplay display = viz::contour_display(param);
 
   std::string unit;
   std::vector<std::vector<double>> values;
@@ -48,8 +48,8 @@ RenderGeometry WallContoursVisualizer::build(const VisualInput& input, const Par
     values.push_back(vertex_values(*s, field, unit));
     all.insert(all.end(), values.back().begin(), values.back().end());
   }
-  const auto [lo, hi] = core::finite_range(all);
-  const core::ContourLevels levels = core::contour_levels(params, lo, hi, display.count);
+  const auto [lo, hi] = viz::finite_range(all);
+  const viz::ContourLevels levels = viz::contour_levels(param, lo, hi, display.count);
 
   RenderGeometry out;
   out.scalar_name = field;
@@ -64,9 +64,9 @@ RenderGeometry WallContoursVisualizer::build(const VisualInput& input, const Par
     RenderMesh mesh, contour_lines;
     mesh.opacity = display.opacity;
     static_assert(sizeof(Triangle) == 3 * sizeof(std::uint32_t), "triangles are read as a flat index array");
-    const core::ScalarTriangles triangles{s.vertices, normals, values[n], s.triangles.empty() ? nullptr : s.triangles[0].data(),
+    const viz::ScalarTriangles triangles{s.vertices, normals, values[n], s.triangles.empty() ? nullptr : s.triangles[0].data(),
                                           s.triangles.size()};
-    core::contour_triangles(triangles, levels, display.mode, mesh, display.lines ? &contour_lines : nullptr);
+    viz::contour_triangles(triangles, levels, display.mode, mesh, display.lines ? &contour_lines : nullptr);
     out.triangle_meshes.push_back(std::move(mesh));
     if (display.lines) out.line_sets.push_back(std::move(contour_lines));
   }

@@ -1,1 +1,1 @@
-adit_add_test(test_sdk SOURCES parameters_test.cpp fields_test.cpp LIBRARIES Adit::sdk)
+adit_add_test(test_sdk SOURCES parameters_test.cpp parameter_reading_test.cpp fields_test.cpp LIBRARIES Adit::sdk)

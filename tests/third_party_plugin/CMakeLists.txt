@@ -1,12 +1,15 @@
 # The third-party path end to end: install this build to a temporary prefix,
-# build docs/examples/griffith_criterion against it with find_package(Adit)
-# in a separate build tree, then have the installed `adit` list the new
-# plugin as loaded, pass it through `adit conformance`, and (once `adit
-# solve` writes strength factors) solve a small model with it.
+# build docs/examples/griffith_criterion (a criterion on Adit::sdk) and
+# docs/examples/grid_layer_visualizer (a visualizer on Adit::viz) against it
+# with find_package(Adit) in separate build trees, then have the installed
+# `adit` list both plugins as loaded, pass them through `adit conformance`,
+# solve a small model with the criterion and draw its grid with the
+# visualizer through `adit viz`.
 add_test(NAME third_party_plugin
   COMMAND ${CMAKE_COMMAND}
     -DADIT_BUILD_DIR=${PROJECT_BINARY_DIR}
     -DEXAMPLE_DIR=${PROJECT_SOURCE_DIR}/docs/examples/griffith_criterion
+    -DVIZ_EXAMPLE_DIR=${PROJECT_SOURCE_DIR}/docs/examples/grid_layer_visualizer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
     -DASSETS_DIR=${PROJECT_SOURCE_DIR}/assets/examples
     -DGENERATOR=${CMAKE_GENERATOR}

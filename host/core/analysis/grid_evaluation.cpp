@@ -1,6 +1,6 @@
 #include "core/analysis/grid_evaluation.h"
 
-#include "core/scalars/principal_stress.h"
+#include <adit/viz/principal_stress.h>
 
 #include <adit/error.h>
 
@@ -34,7 +34,7 @@ void store_point_results(Grid3D& grid, const std::vector<PointResult>& results) 
     disp.values[3 * i] = r.displacement.x;
     disp.values[3 * i + 1] = r.displacement.y;
     disp.values[3 * i + 2] = r.displacement.z;
-    const PrincipalStresses p = principal_stresses(r.stress);
+    const viz::PrincipalStresses p = viz::principal_stresses(r.stress);
     for (int k = 0; k < 3; ++k) {
       s[k].values[i] = p.values[k];
       dir[k].values[3 * i] = p.axes[k].x;

@@ -2,7 +2,7 @@
 // trend and plunge; optional gravity) as the SDK's adit::FieldStress.
 #pragma once
 
-#include "core/model/axes.h"
+#include <adit/viz/axes.h>
 #include "core/model/model.h"
 
 #include <adit/solver.h>

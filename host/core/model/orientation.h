@@ -3,7 +3,7 @@
 // from north; plunge is the angle below the horizontal, positive downward.
 #pragma once
 
-#include "core/model/axes.h"
+#include <adit/viz/axes.h>
 
 #include <adit/geometry.h>
 

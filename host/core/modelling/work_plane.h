@@ -7,7 +7,7 @@
 // coordinates (mine grids) however far the drawing is from the origin.
 #pragma once
 
-#include "core/model/axes.h"
+#include <adit/viz/axes.h>
 
 #include <adit/geometry.h>
 

@@ -1,6 +1,6 @@
 #include "core/strength/strength_fields.h"
 
-#include "core/scalars/principal_stress.h"
+#include <adit/viz/principal_stress.h>
 
 #include <adit/error.h>
 
@@ -41,14 +41,14 @@ std::vector<double> strength_factors(const FieldSet& fields, const FailureEnvelo
     const Field& stress = checked_field(fields, "stress", FieldKind::SymTensor, owner);
     result.resize(stress.size());
     for (std::size_t i = 0; i < result.size(); ++i) {
-      SymTensor t;
+      viz::SymTensor t;
       std::copy_n(stress.values.begin() + 6 * i, 6, t.begin());
       const bool finite = std::all_of(t.begin(), t.end(), [](double v) { return std::isfinite(v); });
       if (!finite) {
         result[i] = std::numeric_limits<double>::quiet_NaN();
         continue;
       }
-      const std::array<double, 3> principal = principal_values(t);
+      const std::array<double, 3> principal = viz::principal_values(t);
       result[i] = stored(strength_factor(envelope, principal[0], principal[2], options.method).value,
                          options.ceiling);
     }

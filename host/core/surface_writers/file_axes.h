@@ -5,7 +5,7 @@
 // opening into the rock once the file is read back with the same mapping.
 #pragma once
 
-#include "core/model/axes.h"
+#include <adit/viz/axes.h>
 
 #include <adit/geometry.h>
 

@@ -5,7 +5,7 @@
 // floats (about 7 digits: 0.1 m at mine coordinates of 1e6 m).
 #pragma once
 
-#include "core/model/axes.h"
+#include <adit/viz/axes.h>
 
 #include <adit/geometry.h>
 

@@ -12,15 +12,17 @@ find_package(Eigen3 REQUIRED NO_MODULE)  # fit-point splines solve with Eigen's 
 set(sanitize -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 file(GLOB surface_sources ${root}/plugins/surface_io/*.cpp)
 list(FILTER surface_sources EXCLUDE REGEX "surface_importer\\.cpp$")
-# Axis texts are parsed by the host's axes code (see host/core/model/axes.cmake).
-list(APPEND surface_sources ${root}/host/core/model/axes.cpp)
+# Axis mappings, vertex welding and file reading are the SDK support
+# library's (Adit::viz).
+file(GLOB viz_sources ${root}/sdk/viz/src/*.cpp)
+list(APPEND surface_sources ${viz_sources})
 file(GLOB dxf_sources ${root}/plugins/dxf_import/*.cpp)
 list(FILTER dxf_sources EXCLUDE REGEX "dxf_importer\\.cpp$")
 
 add_executable(fuzz_surface ../fuzz_surface.cpp ${surface_sources})
 add_executable(fuzz_dxf ../fuzz_dxf.cpp ${surface_sources} ${dxf_sources})
 foreach(t fuzz_surface fuzz_dxf)
-  target_include_directories(${t} PRIVATE ${root}/sdk/include ${root}/host ${root}/plugins/surface_io
+  target_include_directories(${t} PRIVATE ${root}/sdk/include ${root}/sdk/viz/include ${root}/plugins/surface_io
                              ${root}/plugins/dxf_import)
   target_compile_options(${t} PRIVATE ${sanitize})
   target_link_options(${t} PRIVATE ${sanitize})

@@ -12,7 +12,7 @@ namespace adit::core::test {
 inline TriangleSurface asset_surface(const std::string& name) {
   SilentProgress progress;
   return surface_io::read_surface_file(std::string(ADIT_SOURCE_DIR) + "/assets/examples/surfaces/" + name,
-                                       surface_io::AxisMapping(), progress)
+                                       viz::AxisMapping(), progress)
       .surfaces.at(0);
 }
 

@@ -1,6 +1,6 @@
 #include "cutting_plane_visualizer.h"
 
-#include "core/scalars/stored_scalar.h"
+#include <adit/viz/stored_scalar.h>
 
 #include <catch2/catch.hpp>
 
@@ -236,7 +236,7 @@ TEST_CASE("sigma1 stored once per grid gives the same planes as sigma1 derived p
   g.mask.assign(g.point_count(), 0);
   for (int k = 3; k < 6; ++k) g.mask[g.index(6, 5, k)] = g.mask[g.index(7, 5, k)] = 1;
   Grid3D stored = g;
-  REQUIRE(core::store_derived_scalar(stored.fields, "sigma1", stored.point_count()));
+  REQUIRE(viz::store_derived_scalar(stored.fields, "sigma1", stored.point_count()));
   for (const char* orientation : {"plan", "normal"}) {
     ParamValues params;
     params.set("field", std::string("sigma1"));

@@ -4,7 +4,8 @@
 #pragma once
 
 #include "dxf_reader.h"
-#include "text_source.h"
+
+#include <adit/viz/file_bytes.h>
 
 #include <fstream>
 #include <sstream>
@@ -21,7 +22,7 @@ inline std::string data_path(const std::string& name) {
 inline ImportedData read(const std::string& name, DxfReadOptions options = {}) {
   SilentProgress progress;
   const std::string path = data_path(name);
-  return read_dxf(path, surface_io::read_file_bytes(path), options, progress);
+  return read_dxf(path, viz::read_file_bytes(path), options, progress);
 }
 
 inline ImportedData read_text(const std::string& text, DxfReadOptions options = {}) {

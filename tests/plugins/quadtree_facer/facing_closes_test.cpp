@@ -2,9 +2,10 @@
 // surfaces enclosing the analytic volume.
 #include "extrusion_mesher.h"
 #include "mesh_invariants.h"
-#include "polyline_tools.h"
 #include "quadtree_facer.h"
 #include "skin_mesher.h"
+
+#include <adit/meshing/polyline_tools.h>
 
 #include <catch2/catch.hpp>
 

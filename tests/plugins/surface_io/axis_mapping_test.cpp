@@ -1,11 +1,13 @@
-#include "axis_mapping.h"
 #include "surface_reader.h"
 #include "surface_test_util.h"
+
+#include <adit/viz/axis_mapping.h>
 
 #include <catch2/catch.hpp>
 
 using namespace adit;
 using namespace adit::surface_io;
+using namespace adit::viz;
 using namespace adit::surface_io::test;
 
 TEST_CASE("axis mapping north-east-down to east-north-up") {

@@ -8,6 +8,7 @@
 
 using namespace adit;
 using namespace adit::surface_io;
+using namespace adit::viz;
 using namespace adit::surface_io::test;
 
 namespace {

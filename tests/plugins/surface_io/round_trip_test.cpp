@@ -4,12 +4,15 @@
 #include "surface_test_util.h"
 #include "text_source.h"
 
+#include <adit/viz/file_bytes.h>
+
 #include <catch2/catch.hpp>
 
 #include <sstream>
 
 using namespace adit;
 using namespace adit::surface_io;
+using namespace adit::viz;
 using namespace adit::surface_io::test;
 
 namespace {
@@ -78,7 +81,7 @@ TEST_CASE("surfaces written in a file axis convention read back with the same ma
   // Two rotations and two reflections (the latter reverse the winding).
   for (const char* text : {"y x -z", "north,east,down", "x y -z", "-x z y", "east,north,down"}) {
     INFO(text);
-    const core::FileAxisMapping mapping = core::parse_file_axis_mapping(text);
+    const adit::FileAxisMapping mapping = adit::parse_file_axis_mapping(text);
     for (const char* ext : {".obj", ".stl"}) {
       TempFile file(std::string("mapped") + ext, "");
       core::write_surface_file(file.path(), surfaces, mapping);
@@ -99,9 +102,9 @@ TEST_CASE("surfaces written in a file axis convention read back with the same ma
         CHECK(same);
         CHECK((signed_volume(raw[i]) > 0) == (signed_volume(surfaces[i]) > 0));
         // and the raw coordinates are the mapped ones
-        CHECK(raw[i].vertices[0] == core::to_file(mapping, surfaces[i].vertices[0]));
+        CHECK(raw[i].vertices[0] == adit::to_file(mapping, surfaces[i].vertices[0]));
       }
-      CHECK(core::mirrors(mapping) == AxisMapping::parse(text).mirrors());
+      CHECK(adit::mirrors(mapping) == AxisMapping::parse(text).mirrors());
     }
   }
 }
@@ -110,6 +113,6 @@ TEST_CASE("the identity mapping writes the same bytes as no mapping") {
   const auto surfaces = sample();
   TempFile plain("plain.obj", ""), mapped("identity.obj", "");
   core::write_surface_file(plain.path(), surfaces);
-  core::write_surface_file(mapped.path(), surfaces, core::FileAxisMapping{});
-  CHECK(surface_io::read_file_bytes(plain.path()) == surface_io::read_file_bytes(mapped.path()));
+  core::write_surface_file(mapped.path(), surfaces, adit::FileAxisMapping{});
+  CHECK(viz::read_file_bytes(plain.path()) == viz::read_file_bytes(mapped.path()));
 }

@@ -13,6 +13,7 @@
 
 using namespace adit;
 using namespace adit::surface_io;
+using namespace adit::viz;
 
 namespace {
 

@@ -1,7 +1,6 @@
-include(${PROJECT_SOURCE_DIR}/host/core/scalars/adit_scalars.cmake)
 adit_add_test(test_tensor_glyphs
   SOURCES glyph_test.cpp
           ${PROJECT_SOURCE_DIR}/plugins/tensor_glyphs/glyph_shapes.cpp
           ${PROJECT_SOURCE_DIR}/plugins/tensor_glyphs/glyph_visualizer.cpp
-  LIBRARIES adit_viz_scalars)
+  LIBRARIES Adit::viz)
 target_include_directories(test_tensor_glyphs PRIVATE ${PROJECT_SOURCE_DIR}/plugins/tensor_glyphs)

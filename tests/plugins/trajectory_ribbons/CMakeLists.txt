@@ -1,4 +1,3 @@
-include(${PROJECT_SOURCE_DIR}/host/core/scalars/adit_scalars.cmake)
 adit_add_test(test_trajectory_ribbons
   SOURCES ribbon_test.cpp ${PROJECT_SOURCE_DIR}/plugins/trajectory_ribbons/ribbon_visualizer.cpp
   LIBRARIES adit_ribbons_algo)

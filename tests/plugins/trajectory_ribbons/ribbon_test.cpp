@@ -12,7 +12,7 @@ using namespace adit::trajectory_ribbons;
 
 namespace {
 
-Grid3D tensor_grid(std::array<int, 3> dims, Vec3 origin, double h, const std::function<core::SymTensor(Vec3)>& f) {
+Grid3D tensor_grid(std::array<int, 3> dims, Vec3 origin, double h, const std::function<viz::SymTensor(Vec3)>& f) {
   Grid3D g;
   g.name = "g";
   g.dims = dims;
@@ -30,12 +30,12 @@ Grid3D tensor_grid(std::array<int, 3> dims, Vec3 origin, double h, const std::fu
 }
 
 // a * u u^T + b * v v^T + c * w w^T for an orthonormal frame (u, v, w).
-core::SymTensor from_frame(double a, Vec3 u, double b, Vec3 v, double c, Vec3 w) {
+viz::SymTensor from_frame(double a, Vec3 u, double b, Vec3 v, double c, Vec3 w) {
   auto part = [&](double s, Vec3 e, int p, int q) {
     const double x[3] = {e.x, e.y, e.z};
     return s * x[p] * x[q];
   };
-  core::SymTensor t;
+  viz::SymTensor t;
   const int pq[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {2, 0}};
   for (int n = 0; n < 6; ++n)
     t[n] = part(a, u, pq[n][0], pq[n][1]) + part(b, v, pq[n][0], pq[n][1]) + part(c, w, pq[n][0], pq[n][1]);
@@ -140,7 +140,7 @@ TEST_CASE("principal axes rotating about an axis give circular trajectories", "[
 TEST_CASE("ribbons stop at hydrostatic points and at openings", "[ribbons]") {
   // Uniaxial along x for x < 5, hydrostatic beyond.
   Grid3D g = tensor_grid({11, 5, 5}, {0, 0, 0}, 1.0, [](Vec3 p) {
-    return p.x < 5 ? core::SymTensor{10, 1, 1, 0, 0, 0} : core::SymTensor{4, 4, 4, 0, 0, 0};
+    return p.x < 5 ? viz::SymTensor{10, 1, 1, 0, 0, 0} : viz::SymTensor{4, 4, 4, 0, 0, 0};
   });
   TrajectorySettings s;
   s.max_step = 1;
@@ -153,7 +153,7 @@ TEST_CASE("ribbons stop at hydrostatic points and at openings", "[ribbons]") {
   CHECK(line.back().position.x < 5.0);
 
   // Same uniaxial field everywhere, an opening over x >= 7.
-  Grid3D open = tensor_grid({11, 5, 5}, {0, 0, 0}, 1.0, [](Vec3) { return core::SymTensor{10, 1, 1, 0, 0, 0}; });
+  Grid3D open = tensor_grid({11, 5, 5}, {0, 0, 0}, 1.0, [](Vec3) { return viz::SymTensor{10, 1, 1, 0, 0, 0}; });
   open.mask.assign(open.point_count(), 0);
   for (int k = 0; k < 5; ++k)
     for (int j = 0; j < 5; ++j)
@@ -164,7 +164,7 @@ TEST_CASE("ribbons stop at hydrostatic points and at openings", "[ribbons]") {
   CHECK(blocked.back().position.x == Approx(6.5).margin(1e-3));
   // A hydrostatic seed gives nothing.
   VisualInput input;
-  input.grids.push_back(tensor_grid({3, 3, 3}, {0, 0, 0}, 1.0, [](Vec3) { return core::SymTensor{3, 3, 3, 0, 0, 0}; }));
+  input.grids.push_back(tensor_grid({3, 3, 3}, {0, 0, 0}, 1.0, [](Vec3) { return viz::SymTensor{3, 3, 3, 0, 0, 0}; }));
   SilentProgress progress;
   const RenderGeometry none = RibbonVisualizer().build(input, ParamValues{}, progress);
   CHECK(none.triangle_meshes.at(0).indices.empty());
@@ -174,7 +174,7 @@ TEST_CASE("ribbons report bad input as adit::Error", "[ribbons]") {
   SilentProgress progress;
   CHECK_THROWS_AS(RibbonVisualizer().build(VisualInput{}, ParamValues{}, progress), Error);
   VisualInput input;
-  input.grids.push_back(tensor_grid({3, 3, 3}, {0, 0, 0}, 1.0, [](Vec3) { return core::SymTensor{3, 2, 1, 0, 0, 0}; }));
+  input.grids.push_back(tensor_grid({3, 3, 3}, {0, 0, 0}, 1.0, [](Vec3) { return viz::SymTensor{3, 2, 1, 0, 0, 0}; }));
   ParamValues params;
   params.set("field", std::string("strain"));
   CHECK_THROWS_WITH(RibbonVisualizer().build(input, params, progress), Catch::Contains("strain") && Catch::Contains("stress"));

@@ -25,7 +25,7 @@ test::Run mesh(const std::string& out, const std::string& extra = "") {
 
 std::vector<TriangleSurface> read_back(const std::string& path, const std::string& axes) {
   SilentProgress progress;
-  return surface_io::read_surface_file(path, surface_io::AxisMapping::parse(axes), progress).surfaces;
+  return surface_io::read_surface_file(path, viz::AxisMapping::parse(axes), progress).surfaces;
 }
 
 using test::signed_volume;
@@ -81,7 +81,7 @@ TEST_CASE("adit mesh --file-axes writes a mesh that reads back with the same map
     // normals still point from the opening into the rock.
     const auto raw = read_back(out, "x y z");
     REQUIRE(raw.size() == 1);
-    const auto mapping = surface_io::AxisMapping::parse(c.printed);
+    const auto mapping = viz::AxisMapping::parse(c.printed);
     CHECK(mapping.mirrors() == c.mirrors);
     CHECK(mapping.to_model(corner(raw[0], 0, 0)) == corner(expected[0], 0, 0));
     CHECK(mapping.to_model(corner(raw[0], 0, 1)) == corner(expected[0], 0, c.mirrors ? 2 : 1));
