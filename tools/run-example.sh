@@ -32,23 +32,23 @@ step "solve: BEM stresses on the walls and on the model's grids"
 "$bin/adit" solve "$model" --out "$out/results"
 
 step "visualizations as VTK polydata (open in ParaView)"
-"$bin/adit" viz wall-contours --input "$out/results/walls.vtu" \
+"$bin/adit" viz adit.visualizer.wall_contours --input "$out/results/walls.vtu" \
   --param field=sigma1 --param count=10 -o "$out/wall_contours.vtp"
-"$bin/adit" viz cutting-plane --input "$out/results" \
+"$bin/adit" viz adit.visualizer.cutting_plane --input "$out/results" \
   --param field=sigma1 --param grid=volume --param orientation=north-south --param positions=30 -o "$out/cutting_plane.vtp"
-"$bin/adit" viz isosurface --input "$out/results" \
+"$bin/adit" viz adit.visualizer.isosurface --input "$out/results" \
   --param field=sigma1 --param grid=volume --param values=20 -o "$out/isosurface.vtp"
-"$bin/adit" viz stress-ribbons --input "$out/results" \
+"$bin/adit" viz adit.visualizer.stress_ribbons --input "$out/results" \
   --param grid=volume --param start=-10,20,12 --param end=70,20,12 --param count=12 -o "$out/ribbons.vtp"
 
 step "pictures"
 "$bin/adit" render "$model" -o "$out/wall_contours.png" \
-  --layer wall-contours:field=sigma1,count=10
+  --layer adit.visualizer.wall_contours:field=sigma1,count=10
 "$bin/adit" render "$model" -o "$out/cutting_plane.png" \
-  --layer cutting-plane:field=sigma1,grid=volume,orientation=north-south,positions=30
+  --layer adit.visualizer.cutting_plane:field=sigma1,grid=volume,orientation=north-south,positions=30
 "$bin/adit" render "$model" -o "$out/isosurface.png" \
-  --layer isosurface:field=sigma1,grid=volume,values=20
-"$bin/adit" render "$model" -o "$out/ribbons.png" --layer stress-ribbons:grid=volume,start=-10,20,12,end=70,20,12,count=12
+  --layer adit.visualizer.isosurface:field=sigma1,grid=volume,values=20
+"$bin/adit" render "$model" -o "$out/ribbons.png" --layer adit.visualizer.stress_ribbons:grid=volume,start=-10,20,12,end=70,20,12,count=12
 
 echo
 echo "run-example: results in $out/"

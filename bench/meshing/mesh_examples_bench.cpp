@@ -15,9 +15,9 @@ using namespace adit;
 int main(int argc, char** argv) {
   const std::string folder = argc > 1 ? argv[1] : std::string(ADIT_SOURCE_DIR) + "/assets/examples";
   const core::MesherFactory meshers = [](const std::string& id) -> std::shared_ptr<const Mesher> {
-    if (id == "adit.extrusion") return std::make_shared<extrusion::ExtrusionMesher>();
-    if (id == "adit.skin") return std::make_shared<skin::SkinMesher>();
-    if (id == "adit.quadtree-facer") return std::make_shared<facer::QuadtreeFacer>();
+    if (id == "adit.mesher.extrusion") return std::make_shared<extrusion::ExtrusionMesher>();
+    if (id == "adit.mesher.skin") return std::make_shared<skin::SkinMesher>();
+    if (id == "adit.mesher.quadtree_facer") return std::make_shared<facer::QuadtreeFacer>();
     throw Error("no mesher '" + id + "'");
   };
   int slow = 0;

@@ -104,10 +104,10 @@ int main(int argc, char** argv) {
     const double mid_y = spec.origin.y + 0.5 * spec.size.y;
     const double mid_x = spec.origin.x + 0.5 * spec.size.x;
     const char* layers[] = {
-        "wall-contours:field=sigma1,count=10",
-        "cutting-plane:orientation=east-west,grid=bench box,positions=",
-        "cutting-plane:orientation=north-south,grid=bench box,positions=",
-        "isosurface:field=sigma1,grid=bench box,values=22,opacity=0.45",
+        "adit.visualizer.wall_contours:field=sigma1,count=10",
+        "adit.visualizer.cutting_plane:orientation=east-west,grid=bench box,positions=",
+        "adit.visualizer.cutting_plane:orientation=north-south,grid=bench box,positions=",
+        "adit.visualizer.isosurface:field=sigma1,grid=bench box,values=22,opacity=0.45",
     };
     for (int l = 0; l < 4; ++l) {
       std::string text = layers[l];

@@ -50,7 +50,7 @@ bool has_results(const core::Document& document) {
 void add_default_layer(const core::PluginRegistry& registry, core::Document& document) {
   const core::DatasetData& results =
       std::get<core::DatasetData>(document.at(document.find_by_name(core::EntityKind::Dataset, core::kResultsDatasetName)).data);
-  const char* plugin = !results.surfaces.empty() ? "wall-contours" : !results.grids.empty() ? "cutting-plane" : nullptr;
+  const char* plugin = !results.surfaces.empty() ? "adit.visualizer.wall_contours" : !results.grids.empty() ? "adit.visualizer.cutting_plane" : nullptr;
   if (!plugin || !registry.find(plugin)) return;  // scene_from_document colours the walls instead
   document.add(plugin, render::layer_data(registry, {plugin, {"field=sigma1"}}));
 }
@@ -183,12 +183,15 @@ CommandRegistration registration(
      "PNG. Uses EGL surfaceless rendering, so it needs no X display.\n\n"
      "  -o, --out FILE      the picture to write\n"
      "  --layer SPEC        a visualizer and its parameters (repeatable), e.g.\n"
-     "                        --layer wall-contours:field=sigma1,count=12\n"
-     "                        --layer cutting-plane:orientation=east-west,positions=0,10\n"
-     "                        --layer isosurface:field=sigma1,values=20\n"
-     "                      A model is solved first (bem-solver or the model's solver)\n"
-     "                      when layers are drawn. Without --layer: the model's own\n"
-     "                      layers, or wall contours of sigma1 for a result file.\n"
+     "                        --layer adit.visualizer.wall_contours:field=sigma1,count=12\n"
+     "                        --layer adit.visualizer.cutting_plane:orientation=east-west,positions=0,10\n"
+     "                        --layer adit.visualizer.isosurface:field=sigma1,values=20\n"
+     "                      A model is solved first (by the model's solver, or\n"
+     "                      adit.solver.bem) when layers are drawn, with strength\n"
+     "                      factors when its material has a criterion. Without\n"
+     "                      --layer: the model's own layers, or wall contours of\n"
+     "                      sigma1 for a result file.\n"
+
      "  --view NAME         plan (looking down, north up), north, east, south, west\n"
      "                      (looking towards that direction) or iso (default)\n"
      "  --width W           picture size in pixels (default 1280 x 800)\n"

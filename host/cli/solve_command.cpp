@@ -8,7 +8,7 @@
 
 #include "core/io/vtk_writer.h"
 #include "core/model/param_json.h"
-#include <adit/viz/principal_stress.h>
+#include "core/scalars/principal_stress.h"
 #include "core/strength/strength_factor.h"
 
 #include <adit/solver.h>
@@ -144,11 +144,11 @@ CommandRegistration registration(
      "cell data) and every NAME.vti also get a strength_factor field, by the method\n"
      "of \"analysis\": {\"strength_factor\": \"stress_ratio\" or \"shear_ratio\"}\n"
      "(docs/strength-factor.md); values above 1000 are stored as 1000, NaN inside\n"
-     "openings. ID is a criterion's component id (mohr-coulomb) or its plugin's id\n"
-     "(adit.mohr-coulomb).\n\n"
+     "openings. ID is a criterion's component id\n"
+     "(adit.failure_criterion.mohr_coulomb) or its plugin's id (adit.mohr_coulomb).\n\n"
      "  --set key=value   override a model value (repeatable), e.g. material.E=50000\n"
      "                    or material.criterion.parameters.cohesion=8\n"
-     "  --plugin ID       the solver component (default: the model's, or bem-solver)\n"
+     "  --plugin ID       the solver component (default: the model's, or adit.solver.bem)\n"
      "  --threads N       worker threads (0: all cores)\n\n"
      "Ctrl+C stops cleanly and leaves DIR untouched (exit code 130). Exit code 1 for\n"
      "an invalid model (including a criterion parameter out of its range), 2 for\n"

@@ -66,7 +66,7 @@ class App {
   // Adds a visual layer of that visualizer with its default parameters (one
   // undo step) and selects it.
   void add_visual_layer(const std::string& plugin_id);
-  // With parameters ("cutting-plane:orientation=plan,positions=-20"); one
+  // With parameters ("adit.visualizer.cutting_plane:orientation=plan,positions=-20"); one
   // undo step; a bad spec or value goes to the log.
   void add_visual_layer(const render::LayerSpec& spec);
   // Mesh checks (app_mesh_check.cpp): Geometry > Check meshes runs the

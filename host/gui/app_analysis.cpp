@@ -114,8 +114,8 @@ void App::run_analysis() {
         log.info("analysis: " + std::to_string(stats.nodes) + " nodes, " + stats.method + ", " +
                  std::to_string(stats.iterations) + " iterations, " +
                  std::to_string(stats.assembly_seconds + stats.solve_seconds) + " s");
-        if (document.ids(core::EntityKind::VisualLayer).empty() && registry.find("wall-contours"))
-          add_visual_layer("wall-contours");
+        if (document.ids(core::EntityKind::VisualLayer).empty() && registry.find("adit.visualizer.wall_contours"))
+          add_visual_layer("adit.visualizer.wall_contours");
         // A far-field edit made while solving.
         field_stress_pending_ = true;
       });

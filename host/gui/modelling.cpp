@@ -78,7 +78,7 @@ core::CreatedPart Modelling::create_part() {
 
 bool Modelling::can_close_ends() const {
   // One contour, extruded along its normal or along a path (second input).
-  if (form.plugin != "adit.extrusion" || form.inputs.empty() || form.inputs.size() > 2) return false;
+  if (form.plugin != "adit.mesher.extrusion" || form.inputs.empty() || form.inputs.size() > 2) return false;
   const core::Entity* set = document_.find(form.inputs[0]);
   const auto* data = set ? std::get_if<core::PolylineSetData>(&set->data) : nullptr;
   return data && data->polylines.size() == 1 && data->polylines[0].closed;

@@ -115,7 +115,7 @@ void draw(App& app, const std::vector<std::string>& t) {
     tool.start();
   } else if (what == "point") {
     const Vec3 p = point(t, 2);
-    const adit::Axes& axes = app.document.settings().axes;
+    const core::Axes& axes = app.document.settings().axes;
     const Vec3 n = work_plane(tool.settings, axes).normal();
     // A click seen from 1 km above the point along the plane's normal; an
     // existing vertex within 1 cm of that line is snapped to.
@@ -189,9 +189,9 @@ void run_script_line(App& app, const std::string& line) {
     core::delete_vertex(app.undo_stack, app.document, named(app, t[1], core::EntityKind::PolylineSet), index(t[2]),
                         index(t[3]));
   } else if (verb == "extrude") {
-    part(app, "adit.extrusion", t);
+    part(app, "adit.mesher.extrusion", t);
   } else if (verb == "skin") {
-    part(app, "adit.skin", t);
+    part(app, "adit.mesher.skin", t);
   } else if (verb == "face") {
     part(app, core::kFacerId, t);
   } else if (verb == "show") {
@@ -199,8 +199,8 @@ void run_script_line(App& app, const std::string& line) {
     const core::EntityId set = t.size() > 2 ? named(app, t[2], core::EntityKind::PolylineSet) : app.selected;
     if (t[1] == "new-polyline") app.modelling.typed.open = true;
     else if (t[1] == "draw") app.modelling.draw_window_open = true;
-    else if (t[1] == "extrude") app.modelling.open_recipe_form("adit.extrusion", set);
-    else if (t[1] == "skin") app.modelling.open_recipe_form("adit.skin", set);
+    else if (t[1] == "extrude") app.modelling.open_recipe_form("adit.mesher.extrusion", set);
+    else if (t[1] == "skin") app.modelling.open_recipe_form("adit.mesher.skin", set);
     else if (t[1] == "face") app.modelling.open_recipe_form(core::kFacerId, set);
     else throw Error("nothing to show called '" + t[1] + "'");
   } else if (verb == "undo") {

@@ -77,7 +77,7 @@ void draw_visuals_panel(App& app) {
       ImGui::SameLine();
       const std::string label = entity.name + "  (" + layer.plugin + ")";
       if (ImGui::Selectable(label.c_str(), app.selected == id)) app.selected = id;
-      if (app.selected == id && layer.plugin == "cutting-plane") plane_sweep(app, entity, layer);
+      if (app.selected == id && layer.plugin == "adit.visualizer.cutting_plane") plane_sweep(app, entity, layer);
       ImGui::PopID();
     }
   } catch (const std::exception& e) {

@@ -171,7 +171,7 @@ std::optional<std::pair<double, double>> plane_sweep_range(const core::Document&
 bool layers_draw_walls(const core::Document& document) {
   for (core::EntityId id : document.ids(core::EntityKind::VisualLayer)) {
     const auto& layer = std::get<core::VisualLayerData>(document.at(id).data);
-    if (layer.visible && layer.plugin == "wall-contours") return true;
+    if (layer.visible && layer.plugin == "adit.visualizer.wall_contours") return true;
   }
   return false;
 }

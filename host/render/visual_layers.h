@@ -23,9 +23,9 @@ namespace adit::render {
 // Every dataset's surfaces, grids and point sets.
 VisualInput visual_input(const core::Document& document);
 
-// "wall-contours:field=sigma1,count=8": the plugin id and its assignments.
+// "adit.visualizer.wall_contours:field=sigma1,count=8": the plugin id and its assignments.
 // A comma-separated piece without '=' continues the previous value, so
-// "cutting-plane:positions=0,10,20" gives positions=0,10,20. Throws
+// "adit.visualizer.cutting_plane:positions=0,10,20" gives positions=0,10,20. Throws
 // adit::Error naming the text when the plugin id is missing.
 struct LayerSpec {
   std::string plugin;
@@ -38,7 +38,7 @@ LayerSpec parse_layer_spec(const std::string& text);
 core::VisualLayerData layer_data(const core::PluginRegistry& registry, const LayerSpec& spec);
 
 // The range of plane positions (dot of the unit plane normal with a point,
-// as the cutting-plane plugin measures them) that cross the layer's grid:
+// as the adit.visualizer.cutting_plane plugin measures them) that cross the layer's grid:
 // the sweep slider's ends. nullopt when the document has no such grid or
 // the orientation parameters make no plane.
 std::optional<std::pair<double, double>> plane_sweep_range(const core::Document& document,

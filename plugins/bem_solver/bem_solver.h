@@ -1,4 +1,4 @@
-// The "bem-solver" component: direct collocation BEM for openings in an
+// The "adit.solver.bem" component: direct collocation BEM for openings in an
 // infinite, homogeneous, isotropic, linear elastic rock mass.
 #pragma once
 
@@ -8,7 +8,7 @@ namespace adit::bem {
 
 class BemSolver final : public Solver {
  public:
-  std::string id() const override { return "bem-solver"; }
+  std::string id() const override { return "adit.solver.bem"; }
   std::string name() const override { return "Boundary elements (elastic, infinite medium)"; }
   std::string description() const override;
   std::vector<ParamDesc> parameters() const override;

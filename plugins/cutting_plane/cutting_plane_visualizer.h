@@ -1,4 +1,4 @@
-// The "cutting-plane" visualizer: one or more planes of any orientation
+// The "adit.visualizer.cutting_plane" visualizer: one or more planes of any orientation
 // through a grid result, with discrete contour bands or smooth colours.
 #pragma once
 
@@ -8,7 +8,7 @@ namespace adit::cutting_plane {
 
 class CuttingPlaneVisualizer : public Visualizer {
  public:
-  std::string id() const override { return "cutting-plane"; }
+  std::string id() const override { return "adit.visualizer.cutting_plane"; }
   std::string name() const override { return "Cutting planes"; }
   std::string description() const override;
   std::vector<ParamDesc> parameters() const override;

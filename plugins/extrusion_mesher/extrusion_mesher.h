@@ -9,7 +9,7 @@ namespace adit::extrusion {
 
 class ExtrusionMesher final : public Mesher {
  public:
-  std::string id() const override { return "adit.extrusion"; }
+  std::string id() const override { return "adit.mesher.extrusion"; }
   std::string name() const override { return "Extrusion"; }
   std::string description() const override;
   std::vector<ParamDesc> parameters() const override;

@@ -3,6 +3,6 @@
 
 #include <adit/plugin.h>
 
-ADIT_PLUGIN("adit.extrusion", "Extrusion mesher", "1.0.0", "mesher") {
+ADIT_PLUGIN("adit.extrusion_mesher", "Extrusion mesher", "1.0.0", "mesher") {
   registrar.add<adit::extrusion::ExtrusionMesher>();
 }

@@ -33,7 +33,7 @@ class GeneralizedHoekBrownEnvelope : public FailureEnvelope {
 
 class GeneralizedHoekBrown : public FailureCriterion {
  public:
-  std::string id() const override { return "generalized-hoek-brown"; }
+  std::string id() const override { return "adit.failure_criterion.generalized_hoek_brown"; }
   std::string name() const override { return "Generalized Hoek-Brown (2002)"; }
   std::string description() const override;
   std::vector<ParamDesc> parameters() const override;

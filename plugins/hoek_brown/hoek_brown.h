@@ -21,7 +21,7 @@ class HoekBrownEnvelope : public FailureEnvelope {
 
 class HoekBrown : public FailureCriterion {
  public:
-  std::string id() const override { return "hoek-brown"; }
+  std::string id() const override { return "adit.failure_criterion.hoek_brown"; }
   std::string name() const override { return "Hoek-Brown (original)"; }
   std::string description() const override;
   std::vector<ParamDesc> parameters() const override;

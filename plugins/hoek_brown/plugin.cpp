@@ -2,6 +2,6 @@
 
 #include <adit/plugin.h>
 
-ADIT_PLUGIN("adit.hoek-brown", "Hoek-Brown failure criterion (original)", "1.0.0", "failure-criterion") {
+ADIT_PLUGIN("adit.hoek_brown", "Hoek-Brown failure criterion (original)", "1.0.0", "failure-criterion") {
   registrar.add<adit::hoek_brown::HoekBrown>();
 }

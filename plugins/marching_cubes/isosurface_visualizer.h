@@ -1,4 +1,4 @@
-// The "isosurface" visualizer: isosurfaces of any grid scalar at several
+// The "adit.visualizer.isosurface" visualizer: isosurfaces of any grid scalar at several
 // values, masked voxels handled by extrapolation into the openings.
 #pragma once
 
@@ -8,7 +8,7 @@ namespace adit::marching_cubes {
 
 class IsosurfaceVisualizer : public Visualizer {
  public:
-  std::string id() const override { return "isosurface"; }
+  std::string id() const override { return "adit.visualizer.isosurface"; }
   std::string name() const override { return "Isosurfaces (marching cubes)"; }
   std::string description() const override;
   std::vector<ParamDesc> parameters() const override;

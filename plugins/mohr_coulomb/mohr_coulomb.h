@@ -25,7 +25,7 @@ class MohrCoulombEnvelope : public FailureEnvelope {
 
 class MohrCoulomb : public FailureCriterion {
  public:
-  std::string id() const override { return "mohr-coulomb"; }
+  std::string id() const override { return "adit.failure_criterion.mohr_coulomb"; }
   std::string name() const override { return "Mohr-Coulomb"; }
   std::string description() const override;
   std::vector<ParamDesc> parameters() const override;

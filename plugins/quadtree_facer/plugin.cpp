@@ -3,6 +3,6 @@
 
 #include <adit/plugin.h>
 
-ADIT_PLUGIN("adit.quadtree-facer", "Quadtree facer", "1.0.0", "mesher") {
+ADIT_PLUGIN("adit.quadtree_facer", "Quadtree facer", "1.0.0", "mesher") {
   registrar.add<adit::facer::QuadtreeFacer>();
 }

@@ -10,7 +10,7 @@ namespace adit::facer {
 
 class QuadtreeFacer final : public Mesher {
  public:
-  std::string id() const override { return "adit.quadtree-facer"; }
+  std::string id() const override { return "adit.mesher.quadtree_facer"; }
   std::string name() const override { return "Quadtree facer"; }
   std::string description() const override;
   std::vector<ParamDesc> parameters() const override;

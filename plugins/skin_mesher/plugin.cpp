@@ -3,6 +3,6 @@
 
 #include <adit/plugin.h>
 
-ADIT_PLUGIN("adit.skin", "Skin mesher", "1.0.0", "mesher") {
+ADIT_PLUGIN("adit.skin_mesher", "Skin mesher", "1.0.0", "mesher") {
   registrar.add<adit::skin::SkinMesher>();
 }

@@ -8,7 +8,7 @@ namespace adit::skin {
 
 class SkinMesher final : public Mesher {
  public:
-  std::string id() const override { return "adit.skin"; }
+  std::string id() const override { return "adit.mesher.skin"; }
   std::string name() const override { return "Skin"; }
   std::string description() const override;
   std::vector<ParamDesc> parameters() const override;

@@ -1,4 +1,4 @@
-// The "stress-ribbons" visualizer: stress trajectory ribbons seeded along a
+// The "adit.visualizer.stress_ribbons" visualizer: stress trajectory ribbons seeded along a
 // rake line (thesis section 4.4.5). Each ribbon follows the major principal
 // direction, lies in the sigma1-sigma2 plane (width along sigma2, normal
 // along sigma3) and is coloured by sigma1.
@@ -10,7 +10,7 @@ namespace adit::trajectory_ribbons {
 
 class RibbonVisualizer : public Visualizer {
  public:
-  std::string id() const override { return "stress-ribbons"; }
+  std::string id() const override { return "adit.visualizer.stress_ribbons"; }
   std::string name() const override { return "Stress trajectory ribbons"; }
   std::string description() const override;
   std::vector<ParamDesc> parameters() const override;

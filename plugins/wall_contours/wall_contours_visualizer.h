@@ -1,4 +1,4 @@
-// The "wall-contours" visualizer: a scalar contoured on the excavation
+// The "adit.visualizer.wall_contours" visualizer: a scalar contoured on the excavation
 // surfaces, as discrete filled bands or smoothly, with optional lines.
 #pragma once
 
@@ -8,7 +8,7 @@ namespace adit::wall_contours {
 
 class WallContoursVisualizer : public Visualizer {
  public:
-  std::string id() const override { return "wall-contours"; }
+  std::string id() const override { return "adit.visualizer.wall_contours"; }
   std::string name() const override { return "Wall contours"; }
   std::string description() const override;
   std::vector<ParamDesc> parameters() const override;

@@ -99,12 +99,12 @@ def tunnel_ramp():
         "excavations": [{
             "name": "ramp",
             "recipe": [
-                {"name": "tube", "plugin": "adit.extrusion", "parameters": {"element_size": h},
+                {"name": "tube", "plugin": "adit.mesher.extrusion", "parameters": {"element_size": h},
                  "inputs": ["ramp contour", "ramp path"]},
-                {"name": "portal end", "plugin": "adit.quadtree-facer",
+                {"name": "portal end", "plugin": "adit.mesher.quadtree_facer",
                  "parameters": {"element_size": h, "rock_direction": facing(start_section, (0, -1, 0))},
                  "inputs": ["portal"]},
-                {"name": "face end", "plugin": "adit.quadtree-facer",
+                {"name": "face end", "plugin": "adit.mesher.quadtree_facer",
                  "parameters": {"element_size": h, "rock_direction": facing(end_section, tangent)},
                  "inputs": ["face"]},
             ],
@@ -148,17 +148,17 @@ def stope():
         "excavations": [{
             "name": "stope",
             "recipe": [
-                {"name": "west skin", "plugin": "adit.skin", "parameters": {"element_size": h},
+                {"name": "west skin", "plugin": "adit.mesher.skin", "parameters": {"element_size": h},
                  "inputs": ["west sections"]},
-                {"name": "east skin", "plugin": "adit.skin", "parameters": {"element_size": h},
+                {"name": "east skin", "plugin": "adit.mesher.skin", "parameters": {"element_size": h},
                  "inputs": ["east sections"]},
-                {"name": "west end", "plugin": "adit.quadtree-facer",
+                {"name": "west end", "plugin": "adit.mesher.quadtree_facer",
                  "parameters": {"element_size": h, "rock_direction": "-x"}, "inputs": ["west end"]},
-                {"name": "east end", "plugin": "adit.quadtree-facer",
+                {"name": "east end", "plugin": "adit.mesher.quadtree_facer",
                  "parameters": {"element_size": h, "rock_direction": "+x"}, "inputs": ["east end"]},
                 # Side A (layer stope-west, listed first) ends here: its own
                 # region faces +x (into the rock beyond it); side B's faces -x.
-                {"name": "intersection", "plugin": "adit.quadtree-facer",
+                {"name": "intersection", "plugin": "adit.mesher.quadtree_facer",
                  "parameters": {"element_size": h, "rock_direction": "+x"}, "inputs": ["intersection"]},
             ],
         }],
@@ -190,11 +190,11 @@ def cavern(name, x0, x1, y0, y1, floor, wall, rise, holes_side, hole_sets, h):
     sets.append({"name": name + " roof", "polylines": [polyline(name + " roof", name, [(x0, y, z) for y, z in roof], False)]})
     sets.append({"name": name + " axis", "polylines": [polyline(name + " axis", name, [(x0, 0, 0), (x1, 0, 0)], False)]})
     # An open contour has no inside: "reverse" makes the roof face up.
-    parts.append({"name": name + " roof", "plugin": "adit.extrusion", "parameters": {"element_size": h, "reverse": True},
+    parts.append({"name": name + " roof", "plugin": "adit.mesher.extrusion", "parameters": {"element_size": h, "reverse": True},
                   "inputs": [name + " roof", name + " axis"]})
     fl = [(x0, y0, floor), (x1, y0, floor), (x1, y1, floor), (x0, y1, floor)]
     sets.append({"name": name + " floor", "polylines": [polyline(name + " floor", name, fl, True)]})
-    parts.append({"name": name + " floor", "plugin": "adit.quadtree-facer",
+    parts.append({"name": name + " floor", "plugin": "adit.mesher.quadtree_facer",
                   "parameters": {"element_size": h, "rock_direction": "-z"}, "inputs": [name + " floor"]})
     top = floor + wall
     for y, rock in [(y0, "-y"), (y1, "+y")]:
@@ -204,13 +204,13 @@ def cavern(name, x0, x1, y0, y1, floor, wall, rise, holes_side, hole_sets, h):
         if y == holes_side:
             lines += hole_sets
         sets.append({"name": label, "polylines": lines})
-        parts.append({"name": label, "plugin": "adit.quadtree-facer",
+        parts.append({"name": label, "plugin": "adit.mesher.quadtree_facer",
                       "parameters": {"element_size": h, "rock_direction": rock}, "inputs": [label]})
     for x, rock in [(x0, "-x"), (x1, "+x")]:
         label = "%s end x=%g" % (name, x)
         outline = [(x, y0, floor), (x, y1, floor)] + [(x, y, z) for y, z in reversed(roof)]
         sets.append({"name": label, "polylines": [polyline(label, name, outline, True)]})
-        parts.append({"name": label, "plugin": "adit.quadtree-facer",
+        parts.append({"name": label, "plugin": "adit.mesher.quadtree_facer",
                       "parameters": {"element_size": h, "rock_direction": rock}, "inputs": [label]})
     return sets, parts
 
@@ -225,7 +225,7 @@ def powerhouse():
         contour = section(start, (0.0, 1.0, 0.0), tunnel_offsets)
         sets.append({"name": label + " contour", "polylines": [polyline(label, "busbar", contour, True)]})
         sets.append({"name": label + " path", "polylines": [polyline(label + " path", "busbar", [start, end], False)]})
-        parts.append({"name": label, "plugin": "adit.extrusion", "parameters": {"element_size": 1.5},
+        parts.append({"name": label, "plugin": "adit.mesher.extrusion", "parameters": {"element_size": 1.5},
                       "inputs": [label + " contour", label + " path"]})
         near_holes.append(polyline(label + " at cavern", "busbar", contour, True))
         far_holes.append(polyline(label + " at gallery", "busbar", section(end, (0.0, 1.0, 0.0), tunnel_offsets), True))
@@ -246,7 +246,7 @@ def powerhouse():
         # A rock mass of fair quality, so that the strength factor shows zones
         # below 1 on the high walls.
         "material": {"E": 40000.0, "nu": 0.25,
-                     "criterion": {"plugin": "generalized-hoek-brown",
+                     "criterion": {"plugin": "adit.failure_criterion.generalized_hoek_brown",
                                    "parameters": {"sigma_ci": 60.0, "gsi": 55.0, "m_i": 10.0, "disturbance": 0.0}}},
         # A section across both caverns, and a volume around the complex for
         # isosurfaces and stress trajectories.

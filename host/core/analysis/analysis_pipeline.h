@@ -29,7 +29,7 @@
 namespace adit::core {
 
 // The solver that runs when a model or document names none.
-inline const char* const kDefaultSolverId = "bem-solver";
+inline const char* const kDefaultSolverId = "adit.solver.bem";
 
 // What an analysis needs, as plain data.
 struct AnalysisRequest {

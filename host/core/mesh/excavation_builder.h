@@ -22,7 +22,7 @@ namespace adit::core {
 using MesherFactory = std::function<std::shared_ptr<const Mesher>(const std::string& id)>;
 
 // The component id whose parts are conformed to the parts before them.
-constexpr const char* kFacerId = "adit.quadtree-facer";
+constexpr const char* kFacerId = "adit.mesher.quadtree_facer";
 
 struct ExcavationMesh {
   TriangleSurface surface;         // named after the excavation

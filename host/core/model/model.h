@@ -4,7 +4,7 @@
 // compression positive; every length m; coordinates are model coordinates.
 #pragma once
 
-#include <adit/viz/axes.h>
+#include "core/model/axes.h"
 
 #include <adit/geometry.h>
 #include <adit/parameters.h>
@@ -26,7 +26,7 @@ struct Units {
 
 // A plugin and the values of its parameters.
 struct PluginChoice {
-  std::string plugin;  // plugin component id, e.g. "adit.mohr-coulomb"
+  std::string plugin;  // plugin component id, e.g. "adit.mohr_coulomb"
   ParamValues parameters;
 };
 

@@ -4,7 +4,12 @@
 //   "stress": {"xx", "yy", "zz", "xy", "yz", "zx"}    -> "field_stress": {"sxx", ...}
 //   "openings": [{"name", "mesh"}]                    -> "excavations": [{"name", "surface"}]
 //   "grid": {"origin", "size", "cells"}               -> "grids": [{"name": "grid", ...}]
+// And, in a model of any version, the plugin and component ids of the
+// bundled plugins from before the id scheme of docs/plugins.md
+// ("mohr-coulomb" -> "adit.failure_criterion.mohr_coulomb"), with a warning.
 #include "core/model/model_file.h"
+
+#include <utility>
 
 namespace adit::core {
 namespace {
@@ -47,6 +52,80 @@ void migrate_0_to_1(ModelJson& doc) {
   doc["version"] = 1;
 }
 
+// Bundled plugins' ids before the scheme of docs/plugins.md: component ids
+// first, then plugin ids (which model files may name for a criterion).
+const std::pair<const char*, const char*> kRenamedIds[] = {
+    {"surface-importer", "adit.importer.surface"},
+    {"dxf-importer", "adit.importer.dxf"},
+    {"adit.extrusion", "adit.mesher.extrusion"},
+    {"adit.skin", "adit.mesher.skin"},
+    {"adit.quadtree-facer", "adit.mesher.quadtree_facer"},
+    {"bem-solver", "adit.solver.bem"},
+    {"isosurface", "adit.visualizer.isosurface"},
+    {"cutting-plane", "adit.visualizer.cutting_plane"},
+    {"wall-contours", "adit.visualizer.wall_contours"},
+    {"stress-ribbons", "adit.visualizer.stress_ribbons"},
+    {"tensor-glyphs", "adit.visualizer.tensor_glyphs"},
+    {"mohr-coulomb", "adit.failure_criterion.mohr_coulomb"},
+    {"hoek-brown", "adit.failure_criterion.hoek_brown"},
+    {"generalized-hoek-brown", "adit.failure_criterion.generalized_hoek_brown"},
+    {"adit.surface-io", "adit.surface_io"},
+    {"adit.dxf-import", "adit.dxf_import"},
+    {"adit.bem", "adit.bem_solver"},
+    {"adit.mohr-coulomb", "adit.mohr_coulomb"},
+    {"adit.hoek-brown", "adit.hoek_brown"},
+    {"adit.generalized-hoek-brown", "adit.generalized_hoek_brown"},
+};
+
+// Replaces an old id at object[key] (a string) and says so.
+void rename_id(ModelJson& object, const char* key, const std::string& where, ModelDiagnostics& diagnostics) {
+  if (!object.is_object()) return;
+  auto value = object.find(key);
+  if (value == object.end() || !value->is_string()) return;
+  const std::string old_id = value->get<std::string>();
+  for (const auto& [from, to] : kRenamedIds) {
+    if (old_id != from) continue;
+    *value = to;
+    diagnostics.warnings.push_back(where + "." + key + ": '" + old_id + "' is now called '" + to +
+                                   "'; saving writes the new id");
+    return;
+  }
+}
+
+template <class F>
+void for_each_item(ModelJson& doc, const char* list, F&& f) {
+  auto items = doc.find(list);
+  if (items == doc.end() || !items->is_array()) return;
+  for (std::size_t i = 0; i < items->size(); ++i) f((*items)[i], std::string(list) + "[" + std::to_string(i) + "]");
+}
+
+void migrate_plugin_ids(ModelJson& doc, ModelDiagnostics& diagnostics) {
+  const auto criterion_of = [&](ModelJson& material, const std::string& where) {
+    if (material.is_object() && material.contains("criterion"))
+      rename_id(material["criterion"], "plugin", where + ".criterion", diagnostics);
+  };
+  if (doc.contains("material")) criterion_of(doc["material"], "material");
+  for_each_item(doc, "materials", criterion_of);
+  for_each_item(doc, "excavations", [&](ModelJson& excavation, const std::string& where) {
+    rename_id(excavation, "importer", where, diagnostics);
+    if (!excavation.is_object() || !excavation.contains("recipe") || !excavation["recipe"].is_array()) return;
+    ModelJson& recipe = excavation["recipe"];
+    for (std::size_t i = 0; i < recipe.size(); ++i)
+      rename_id(recipe[i], "plugin", where + ".recipe[" + std::to_string(i) + "]", diagnostics);
+  });
+  for_each_item(doc, "datasets", [&](ModelJson& dataset, const std::string& where) {
+    rename_id(dataset, "importer", where, diagnostics);
+  });
+  for_each_item(doc, "visuals", [&](ModelJson& visual, const std::string& where) {
+    rename_id(visual, "plugin", where, diagnostics);
+  });
+  if (doc.contains("analysis")) rename_id(doc["analysis"], "solver", "analysis", diagnostics);
+  if (doc.contains("plugins") && doc["plugins"].is_object()) {
+    ModelJson& plugins = doc["plugins"];
+    for (auto it = plugins.begin(); it != plugins.end(); ++it) rename_id(plugins, it.key().c_str(), "plugins", diagnostics);
+  }
+}
+
 }  // namespace
 
 void migrate_model_json(ModelJson& document, ModelDiagnostics& diagnostics) {
@@ -70,6 +149,7 @@ void migrate_model_json(ModelJson& document, ModelDiagnostics& diagnostics) {
     migrate_0_to_1(document);
     diagnostics.warnings.push_back("migrated from version 0 to version 1; saving writes version 1");
   }
+  migrate_plugin_ids(document, diagnostics);
 }
 
 }  // namespace adit::core

@@ -36,7 +36,7 @@ void check_inputs(const Document& document, const PartRecipe& recipe, const std:
 // Closing the ends takes the extrusion's open boundary at both ends, so
 // it needs one closed contour (input 1), along its normal or a path.
 void check_closable(const Document& document, const PartRecipe& recipe, const std::string& verb) {
-  if (recipe.plugin != "adit.extrusion" || recipe.inputs.size() > 2)
+  if (recipe.plugin != "adit.mesher.extrusion" || recipe.inputs.size() > 2)
     throw Error(verb + ": closing the ends needs an extrusion of one contour (along its normal or a path)");
   const auto& set = std::get<PolylineSetData>(document.at(recipe.inputs[0]).data);
   if (set.polylines.size() != 1 || !set.polylines[0].closed)
@@ -46,8 +46,8 @@ void check_closable(const Document& document, const PartRecipe& recipe, const st
 }  // namespace
 
 std::string recipe_verb(const std::string& plugin) {
-  if (plugin == "adit.extrusion") return "Extrude";
-  if (plugin == "adit.skin") return "Skin";
+  if (plugin == "adit.mesher.extrusion") return "Extrude";
+  if (plugin == "adit.mesher.skin") return "Skin";
   if (plugin == kFacerId) return "Face";
   return "Add part";
 }

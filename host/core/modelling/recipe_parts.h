@@ -14,7 +14,7 @@
 namespace adit::core {
 
 struct PartRecipe {
-  std::string plugin;                        // mesher id, e.g. "adit.extrusion"
+  std::string plugin;                        // mesher id, e.g. "adit.mesher.extrusion"
   std::vector<ParamDesc> parameter_descs;    // the mesher's parameters()
   ParamValues overrides;                     // the form's values (names must be known)
   std::vector<EntityId> inputs;              // polyline sets, in the mesher's order

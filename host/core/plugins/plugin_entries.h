@@ -17,7 +17,7 @@ struct ComponentEntry {
   std::string id;           // what --plugin and model files name
   std::string name;
   std::string description;
-  std::string plugin_id;    // the handshake id of the library, "adit.surface-io"
+  std::string plugin_id;    // the handshake id of the library, "adit.surface_io"
   std::string plugin_path;  // the library file
   std::vector<ParamDesc> parameters;
   std::vector<std::string> extensions;  // importers only: ".obj", ".stl", ...

@@ -16,8 +16,8 @@
 namespace adit::core {
 
 struct MaterialStrength {
-  std::string criterion;  // component id, "mohr-coulomb"
-  std::string plugin;     // the library's plugin id, "adit.mohr-coulomb"
+  std::string criterion;  // component id, "adit.failure_criterion.mohr_coulomb"
+  std::string plugin;     // the library's plugin id, "adit.mohr_coulomb"
   ParamValues parameters;  // the model's values over the described defaults
   StrengthOptions options;
   // A guarded proxy (core/plugins/guarded_results.h): it holds the plugin
@@ -31,8 +31,8 @@ struct MaterialStrength {
   std::vector<double> factors(const FieldSet& fields, const std::string& owner) const;
 };
 
-// The criterion by component id ("mohr-coulomb") or by the id of a plugin
-// with exactly one criterion ("adit.mohr-coulomb"): model files name either.
+// The criterion by component id ("adit.failure_criterion.mohr_coulomb") or by the id of a plugin
+// with exactly one criterion ("adit.mohr_coulomb"): model files name either.
 // Throws adit::Error listing the available criteria.
 const ComponentEntry& find_failure_criterion(const PluginRegistry& registry, const std::string& name);
 

@@ -71,7 +71,7 @@ struct PluginInfo {
   std::uint32_t sdk_major;
   std::uint32_t sdk_minor;
   LayoutSignature layout;
-  char id[64];        // "adit.surface-io"
+  char id[64];        // "adit.surface_io"
   char name[96];      // "Surface importer (OBJ, STL, OFF)"
   char version[32];   // the plugin's own version, "1.0.0"
   char kinds[96];     // comma-separated kind names, "importer,mesher"

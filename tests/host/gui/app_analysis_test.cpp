@@ -1,6 +1,6 @@
 // Analysis > Run in the App (no window): results become the "results"
-// dataset with a wall-contours first display; a far-field edit updates them
-// by superposition. Truth: linear elasticity, so doubling the far field
+// dataset with a wall contours layer as the first display; a far-field edit
+// updates them by superposition. Truth: linear elasticity, so doubling the far field
 // doubles every stress, and undoing the edit brings the first values back.
 #include "gui/app.h"
 #include "app_test_home.h"
@@ -38,9 +38,9 @@ TEST_CASE("Analysis > Run makes results; a far-field edit superposes without a n
   test::fresh_app_home("gui_analysis_home");
   App app(test::quiet_options());
   // All built with the tests (add_dependencies): a missing one fails here.
-  REQUIRE(app.registry.find("bem-solver"));
-  REQUIRE(app.registry.find("wall-contours"));
-  REQUIRE(app.registry.find("cutting-plane"));
+  REQUIRE(app.registry.find("adit.solver.bem"));
+  REQUIRE(app.registry.find("adit.visualizer.wall_contours"));
+  REQUIRE(app.registry.find("adit.visualizer.cutting_plane"));
   app.open(std::string(ADIT_SOURCE_DIR) + "/assets/examples/sphere.adit");
   app.worker.wait();
   // Only the small plan grid, to keep the test quick.
@@ -67,7 +67,7 @@ TEST_CASE("Analysis > Run makes results; a far-field edit superposes without a n
   // The first display, as one undo step.
   const std::vector<core::EntityId> layers = app.document.ids(core::EntityKind::VisualLayer);
   REQUIRE(layers.size() == 1);
-  CHECK(std::get<core::VisualLayerData>(app.document.at(layers[0]).data).plugin == "wall-contours");
+  CHECK(std::get<core::VisualLayerData>(app.document.at(layers[0]).data).plugin == "adit.visualizer.wall_contours");
   CHECK(app.undo_stack.can_undo());
   const std::vector<double> before = wall_sigma1(app);
   const int undo_steps_before = app.undo_stack.count();
@@ -95,7 +95,7 @@ TEST_CASE("Analysis > Run makes results; a far-field edit superposes without a n
   // A cutting plane swept by the offset slider: each drag frame pushes a
   // SetParameterCommand; they merge into one undo step until the drag ends.
   {
-    app.add_visual_layer("cutting-plane");
+    app.add_visual_layer("adit.visualizer.cutting_plane");
     const core::EntityId plane = app.selected;
     REQUIRE(app.document.contains(plane));
     const auto range = render::plane_sweep_range(

@@ -122,7 +122,7 @@ TEST_CASE("clicks near an existing vertex snap to it exactly, before the grid", 
   tool.settings = {PlaneKind::Plan, 5.0, 2.0, true, {}, {0, 0, 1}};
   // A vertex off the grid and off the plane (a contour at another level).
   run_script_line(app, "polyline contour closed 3.3 1.7 7.25; 9 1 7.25; 6 6 7.25");
-  const adit::Axes& axes = app.document.settings().axes;
+  const core::Axes& axes = app.document.settings().axes;
   const Vec3 eye{3.3, 1.7, 60};  // looking straight down
   tool.vertex_snap_angle = 0.01;  // 0.53 m at the contour's depth
   tool.closed = true;
@@ -188,7 +188,7 @@ TEST_CASE("typed coordinates: a bad line is named and nothing is added", "[gui][
 TEST_CASE("a part re-meshes when its polyline is dragged and undo restores the mesh", "[gui][modelling]") {
   modelling_home();
   App app(quiet());
-  REQUIRE(app.registry.find("adit.extrusion"));
+  REQUIRE(app.registry.find("adit.mesher.extrusion"));
   for (const char* line : {"polyline contour closed 0 0 0; 10 0 0; 10 10 0; 0 10 0",
                            "polyline roof closed 0 0 10; 10 0 10; 10 10 10; 0 10 10",
                            "extrude contour new drift open-ends element_size=2 distance=10",

@@ -85,7 +85,7 @@ std::size_t check_results(const App& app, double c, double phi) {
 
 core::MaterialSpec with_criterion(core::MaterialSpec material, double c, double phi) {
   core::PluginChoice choice;
-  choice.plugin = "adit.mohr-coulomb";  // by plugin id, as model files may name it
+  choice.plugin = "adit.mohr_coulomb";  // by plugin id, as model files may name it
   choice.parameters.set("cohesion", c);
   choice.parameters.set("friction_angle", phi);
   material.criterion = choice;
@@ -97,8 +97,8 @@ core::MaterialSpec with_criterion(core::MaterialSpec material, double c, double 
 TEST_CASE("an analysis with a Mohr-Coulomb material yields the closed-form strength factor", "[gui][strength]") {
   test::fresh_app_home("gui_strength_home");
   App app(test::quiet_options());
-  REQUIRE(app.registry.find("bem-solver"));  // built with the tests (add_dependencies)
-  REQUIRE(app.registry.find("mohr-coulomb"));
+  REQUIRE(app.registry.find("adit.solver.bem"));  // built with the tests (add_dependencies)
+  REQUIRE(app.registry.find("adit.failure_criterion.mohr_coulomb"));
   app.open(std::string(ADIT_SOURCE_DIR) + "/assets/examples/sphere.adit");
   app.worker.wait();
   const core::EntityId box = app.document.find_by_name(core::EntityKind::Grid, "box");

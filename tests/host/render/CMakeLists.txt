@@ -2,7 +2,7 @@ adit_add_test(render_engine_test
   SOURCES colour_map_test.cpp camera_test.cpp mock_engine_test.cpp overlay_test.cpp
   LIBRARIES adit_render)
 
-# Visual layers (with the wall-contours plugin when built) and picking.
+# Visual layers (with the adit.visualizer.wall_contours plugin when built) and picking.
 adit_add_test(render_layers_test SOURCES visual_layers_test.cpp colour_bars_test.cpp LIBRARIES adit_render)
 add_dependencies(render_layers_test wall_contours cutting_plane)
 
@@ -32,7 +32,7 @@ set_tests_properties(adit_render_model_plan PROPERTIES TIMEOUT 60)
 # with no X display. Checked not blank in the centre of the picture.
 set(layers_out ${PROJECT_BINARY_DIR}/tests/adit_render_sphere_layers.png)
 add_test(NAME adit_render_layers
-  COMMAND sh -c "rm -f '${layers_out}' && env -u DISPLAY '$<TARGET_FILE:adit>' render '${PROJECT_SOURCE_DIR}/assets/examples/sphere.adit' -o '${layers_out}' --width 640 --height 400 --layer wall-contours:field=sigma1,count=8 --layer cutting-plane:orientation=north-south,positions=0 --layer isosurface:field=sigma1,values=32,opacity=0.5 && '$<TARGET_FILE:gui_screenshot_check>' '${layers_out}' 25 75 10 70")
+  COMMAND sh -c "rm -f '${layers_out}' && env -u DISPLAY '$<TARGET_FILE:adit>' render '${PROJECT_SOURCE_DIR}/assets/examples/sphere.adit' -o '${layers_out}' --width 640 --height 400 --layer adit.visualizer.wall_contours:field=sigma1,count=8 --layer adit.visualizer.cutting_plane:orientation=north-south,positions=0 --layer adit.visualizer.isosurface:field=sigma1,values=32,opacity=0.5 && '$<TARGET_FILE:gui_screenshot_check>' '${layers_out}' 25 75 10 70")
 set_tests_properties(adit_render_layers PROPERTIES TIMEOUT 90)
 
 # A result file of `adit solve` (walls.vtu) drawn with its default first
@@ -45,7 +45,7 @@ set_tests_properties(adit_render_result_file PROPERTIES TIMEOUT 90)
 
 # A layer naming an unknown parameter is refused with exit code 1.
 add_test(NAME adit_render_bad_layer
-  COMMAND sh -c "env -u DISPLAY '$<TARGET_FILE:adit>' render '${PROJECT_SOURCE_DIR}/assets/examples/sphere.adit' -o '${PROJECT_BINARY_DIR}/tests/never.png' --layer wall-contours:no_such=1; test $? -eq 1")
+  COMMAND sh -c "env -u DISPLAY '$<TARGET_FILE:adit>' render '${PROJECT_SOURCE_DIR}/assets/examples/sphere.adit' -o '${PROJECT_BINARY_DIR}/tests/never.png' --layer adit.visualizer.wall_contours:no_such=1; test $? -eq 1")
 set_tests_properties(adit_render_bad_layer PROPERTIES TIMEOUT 60)
 
 # Mesh-check highlights and colour by quality: geometry (mock engine) and

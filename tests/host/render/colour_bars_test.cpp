@@ -120,9 +120,9 @@ TEST_CASE("shared ranges: two layers of one field take the union and one bar", "
 TEST_CASE("result walls beside a cutting plane: one bar, the plane contoured at its intervals",
           "[render][colour_bars]") {
   Fixture f;
-  REQUIRE(f.registry.find("cutting-plane"));  // built with the tests (add_dependencies)
+  REQUIRE(f.registry.find("adit.visualizer.cutting_plane"));  // built with the tests (add_dependencies)
   f.document.add("plane", layer_data(f.registry, parse_layer_spec(
-                                                     "cutting-plane:field=sigma1,orientation=north-south,"
+                                                     "adit.visualizer.cutting_plane:field=sigma1,orientation=north-south,"
                                                      "positions=6,count=8")));
   const Scene scene = f.scene();
   REQUIRE(scene.colour_bars.size() == 1);
@@ -150,9 +150,9 @@ TEST_CASE("result walls beside a cutting plane: one bar, the plane contoured at 
 
 TEST_CASE("a second field shown gets a second bar, each layer mapped by its own", "[render][colour_bars]") {
   Fixture f;
-  REQUIRE(f.registry.find("cutting-plane"));
+  REQUIRE(f.registry.find("adit.visualizer.cutting_plane"));
   f.document.add("plane", layer_data(f.registry, parse_layer_spec(
-                                                     "cutting-plane:field=sxx,orientation=plan,positions=0")));
+                                                     "adit.visualizer.cutting_plane:field=sxx,orientation=plan,positions=0")));
   const Scene scene = f.scene();
   REQUIRE(scene.colour_bars.size() == 2);
   CHECK(scene.colour_bars[0].title == "sigma1");  // the walls come first

@@ -45,13 +45,13 @@ const RenderMesh& first_plane(const Scene& scene) {
 TEST_CASE("a swept plane built from the cached input equals the plugin's own plane", "[render][layers]") {
   core::PluginRegistry registry({ADIT_BUILD_PLUGIN_DIR});
   registry.rescan();
-  REQUIRE(registry.find("cutting-plane"));  // built with the tests (add_dependencies)
+  REQUIRE(registry.find("adit.visualizer.cutting_plane"));  // built with the tests (add_dependencies)
   core::Document document;
   core::DatasetData results;
   results.grids.push_back(stress_grid(1.0));
   const core::EntityId data_id = document.add("results", results);
   const core::EntityId plane_id = document.add(
-      "plane", layer_data(registry, parse_layer_spec("cutting-plane:field=sigma1,orientation=north-south,positions=5e5")));
+      "plane", layer_data(registry, parse_layer_spec("adit.visualizer.cutting_plane:field=sigma1,orientation=north-south,positions=5e5")));
   VisualLayerBuilder builder(registry);
   std::vector<std::string> errors;
 
@@ -59,7 +59,7 @@ TEST_CASE("a swept plane built from the cached input equals the plugin's own pla
     VisualInput input;
     input.grids = data.grids;
     SilentProgress progress;
-    return registry.create<Visualizer>("cutting-plane")->build(input, params, progress);
+    return registry.create<Visualizer>("adit.visualizer.cutting_plane")->build(input, params, progress);
   };
   // Sweep: each position is rebuilt from the builder's one copy; the scene's
   // plane must equal the plugin's own build (positions exactly; the scene
@@ -92,20 +92,20 @@ TEST_CASE("a swept plane built from the cached input equals the plugin's own pla
 TEST_CASE("a derived scalar is stored in the grids only for layers that read a grid", "[render][layers]") {
   core::PluginRegistry registry({ADIT_BUILD_PLUGIN_DIR});
   registry.rescan();
-  REQUIRE(registry.find("wall-contours"));
-  REQUIRE(registry.find("cutting-plane"));
+  REQUIRE(registry.find("adit.visualizer.wall_contours"));
+  REQUIRE(registry.find("adit.visualizer.cutting_plane"));
   core::Document document;
   core::DatasetData results;
   results.grids.push_back(stress_grid(1.0));
   document.add("results", results);
-  document.add("walls", layer_data(registry, parse_layer_spec("wall-contours:field=sigma1")));
+  document.add("walls", layer_data(registry, parse_layer_spec("adit.visualizer.wall_contours:field=sigma1")));
   VisualLayerBuilder builder(registry);
   std::vector<std::string> errors;
   scene_with_layers(document, builder, {}, errors);  // no walls in the results: the layer says so
   REQUIRE(builder.cached_input());
   CHECK_FALSE(builder.cached_input()->grids.front().fields.find("sigma1"));  // walls only: not stored
 
-  document.add("plane", layer_data(registry, parse_layer_spec("cutting-plane:orientation=plan,positions=-294")));
+  document.add("plane", layer_data(registry, parse_layer_spec("adit.visualizer.cutting_plane:orientation=plan,positions=-294")));
   errors.clear();
   const Scene scene = scene_with_layers(document, builder, {}, errors);
   REQUIRE(errors.empty());

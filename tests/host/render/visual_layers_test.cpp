@@ -1,5 +1,5 @@
 // Visual layers (spec parsing, the sweep range, the builder with the real
-// wall-contours plugin) and picking, without any OpenGL.
+// adit.visualizer.wall_contours plugin) and picking, without any OpenGL.
 #include "render/picking.h"
 #include "render/shapes.h"
 #include "render/visual_layers.h"
@@ -43,14 +43,14 @@ TriangleSurface sphere_with_height(Vec3 centre, double radius) {
 }  // namespace
 
 TEST_CASE("layer specs: plugin, assignments, commas inside a value", "[render][layers]") {
-  const LayerSpec spec = parse_layer_spec("cutting-plane:positions=0,10,20,field=sigma3");
-  CHECK(spec.plugin == "cutting-plane");
+  const LayerSpec spec = parse_layer_spec("adit.visualizer.cutting_plane:positions=0,10,20,field=sigma3");
+  CHECK(spec.plugin == "adit.visualizer.cutting_plane");
   REQUIRE(spec.assignments.size() == 2);
   CHECK(spec.assignments[0] == "positions=0,10,20");
   CHECK(spec.assignments[1] == "field=sigma3");
-  CHECK(parse_layer_spec("isosurface").assignments.empty());
+  CHECK(parse_layer_spec("adit.visualizer.isosurface").assignments.empty());
   CHECK_THROWS_AS(parse_layer_spec(":field=sigma1"), Error);
-  CHECK_THROWS_AS(parse_layer_spec("isosurface:oops"), Error);
+  CHECK_THROWS_AS(parse_layer_spec("adit.visualizer.isosurface:oops"), Error);
 }
 
 TEST_CASE("the sweep range spans the grid along the plane normal", "[render][layers]") {
@@ -161,13 +161,13 @@ TEST_CASE("values at the nearest vertex list scalars and tensor components", "[r
   CHECK(by_name.at("stress.zx") == Approx(5 + 5.0));
 }
 
-TEST_CASE("wall-contours layers build through the plugin and follow their parameters", "[render][layers]") {
+TEST_CASE("adit.visualizer.wall_contours layers build through the plugin and follow their parameters", "[render][layers]") {
   core::PluginRegistry registry({ADIT_BUILD_PLUGIN_DIR});
   registry.rescan();
-  REQUIRE(registry.find("wall-contours"));  // built with the tests (add_dependencies)
+  REQUIRE(registry.find("adit.visualizer.wall_contours"));  // built with the tests (add_dependencies)
   core::Document document;
   const core::EntityId layer_id =
-      document.add("walls", layer_data(registry, parse_layer_spec("wall-contours:field=sigma1,count=5")));
+      document.add("walls", layer_data(registry, parse_layer_spec("adit.visualizer.wall_contours:field=sigma1,count=5")));
   CHECK(layers_draw_walls(document));
   VisualLayerBuilder builder(registry);
   std::vector<std::string> errors;
@@ -207,7 +207,7 @@ TEST_CASE("wall-contours layers build through the plugin and follow their parame
   CHECK(scene.colour_bars.front().mapping.max == Approx(30).margin(1e-3));
 
   // A failing layer reports once and draws nothing.
-  document.add("bad", layer_data(registry, parse_layer_spec("wall-contours:field=no_such_field")));
+  document.add("bad", layer_data(registry, parse_layer_spec("adit.visualizer.wall_contours:field=no_such_field")));
   errors.clear();
   scene = scene_with_layers(document, builder, {}, errors);
   CHECK(errors.size() == 1);

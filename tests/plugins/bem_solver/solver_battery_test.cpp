@@ -13,7 +13,7 @@ TEST_CASE("the BEM solver passes the solver conformance battery") {
   const std::vector<core::conformance::Battery> batteries = core::conformance::batteries_for(Kind::Solver);
   REQUIRE(batteries.size() == 1);
   core::conformance::Report report;
-  report.set_component("bem-solver");
+  report.set_component("adit.solver.bem");
   batteries[0].run([] { return std::make_shared<BemSolver>(); }, {}, report);
   for (const core::conformance::CheckResult& r : report.results()) {
     CAPTURE(r.check, r.detail);

@@ -8,13 +8,13 @@ using namespace adit;
 
 TEST_CASE("the dxf_import plugin registers the DXF importer") {
   const test::LoadedPlugin plugin("dxf_import.so");
-  CHECK(std::string(plugin.info().id) == "adit.dxf-import");
+  CHECK(std::string(plugin.info().id) == "adit.dxf_import");
   REQUIRE(plugin.components().size() == 1);
   CHECK(plugin.components()[0].first == Kind::Importer);
   const auto component = plugin.create(0);
   auto* importer = dynamic_cast<Importer*>(component.get());
   REQUIRE(importer != nullptr);
-  CHECK(importer->id() == "dxf-importer");
+  CHECK(importer->id() == "adit.importer.dxf");
   CHECK(importer->extensions() == std::vector<std::string>{".dxf"});
   SilentProgress progress;
   ParamValues params;

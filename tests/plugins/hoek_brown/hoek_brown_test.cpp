@@ -30,7 +30,7 @@ ParamValues values(double sigma_c, double m, double s) {
 
 TEST_CASE("Hoek-Brown describes its parameters") {
   const HoekBrown hb;
-  CHECK(hb.id() == "hoek-brown");
+  CHECK(hb.id() == "adit.failure_criterion.hoek_brown");
   const auto params = hb.parameters();
   REQUIRE(params.size() == 3);
   CHECK(params[0].name == "sigma_c");

@@ -29,7 +29,7 @@ ParamValues values(double c, double phi) {
 
 TEST_CASE("Mohr-Coulomb describes its parameters") {
   const MohrCoulomb mc;
-  CHECK(mc.id() == "mohr-coulomb");
+  CHECK(mc.id() == "adit.failure_criterion.mohr_coulomb");
   const auto params = mc.parameters();
   REQUIRE(params.size() == 4);
   CHECK(params[0].name == "cohesion");

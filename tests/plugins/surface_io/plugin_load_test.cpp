@@ -9,13 +9,13 @@ using namespace adit;
 
 TEST_CASE("the surface_io plugin registers one importer that reads OBJ, STL and OFF") {
   const test::LoadedPlugin plugin("surface_io.so");
-  CHECK(std::string(plugin.info().id) == "adit.surface-io");
+  CHECK(std::string(plugin.info().id) == "adit.surface_io");
   REQUIRE(plugin.components().size() == 1);
   CHECK(plugin.components()[0].first == Kind::Importer);
   const auto component = plugin.create(0);
   auto* importer = dynamic_cast<Importer*>(component.get());
   REQUIRE(importer != nullptr);
-  CHECK(importer->id() == "surface-importer");
+  CHECK(importer->id() == "adit.importer.surface");
   CHECK(importer->extensions() == std::vector<std::string>{".obj", ".stl", ".off"});
   SilentProgress progress;
   ParamValues params;

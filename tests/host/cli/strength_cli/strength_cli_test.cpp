@@ -68,7 +68,7 @@ fs::path make_model_folder(const std::string& leaf) {
   std::ofstream(dir / "model.adit") << R"({
   "format": "adit-model", "version": 1,
   "material": {"E": 50000.0, "nu": 0.25,
-    "criterion": {"plugin": "adit.mohr-coulomb",
+    "criterion": {"plugin": "adit.mohr_coulomb",
                   "parameters": {"cohesion": 10.0, "friction_angle": 30.0}}},
   "field_stress": {"sxx": 30, "syy": 20, "szz": 15, "sxy": 0, "syz": 0, "szx": 0},
   "excavations": [{"name": "sphere", "surface": ")" + sphere + R"("}],
@@ -146,8 +146,8 @@ TEST_CASE("adit solve writes the Mohr-Coulomb strength factor on the walls, by t
 
   const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "out" / "summary.json"));
   const nlohmann::json& sf = summary.at("strength_factor");
-  CHECK(sf.at("criterion") == "mohr-coulomb");  // named by its plugin id in the model
-  CHECK(sf.at("plugin") == "adit.mohr-coulomb");
+  CHECK(sf.at("criterion") == "adit.failure_criterion.mohr_coulomb");  // named by its plugin id in the model
+  CHECK(sf.at("plugin") == "adit.mohr_coulomb");
   CHECK(sf.at("method") == "stress_ratio");
   CHECK(sf.at("parameters").at("cohesion") == 10.0);
   CHECK(sf.at("lowest_on_walls").get<double>() == Approx(lowest).epsilon(1e-12));
@@ -214,7 +214,7 @@ TEST_CASE("adit solve --set changes the criterion's parameters and the method") 
   }
 
   SECTION("the criterion may be named by its component id as well") {
-    REQUIRE(run(solve_command(dir, "by_id", " --set material.criterion.plugin=mohr-coulomb")) == 0);
+    REQUIRE(run(solve_command(dir, "by_id", " --set material.criterion.plugin=adit.failure_criterion.mohr_coulomb")) == 0);
     const WallValues v = wall_values(dir / "by_id");
     CHECK(v.factor == base.factor);
   }

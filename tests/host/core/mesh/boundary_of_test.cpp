@@ -39,8 +39,8 @@ class TetrahedronMesher : public Mesher {
 };
 
 std::shared_ptr<const Mesher> linked_mesher(const std::string& id) {
-  if (id == "adit.extrusion") return std::make_shared<extrusion::ExtrusionMesher>();
-  if (id == "adit.quadtree-facer") return std::make_shared<facer::QuadtreeFacer>();
+  if (id == "adit.mesher.extrusion") return std::make_shared<extrusion::ExtrusionMesher>();
+  if (id == "adit.mesher.quadtree_facer") return std::make_shared<facer::QuadtreeFacer>();
   if (id == "test.tetrahedron") return std::make_shared<TetrahedronMesher>();
   throw Error("no mesher '" + id + "'");
 }
@@ -64,7 +64,7 @@ core::ExcavationSpec closed_tube(bool along_path, double element_size) {
   ex.name = "drift";
   core::RecipePart tube;
   tube.name = "tube";
-  tube.plugin = "adit.extrusion";
+  tube.plugin = "adit.mesher.extrusion";
   tube.parameters.set("element_size", element_size);
   tube.parameters.set("distance", 10.0);
   tube.inputs.push_back(set_input("contour"));
@@ -73,7 +73,7 @@ core::ExcavationSpec closed_tube(bool along_path, double element_size) {
   for (core::BoundaryEnd end : {core::BoundaryEnd::Near, core::BoundaryEnd::Far}) {
     core::RecipePart face;
     face.name = std::string(core::boundary_end_name(end)) + " face";
-    face.plugin = "adit.quadtree-facer";
+    face.plugin = "adit.mesher.quadtree_facer";
     face.parameters.set("element_size", element_size);
     face.inputs.push_back(boundary("tube", end));
     ex.recipe.push_back(face);

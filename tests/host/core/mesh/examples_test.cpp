@@ -20,9 +20,9 @@ using namespace adit;
 namespace {
 
 std::shared_ptr<const Mesher> linked_mesher(const std::string& id) {
-  if (id == "adit.extrusion") return std::make_shared<extrusion::ExtrusionMesher>();
-  if (id == "adit.skin") return std::make_shared<skin::SkinMesher>();
-  if (id == "adit.quadtree-facer") return std::make_shared<facer::QuadtreeFacer>();
+  if (id == "adit.mesher.extrusion") return std::make_shared<extrusion::ExtrusionMesher>();
+  if (id == "adit.mesher.skin") return std::make_shared<skin::SkinMesher>();
+  if (id == "adit.mesher.quadtree_facer") return std::make_shared<facer::QuadtreeFacer>();
   throw Error("no mesher '" + id + "'");
 }
 
@@ -117,7 +117,7 @@ TEST_CASE("a recipe error names the excavation and the part", "[mesh]") {
   ex.name = "drift";
   core::RecipePart part;
   part.name = "tube";
-  part.plugin = "adit.extrusion";
+  part.plugin = "adit.mesher.extrusion";
   core::PartInput in;
   in.polyline = Polyline{"c", "", {{0, 0, 0}, {1, 0, 0}}, true};  // no area
   part.inputs.push_back(in);

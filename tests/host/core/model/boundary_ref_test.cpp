@@ -24,10 +24,10 @@ std::string model_text(const std::string& near_input = R"({"boundary_of": "tube"
   "polyline_sets": [{"name": "contour", "polylines": [
      {"closed": true, "points": [[0, 0, 0], [10, 0, 0], [10, 10, 0], [0, 10, 0]]}]}],
   "excavations": [{"name": "drift", "recipe": [
-     {"name": "tube", "plugin": "adit.extrusion", "parameters": {"distance": 10}, "inputs": ["contour"]},
-     {"name": "near face", "plugin": "adit.quadtree-facer", "inputs": [)") +
+     {"name": "tube", "plugin": "adit.mesher.extrusion", "parameters": {"distance": 10}, "inputs": ["contour"]},
+     {"name": "near face", "plugin": "adit.mesher.quadtree_facer", "inputs": [)") +
          near_input + R"(]},
-     {"name": "far face", "plugin": "adit.quadtree-facer", "inputs": [)" + far_input + R"(]}]}]})";
+     {"name": "far face", "plugin": "adit.mesher.quadtree_facer", "inputs": [)" + far_input + R"(]}]}]})";
 }
 
 Model load_text(const std::string& text, std::vector<std::string>* warnings = nullptr) {

@@ -16,7 +16,7 @@ inline core::Model full_model(const std::string& folder) {
   m.material.E = 42000.5;
   m.material.nu = 0.27;
   PluginChoice mc;
-  mc.plugin = "adit.mohr-coulomb";
+  mc.plugin = "adit.mohr_coulomb";
   mc.parameters.set("cohesion", 12.5);
   mc.parameters.set("friction_angle", 35.0);
   mc.parameters.set("tension_cutoff", true);
@@ -55,7 +55,7 @@ inline core::Model full_model(const std::string& folder) {
   inline_path.polyline = path;
   extrude.inputs = {by_set, inline_path};
   RecipePart face;
-  face.plugin = "adit.quadtree-facer";
+  face.plugin = "adit.mesher.quadtree_facer";
   PartInput sections;
   sections.polyline_set = "sections";
   face.inputs = {sections};
@@ -65,7 +65,7 @@ inline core::Model full_model(const std::string& folder) {
   ExcavationSpec stope;
   stope.name = "stope";
   stope.surface = folder + "/surfaces/stope.obj";
-  stope.importer = "adit.surface-io";
+  stope.importer = "adit.surface_io";
   m.excavations.push_back(stope);
 
   m.grids.push_back({"box", {-10, -10.5, -3}, {20, 21, 6}, {20, 21, 6}});
@@ -89,7 +89,7 @@ inline core::Model full_model(const std::string& folder) {
   hidden.visible = false;
   m.visuals.push_back(hidden);
 
-  m.analysis.solver = "adit.bem";
+  m.analysis.solver = "adit.bem_solver";
   m.analysis.parameters.set("tolerance", 1e-8);
   m.analysis.strength_factor = StrengthFactorMethod::ShearRatio;
   m.plugins["importer"] = "adit.dxf";

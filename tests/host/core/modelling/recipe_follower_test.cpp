@@ -80,7 +80,7 @@ struct Box : Model3D {
   Box() {
     contour = add_polyline_set(stack, document, "contour", parse_polyline("0 0 0\n10 0 0\n10 10 0\n0 10 0", true));
     roof = add_polyline_set(stack, document, "roof", parse_polyline("0 0 10\n10 0 10\n10 10 10\n0 10 10", true));
-    excavation = part("adit.extrusion", {contour}, values({{"element_size", 2.0}, {"distance", 10.0}})).excavation;
+    excavation = part("adit.mesher.extrusion", {contour}, values({{"element_size", 2.0}, {"distance", 10.0}})).excavation;
     part(kFacerId, {contour}, values({{"element_size", 2.0}, {"rock_direction", std::string("left-hand")}}),
          excavation);
     part(kFacerId, {roof}, values({{"element_size", 2.0}}), excavation);
@@ -94,11 +94,11 @@ TEST_CASE("a part from a recipe is one undo step", "[modelling][recipe]") {
   const EntityId set =
       add_polyline_set(m.stack, m.document, "contour", parse_polyline("0 0 0\n10 0 0\n10 10 0\n0 10 0", true));
   const std::size_t entities = m.document.size();
-  const CreatedPart created = m.part("adit.extrusion", {set}, values({{"distance", 25.0}}));
+  const CreatedPart created = m.part("adit.mesher.extrusion", {set}, values({{"distance", 25.0}}));
   CHECK(m.stack.undo_text() == "Extrude");
   CHECK(m.document.size() == entities + 2);
   const auto& part = std::get<SurfacePartData>(m.document.at(created.part).data);
-  CHECK(part.plugin == "adit.extrusion");
+  CHECK(part.plugin == "adit.mesher.extrusion");
   CHECK(part.excavation == created.excavation);
   CHECK(part.parameters.real("distance") == 25.0);
   CHECK(part.parameters.real("element_size") == 2.0);  // the plugin's default
@@ -114,9 +114,9 @@ TEST_CASE("a part from a recipe is one undo step", "[modelling][recipe]") {
   CHECK(m.document.contains(created.part));
   CHECK(m.document.contains(created.excavation));
 
-  CHECK_THROWS_WITH(m.part("adit.extrusion", {}, {}), Catch::Matchers::Contains("select"));
-  CHECK_THROWS_WITH(m.part("adit.extrusion", {created.part}, {}), Catch::Matchers::Contains("not a polyline set"));
-  CHECK_THROWS_WITH(m.part("adit.extrusion", {set}, values({{"lenght", 1.0}})), Catch::Matchers::Contains("lenght"));
+  CHECK_THROWS_WITH(m.part("adit.mesher.extrusion", {}, {}), Catch::Matchers::Contains("select"));
+  CHECK_THROWS_WITH(m.part("adit.mesher.extrusion", {created.part}, {}), Catch::Matchers::Contains("not a polyline set"));
+  CHECK_THROWS_WITH(m.part("adit.mesher.extrusion", {set}, values({{"lenght", 1.0}})), Catch::Matchers::Contains("lenght"));
   CHECK(m.stack.undo_text() == "Extrude");  // nothing pushed by the refusals
 }
 
@@ -192,13 +192,13 @@ TEST_CASE("a recipe that cannot mesh is reported and harms nothing else", "[mode
       add_polyline_set(box.stack, box.document, "sections", parse_polyline("30 0 0\n40 0 0\n40 10 0\n30 10 0", true));
   add_polyline(box.stack, box.document, sections,
                parse_polyline("30 0 10\n40 0 10\n40 5 10\n40 10 10\n30 10 10", true));
-  const CreatedPart stope = box.part("adit.skin", {sections}, values({{"match_sections", false}}));
+  const CreatedPart stope = box.part("adit.mesher.skin", {sections}, values({{"match_sections", false}}));
   box.document.rename(stope.excavation, "stope");
   const std::size_t entities = box.document.size();
   box.follower.rebuild_pending(box.progress);
   REQUIRE(box.errors.size() == 1);
   CHECK_THAT(box.errors[0], Catch::Matchers::Contains("excavation 'stope'") &&
-                                Catch::Matchers::Contains("Skin sections") && Catch::Matchers::Contains("adit.skin"));
+                                Catch::Matchers::Contains("Skin sections") && Catch::Matchers::Contains("adit.mesher.skin"));
   CHECK(box.mesh(stope.excavation).triangles.empty());
   CHECK(box.document.size() == entities);
   CHECK(box.mesh(box.excavation).triangles == good.triangles);
@@ -242,7 +242,7 @@ TEST_CASE("an extrusion with its ends closed is a closed opening in one step", "
     Model3D m;
     const EntityId contour = add_polyline_set(m.stack, m.document, "contour", parse_polyline(text, true));
     PartRecipe recipe;
-    recipe.plugin = "adit.extrusion";
+    recipe.plugin = "adit.mesher.extrusion";
     recipe.parameter_descs = descs(recipe.plugin);
     recipe.overrides = values({{"element_size", 2.0}, {"distance", 10.0}});
     recipe.inputs = {contour};
@@ -294,7 +294,7 @@ TEST_CASE("an extrusion with its ends closed is a closed opening in one step", "
     const EntityId path = add_polyline_set(m.stack, m.document, "path",
                                            parse_polyline("0 0 0\n0 10 0\n2 17 0.5\n7 22 1\n14 24 1.5", false));
     PartRecipe recipe;
-    recipe.plugin = "adit.extrusion";
+    recipe.plugin = "adit.mesher.extrusion";
     recipe.parameter_descs = descs(recipe.plugin);
     recipe.overrides = values({{"element_size", 1.0}});
     recipe.inputs = {contour, path};
@@ -320,7 +320,7 @@ TEST_CASE("an extrusion with its ends closed is a closed opening in one step", "
   Model3D m;
   const EntityId path = add_polyline_set(m.stack, m.document, "path", parse_polyline("0 0 0\n0 0 10", false));
   PartRecipe recipe;
-  recipe.plugin = "adit.extrusion";
+  recipe.plugin = "adit.mesher.extrusion";
   recipe.parameter_descs = descs(recipe.plugin);
   recipe.inputs = {path};
   recipe.close_ends = true;

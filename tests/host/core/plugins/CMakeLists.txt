@@ -41,3 +41,13 @@ add_dependencies(plugin_registry_test ${fixture_plugins} not_a_plugin faulty_res
 target_compile_definitions(plugin_registry_test PRIVATE ADIT_RESULTS_FIXTURE_DIR="${ADIT_RESULTS_FIXTURE_DIR}")
 target_compile_definitions(plugin_registry_test PRIVATE ADIT_FIXTURE_PLUGIN_DIR="${ADIT_FIXTURE_PLUGIN_DIR}")
 target_compile_definitions(plugin_registry_test PRIVATE ADIT_INSTALL_PLUGIN_DIR_REL="${ADIT_INSTALL_PLUGIN_DIR}")
+
+# The bundled plugins' ids against the documented scheme: needs every plugin.
+adit_add_test(bundled_plugin_ids_test SOURCES bundled_ids_test.cpp LIBRARIES adit_core)
+file(GLOB bundled_plugin_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/plugins/*)
+foreach(dir ${bundled_plugin_dirs})
+  get_filename_component(plugin ${dir} NAME)
+  if(TARGET ${plugin})
+    add_dependencies(bundled_plugin_ids_test ${plugin})
+  endif()
+endforeach()
