@@ -8,7 +8,7 @@
 
 #include "core/io/vtk_writer.h"
 #include "core/model/param_json.h"
-#include "core/scalars/principal_stress.h"
+#include <adit/viz/principal_stress.h>
 #include "core/strength/strength_factor.h"
 
 #include <adit/solver.h>

@@ -100,7 +100,7 @@ void draw_tool_window(App& app) {
   }
   if (ImGui::Button("through the camera target")) {
     const Vec3 target = app.viewport.target();
-    const Vec3 enu = core::to_enu(app.document.settings().axes, target);
+    const Vec3 enu = adit::to_enu(app.document.settings().axes, target);
     s.offset = s.kind == PlaneKind::Plan ? enu.z : s.kind == PlaneKind::NorthSouth ? enu.x : enu.y;
     s.point = target;
   }

@@ -115,7 +115,7 @@ void draw(App& app, const std::vector<std::string>& t) {
     tool.start();
   } else if (what == "point") {
     const Vec3 p = point(t, 2);
-    const core::Axes& axes = app.document.settings().axes;
+    const adit::Axes& axes = app.document.settings().axes;
     const Vec3 n = work_plane(tool.settings, axes).normal();
     // A click seen from 1 km above the point along the plane's normal; an
     // existing vertex within 1 cm of that line is snapped to.

@@ -6,6 +6,7 @@
 //
 // Solved for sigma1: sigma1f = sigma3 + 4 T0 + 4 sqrt(T0 (T0 + sigma3)) for
 // sigma3 >= -T0, so the unconfined strength is 8 T0.
+#include <adit/parameter_reading.h>
 #include <adit/plugin.h>
 
 #include <algorithm>
@@ -48,25 +49,14 @@ class Griffith : public adit::FailureCriterion {
   }
 
   std::vector<adit::ParamDesc> parameters() const override {
-    adit::ParamDesc t0;
-    t0.name = "tensile_strength";
-    t0.default_value = 5.0;
-    t0.min = 0.01;
-    t0.max = 100.0;
-    t0.unit = "MPa";
-    t0.help = "Uniaxial tensile strength T0 (the unconfined compressive strength is 8 T0).";
-    return {t0};
+    return {adit::real_param("tensile_strength", 5.0, "MPa",
+                             "Uniaxial tensile strength T0 (the unconfined compressive strength is 8 T0).", 0.01, 100.0)};
   }
 
   std::unique_ptr<adit::FailureEnvelope> configure(const adit::ParamValues& params) const override {
-    for (const auto& entry : params.all())
-      if (entry.first != "tensile_strength")
-        throw adit::Error("Griffith: unknown parameter '" + entry.first + "'");
-    const double t0 = params.has("tensile_strength") ? params.real("tensile_strength") : 5.0;
-    if (!(t0 >= 0.01 && t0 <= 100.0))
-      throw adit::Error("Griffith: parameter 'tensile_strength' = " + std::to_string(t0) +
-                        " MPa is outside [0.01, 100] MPa");
-    return std::make_unique<GriffithEnvelope>(t0);
+    // Default, range and unknown names all come from parameters() above.
+    const adit::ParameterReader p(*this, params);
+    return std::make_unique<GriffithEnvelope>(p.real("tensile_strength"));
   }
 };
 

@@ -4,7 +4,7 @@
 // compression positive; every length m; coordinates are model coordinates.
 #pragma once
 
-#include "core/model/axes.h"
+#include <adit/viz/axes.h>
 
 #include <adit/geometry.h>
 #include <adit/parameters.h>

@@ -122,7 +122,7 @@ TEST_CASE("clicks near an existing vertex snap to it exactly, before the grid", 
   tool.settings = {PlaneKind::Plan, 5.0, 2.0, true, {}, {0, 0, 1}};
   // A vertex off the grid and off the plane (a contour at another level).
   run_script_line(app, "polyline contour closed 3.3 1.7 7.25; 9 1 7.25; 6 6 7.25");
-  const core::Axes& axes = app.document.settings().axes;
+  const adit::Axes& axes = app.document.settings().axes;
   const Vec3 eye{3.3, 1.7, 60};  // looking straight down
   tool.vertex_snap_angle = 0.01;  // 0.53 m at the contour's depth
   tool.closed = true;
