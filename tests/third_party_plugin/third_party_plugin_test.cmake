@@ -52,7 +52,7 @@ run("adit plugins --json"
   ${CMAKE_COMMAND} -E env ADIT_PLUGIN_PATH=${plugin_path} ${adit} plugins --json)
 string(JSON library_count LENGTH "${run_output}" libraries)
 math(EXPR last "${library_count} - 1")
-foreach(wanted example.griffith example.grid-layer)
+foreach(wanted example.griffith example.grid_layer)
   set(found FALSE)
   foreach(i RANGE ${last})
     string(JSON id GET "${run_output}" libraries ${i} id)
@@ -125,10 +125,10 @@ message(STATUS "adit solve wrote strength factors with the Griffith criterion")
 # 1933), so every value must lie within 15% of 30 MPa.
 run("adit viz with the grid-layer visualizer"
   ${CMAKE_COMMAND} -E env ADIT_PLUGIN_PATH=${plugin_path}
-  ${adit} viz grid-layer --input ${WORK_DIR}/results/box.vti
+  ${adit} viz example.visualizer.grid_layer --input ${WORK_DIR}/results/box.vti
   --param layer=4 --param mode=smooth --param field=sigma1 -o ${WORK_DIR}/layer.vtp)
-if(NOT run_output MATCHES "grid-layer: ([0-9]+) triangles, 0 line segments, 0 glyphs of sigma1 \\[([-0-9.e+]+), ([-0-9.e+]+)\\] MPa")
-  message(FATAL_ERROR "adit viz grid-layer printed no summary of sigma1 triangles:\n${run_output}")
+if(NOT run_output MATCHES "example\\.visualizer\\.grid_layer: ([0-9]+) triangles, 0 line segments, 0 glyphs of sigma1 \\[([-0-9.e+]+), ([-0-9.e+]+)\\] MPa")
+  message(FATAL_ERROR "adit viz example.visualizer.grid_layer printed no summary of sigma1 triangles:\n${run_output}")
 endif()
 set(triangles ${CMAKE_MATCH_1})
 set(low ${CMAKE_MATCH_2})
@@ -143,4 +143,4 @@ file(READ ${WORK_DIR}/layer.vtp vtp)
 if(NOT vtp MATCHES "NumberOfPolys=\"32\"")
   message(FATAL_ERROR "${WORK_DIR}/layer.vtp does not hold the 32 triangles adit viz reported")
 endif()
-message(STATUS "example.grid-layer: built on Adit::viz, ran through adit viz: 32 triangles, sigma1 in [${low}, ${high}] MPa")
+message(STATUS "example.grid_layer: built on Adit::viz, ran through adit viz: 32 triangles, sigma1 in [${low}, ${high}] MPa")

@@ -3,7 +3,7 @@
 #
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=/where/adit/is/installed
 #   cmake --build build
-#   ADIT_PLUGIN_PATH=$PWD/build/plugins adit viz grid-layer --input results/box.vti -o layer.vtp
+#   ADIT_PLUGIN_PATH=$PWD/build/plugins adit viz example.visualizer.grid_layer --input results/box.vti -o layer.vtp
 cmake_minimum_required(VERSION 3.21)
 project(GridLayerVisualizer VERSION 1.0.0 LANGUAGES CXX)
 

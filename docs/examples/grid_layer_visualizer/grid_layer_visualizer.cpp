@@ -22,7 +22,7 @@ namespace grid_layer {
 
 class GridLayer : public adit::Visualizer {
  public:
-  std::string id() const override { return "grid-layer"; }
+  std::string id() const override { return "example.visualizer.grid_layer"; }
   std::string name() const override { return "Grid layer (example)"; }
   std::string description() const override {
     return "One horizontal layer of grid points as a sheet of triangles coloured by a scalar.";
@@ -45,7 +45,7 @@ class GridLayer : public adit::Visualizer {
     const viz::GridSampler sampler(grid);  // checks dims, spacing and mask
     const long long k = param.integer("layer");
     if (k >= grid.dims[2])
-      throw Error("grid-layer: layer " + std::to_string(k) + " is past the top of grid '" + grid.name + "' (" +
+      throw Error("example.visualizer.grid_layer: layer " + std::to_string(k) + " is past the top of grid '" + grid.name + "' (" +
                   std::to_string(grid.dims[2]) + " layers)");
     const auto source = viz::ScalarSource::resolve(grid.fields, param.text("field"), grid.point_count(),
                                                    "grid '" + grid.name + "'");
@@ -85,6 +85,6 @@ class GridLayer : public adit::Visualizer {
 
 }  // namespace grid_layer
 
-ADIT_PLUGIN("example.grid-layer", "Grid layer visualizer (example)", "1.0.0", "visualizer") {
+ADIT_PLUGIN("example.grid_layer", "Grid layer visualizer (example)", "1.0.0", "visualizer") {
   registrar.add<grid_layer::GridLayer>();
 }
