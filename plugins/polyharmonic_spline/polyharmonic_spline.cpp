@@ -1,0 +1,54 @@
+#include "polyharmonic_spline.h"
+
+#include <interpolation_support/rbf_model.h>
+#include <interpolation_support/scattered_data.h>
+
+#include <adit/parameter_reading.h>
+
+namespace adit::polyharmonic_spline {
+
+namespace {
+class SplineInterpolant : public Interpolant {
+ public:
+  SplineInterpolant(Vec3 frame_centre, interpolation::RbfModel model)
+      : frame_centre_(frame_centre), model_(std::move(model)) {}
+  double value(const Vec3& point) const override { return model_.value(point - frame_centre_); }
+
+ private:
+  Vec3 frame_centre_;
+  interpolation::RbfModel model_;
+};
+}  // namespace
+
+std::string PolyharmonicSpline::description() const {
+  return "Polyharmonic spline r (3D thin-plate analogue) or r^3 with a linear term; global, exact at the data, "
+         "reproduces linear fields.";
+}
+
+std::vector<ParamDesc> PolyharmonicSpline::parameters() const {
+  return {choice_param("order", "1", {"1", "3"}, "Kernel r^order: 1 (biharmonic, thin-plate in 3D) or 3."),
+          integer_param("max_points", 4000, 1, 20000,
+                        "Largest data set fitted (one dense system: 8 (n+4)^2 bytes, O(n^3) time).")};
+}
+
+std::unique_ptr<Interpolant> PolyharmonicSpline::fit(const std::vector<Vec3>& points,
+                                                     const std::vector<double>& values, const ParamValues& params,
+                                                     Progress& progress) const {
+  const ParameterReader p(*this, params);
+  const auto kernel = p.choice("order") == "3" ? interpolation::RbfKernel::Polyharmonic3
+                                               : interpolation::RbfKernel::Polyharmonic1;
+  const auto max_points = static_cast<std::size_t>(p.integer("max_points"));
+  if (points.size() > max_points)
+    throw Error(id() + ": " + std::to_string(points.size()) + " points exceed max_points = " +
+                std::to_string(max_points) +
+                " (one dense system); raise max_points or use adit.interpolator.hardy_multiquadric (method local)");
+  const interpolation::ScatteredData data = interpolation::prepare_data(id(), points, values, 1, progress);
+  progress.report(0.0, "solving the spline system");
+  progress.check();
+  auto interpolant = std::make_unique<SplineInterpolant>(
+      data.centre, interpolation::RbfModel::fit(kernel, 0.0, data.points(), data.values, id() + ": the system"));
+  progress.report(1.0, "solving the spline system");
+  return interpolant;
+}
+
+}  // namespace adit::polyharmonic_spline

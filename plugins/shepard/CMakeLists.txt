@@ -1,0 +1,6 @@
+# Shepard interpolators: inverse-distance weighting and Franke and Nielson's
+# modified quadratic Shepard method.
+find_package(Eigen3 REQUIRED NO_MODULE)
+adit_add_plugin(shepard
+  SOURCES inverse_distance.cpp quadratic_shepard.cpp plugin.cpp
+  LIBRARIES adit_interpolation_support Eigen3::Eigen)
