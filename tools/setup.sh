@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake ninja-build g++ pkg-config
   libimgui-dev libstb-dev libglfw3-dev libglm-dev libeigen3-dev libboost-dev catch2
-  libtet1.5-dev tetgen libdxflib-dev nlohmann-json3-dev libcgal-dev libgmp-dev libmpfr-dev
+  libtet1.5-dev tetgen libnanoflann-dev libdxflib-dev nlohmann-json3-dev libcgal-dev libgmp-dev libmpfr-dev
   xvfb xauth fonts-dejavu-core libgl1-mesa-dri libegl-dev libegl-mesa0 libgles-dev
   clang libclang-rt-14-dev zlib1g-dev python3-vtk9)
 
