@@ -6,6 +6,8 @@
 
 #include "core/model/json_override.h"
 #include "core/model/model_file.h"
+#include "core/model/model_plugin_check.h"
+#include "core/plugins/plugin_registry.h"
 
 #include <filesystem>
 #include <iostream>
@@ -50,6 +52,10 @@ int run_validate(const std::vector<std::string>& args) {
   const std::string folder =
       std::filesystem::absolute(path).lexically_normal().parent_path().string();
   core::model_from_json(document, folder, true, diagnostics);
+  // Plugin ids and parameters against the plugins this adit would run with.
+  core::PluginRegistry registry(core::PluginRegistry::standard_folders());
+  registry.rescan();
+  core::check_model_plugins(document, registry.components(), diagnostics);
 
   if (json) {
     print_json(path, true, diagnostics);
@@ -71,6 +77,9 @@ CommandRegistration reg({"validate", "check a model file and report every error 
                          "overrides (e.g. --set material.E=50000, --set excavations[0].surface=a.obj)\n"
                          "and lists every error with its key path, e.g.\n"
                          "  excavations[1].surface: file not found: stope.obj\n"
+                         "Plugin ids and parameters (criterion, solver, meshers, importers,\n"
+                         "visuals) are checked against the plugins found, e.g.\n"
+                         "  material.criterion.parameters.friction_angle: ... outside its range\n"
                          "Warnings (unknown keys, migration) go to standard error.\n"
                          "  --json   print {\"model\", \"readable\", \"valid\", \"errors\", \"warnings\"}\n"
                          "Exit status: 0 valid, 1 invalid, 2 unreadable (missing, not JSON, not an\n"

@@ -14,7 +14,9 @@ constexpr const char* kName = "Drucker-Prager";
 const double kInvSqrt3 = 1.0 / std::sqrt(3.0);
 
 // The choice names, in the order of Matching.
-std::vector<std::string> matching_names() { return {"circumscribed", "middle", "inscribed"}; }
+std::vector<std::string> matching_names() {
+  return {"circumscribed", "middle", "inscribed"};
+}
 }  // namespace
 
 Cone matched_cone(double cohesion, double friction_angle, Matching matching) {
@@ -22,8 +24,10 @@ Cone matched_cone(double cohesion, double friction_angle, Matching matching) {
   const double s = std::sin(phi), c_cos = cohesion * std::cos(phi);
   const double sqrt3 = std::sqrt(3.0);
   switch (matching) {
-    case Matching::Circumscribed: return {2.0 * s / (sqrt3 * (3.0 - s)), 6.0 * c_cos / (sqrt3 * (3.0 - s))};
-    case Matching::Middle: return {2.0 * s / (sqrt3 * (3.0 + s)), 6.0 * c_cos / (sqrt3 * (3.0 + s))};
+    case Matching::Circumscribed:
+      return {2.0 * s / (sqrt3 * (3.0 - s)), 6.0 * c_cos / (sqrt3 * (3.0 - s))};
+    case Matching::Middle:
+      return {2.0 * s / (sqrt3 * (3.0 + s)), 6.0 * c_cos / (sqrt3 * (3.0 + s))};
     case Matching::Inscribed: {
       const double root = std::sqrt(3.0 * (3.0 + s * s));
       return {s / root, 3.0 * c_cos / root};
@@ -36,7 +40,8 @@ DruckerPragerEnvelope::DruckerPragerEnvelope(Cone cone) : cone_(cone) {
   // (sigma1 - sigma3) / sqrt3 = alpha (sigma1 + 2 sigma3) + k when sigma2 = sigma3.
   intercept_ = cone.k / (kInvSqrt3 - cone.alpha);
   slope_ = (kInvSqrt3 + 2.0 * cone.alpha) / (kInvSqrt3 - cone.alpha);
-  apex_ = cone.alpha > 0.0 ? -cone.k / (3.0 * cone.alpha) : -std::numeric_limits<double>::infinity();
+  apex_ =
+      cone.alpha > 0.0 ? -cone.k / (3.0 * cone.alpha) : -std::numeric_limits<double>::infinity();
 }
 
 double DruckerPragerEnvelope::sigma1_at_failure(double sigma3) const {
@@ -56,18 +61,22 @@ double DruckerPragerEnvelope::failure_margin(double sigma1, double sigma2, doubl
 }
 
 std::string DruckerPrager::description() const {
-  return "sqrt(J2) = alpha I1 + k, a cone about the hydrostatic axis (sigma2 matters), with alpha and k from "
-         "Mohr-Coulomb's c and phi: circumscribed (equal to MC in triaxial compression), middle (equal in "
-         "triaxial extension) or inscribed (inside MC everywhere). Compression positive.";
+  return "sqrt(J2) = alpha I1 + k, a cone about the hydrostatic axis (sigma2 matters), with "
+         "alpha and k from Mohr-Coulomb's c and phi: circumscribed (equal to MC in triaxial "
+         "compression), middle (equal in triaxial extension) or inscribed (inside MC everywhere). "
+         "Compression positive.";
 }
 
 std::vector<ParamDesc> DruckerPrager::parameters() const {
-  return {real_param("cohesion", 2.0, "MPa", "Mohr-Coulomb cohesion c the cone is matched to.", 0.0, 1000.0),
-          real_param("friction_angle", 35.0, "deg", "Mohr-Coulomb friction angle phi the cone is matched to.", 0.0,
-                     89.0),
-          choice_param("matching", "inscribed", matching_names(),
-                       "How the cone meets Mohr-Coulomb: circumscribed (equal in triaxial compression), middle "
-                       "(equal in triaxial extension) or inscribed (never stronger than MC).")};
+  return {
+      real_param("cohesion", 2.0, "MPa", "Mohr-Coulomb cohesion c the cone is matched to.", 0.0,
+                 1000.0),
+      real_param("friction_angle", 35.0, "deg",
+                 "Mohr-Coulomb friction angle phi the cone is matched to.", 0.0, 89.0),
+      choice_param(
+          "matching", "inscribed", matching_names(),
+          "How the cone meets Mohr-Coulomb: circumscribed (equal in triaxial compression), middle "
+          "(equal in triaxial extension) or inscribed (never stronger than MC).")};
 }
 
 std::unique_ptr<FailureEnvelope> DruckerPrager::configure(const ParamValues& params) const {
@@ -76,10 +85,12 @@ std::unique_ptr<FailureEnvelope> DruckerPrager::configure(const ParamValues& par
   const double phi = p.real("friction_angle");
   const std::string matching = p.choice("matching");
   if (c == 0.0 && phi == 0.0)
-    throw Error(std::string(kName) + ": parameters 'cohesion' and 'friction_angle' are both 0: no strength at all");
+    throw Error(std::string(kName) +
+                ": parameters 'cohesion' and 'friction_angle' are both 0: no strength at all");
   const std::vector<std::string> names = matching_names();
   const auto index = std::find(names.begin(), names.end(), matching) - names.begin();
-  return std::make_unique<DruckerPragerEnvelope>(matched_cone(c, phi, static_cast<Matching>(index)));
+  return std::make_unique<DruckerPragerEnvelope>(
+      matched_cone(c, phi, static_cast<Matching>(index)));
 }
 
 }  // namespace adit::drucker_prager

@@ -3,12 +3,16 @@
 // defined from the tensile limit up, non-decreasing and never below sigma3;
 // both strength factor methods give SF = 1 on the envelope (and < 1 only
 // beyond it); a closed-form failure circle agrees with the host's numerical
-// one. The envelope checks run in a child process (run_isolated), so a
-// criterion that crashes or hangs fails a check instead of ending the run.
+// one; a criterion in which sigma2 matters gets the checks of its margin
+// too (polyaxial_checks.h). The envelope checks run in a child process
+// (run_isolated), so a criterion that crashes or hangs fails a check instead
+// of ending the run.
 #include "core/conformance/battery.h"
 #include "core/conformance/isolated_call.h"
+#include "core/conformance/polyaxial_checks.h"
 #include "core/plugins/parameter_parsing.h"
 #include "core/strength/failure_circle.h"
+#include "core/strength/principal_margin.h"
 #include "core/strength/strength_factor.h"
 
 #include <adit/failure_criterion.h>
@@ -118,6 +122,8 @@ class EnvelopeChecks {
     check_monotone();
     check_on_envelope();
     check_closed_form();
+    if (const PolyaxialEnvelope* polyaxial = as_polyaxial(envelope_))
+      check_polyaxial_envelope(*polyaxial, scale_, report_);
   }
 
  private:
@@ -224,11 +230,13 @@ void check_envelope(const FailureCriterion& criterion, Report& report) {
     return;
   }
   EnvelopeChecks(*first, report).run();
+  auto equal = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+  const PrincipalMargin first_margin(*first), second_margin(*second);
   bool same = true;
   for (int i = 0; i < kSamples && same; ++i) {
     const double sigma3 = -1.0 + 0.1 * i;
-    const double a = first->sigma1_at_failure(sigma3), b = second->sigma1_at_failure(sigma3);
-    same = a == b || (std::isnan(a) && std::isnan(b));
+    same = equal(first->sigma1_at_failure(sigma3), second->sigma1_at_failure(sigma3)) &&
+           equal(first_margin({sigma3 + 2.0, sigma3 + 1.0, sigma3}), second_margin({sigma3 + 2.0, sigma3 + 1.0, sigma3}));
   }
   report.expect(same, "envelope: two envelopes from the same parameters agree", "they differ");
 }

@@ -4,6 +4,7 @@
 #include "core/model/json_format.h"
 #include "core/model/json_key_tracker.h"
 #include "core/model/json_override.h"
+#include "core/model/model_plugin_check.h"
 
 #include <adit/file_checks.h>
 
@@ -74,6 +75,7 @@ Model load_model(const std::string& path, const LoadOptions& options,
     throw InvalidModel({e.what()});
   }
   Model model = model_from_json(document, folder_of(path), options.require_files, diagnostics);
+  if (options.plugins) check_model_plugins(document, *options.plugins, diagnostics);
   if (warnings)
     warnings->insert(warnings->end(), diagnostics.warnings.begin(), diagnostics.warnings.end());
   if (!diagnostics.errors.empty()) throw InvalidModel(diagnostics.errors);

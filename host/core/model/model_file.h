@@ -6,6 +6,7 @@
 #pragma once
 
 #include "core/model/model.h"
+#include "core/plugins/plugin_entries.h"
 
 #include <adit/error.h>
 
@@ -54,6 +55,9 @@ struct ModelDiagnostics {
 struct LoadOptions {
   std::vector<std::string> overrides;  // "key=value", applied after migration
   bool require_files = true;           // report referenced files that are missing
+  // When given (PluginRegistry::components()), every plugin the model names
+  // and every parameter value is checked against them (model_plugin_check.h).
+  const std::vector<ComponentEntry>* plugins = nullptr;
 };
 
 // Load, migrate, override, parse, validate. Throws UnreadableModel or

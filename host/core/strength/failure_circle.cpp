@@ -54,8 +54,10 @@ double failure_circle_radius_numerical(const FailureEnvelope& envelope, double p
   // f undefined at hi (NaN, or infinite where it must be finite): bisect on
   // "defined and inside" until a defined point beyond the envelope turns up,
   // or the end of the envelope is pinned down.
-  while (!std::isfinite(g_hi)) {
-    if (converged(lo, hi)) return lo;
+  // Capped: at p exactly on a cutoff the bracket closes on S = 0, where the
+  // relative test never holds.
+  for (int i = 0; !std::isfinite(g_hi); ++i) {
+    if (i == 1400 || converged(lo, hi)) return lo;
     const double mid = lo + 0.5 * (hi - lo);
     const double g_mid = circle_margin(envelope, p, mid);
     if (!std::isfinite(g_mid) || g_mid <= 0.0) {

@@ -20,11 +20,16 @@ std::vector<double> MaterialStrength::factors(const FieldSet& fields, const std:
 }
 
 const ComponentEntry& find_failure_criterion(const PluginRegistry& registry, const std::string& name) {
-  const std::string where = "material.criterion.plugin";
-  if (const ComponentEntry* e = registry.find(name); e && e->kind == Kind::FailureCriterion) return *e;
+  return find_failure_criterion(registry.components(), name, "material.criterion.plugin");
+}
+
+const ComponentEntry& find_failure_criterion(const std::vector<ComponentEntry>& components, const std::string& name,
+                                             const std::string& where) {
+  for (const ComponentEntry& e : components)
+    if (e.id == name && e.kind == Kind::FailureCriterion) return e;
   const ComponentEntry* by_plugin = nullptr;
   std::string available;
-  for (const ComponentEntry& e : registry.components()) {
+  for (const ComponentEntry& e : components) {
     if (e.kind != Kind::FailureCriterion) continue;
     available += (available.empty() ? "" : ", ") + e.id;
     if (e.plugin_id != name) continue;

@@ -35,6 +35,9 @@ struct MaterialStrength {
 // with exactly one criterion ("adit.mohr_coulomb"): model files name either.
 // Throws adit::Error listing the available criteria.
 const ComponentEntry& find_failure_criterion(const PluginRegistry& registry, const std::string& name);
+// The same among `components`; messages start with `where`, the key path.
+const ComponentEntry& find_failure_criterion(const std::vector<ComponentEntry>& components, const std::string& name,
+                                             const std::string& where);
 
 // nullptr when `choice` is empty. Configured at once, so a bad parameter is
 // reported before any solve: throws adit::Error naming material.criterion and

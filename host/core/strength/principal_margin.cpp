@@ -15,15 +15,19 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // 2^200 times the state's distance from start: no rock is that strong.
 constexpr int kDoublings = 200;
+constexpr int kBisections = 1400;
 
-PrincipalStresses along(const PrincipalStresses& start, const PrincipalStresses& direction, double t) {
+PrincipalStresses along(const PrincipalStresses& start, const PrincipalStresses& direction,
+                        double t) {
   return {start.sigma1 + t * direction.sigma1, start.sigma2 + t * direction.sigma2,
           start.sigma3 + t * direction.sigma3};
 }
 
 // NaN counts as beyond: the search must not stop inside on a criterion that
 // breaks its contract there.
-bool inside(double margin) { return margin < 0.0; }
+bool inside(double margin) {
+  return margin < 0.0;
+}
 
 bool converged(double a, double b) {
   return b - a <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(a), std::abs(b));
@@ -64,8 +68,10 @@ double path_crossing(const PrincipalMargin& margin, const PrincipalStresses& sta
   // Narrow the bracket until the margin is finite at both ends (a bridged
   // sigma3-only envelope is +inf below its tensile limit, -inf where it
   // never fails), keeping inside at lo and not inside at hi.
-  while (!std::isfinite(g_lo) || !std::isfinite(g_hi)) {
-    if (converged(lo, hi)) return lo + 0.5 * (hi - lo);
+  // At most kBisections halvings: from 2^200 down past the smallest double,
+  // so a bracket closing on t = 0 (a margin NaN all along a path) ends too.
+  for (int i = 0; !std::isfinite(g_lo) || !std::isfinite(g_hi); ++i) {
+    if (i == kBisections || converged(lo, hi)) return lo + 0.5 * (hi - lo);
     const double mid = lo + 0.5 * (hi - lo);
     const double g_mid = g(mid);
     if (inside(g_mid)) {
@@ -81,7 +87,8 @@ double path_crossing(const PrincipalMargin& margin, const PrincipalStresses& sta
   std::uintmax_t iterations = 200;
   const auto bracket = boost::math::tools::toms748_solve(
       g, lo, hi, g_lo, g_hi,
-      boost::math::tools::eps_tolerance<double>(std::numeric_limits<double>::digits - 2), iterations);
+      boost::math::tools::eps_tolerance<double>(std::numeric_limits<double>::digits - 2),
+      iterations);
   return bracket.first + 0.5 * (bracket.second - bracket.first);
 }
 

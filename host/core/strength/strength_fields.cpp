@@ -1,6 +1,7 @@
 #include "core/strength/strength_fields.h"
 
 #include <adit/viz/principal_stress.h>
+#include "core/strength/principal_margin.h"
 
 #include <adit/error.h>
 
@@ -49,8 +50,9 @@ std::vector<double> strength_factors(const FieldSet& fields, const FailureEnvelo
         continue;
       }
       const std::array<double, 3> principal = viz::principal_values(t);
-      result[i] = stored(strength_factor(envelope, principal[0], principal[2], options.method).value,
-                         options.ceiling);
+      result[i] = stored(
+          strength_factor(envelope, principal[0], principal[1], principal[2], options.method).value,
+          options.ceiling);
     }
     return result;
   }
@@ -59,10 +61,21 @@ std::vector<double> strength_factors(const FieldSet& fields, const FailureEnvelo
   if (sigma1.size() != sigma3.size())
     throw Error(owner + ": fields 'sigma1' and 'sigma3' differ in length (" +
                 std::to_string(sigma1.size()) + " and " + std::to_string(sigma3.size()) + ")");
+  // A criterion in which sigma2 matters needs it; the others ignore it.
+  const Field* sigma2 = nullptr;
+  if (as_polyaxial(envelope)) {
+    sigma2 = &checked_field(fields, "sigma2", FieldKind::Scalar, owner + " (the criterion depends on sigma2)");
+    if (sigma2->size() != sigma1.size())
+      throw Error(owner + ": fields 'sigma1' and 'sigma2' differ in length (" + std::to_string(sigma1.size()) +
+                  " and " + std::to_string(sigma2->size()) + ")");
+  }
   result.resize(sigma1.size());
-  for (std::size_t i = 0; i < result.size(); ++i)
-    result[i] = stored(strength_factor(envelope, sigma1.values[i], sigma3.values[i], options.method).value,
-                       options.ceiling);
+  for (std::size_t i = 0; i < result.size(); ++i) {
+    const StrengthFactor sf =
+        sigma2 ? strength_factor(envelope, sigma1.values[i], sigma2->values[i], sigma3.values[i], options.method)
+               : strength_factor(envelope, sigma1.values[i], sigma3.values[i], options.method);
+    result[i] = stored(sf.value, options.ceiling);
+  }
   return result;
 }
 

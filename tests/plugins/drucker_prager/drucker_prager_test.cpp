@@ -25,9 +25,12 @@ constexpr double kK = 3.0;
 
 namespace {
 
-double mohr_coulomb(double sigma3) { return kQ + kK * sigma3; }
+double mohr_coulomb(double sigma3) {
+  return kQ + kK * sigma3;
+}
 
-std::unique_ptr<FailureEnvelope> configure(const std::string& matching, double c = 10.0, double phi = 30.0) {
+std::unique_ptr<FailureEnvelope> configure(const std::string& matching, double c = 10.0,
+                                           double phi = 30.0) {
   ParamValues v;
   v.set("cohesion", c);
   v.set("friction_angle", phi);
@@ -143,11 +146,14 @@ TEST_CASE("The three cones nest: inscribed inside middle inside circumscribed") 
     }
 }
 
-TEST_CASE("Drucker-Prager with phi = 0 is von Mises: in compression sigma1f - sigma3 = 2c (circumscribed)") {
+TEST_CASE(
+    "Drucker-Prager with phi = 0 is von Mises: in compression sigma1f - sigma3 = 2c "
+    "(circumscribed)") {
   const auto env = configure("circumscribed", 7.0, 0.0);
   CHECK(cone(env).alpha == 0.0);
   CHECK(cone(env).k == Approx(14.0 / kSqrt3).epsilon(kRelative));
-  for (double s3 : {-1e4, 0.0, 30.0}) CHECK(env->sigma1_at_failure(s3) - s3 == Approx(14.0).epsilon(1e-10));
+  for (double s3 : {-1e4, 0.0, 30.0})
+    CHECK(env->sigma1_at_failure(s3) - s3 == Approx(14.0).epsilon(1e-10));
 }
 
 TEST_CASE("Drucker-Prager's closed-form failure circle is that of its compression line") {
@@ -160,12 +166,14 @@ TEST_CASE("Drucker-Prager's closed-form failure circle is that of its compressio
 }
 
 TEST_CASE("Drucker-Prager refuses bad parameters, naming them") {
-  CHECK_THROWS_WITH(configure("outer"), Catch::Contains("'matching'") && Catch::Contains("inscribed"));
+  CHECK_THROWS_WITH(configure("outer"),
+                    Catch::Contains("'matching'") && Catch::Contains("inscribed"));
   CHECK_THROWS_WITH(configure("inscribed", -1.0), Catch::Contains("'cohesion'"));
   CHECK_THROWS_WITH(configure("inscribed", 10.0, 90.0), Catch::Contains("'friction_angle'"));
   CHECK_THROWS_WITH(configure("inscribed", 0.0, 0.0), Catch::Contains("'cohesion'"));
   ParamValues typo;
   typo.set("matchng", std::string("middle"));
-  CHECK_THROWS_WITH(DruckerPrager().configure(typo), Catch::Contains("unknown parameter 'matchng'"));
+  CHECK_THROWS_WITH(DruckerPrager().configure(typo),
+                    Catch::Contains("unknown parameter 'matchng'"));
   CHECK_NOTHROW(configure("middle", 0.0, 89.0));  // range ends are valid
 }

@@ -19,7 +19,38 @@ using namespace adit::core::conformance;
 
 namespace {
 
-enum class Flaw { None, AcceptsAnything, Decreasing, WrongClosedForm, Crashes };
+enum class Flaw {
+  None, AcceptsAnything, Decreasing, WrongClosedForm, Crashes,
+  // Of the sigma2 form (a cone, test::ConeEnvelope):
+  ConeNone, ConeNaNMargin, ConeOffCompression, ConeReentrant
+};
+
+bool is_cone(Flaw flaw) {
+  return flaw == Flaw::ConeNone || flaw == Flaw::ConeNaNMargin || flaw == Flaw::ConeOffCompression ||
+         flaw == Flaw::ConeReentrant;
+}
+
+// The cone of test_envelopes.h, broken as asked.
+class TestCone : public PolyaxialEnvelope {
+ public:
+  explicit TestCone(Flaw flaw) : flaw_(flaw) {}
+  double sigma1_at_failure(double sigma3) const override {
+    const double s1 = cone_.sigma1_at_failure(sigma3);
+    return flaw_ == Flaw::ConeOffCompression ? sigma3 + 1.05 * (s1 - sigma3) : s1;
+  }
+  double failure_margin(double s1, double s2, double s3) const override {
+    const double m = cone_.failure_margin(s1, s2, s3);
+    if (flaw_ == Flaw::ConeNaNMargin && s2 > 0.5 * (s1 + s3)) return test::kNaN;
+    // Well beyond the cone (margin over k / 2), "safe" again: a second
+    // crossing along a path, past where the host's checks near it look.
+    if (flaw_ == Flaw::ConeReentrant && m > 0.5 * test::ConeEnvelope::k) return -m;
+    return m;
+  }
+
+ private:
+  test::ConeEnvelope cone_;
+  Flaw flaw_;
+};
 
 class TestEnvelope : public FailureEnvelope {
  public:
@@ -62,6 +93,7 @@ class TestCriterion : public FailureCriterion {
     const double c = params.has("cohesion") ? params.real("cohesion") : 10.0;
     if (flaw_ != Flaw::AcceptsAnything && !(c >= 0.5 && c <= 100.0))
       throw Error("parameter 'cohesion' out of range");
+    if (is_cone(flaw_)) return std::make_unique<TestCone>(flaw_);
     return std::make_unique<TestEnvelope>(c, flaw_);
   }
 
@@ -119,8 +151,26 @@ TEST_CASE("a criterion that ends the process fails a check instead of ending the
   CHECK(failed(run_battery(Flaw::Crashes), "without crashing"));
 }
 
+TEST_CASE("a correct sigma2-dependent criterion passes the whole battery, its margin checked too") {
+  const Report report = run_battery(Flaw::ConeNone);
+  INFO(failures(report));
+  CHECK(report.failed() == 0);
+  bool margin_checked = false;
+  for (const CheckResult& r : report.results())
+    margin_checked = margin_checked || r.check.find("polyaxial: SF = 1 on the envelope") != std::string::npos;
+  CHECK(margin_checked);
+}
+
+TEST_CASE("each way of breaking the sigma2 form fails the check that describes it") {
+  CHECK(failed(run_battery(Flaw::ConeNaNMargin), "failure_margin is defined"));
+  CHECK(failed(run_battery(Flaw::ConeOffCompression), "failure_margin is 0 on sigma1_at_failure"));
+  const Report reentrant = run_battery(Flaw::ConeReentrant);
+  CHECK(failed(reentrant, "changes sign once"));
+  CHECK_FALSE(failed(reentrant, "failure_margin is 0 on sigma1_at_failure"));
+}
+
 TEST_CASE("the shipped criteria pass the whole conformance run") {
-  for (const char* name : {"mohr_coulomb", "hoek_brown", "generalized_hoek_brown"}) {
+  for (const char* name : {"mohr_coulomb", "hoek_brown", "generalized_hoek_brown", "drucker_prager"}) {
     const std::string path = std::string(ADIT_BUILD_PLUGIN_DIR) + "/" + name + ".so";
     const ConformanceRun run = run_conformance(path);
     INFO(path << "\n" << failures(run.report));

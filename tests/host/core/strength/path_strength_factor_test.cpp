@@ -26,7 +26,8 @@ using namespace adit::core::test;
 constexpr double kRelative = 1e-12;
 constexpr StrengthMethod kMethods[] = {StrengthMethod::StressRatio, StrengthMethod::ShearRatio};
 
-TEST_CASE("a sigma3-only envelope is not polyaxial; the bridge margin is sigma1 - sigma1f(sigma3)") {
+TEST_CASE(
+    "a sigma3-only envelope is not polyaxial; the bridge margin is sigma1 - sigma1f(sigma3)") {
   const LinearEnvelope line(false, true);
   CHECK(as_polyaxial(line) == nullptr);
   const PrincipalMargin margin(line);
@@ -57,10 +58,17 @@ TEST_CASE("the path definitions reduce to the sigma3-only formulas, whatever sig
   const std::vector<const FailureEnvelope*> envelopes{&line, &cutoff, &griffith, &unbreakable};
   for (const FailureEnvelope* envelope : envelopes)
     for (StrengthMethod method : kMethods)
-      for (const auto& [s1, s3] : {std::pair{40.0, 5.0}, {5.0, -1.5}, {-0.5, -1.0}, {10.0, -2.5}, {3.0, 3.0},
-                                   {-1.0, -1.0}, {200.0, 0.0}, {0.0, 0.0}}) {
+      for (const auto& [s1, s3] : {std::pair{40.0, 5.0},
+                                   {5.0, -1.5},
+                                   {-0.5, -1.0},
+                                   {10.0, -2.5},
+                                   {3.0, 3.0},
+                                   {-1.0, -1.0},
+                                   {200.0, 0.0},
+                                   {0.0, 0.0}}) {
         const StrengthFactor expected = strength_factor(*envelope, s1, s3, method);
-        const StrengthFactor path = path_strength_factor(*envelope, s1, 0.5 * (s1 + s3), s3, method);
+        const StrengthFactor path =
+            path_strength_factor(*envelope, s1, 0.5 * (s1 + s3), s3, method);
         CHECK(path.why == expected.why);
         if (std::isfinite(expected.value))
           CHECK(path.value == Approx(expected.value).epsilon(1e-10).margin(1e-14));
@@ -71,7 +79,8 @@ TEST_CASE("the path definitions reduce to the sigma3-only formulas, whatever sig
 
 TEST_CASE("stress ratio for a cone: sigma1 grows at fixed sigma3 and Lode parameter") {
   const ConeEnvelope cone;
-  for (const auto& [s1, s2, s3] : {std::tuple{40.0, 20.0, 5.0}, {40.0, 5.0, 5.0}, {40.0, 40.0, 5.0}, {9.0, 2.0, -1.0}}) {
+  for (const auto& [s1, s2, s3] :
+       {std::tuple{40.0, 20.0, 5.0}, {40.0, 5.0, 5.0}, {40.0, 40.0, 5.0}, {9.0, 2.0, -1.0}}) {
     const double t = ConeEnvelope::cone_crossing(s3, s1 - s3, s2 - s3, 0.0);
     const double expected = (s3 + t * (s1 - s3)) / s1;
     const StrengthFactor sf = strength_factor(cone, s1, s2, s3, StrengthMethod::StressRatio);
@@ -87,22 +96,27 @@ TEST_CASE("stress ratio for a cone: sigma1 grows at fixed sigma3 and Lode parame
 
 TEST_CASE("shear ratio for a cone: shear grows at fixed (sigma1 + sigma3) / 2 and Lode parameter") {
   const ConeEnvelope cone;
-  for (const auto& [s1, s2, s3] : {std::tuple{40.0, 20.0, 5.0}, {40.0, 5.0, 5.0}, {40.0, 40.0, 5.0}, {-1.0, -2.0, -4.0}}) {
+  for (const auto& [s1, s2, s3] :
+       {std::tuple{40.0, 20.0, 5.0}, {40.0, 5.0, 5.0}, {40.0, 40.0, 5.0}, {-1.0, -2.0, -4.0}}) {
     const double p = 0.5 * (s1 + s3), s = 0.5 * (s1 - s3);
     const double expected = ConeEnvelope::cone_crossing(p, s, s2 - p, -s);
-    CHECK(strength_factor(cone, s1, s2, s3, StrengthMethod::ShearRatio).value == Approx(expected).epsilon(kRelative));
+    CHECK(strength_factor(cone, s1, s2, s3, StrengthMethod::ShearRatio).value ==
+          Approx(expected).epsilon(kRelative));
   }
   // sigma1 <= 0: the stress ratio falls back to the shear ratio.
-  const StrengthFactor fallback = strength_factor(cone, -1.0, -2.0, -4.0, StrengthMethod::StressRatio);
+  const StrengthFactor fallback =
+      strength_factor(cone, -1.0, -2.0, -4.0, StrengthMethod::StressRatio);
   CHECK(fallback.why == StrengthCase::TensileFallback);
-  CHECK(fallback.value == strength_factor(cone, -1.0, -2.0, -4.0, StrengthMethod::ShearRatio).value);
+  CHECK(fallback.value ==
+        strength_factor(cone, -1.0, -2.0, -4.0, StrengthMethod::ShearRatio).value);
 }
 
 TEST_CASE("for a cone SF = 1 on the envelope, > 1 inside and < 1 beyond, by both methods") {
   const ConeEnvelope cone;
   for (double s3 : {-4.0, 0.0, 10.0, 300.0})
     for (double b : {0.0, 0.25, 0.5, 0.8, 1.0}) {
-      const double t = ConeEnvelope::cone_crossing(s3, 1.0, b, 0.0);  // on the cone at sigma1 = s3 + t
+      const double t =
+          ConeEnvelope::cone_crossing(s3, 1.0, b, 0.0);  // on the cone at sigma1 = s3 + t
       for (StrengthMethod method : kMethods) {
         auto sf = [&](double scale) {
           const double s1 = s3 + scale * t;
