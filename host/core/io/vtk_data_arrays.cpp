@@ -4,9 +4,12 @@
 
 #include <zlib.h>
 
+#include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <thread>
 #include <type_traits>
 
 namespace adit::core {
@@ -67,21 +70,41 @@ void put_vtk_number(std::ostream& out, double value) {
 
 std::string zlib_blocks(const void* bytes, std::size_t size) {
   const std::size_t blocks = (size + kVtkBlockSize - 1) / kVtkBlockSize;
-  std::string header, body;
-  put_u64(header, blocks);
-  put_u64(header, kVtkBlockSize);
-  put_u64(header, size % kVtkBlockSize);
-  std::vector<unsigned char> buffer(compressBound(kVtkBlockSize));
+  std::vector<std::string> packed(blocks);
   const auto* in = static_cast<const unsigned char*>(bytes);
-  for (std::size_t b = 0; b < blocks; ++b) {
-    const std::size_t length = std::min(kVtkBlockSize, size - b * kVtkBlockSize);
-    uLongf packed = static_cast<uLongf>(buffer.size());
-    if (compress2(buffer.data(), &packed, in + b * kVtkBlockSize, static_cast<uLong>(length), kCompressionLevel) != Z_OK)
-      throw Error("zlib could not compress a block");
-    put_u64(header, packed);
-    body.append(reinterpret_cast<const char*>(buffer.data()), packed);
-  }
-  return header + body;
+  std::atomic<bool> failed{false};
+  // Blocks are independent: compress them on every core (zlib dominates
+  // the write time of a large grid).
+  auto work = [&](std::size_t first, std::size_t step) {
+    std::vector<unsigned char> buffer(compressBound(kVtkBlockSize));
+    for (std::size_t b = first; b < blocks; b += step) {
+      const std::size_t length = std::min(kVtkBlockSize, size - b * kVtkBlockSize);
+      uLongf out_length = static_cast<uLongf>(buffer.size());
+      if (compress2(buffer.data(), &out_length, in + b * kVtkBlockSize, static_cast<uLong>(length),
+                    kCompressionLevel) != Z_OK)
+        failed = true;
+      else
+        packed[b].assign(reinterpret_cast<const char*>(buffer.data()), out_length);
+    }
+  };
+  const std::size_t threads =
+      std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), std::max<std::size_t>(1, blocks / 8));
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
+  work(0, threads);
+  for (std::thread& t : pool) t.join();
+  if (failed) throw Error("zlib could not compress a block");
+
+  std::size_t total = 24 + 8 * blocks;
+  for (const std::string& p : packed) total += p.size();
+  std::string out;
+  out.reserve(total);
+  put_u64(out, blocks);
+  put_u64(out, kVtkBlockSize);
+  put_u64(out, size % kVtkBlockSize);
+  for (const std::string& p : packed) put_u64(out, p.size());
+  for (const std::string& p : packed) out += p;
+  return out;
 }
 
 std::string unzip_blocks(const char* data, std::size_t available, const std::string& what) {

@@ -266,7 +266,7 @@ Grid3D grid_with_opening() {
   return g;
 }
 
-TEST_CASE("NaN inside an opening is written; NaN or inf elsewhere is refused, naming file, field and item") {
+TEST_CASE("NaN is written only inside openings, and NaN or inf elsewhere is refused naming file, field and item") {
   Grid3D g = grid_with_opening();
   g.fields.find("sigma1")->values[6] = std::nan("");  // inside: allowed, written as NaN anyway
   g.fields.find("stress")->values[6 * 5 + 2] = INFINITY;

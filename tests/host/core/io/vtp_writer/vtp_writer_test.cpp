@@ -155,7 +155,7 @@ TEST_CASE("vtp refuses NaN and inf values, naming the point, and keeps the old f
   std::filesystem::remove(path);
 }
 
-TEST_CASE("vtp carries units, part names and metadata as field data; binary by default", "[vtp_writer]") {
+TEST_CASE("vtp carries units, part names and metadata as field data, binary by default", "[vtp_writer]") {
   RenderGeometry g = sample_geometry();
   g.scalar_unit = "MPa";
   core::ResultMetadata m;
