@@ -26,11 +26,12 @@ void apply_threads(const core::PluginRegistry& registry, core::AnalysisRequest& 
 }  // namespace
 
 void with_solved_model(const SolveRequest& request, const SolvedModelUse& use) {
-  core::LoadOptions options;
-  options.overrides = request.overrides;
-  const core::Model model = core::load_model(request.model_path, options);
   core::PluginRegistry registry(core::PluginRegistry::standard_folders());
   registry.rescan();
+  core::LoadOptions options;
+  options.overrides = request.overrides;
+  options.plugins = &registry.components();  // every plugin id and parameter checked before any run
+  const core::Model model = core::load_model(request.model_path, options);
   TerminalProgress progress;
   try {
     core::AnalysisRequest analysis = core::model_analysis_request(model, registry, progress);

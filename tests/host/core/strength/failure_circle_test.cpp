@@ -41,8 +41,9 @@ TEST_CASE("a circle limited by a tensile cutoff stops at the end of the envelope
     const double expected = std::min(5.0 * std::sqrt(3.0) + 0.5 * p, p + 2.0);
     CHECK(failure_circle_radius_numerical(cutoff, p) == Approx(expected).epsilon(kRelative));
   }
-  // On the cutoff itself no circle fits (and the search must still end).
-  CHECK(failure_circle_radius_numerical(cutoff, -2.0) == Approx(0.0).margin(1e-300));
+  // On the cutoff itself no circle fits (and the search must still end):
+  // 0 up to the rounding of p - S at p = -2, a few 1e-16.
+  CHECK(failure_circle_radius_numerical(cutoff, -2.0) == Approx(0.0).margin(1e-14));
 }
 
 TEST_CASE("a criterion continued below its apex still gives the touching circle") {
