@@ -122,12 +122,12 @@ message(STATUS "adit solve wrote strength factors with the Griffith criterion")
 # 4 x 4 cells, two triangles each, none left out. There sigma1 is the field's
 # 30 MPa (sxx) disturbed by the opening by a few percent: a spherical
 # opening's disturbance falls off as (a/r)^3 = 1/27 at r = 3 a (Goodier
-# 1933), so every value must lie within 15% of 30 MPa.
+# 1933), so every value must lie within 10% of 30 MPa.
 run("adit viz with the grid-layer visualizer"
   ${CMAKE_COMMAND} -E env ADIT_PLUGIN_PATH=${plugin_path}
   ${adit} viz example.visualizer.grid_layer --input ${WORK_DIR}/results/box.vti
   --param layer=4 --param mode=smooth --param field=sigma1 -o ${WORK_DIR}/layer.vtp)
-if(NOT run_output MATCHES "example\\.visualizer\\.grid_layer: ([0-9]+) triangles, 0 line segments, 0 glyphs of sigma1 \\[([-0-9.e+]+), ([-0-9.e+]+)\\] MPa")
+if(NOT run_output MATCHES "example\\.visualizer\\.grid_layer: ([0-9]+) triangles, 0 line segments, 0 glyphs of sigma1 \\[([-0-9.e+]+), ([-0-9.e+]+)\\]( MPa)?;")
   message(FATAL_ERROR "adit viz example.visualizer.grid_layer printed no summary of sigma1 triangles:\n${run_output}")
 endif()
 set(triangles ${CMAKE_MATCH_1})
@@ -136,8 +136,8 @@ set(high ${CMAKE_MATCH_3})
 if(NOT triangles EQUAL 32)
   message(FATAL_ERROR "the grid-layer visualizer built ${triangles} triangles on the top layer, not 4 x 4 x 2 = 32")
 endif()
-if(low LESS 25.5 OR high GREATER 34.5)
-  message(FATAL_ERROR "sigma1 on the top layer spans [${low}, ${high}] MPa, not within 15% of the field's 30 MPa")
+if(low LESS 27 OR high GREATER 33)
+  message(FATAL_ERROR "sigma1 on the top layer spans [${low}, ${high}] MPa, not within 10% of the field's 30 MPa")
 endif()
 file(READ ${WORK_DIR}/layer.vtp vtp)
 if(NOT vtp MATCHES "NumberOfPolys=\"32\"")

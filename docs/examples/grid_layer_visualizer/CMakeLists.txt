@@ -7,7 +7,7 @@
 cmake_minimum_required(VERSION 3.21)
 project(GridLayerVisualizer VERSION 1.0.0 LANGUAGES CXX)
 
-find_package(Adit 0.1 REQUIRED)
+find_package(Adit 2.0 REQUIRED)
 
 adit_add_plugin(grid_layer_visualizer
   SOURCES grid_layer_visualizer.cpp
