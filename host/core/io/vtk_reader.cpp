@@ -460,6 +460,20 @@ VisualInput parse_vtk_result(const std::string& text, const std::string& path) {
   return input;
 }
 
+std::map<std::string, std::vector<double>> parse_vtk_arrays(const std::string& text, const std::string& path) {
+  VtkText vtk(text, path);
+  const Element root = vtk.parse_root();
+  vtk.set_appended(root);
+  const std::string type = vtk.attribute(root, "type", "");
+  const Element& piece = need(vtk, need(vtk, root, type), "Piece");
+  std::map<std::string, std::vector<double>> arrays;
+  for (const char* section : {"PointData", "CellData"})
+    if (const Element* data = child(piece, section))
+      for (const Element& a : data->children)
+        if (a.name == "DataArray") arrays[std::string(section) + "/" + vtk.attribute(a, "Name", "")] = vtk.numbers(a, 0);
+  return arrays;
+}
+
 VisualInput read_vtk_result(const std::string& path) { return parse_vtk_result(read_all(path), path); }
 
 Grid3D read_vti(const std::string& path) {

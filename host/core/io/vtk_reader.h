@@ -12,6 +12,7 @@
 
 #include <adit/visualizer.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -30,5 +31,10 @@ VisualInput read_vtk_result(const std::string& path);
 
 // The same from text already in memory (`path` is only used in messages).
 VisualInput parse_vtk_result(const std::string& text, const std::string& path);
+
+// Every DataArray of the piece's PointData and CellData exactly as stored
+// (file order, NaN kept, any component count), keyed "PointData/NAME" and
+// "CellData/NAME": for tests and tools that check a file's contents.
+std::map<std::string, std::vector<double>> parse_vtk_arrays(const std::string& text, const std::string& path);
 
 }  // namespace adit::core

@@ -94,7 +94,8 @@ TEST_CASE("adit solve writes walls.vtu, one .vti per grid and summary.json") {
   CHECK(walls.find("strength_factor") == std::string::npos);
   const std::string grid = slurp(dir / "out" / "box.vti");
   CHECK(grid.find("WholeExtent=\"0 4 0 4 0 4\"") != std::string::npos);
-  CHECK(grid.find("Name=\"mask\"") != std::string::npos);
+  CHECK(grid.find("Name=\"inside_opening\"") != std::string::npos);
+  CHECK(grid.find("Name=\"vtkGhostType\"") != std::string::npos);
   CHECK(grid.find("strength_factor") == std::string::npos);
 }
 

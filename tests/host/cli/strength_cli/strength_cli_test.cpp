@@ -3,6 +3,8 @@
 // criterion, solved by the real executable and plugins. The strength factor
 // the program writes is checked against the closed-form Mohr-Coulomb value
 // computed here from the principal stresses the program wrote next to it.
+#include "core/io/vtk_reader.h"
+
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
@@ -80,17 +82,11 @@ fs::path make_model_folder(const std::string& leaf) {
 
 // The values of the DataArray `name` within <section>...</section> of a VTK
 // XML file written in ASCII ("nan" reads as NaN).
+// The values of one array as the file stores them (binary or ASCII).
 std::vector<double> data_array(const std::string& xml, const std::string& section, const std::string& name) {
-  const std::size_t begin = xml.find("<" + section + ">"), end = xml.find("</" + section + ">");
-  REQUIRE(begin != std::string::npos);
-  REQUIRE(end != std::string::npos);
-  const std::size_t at = xml.find("Name=\"" + name + "\"", begin);
-  if (at == std::string::npos || at > end) return {};
-  const std::size_t open = xml.find('>', at) + 1, close = xml.find("</DataArray>", open);
-  std::vector<double> values;
-  std::istringstream in(xml.substr(open, close - open));
-  for (std::string token; in >> token;) values.push_back(std::strtod(token.c_str(), nullptr));
-  return values;
+  const auto arrays = adit::core::parse_vtk_arrays(xml, "result file");
+  const auto it = arrays.find(section + "/" + name);
+  return it == arrays.end() ? std::vector<double>{} : it->second;
 }
 
 struct WallValues {
@@ -157,7 +153,7 @@ TEST_CASE("adit solve writes the Mohr-Coulomb strength factor on the walls, by t
     const std::vector<double> s1 = data_array(grid, "PointData", "sigma1"),
                               s3 = data_array(grid, "PointData", "sigma3"),
                               factor = data_array(grid, "PointData", "strength_factor"),
-                              mask = data_array(grid, "PointData", "mask");
+                              mask = data_array(grid, "PointData", "inside_opening");
     REQUIRE(factor.size() == 125);
     REQUIRE(mask.size() == 125);
     int inside = 0;
