@@ -12,6 +12,7 @@ add_library(adit_bem STATIC
   compressed_system.cpp
   element_quadrature.cpp
   far_field_basis.cpp
+  fast_field.cpp
   field_evaluator.cpp
   gmres.cpp
   hmatrix.cpp

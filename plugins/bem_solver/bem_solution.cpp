@@ -1,6 +1,7 @@
 #include "bem_solution.h"
 
 #include "far_field_basis.h"
+#include "fast_field.h"
 #include "parallel.h"
 #include "principal_stress.h"
 
@@ -151,17 +152,33 @@ std::vector<PointResult> BemSolution::evaluate(const std::vector<Vec3>& points, 
   std::vector<PointResult> results(points.size());
   if (points.empty()) return results;
   const BoundaryMesh& mesh = data_.mesh;
+  auto store = [&](std::size_t p, const PointEvaluation& ev) {
+    PointResult& r = results[p];
+    r.inside = ev.inside;
+    if (!ev.inside) {
+      r.stress = compression_positive(add(far_field_at(field_, points[p].z), ev.stress));
+      r.displacement = ev.displacement;
+    }
+  };
+  // Many points: clustered far field (worth it from about 2e7 point-element pairs).
+  const FieldMethod method = data_.evaluation.method;
+  if (method == FieldMethod::Fast ||
+      (method == FieldMethod::Automatic && double(points.size()) * mesh.elements.size() >= 2e7)) {
+    std::vector<Vec3> local(points.size());
+    for (std::size_t p = 0; p < points.size(); ++p) local[p] = points[p] - mesh.origin;
+    FastFieldSettings settings;
+    settings.tolerance = data_.evaluation.tolerance;
+    settings.threads = data_.threads;
+    const std::vector<PointEvaluation> evs =
+        evaluate_points_fast(mesh, data_.elastic, state_, data_.evaluation, local, settings, progress);
+    for (std::size_t p = 0; p < points.size(); ++p) store(p, evs[p]);
+    return results;
+  }
   parallel_chunks(points.size(), data_.threads, progress, "evaluating stresses in the rock",
                   [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
                     for (std::size_t p = begin; p < end && !counter.stop; ++p) {
-                      const PointEvaluation ev = evaluate_point(mesh, data_.elastic, state_, data_.evaluation,
-                                                                points[p] - mesh.origin);
-                      PointResult& r = results[p];
-                      r.inside = ev.inside;
-                      if (!ev.inside) {
-                        r.stress = compression_positive(add(far_field_at(field_, points[p].z), ev.stress));
-                        r.displacement = ev.displacement;
-                      }
+                      store(p, evaluate_point(mesh, data_.elastic, state_, data_.evaluation,
+                                              points[p] - mesh.origin));
                       ++counter.done;
                     }
                   });

@@ -77,6 +77,9 @@ std::vector<ParamDesc> BemSolver::parameters() const {
       real_param("wall_blend_fraction", 0.5, "",
                  "Points nearer the wall than this fraction of the element size blend wall and interior values.", 0.0,
                  5.0),
+      choice_param("field_evaluation", "auto", {"auto", "direct", "fast"},
+                   "Stresses at points: direct sums over all elements, or fast (clustered far field with low-rank "
+                   "blocks at the tolerance, direct near the walls); auto: fast for many points."),
       real_param("feature_angle", 30.0, "deg", "Wall stresses are averaged to nodes across edges sharper than this.",
                  0.0, 180.0),
   };
@@ -97,6 +100,11 @@ std::unique_ptr<Solution> BemSolver::solve(const SolveProblem& problem, const Pa
       static_cast<int>(p.integer("singular_points")), p.real("near_field_ratio"), p.real("seven_point_ratio"),
       p.real("one_point_ratio"));
   data.evaluation.blend_fraction = p.real("wall_blend_fraction");
+  const std::string field_method = p.choice("field_evaluation");
+  data.evaluation.method = field_method == "fast"     ? FieldMethod::Fast
+                           : field_method == "direct" ? FieldMethod::Direct
+                                                      : FieldMethod::Automatic;
+  data.evaluation.tolerance = p.real("tolerance");
   const std::string method = p.choice("method");
   SolveOptions options;
   options.method = dense_method(method);

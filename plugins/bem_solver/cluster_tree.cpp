@@ -72,13 +72,20 @@ ClusterTree build_cluster_tree(const std::vector<Vec3>& positions, const std::ve
 }
 
 std::vector<BlockLeaf> build_block_leaves(const ClusterTree& rows, const ClusterTree& cols, double eta) {
+  return build_block_leaves(rows, cols, [eta](const Cluster& a, const Cluster& b) {
+    const double dist = a.box.distance(b.support);
+    return dist > 0 && std::min(a.box.diameter(), b.support.diameter()) <= eta * dist;
+  });
+}
+
+std::vector<BlockLeaf> build_block_leaves(const ClusterTree& rows, const ClusterTree& cols,
+                                          const std::function<bool(const Cluster&, const Cluster&)>& admissible) {
   std::vector<BlockLeaf> leaves;
   if (rows.clusters.empty() || cols.clusters.empty()) return leaves;
   std::function<void(int, int)> visit = [&](int r, int c) {
     const Cluster& a = rows.clusters[r];
     const Cluster& b = cols.clusters[c];
-    const double dist = a.box.distance(b.support);
-    if (dist > 0 && std::min(a.box.diameter(), b.support.diameter()) <= eta * dist) {
+    if (admissible(a, b)) {
       leaves.push_back({r, c, true});
       return;
     }

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace adit::bem {
@@ -49,5 +50,9 @@ struct BlockLeaf {
 // Admissible: min(diam) <= eta * dist, with the row positions' box against
 // the column supports' box.
 std::vector<BlockLeaf> build_block_leaves(const ClusterTree& rows, const ClusterTree& cols, double eta);
+
+// The same with any admissibility condition (row cluster, column cluster).
+std::vector<BlockLeaf> build_block_leaves(const ClusterTree& rows, const ClusterTree& cols,
+                                          const std::function<bool(const Cluster&, const Cluster&)>& admissible);
 
 }  // namespace adit::bem

@@ -1,5 +1,7 @@
 #include "collocation_kernels.h"
 
+#include "far_field_basis.h"
+
 #include <vector>
 
 namespace adit::bem {
@@ -73,7 +75,44 @@ struct ElementStamps {
   }
 };
 
+// out(row + r, col + k) += sum_c g_rc D(6e + c, k) + g_moment_rc D(6e + 3 + c, k).
+void add_loads(const ElementIntegrals& in, const Eigen::MatrixXd& D, std::uint32_t e, Eigen::Ref<Eigen::MatrixXd> out,
+               Eigen::Index row, Eigen::Index col) {
+  for (int k = 0; k < kBasisCount; ++k)
+    for (int r = 0; r < 3; ++r) {
+      double sum = 0;
+      for (int c = 0; c < 3; ++c)
+        sum += in.g[3 * r + c] * D(6 * e + c, k) + in.g_moment[3 * r + c] * D(6 * e + 3 + c, k);
+      out(row + r, col + k) += sum;
+    }
+}
+
 }  // namespace
+
+void TractionKernel::dense_block_with_loads(const Cluster& rows, const Cluster& cols, const Eigen::MatrixXd& densities,
+                                            Eigen::Ref<Eigen::MatrixXd> h_out, Eigen::Ref<Eigen::MatrixXd> loads) const {
+  h_out.setZero();
+  thread_local ElementStamps stamps;
+  for (std::uint32_t p = rows.begin; p < rows.end; ++p) {
+    const std::uint32_t i = nodes_.order[p];
+    const Eigen::Index row = 3 * Eigen::Index(p - rows.begin);
+    stamps.start(c_.mesh.elements.size());
+    for (std::uint32_t q = cols.begin; q < cols.end; ++q)
+      for (std::uint32_t ei : c_.mesh.node_elements[nodes_.order[q]]) {
+        if (!stamps.first_visit(ei)) continue;
+        const Element& e = c_.mesh.elements[ei];
+        ElementIntegrals in;
+        integrate_from_node(c_, i, e, in);
+        for (int a = 0; a < 3; ++a) {
+          const std::uint32_t j = e.nodes[a], pos = nodes_.position[j];
+          if (j == i || pos < cols.begin || pos >= cols.end) continue;
+          put(in.h[a], h_out, row, 3 * (pos - cols.begin), true);
+        }
+        const std::uint32_t owner = nodes_.position[e.nodes[0]];
+        if (owner >= cols.begin && owner < cols.end) add_loads(in, densities, ei, loads, row, 0);
+      }
+  }
+}
 
 void TractionKernel::row_strip(std::uint32_t row_position, const Cluster& cols, Eigen::Ref<Eigen::MatrixXd> out) const {
   out.setZero();
@@ -112,26 +151,50 @@ void TractionKernel::col_strip(std::uint32_t col_position, const Cluster& rows, 
   }
 }
 
-void DisplacementKernel::row_strip(std::uint32_t row_position, const Cluster& cols,
-                                   Eigen::Ref<Eigen::MatrixXd> out) const {
-  const std::uint32_t i = nodes_.order[row_position];
-  for (std::uint32_t q = cols.begin; q < cols.end; ++q) {
-    ElementIntegrals in;
-    integrate_from_node(c_, i, c_.mesh.elements[elements_.order[q]], in);
-    put(in.g, out, 0, 6 * (q - cols.begin), false);
-    put(in.g_moment, out, 0, 6 * (q - cols.begin) + 3, false);
-  }
+LoadKernel::LoadKernel(CollocationContext context, const ClusterTree& nodes, const Eigen::MatrixXd& densities)
+    : c_(context), nodes_(nodes), densities_(densities), owned_(context.mesh.nodes.size()) {
+  for (std::uint32_t e = 0; e < c_.mesh.elements.size(); ++e) owned_[c_.mesh.elements[e].nodes[0]].push_back(e);
 }
 
-void DisplacementKernel::col_strip(std::uint32_t col_position, const Cluster& rows,
-                                   Eigen::Ref<Eigen::MatrixXd> out) const {
-  const Element& e = c_.mesh.elements[elements_.order[col_position]];
-  for (std::uint32_t q = rows.begin; q < rows.end; ++q) {
-    ElementIntegrals in;
-    integrate_from_node(c_, nodes_.order[q], e, in);
-    put(in.g, out, 3 * (q - rows.begin), 0, false);
-    put(in.g_moment, out, 3 * (q - rows.begin), 3, false);
+void LoadKernel::row_strip(std::uint32_t row_position, const Cluster& cols, Eigen::Ref<Eigen::MatrixXd> out) const {
+  out.setZero();
+  const std::uint32_t i = nodes_.order[row_position];
+  for (std::uint32_t q = cols.begin; q < cols.end; ++q)
+    for (std::uint32_t e : owned_[nodes_.order[q]]) {
+      ElementIntegrals in;
+      integrate_from_node(c_, i, c_.mesh.elements[e], in);
+      add_loads(in, densities_, e, out, 0, 12 * (q - cols.begin));
+    }
+}
+
+void LoadKernel::col_strip(std::uint32_t col_position, const Cluster& rows, Eigen::Ref<Eigen::MatrixXd> out) const {
+  out.setZero();
+  const std::uint32_t j = nodes_.order[col_position];
+  for (std::uint32_t p = rows.begin; p < rows.end; ++p)
+    for (std::uint32_t e : owned_[j]) {
+      ElementIntegrals in;
+      integrate_from_node(c_, nodes_.order[p], c_.mesh.elements[e], in);
+      add_loads(in, densities_, e, out, 3 * (p - rows.begin), 0);
+    }
+}
+
+Eigen::MatrixXd basis_densities(const BoundaryMesh& mesh) {
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(6 * mesh.elements.size(), kBasisCount);
+  for (std::size_t e = 0; e < mesh.elements.size(); ++e) {
+    const Element& el = mesh.elements[e];
+    const double n[3] = {el.normal.x, el.normal.y, el.normal.z};
+    for (int k = 0; k < 6; ++k) {
+      const Mat3 E = full_from_sym(unit_tensor(k));
+      for (int c = 0; c < 3; ++c) {
+        double en = 0;
+        for (int q = 0; q < 3; ++q) en += E[3 * c + q] * n[q];
+        D(6 * e + c, k) = -en;                     // t = -E_k n
+        D(6 * e + c, k + 6) = el.centroid.z * en;  // t = E_k n z: centroid part
+        D(6 * e + 3 + c, k + 6) = en;              // and the part linear about it
+      }
+    }
   }
+  return D;
 }
 
 }  // namespace adit::bem

@@ -4,6 +4,7 @@
 #include "far_field_basis.h"
 #include "gmres.h"
 #include "hmatrix.h"
+#include "parallel.h"
 
 #include <Eigen/LU>
 
@@ -30,27 +31,6 @@ double leaf_bytes(const ClusterTree& rows, const ClusterTree& cols, int row_dofs
     words += l.admissible ? std::min(rank * (m + n), m * n) : m * n;
   }
   return 8 * words;
-}
-
-// Right-hand side densities per element (6 dofs: traction for int U, and
-// for int U (z - z_e)) of the twelve basis cases; see assembly.cpp.
-Eigen::MatrixXd basis_densities(const BoundaryMesh& mesh) {
-  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(6 * mesh.elements.size(), kBasisCount);
-  for (std::size_t e = 0; e < mesh.elements.size(); ++e) {
-    const Element& el = mesh.elements[e];
-    const double n[3] = {el.normal.x, el.normal.y, el.normal.z};
-    for (int k = 0; k < 6; ++k) {
-      const Mat3 E = full_from_sym(unit_tensor(k));
-      for (int c = 0; c < 3; ++c) {
-        double en = 0;
-        for (int q = 0; q < 3; ++q) en += E[3 * c + q] * n[q];
-        D(6 * e + c, k) = -en;                       // t = -E_k n
-        D(6 * e + c, k + 6) = el.centroid.z * en;    // t = E_k n z: centroid part
-        D(6 * e + 3 + c, k + 6) = en;                // and the part linear about it
-      }
-    }
-  }
-  return D;
 }
 
 // H_ii = I - sum_{j != i} H_ij (exterior domain), from three products with
@@ -101,11 +81,8 @@ struct ClusterJacobi {
 CompressedPlan plan_compressed(const BoundaryMesh& mesh, const CompressedOptions& o) {
   CompressedPlan plan;
   std::vector<Box> element_boxes(mesh.elements.size());
-  std::vector<Vec3> centroids(mesh.elements.size());
-  for (std::size_t e = 0; e < mesh.elements.size(); ++e) {
+  for (std::size_t e = 0; e < mesh.elements.size(); ++e)
     for (std::uint32_t v : mesh.elements[e].nodes) element_boxes[e].add(mesh.nodes[v]);
-    centroids[e] = mesh.elements[e].centroid;
-  }
   // A node's column of H integrates over the elements around it.
   std::vector<Box> node_supports(mesh.nodes.size());
   for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
@@ -113,12 +90,10 @@ CompressedPlan plan_compressed(const BoundaryMesh& mesh, const CompressedOptions
     for (std::uint32_t e : mesh.node_elements[i]) node_supports[i].add(element_boxes[e]);
   }
   plan.nodes = build_cluster_tree(mesh.nodes, node_supports, o.leaf_size);
-  plan.elements = build_cluster_tree(centroids, element_boxes, o.leaf_size);
-  plan.h_leaves = build_block_leaves(plan.nodes, plan.nodes, o.eta);
-  plan.g_leaves = build_block_leaves(plan.nodes, plan.elements, o.eta);
+  plan.leaves = build_block_leaves(plan.nodes, plan.nodes, o.eta);
   const double rank = expected_rank(0.25 * o.tolerance);
   const double n_dof = 3.0 * mesh.nodes.size();
-  const double h_bytes = leaf_bytes(plan.nodes, plan.nodes, 3, 3, plan.h_leaves, rank);
+  const double h_bytes = leaf_bytes(plan.nodes, plan.nodes, 3, 3, plan.leaves, rank);
   const double krylov_bytes = 8.0 * (o.restart + 3) * n_dof * kBasisCount;
   double jacobi_bytes = 0;
   for (int leaf : plan.nodes.leaves) jacobi_bytes += 8.0 * std::pow(3.0 * plan.nodes.clusters[leaf].size(), 2);
@@ -132,14 +107,59 @@ Eigen::MatrixXd solve_compressed(const CompressedPlan& plan, const BoundaryMesh&
   auto t0 = std::chrono::steady_clock::now();
   const double block_eps = 0.25 * o.tolerance;
   const CollocationContext context{mesh, elastic, quadrature};
+  const Eigen::MatrixXd densities = basis_densities(mesh);
   const TractionKernel h_kernel(context, plan.nodes);
-  HMatrix H = build_hmatrix(h_kernel, plan.nodes, plan.nodes, plan.h_leaves, block_eps, o.threads, progress,
-                            "assembling the compressed boundary-element matrix");
+  const ClusterTree& nodes = plan.nodes;
+  HMatrix H(nodes, nodes, 3, 3);
+  H.blocks().resize(plan.leaves.size());
+  // Dense leaves by row cluster, each adding its elements' loads to the
+  // rows it owns; admissible leaves by ACA+.
+  std::vector<std::vector<std::size_t>> dense_of_row(nodes.clusters.size());
+  std::vector<std::size_t> dense_rows, admissible;
+  std::vector<BlockLeaf> far_leaves;
+  for (std::size_t k = 0; k < plan.leaves.size(); ++k) {
+    const BlockLeaf& l = plan.leaves[k];
+    if (l.admissible) {
+      admissible.push_back(k);
+      far_leaves.push_back(l);
+    } else {
+      if (dense_of_row[l.row].empty()) dense_rows.push_back(l.row);
+      dense_of_row[l.row].push_back(k);
+    }
+  }
+  Eigen::MatrixXd near_loads = Eigen::MatrixXd::Zero(3 * Eigen::Index(nodes.order.size()), kBasisCount);
+  parallel_chunks(dense_rows.size(), o.threads, progress, "assembling the near field",
+                  [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
+                    for (std::size_t r = begin; r < end && !counter.stop; ++r) {
+                      const Cluster& rows = nodes.clusters[dense_rows[r]];
+                      auto loads = near_loads.middleRows(3 * Eigen::Index(rows.begin), 3 * Eigen::Index(rows.size()));
+                      for (std::size_t k : dense_of_row[dense_rows[r]]) {
+                        HBlock& b = H.blocks()[k];
+                        b.row = plan.leaves[k].row;
+                        b.col = plan.leaves[k].col;
+                        const Cluster& cols = nodes.clusters[b.col];
+                        b.dense.resize(3 * rows.size(), 3 * cols.size());
+                        h_kernel.dense_block_with_loads(rows, cols, densities, b.dense, loads);
+                      }
+                      ++counter.done;
+                    }
+                  });
+  parallel_chunks(admissible.size(), o.threads, progress, "compressing the far field",
+                  [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
+                    for (std::size_t a = begin; a < end && !counter.stop; ++a) {
+                      const std::size_t k = admissible[a];
+                      H.blocks()[k] = build_block(h_kernel, nodes, nodes, plan.leaves[k], block_eps, true);
+                      ++counter.done;
+                    }
+                  });
   set_diagonal_from_row_sums(H, o.threads);
-  const DisplacementKernel g_kernel(context, plan.nodes, plan.elements);
-  const Eigen::MatrixXd B = apply_without_storing(g_kernel, plan.nodes, plan.elements, plan.g_leaves, block_eps,
-                                                  basis_densities(mesh), o.threads, progress,
-                                                  "integrating the far-field loads");
+  // Far-field loads: the load operator times ones, block by block.
+  const LoadKernel load_kernel(context, nodes, densities);
+  Eigen::MatrixXd sum_columns = Eigen::MatrixXd::Zero(kBasisCount * Eigen::Index(nodes.order.size()), kBasisCount);
+  for (Eigen::Index row = 0; row < sum_columns.rows(); ++row) sum_columns(row, row % kBasisCount) = 1.0;
+  const Eigen::MatrixXd B = from_tree_order(near_loads, nodes, 3) +
+                            apply_without_storing(load_kernel, nodes, nodes, far_leaves, block_eps, sum_columns,
+                                                  o.threads, progress, "integrating the far-field loads");
   const HMatrixFigures hf = H.figures();
   figures.matrix_bytes = hf.bytes;
   figures.dense_bytes = hf.dense_equivalent_bytes;

@@ -1,7 +1,7 @@
 // The collocation system solved without forming it: H as a hierarchical
 // matrix (ACA+ far field, dense near field with the dense path's
-// quadrature), the right-hand sides by the single-layer operator applied
-// block by block, and GMRES preconditioned by block Jacobi on the leaf
+// quadrature), the right-hand sides from the same near-field integrals
+// plus the single-layer loads of the far blocks by ACA+, and GMRES preconditioned by block Jacobi on the leaf
 // clusters. One tolerance drives ACA, recompression and GMRES.
 #pragma once
 
@@ -23,8 +23,8 @@ struct CompressedOptions {
 // The cluster trees and block leaves: cheap to build, and enough to
 // estimate the memory before anything large is allocated.
 struct CompressedPlan {
-  ClusterTree nodes, elements;
-  std::vector<BlockLeaf> h_leaves, g_leaves;
+  ClusterTree nodes;
+  std::vector<BlockLeaf> leaves;
   double estimated_bytes = 0;
 };
 

@@ -8,18 +8,11 @@ namespace adit::bem {
 
 namespace {
 
-struct RawEvaluation {
-  std::array<double, 6> stress{};
-  Vec3 displacement;
-  double winding = 0;
-  double nearest_distance = std::numeric_limits<double>::infinity();
-  std::size_t nearest_element = 0;
-  std::array<double, 3> nearest_bary{};
-};
+}  // namespace
 
 // The one-point rule of an element beyond the far ratio, written out so
 // the loop over the (many) far elements stays short.
-inline void add_far(const ElasticConstants& c, const FarElement& f, Vec3 x, RawEvaluation& out) {
+void add_far(const ElasticConstants& c, const FarElement& f, Vec3 x, RawEvaluation& out) {
   const Vec3 r = f.centroid - x;
   const double r2 = dot(r, r), inv_r = 1.0 / std::sqrt(r2);
   const Vec3 d = inv_r * r;
@@ -46,49 +39,58 @@ inline void add_far(const ElasticConstants& c, const FarElement& f, Vec3 x, RawE
   out.winding -= f.area * q * inv_r * inv_r / (4.0 * 3.14159265358979323846);
 }
 
+void add_element(const BoundaryMesh& mesh, const ElasticConstants& elastic, const CurrentBoundaryState& state,
+                 const QuadratureSettings& quad, Vec3 x, std::size_t ei, RawEvaluation& out) {
+  const double four_pi = 4.0 * 3.14159265358979323846;
+  const double far2 = quad.far_ratio * quad.far_ratio;
+  const FarElement& f = state.far[ei];
+  const Vec3 rc = f.centroid - x;
+  const double rc2 = dot(rc, rc);
+  if (rc2 >= far2 * f.size_squared) {
+    add_far(elastic, f, x, out);
+    return;
+  }
+  const Element& e = mesh.elements[ei];
+  const Vec3 p[3] = {mesh.nodes[e.nodes[0]], mesh.nodes[e.nodes[1]], mesh.nodes[e.nodes[2]]};
+  const Vec3 u[3] = {state.displacement[e.nodes[0]], state.displacement[e.nodes[1]],
+                     state.displacement[e.nodes[2]]};
+  const std::array<Vec3, 3>& t = state.traction[ei];
+  const double centroid_distance = std::sqrt(rc2);
+  const bool near = centroid_distance < quad.near_ratio * e.size;
+  if (centroid_distance < 1.5 * e.size + out.nearest_distance) {
+    const std::array<double, 3> b = closest_point_bary(x, p[0], p[1], p[2]);
+    const double d = norm(b[0] * p[0] + b[1] * p[1] + b[2] * p[2] - x);
+    // Ties (a point nearest to a shared edge or vertex) go to the lower
+    // element index, so the near-wall blend does not depend on the order
+    // the elements are visited in.
+    const double tie = 1e-12 * (d + e.size);
+    if (d < out.nearest_distance - tie || (d <= out.nearest_distance + tie && ei < out.nearest_element)) {
+      out.nearest_distance = d;
+      out.nearest_element = ei;
+      out.nearest_bary = b;
+    }
+  }
+  // Solid angle: exact near the element, from the quadrature further out.
+  if (near) out.winding += solid_angle(x, p[0], p[1], p[2]) / four_pi;
+  integrate_element(quad, x, p, e.area, e.size, [&](const Bary& N, Vec3 y, double w) {
+    const Vec3 r = y - x;
+    const Vec3 tq = N[0] * t[0] + N[1] * t[1] + N[2] * t[2];
+    const Vec3 uq = N[0] * u[0] + N[1] * u[1] + N[2] * u[2];
+    somigliana_stress(elastic, r, e.normal, tq, uq, w, out.stress);
+    somigliana_displacement(elastic, r, e.normal, tq, uq, w, out.displacement);
+    if (!near) {
+      const double r2 = dot(r, r);
+      out.winding -= w * dot(r, e.normal) / (r2 * std::sqrt(r2) * four_pi);
+    }
+  });
+}
+
+namespace {
+
 RawEvaluation integrate_identity(const BoundaryMesh& mesh, const ElasticConstants& elastic,
                                  const CurrentBoundaryState& state, const QuadratureSettings& quad, Vec3 x) {
   RawEvaluation out;
-  const double four_pi = 4.0 * 3.14159265358979323846;
-  const double far2 = quad.far_ratio * quad.far_ratio;
-  for (std::size_t ei = 0; ei < mesh.elements.size(); ++ei) {
-    const FarElement& f = state.far[ei];
-    const Vec3 rc = f.centroid - x;
-    const double rc2 = dot(rc, rc);
-    if (rc2 >= far2 * f.size_squared) {
-      add_far(elastic, f, x, out);
-      continue;
-    }
-    const Element& e = mesh.elements[ei];
-    const Vec3 p[3] = {mesh.nodes[e.nodes[0]], mesh.nodes[e.nodes[1]], mesh.nodes[e.nodes[2]]};
-    const Vec3 u[3] = {state.displacement[e.nodes[0]], state.displacement[e.nodes[1]],
-                       state.displacement[e.nodes[2]]};
-    const std::array<Vec3, 3>& t = state.traction[ei];
-    const double centroid_distance = std::sqrt(rc2);
-    const bool near = centroid_distance < quad.near_ratio * e.size;
-    if (centroid_distance < 1.5 * e.size + out.nearest_distance) {
-      const std::array<double, 3> b = closest_point_bary(x, p[0], p[1], p[2]);
-      const double d = norm(b[0] * p[0] + b[1] * p[1] + b[2] * p[2] - x);
-      if (d < out.nearest_distance) {
-        out.nearest_distance = d;
-        out.nearest_element = ei;
-        out.nearest_bary = b;
-      }
-    }
-    // Solid angle: exact near the element, from the quadrature further out.
-    if (near) out.winding += solid_angle(x, p[0], p[1], p[2]) / four_pi;
-    integrate_element(quad, x, p, e.area, e.size, [&](const Bary& N, Vec3 y, double w) {
-      const Vec3 r = y - x;
-      const Vec3 tq = N[0] * t[0] + N[1] * t[1] + N[2] * t[2];
-      const Vec3 uq = N[0] * u[0] + N[1] * u[1] + N[2] * u[2];
-      somigliana_stress(elastic, r, e.normal, tq, uq, w, out.stress);
-      somigliana_displacement(elastic, r, e.normal, tq, uq, w, out.displacement);
-      if (!near) {
-        const double r2 = dot(r, r);
-        out.winding -= w * dot(r, e.normal) / (r2 * std::sqrt(r2) * four_pi);
-      }
-    });
-  }
+  for (std::size_t ei = 0; ei < mesh.elements.size(); ++ei) add_element(mesh, elastic, state, quad, x, ei, out);
   return out;
 }
 
@@ -113,7 +115,12 @@ void prepare_far_field(const BoundaryMesh& mesh, CurrentBoundaryState& state) {
 
 PointEvaluation evaluate_point(const BoundaryMesh& mesh, const ElasticConstants& elastic,
                                const CurrentBoundaryState& state, const EvaluationSettings& settings, Vec3 x) {
-  const RawEvaluation raw = integrate_identity(mesh, elastic, state, settings.quadrature, x);
+  return finish_point(mesh, elastic, state, settings, integrate_identity(mesh, elastic, state, settings.quadrature, x));
+}
+
+PointEvaluation finish_point(const BoundaryMesh& mesh, const ElasticConstants& elastic,
+                             const CurrentBoundaryState& state, const EvaluationSettings& settings,
+                             const RawEvaluation& raw) {
   PointEvaluation result;
   result.inside = raw.winding > 0.5;
   if (result.inside) return result;

@@ -11,6 +11,7 @@
 #include "kelvin_kernels.h"
 
 #include <array>
+#include <limits>
 #include <vector>
 
 namespace adit::bem {
@@ -39,13 +40,42 @@ struct PointEvaluation {
   bool inside = false;
 };
 
+enum class FieldMethod { Automatic, Direct, Fast };
+
 struct EvaluationSettings {
   QuadratureSettings quadrature;
   double blend_fraction = 0.5;  // of the nearest element's size
+  FieldMethod method = FieldMethod::Automatic;  // fast_field.h for many points
+  double tolerance = 1e-5;                      // of the fast evaluation's far blocks
 };
 
 // x in the mesh's local frame (model coordinates minus mesh.origin).
 PointEvaluation evaluate_point(const BoundaryMesh& mesh, const ElasticConstants& elastic,
                                const CurrentBoundaryState& state, const EvaluationSettings& settings, Vec3 x);
+
+// The pieces of evaluate_point(), for evaluators that sum the elements
+// their own way (fast_field.h): the identity's sums at one point, what one
+// element adds to them with the distance-graded quadrature, and the
+// inside test and near-wall blend that turn them into the result.
+struct RawEvaluation {
+  std::array<double, 6> stress{};
+  Vec3 displacement;
+  double winding = 0;  // generalized winding number
+  double nearest_distance = std::numeric_limits<double>::infinity();
+  std::size_t nearest_element = 0;
+  std::array<double, 3> nearest_bary{};
+};
+
+void add_element(const BoundaryMesh& mesh, const ElasticConstants& elastic, const CurrentBoundaryState& state,
+                 const QuadratureSettings& quadrature, Vec3 x, std::size_t element, RawEvaluation& out);
+
+// The one-point rule of add_element() for elements beyond the far ratio.
+void add_far(const ElasticConstants& elastic, const FarElement& element, Vec3 x, RawEvaluation& out);
+
+// raw must hold every element's contribution at its point x; its nearest
+// element must be right whenever it lies within the blend distance.
+PointEvaluation finish_point(const BoundaryMesh& mesh, const ElasticConstants& elastic,
+                             const CurrentBoundaryState& state, const EvaluationSettings& settings,
+                             const RawEvaluation& raw);
 
 }  // namespace adit::bem
