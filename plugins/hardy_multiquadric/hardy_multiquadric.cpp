@@ -34,7 +34,8 @@ std::vector<ParamDesc> HardyMultiquadric::parameters() const {
           text_param("c", "",
                      "Shape parameter c of sqrt(r^2 + c^2), in the data's length unit; empty for the data's "
                      "mean nearest-neighbour distance."),
-          integer_param("neighbours", 50, 10, 500, "Points in each patch of the local method.")};
+          integer_param("neighbours", 100, 10, 500,
+                        "Points in each patch of the local method (more: smoother and more accurate, slower).")};
 }
 
 std::unique_ptr<Interpolant> HardyMultiquadric::fit(const std::vector<Vec3>& points,

@@ -42,7 +42,7 @@ TEST_CASE("inverse-distance weighting does not reproduce linear fields: flat spo
   CHECK(test::max_error(*s, test::lattice(6, 0.1, 0.9), test::linear_field) > 1e-2);
 }
 
-TEST_CASE("inverse-distance power and neighbour count change the result; 0 neighbours means all") {
+TEST_CASE("inverse-distance power and neighbour count change the result, and 0 neighbours means all") {
   const std::vector<Vec3> points = test::scattered_points(200);
   const std::vector<double> values = test::sampled(points, test::franke3d);
   ParamValues p3, all, all_by_count;

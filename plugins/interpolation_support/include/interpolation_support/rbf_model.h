@@ -34,9 +34,11 @@ class RbfModel {
     const Vec3 q = scale_ * (point - centre_);
     double sum = poly_[0];
     if (linear_) sum += poly_[1] * q.x + poly_[2] * q.y + poly_[3] * q.z;
-    for (std::size_t i = 0; i < nodes_.size(); ++i) {
-      const Vec3 d = q - nodes_[i];
-      sum += weights_[i] * phi(dot(d, d));
+    // One loop per kernel: the hot path of every evaluation.
+    switch (kernel_) {
+      case RbfKernel::Multiquadric: return sum + weighted_sum(q, [c2 = c2_](double r2) { return std::sqrt(r2 + c2); });
+      case RbfKernel::Polyharmonic1: return sum + weighted_sum(q, [](double r2) { return std::sqrt(r2); });
+      case RbfKernel::Polyharmonic3: return sum + weighted_sum(q, [](double r2) { return r2 * std::sqrt(r2); });
     }
     return sum;
   }
@@ -45,6 +47,15 @@ class RbfModel {
   double reciprocal_condition() const { return rcond_; }
 
  private:
+  template <class Kernel>
+  double weighted_sum(const Vec3& q, Kernel kernel) const {
+    double sum = 0;
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      const Vec3 d = q - nodes_[i];
+      sum += weights_[i] * kernel(dot(d, d));
+    }
+    return sum;
+  }
   double phi(double r2) const {
     switch (kernel_) {
       case RbfKernel::Multiquadric: return std::sqrt(r2 + c2_);
