@@ -34,7 +34,7 @@ std::vector<double> wall_sigma1(const App& app) {
 
 }  // namespace
 
-TEST_CASE("Analysis > Run makes results; a far-field edit superposes without a new solve", "[gui][analysis]") {
+TEST_CASE("Analysis > Run makes results and a far-field edit superposes without a new solve", "[gui][analysis]") {
   test::fresh_app_home("gui_analysis_home");
   App app(test::quiet_options());
   // All built with the tests (add_dependencies): a missing one fails here.

@@ -49,7 +49,7 @@ TEST_CASE("migration keeps version-0 mistakes reportable", "[migration]") {
   migrate_model_json(j, d);
   model_from_json(j, "", true, d);
   REQUIRE_FALSE(d.errors.empty());
-  CHECK(d.errors[0] == "material.E: must be > 0 (MPa)");
+  CHECK(d.errors[0] == "material.E: must be in (0, 1e7] MPa");
 }
 
 TEST_CASE("ids from before the id scheme are replaced, each with a warning", "[migration]") {
