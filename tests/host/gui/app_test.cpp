@@ -34,7 +34,7 @@ core::PolylineSetData square() {
 
 }  // namespace
 
-TEST_CASE("edits mark the document dirty; save makes it clean; open reads it back", "[gui][app]") {
+TEST_CASE("edits mark the document dirty, save makes it clean, open reads it back", "[gui][app]") {
   const fs::path home = fresh_home();
   AppOptions options;
   options.offer_recovery = false;

@@ -83,7 +83,7 @@ TEST_CASE("recovery: each session keeps and removes only its own files", "[gui]"
   CHECK(fs::is_empty(folder));
 }
 
-TEST_CASE("recovery: the newest left work comes first; an older Adit's file is found", "[gui]") {
+TEST_CASE("recovery: the newest left work comes first, an older Adit's file is found", "[gui]") {
   const fs::path folder = fresh_folder("recovery_order");
   std::ofstream(folder / "recovery.adit") << "{}";  // the single file of Adit before sessions had their own
   std::ofstream(folder / "recovery.source") << "/models/old.adit\n";

@@ -66,7 +66,7 @@ TEST_CASE("a repeated triangle makes three non-manifold edges and an intersectio
   CHECK(report.intersecting_pairs[0].second.triangle == 80);
 }
 
-TEST_CASE("one flipped triangle is inconsistent; orient_into_rock repairs it") {
+TEST_CASE("one flipped triangle is inconsistent, orient_into_rock repairs it") {
   std::vector<TriangleSurface> surfaces{asset_surface("icosphere_2.obj")};
   std::swap(surfaces[0].triangles[11][1], surfaces[0].triangles[11][2]);
   auto report = check_mesh(surfaces);

@@ -42,7 +42,7 @@ TEST_CASE("the colour bar lays out one band per interval inside the picture", "[
   CHECK(band_quads == 1);  // band 0 is drawn once, in the colour of its centre
 }
 
-TEST_CASE("box normals are the face normals; sphere normals are radial", "[surface_mesh]") {
+TEST_CASE("box normals are the face normals, sphere normals are radial", "[surface_mesh]") {
   const RenderMesh box = surface_render_mesh(box_surface({0, 0, 0}, {1, 2, 3}));
   REQUIRE(box.positions.size() == 36);
   for (std::size_t i = 0; i < box.normals.size(); ++i) {
@@ -60,7 +60,7 @@ TEST_CASE("box normals are the face normals; sphere normals are radial", "[surfa
   }
 }
 
-TEST_CASE("surface fields become vertex scalars; bad surfaces are named", "[surface_mesh]") {
+TEST_CASE("surface fields become vertex scalars, bad surfaces are named", "[surface_mesh]") {
   TriangleSurface s = box_surface({0, 0, 0}, {1, 1, 1});
   s.name = "stope";
   Field z{"z", FieldKind::Scalar, "m", {}};

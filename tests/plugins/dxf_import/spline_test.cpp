@@ -266,7 +266,7 @@ TEST_CASE("a spline given by fit points only passes through every one of them") 
   CHECK(warned);
 }
 
-TEST_CASE("fit points on a line give the line; repeated or too few fit points are refused") {
+TEST_CASE("fit points on a line give the line, repeated or too few fit points are refused") {
   const std::vector<Vec3> line{{0, 0, 0}, {1, 2, 3}, {3, 6, 9}, {4, 8, 12}, {7, 14, 21}};
   const auto data = read_text(fit_only_spline(line));
   const Polyline* p = named(data, "SPLINE F1");

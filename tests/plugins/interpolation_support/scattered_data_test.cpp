@@ -37,7 +37,7 @@ TEST_CASE("scattered data: sizes, counts and non-finite numbers are refused with
   CHECK_THROWS_WITH(prepare_data("i", bad, std::vector<double>(10), 1, progress), Catch::Contains("point 2 has"));
 }
 
-TEST_CASE("scattered data is moved to a local frame at its box centre; spacing is the mean nearest distance") {
+TEST_CASE("scattered data is moved to a local frame at its box centre, spacing is the mean nearest distance") {
   const std::vector<Vec3> points = {{1000, 2000, 3000}, {1002, 2000, 3000}, {1000, 2004, 3000}, {1002, 2004, 3006}};
   SilentProgress progress;
   const auto data = prepare_data("i", points, {1, 2, 3, 4}, 1, progress);

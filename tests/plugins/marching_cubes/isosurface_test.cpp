@@ -166,7 +166,7 @@ TEST_CASE("random fields give watertight surfaces open only at the grid bounds",
   CHECK(again.indices == m.indices);
 }
 
-TEST_CASE("voxels wholly inside an opening are skipped; crossing voxels use extrapolated values", "[marching_cubes]") {
+TEST_CASE("voxels wholly inside an opening are skipped, crossing voxels use extrapolated values", "[marching_cubes]") {
   const int n = 12;
   auto s = sample(n, {0, 0, 0}, 1.0, [](Vec3 p) { return p.x; });
   std::vector<std::uint8_t> mask(s.values.size(), 0);
