@@ -59,7 +59,8 @@ std::vector<ParamDesc> BemSolver::parameters() const {
                    "matrix (ACA) with GMRES, for large models; auto: compressed from compressed_min_nodes on, or "
                    "when the dense matrix would not fit in memory."),
       integer_param("lu_max_nodes", 1500, 0, 1e9, "Dense solver: LU up to this many nodes, GMRES above."),
-      integer_param("compressed_min_nodes", 4000, 0, 1e9, "With method auto: the compressed solver from this many nodes."),
+      integer_param("compressed_min_nodes", 6000, 0, 1e9,
+                    "With method auto: the compressed solver from this many nodes (below, dense is faster)."),
       real_param("tolerance", 1e-5, "",
                  "Relative accuracy of the linear algebra: GMRES residual, and for the compressed solver also "
                  "its low-rank blocks.",
