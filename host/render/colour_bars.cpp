@@ -1,6 +1,7 @@
 #include "render/colour_bars.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace adit::render {
 namespace {
@@ -22,10 +23,48 @@ void include_range(std::vector<FieldRange>& ranges, const FieldRange& range) {
 
 std::vector<FieldRange> field_ranges(const Scene& scene) {
   std::vector<FieldRange> ranges;
-  for (const SceneLayer& layer : scene.layers)
-    if (shows_field(layer))
-      include_range(ranges, {layer.field, layer.unit, layer.style.scalars.min, layer.style.scalars.max});
+  for (const SceneLayer& layer : scene.layers) {
+    if (!shows_field(layer)) continue;
+    const bool known = layer.value_min <= layer.value_max;
+    include_range(ranges, {layer.field, layer.unit, known ? layer.value_min : layer.style.scalars.min,
+                           known ? layer.value_max : layer.style.scalars.max});
+  }
   return ranges;
+}
+
+FieldRange round_range(const FieldRange& range, int intervals) {
+  intervals = std::max(intervals, 1);
+  const double lo = range.min, hi = range.max > range.min ? range.max : range.min + 1.0;
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return range;
+  // Float ranges that are already round (a layer built over a rounded
+  // range) must come back unchanged: compare with a relative tolerance.
+  const double tolerance = 1e-5 * (hi - lo);
+  const double decade = std::pow(10.0, std::floor(std::log10((hi - lo) / intervals)));
+  // The smallest round step whose ticks, starting at a multiple of the
+  // step's power of ten, cover the range: ticks are then multiples of half
+  // that power (0, 6, 12 or 23, 26, 29 or -0.4, 0, 0.4).
+  for (double unit : {0.1 * decade, decade, 10 * decade})
+    for (double mantissa : {1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.5, 8.0}) {
+      const double step = mantissa * unit;
+      const double start = std::floor((lo + tolerance) / unit) * unit;
+      if (start + step * intervals >= hi - tolerance) {
+        FieldRange rounded = range;
+        rounded.min = float(start);
+        rounded.max = float(start + step * intervals);
+        return rounded;
+      }
+    }
+  return range;
+}
+
+int field_intervals(const Scene& scene, const std::string& field, const std::string& unit) {
+  const SceneLayer* first = nullptr;
+  for (const SceneLayer& layer : scene.layers) {
+    if (!shows_field(layer) || layer.field != field || layer.unit != unit) continue;
+    if (layer.fixed_bands > 0) return layer.fixed_bands;
+    if (!first) first = &layer;
+  }
+  return first && first->style.scalars.bands > 0 ? first->style.scalars.bands : 8;
 }
 
 void share_colour_bars(Scene& scene) {
@@ -39,9 +78,10 @@ void share_colour_bars(Scene& scene) {
       if (!banded && layer.fixed_bands > 0) banded = &layer;
     }
     ScalarMapping mapping = (banded ? banded : first)->style.scalars;
-    mapping.min = range.min;
-    mapping.max = range.max > range.min ? range.max : range.min + 1.0f;
     if (banded) mapping.bands = banded->fixed_bands;
+    const FieldRange rounded = round_range(range, mapping.bands > 0 ? mapping.bands : 8);
+    mapping.min = rounded.min;
+    mapping.max = rounded.max;
     for (SceneLayer& layer : scene.layers)
       if (shows_field(layer) && layer.field == range.field && layer.unit == range.unit)
         layer.style.scalars = mapping;

@@ -101,6 +101,8 @@ Scene scene_from_document(const core::Document& document, const SceneOptions& op
           const auto [lo, hi] = std::minmax_element(field->values.begin(), field->values.end());
           layer.style.scalars = {options.colour_map, float(*lo),
                                  float(*hi > *lo ? *hi : *lo + 1.0), options.colour_bands};
+          layer.value_min = float(*lo);
+          layer.value_max = float(*hi);
         }
       }
       for (const PointSet& points : dataset->point_sets) {

@@ -51,6 +51,8 @@ void Scene::add_geometry(const RenderGeometry& geometry, const std::string& name
       layer.field = geometry.scalar_name;
       layer.unit = geometry.scalar_unit;
       layer.fixed_bands = bands;
+      layer.value_min = geometry.scalar_min;
+      layer.value_max = geometry.scalar_max;
     }
     layers.push_back(std::move(layer));
   };

@@ -29,6 +29,9 @@ struct SceneLayer {
   // > 0: the scalars are band values of this many intervals over the
   // layer's range, fixed by its visualizer, so the field's bar must use them.
   int fixed_bands = 0;
+  // The range of the values themselves, before any sharing or rounding of
+  // the mapping (min > max: not known, the mapping's range stands in).
+  float value_min = 1.0f, value_max = 0.0f;
 };
 
 struct Scene {

@@ -229,10 +229,31 @@ void VisualLayerBuilder::add_layers(Scene& scene, const core::Document& document
   // The range each field spans over the scene (result walls included) and
   // every shown layer.
   std::vector<FieldRange> ranges = field_ranges(scene);
+  // The final scene's layers as labels only (field, unit, bands, no
+  // meshes), in its order, to pick each bar's intervals as it will.
+  Scene labels;
+  auto add_label = [&](bool scalars, const std::string& field, const std::string& unit, int bands, int fixed) {
+    SceneLayer label;
+    label.style.use_scalars = scalars;
+    label.style.scalars.bands = bands;
+    label.field = field;
+    label.unit = unit;
+    label.fixed_bands = fixed;
+    labels.layers.push_back(std::move(label));
+  };
+  for (const SceneLayer& layer : scene.layers)
+    add_label(layer.style.use_scalars, layer.field, layer.unit, layer.style.scalars.bands, layer.fixed_bands);
   for (core::EntityId id : shown) {
     const RenderGeometry& g = kept[id].geometry;
-    if (!g.scalar_name.empty()) include_range(ranges, {g.scalar_name, g.scalar_unit, g.scalar_min, g.scalar_max});
+    if (g.scalar_name.empty()) continue;
+    include_range(ranges, {g.scalar_name, g.scalar_unit, g.scalar_min, g.scalar_max});
+    const int bands = bar_bands(std::get<core::VisualLayerData>(document.at(id).data).parameters);
+    add_label(true, g.scalar_name, g.scalar_unit, bands, bands);
   }
+  // Rounded as the bars will be (share_colour_bars), so the layers' bands
+  // are the bar's.
+  for (FieldRange& range : ranges)
+    range = round_range(range, field_intervals(labels, range.field, range.unit));
   // Pass 2: a layer whose visualizer contours over a range it was given, and
   // whose range the user left automatic, is built again over its field's
   // shared range, so its bands are exactly the bar's.

@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <utility>
 
 using namespace adit;
 using namespace adit::render;
@@ -159,4 +160,30 @@ TEST_CASE("a second field shown gets a second bar, each layer mapped by its own"
   CHECK(scene.colour_bars[1].title == "sxx");
   CHECK(scene.colour_bars[1].unit == "MPa");
   check_frame_agrees(scene);
+}
+
+TEST_CASE("bars are labelled at round numbers covering the values", "[render][colour_bars]") {
+  auto rounded = [](float lo, float hi, int intervals) {
+    const FieldRange r = round_range({"sigma1", "MPa", lo, hi}, intervals);
+    CHECK(r.min <= lo);
+    CHECK(r.max >= hi - 1e-4f * (hi - lo));
+    return std::make_pair(r.min, r.max);
+  };
+  CHECK(rounded(23.8f, 52.5f, 10) == std::make_pair(23.0f, 53.0f));  // step 3
+  CHECK(rounded(0.0f, 48.0f, 8) == std::make_pair(0.0f, 48.0f));    // already round: unchanged
+  CHECK(rounded(2.6f, 31.9f, 8) == std::make_pair(2.0f, 34.0f));   // step 4
+  CHECK(rounded(-0.4f, 2.3f, 8) == std::make_pair(-0.4f, 2.8f));    // step 0.4
+  CHECK(rounded(12.0f, 12.5f, 5) == std::make_pair(12.0f, 12.5f));
+  CHECK(rounded(-10.0f, 10.0f, 5) == std::make_pair(-10.0f, 10.0f));  // step 4 from -10
+  CHECK(rounded(0.0f, 48.00001f, 8) == std::make_pair(0.0f, 48.0f));  // float noise of a rounded range
+  // Every tick of a rounded bar is a multiple of half its step's power of ten.
+  for (auto [lo, hi] : {std::pair<float, float>{13.2f, 24.6f}, {-3.3e-4f, 7.1e-3f}, {4.2e5f, 9.9e5f}}) {
+    const FieldRange r = round_range({"e", "", lo, hi}, 10);
+    const double step = (double(r.max) - r.min) / 10;
+    const double half_unit = 0.5 * std::pow(10.0, std::floor(std::log10(step)));
+    for (int i = 0; i <= 10; ++i) {
+      const double tick = (r.min + i * step) / half_unit;
+      CHECK(std::abs(tick - std::round(tick)) < 1e-3);
+    }
+  }
 }
