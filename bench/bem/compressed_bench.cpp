@@ -3,6 +3,7 @@
 // side by side where it fits; then grids around the two-sphere model and
 // the 20,000-node sphere.
 //   usage: bench_bem_compressed [max_nodes=40000] [threads=0] [dense_max_nodes=5000] [grid_max_side=100]
+//                               [min_nodes=0]
 #include "analytic_solutions.h"
 #include "bem_solution.h"
 #include "solve_helpers.h"
@@ -125,11 +126,13 @@ int main(int argc, char** argv) {
   const long threads = argc > 2 ? std::atol(argv[2]) : 0;
   const long dense_max_nodes = argc > 3 ? std::atol(argv[3]) : 5000;
   const int grid_max_side = argc > 4 ? std::atoi(argv[4]) : 100;
+  const long min_nodes = argc > 5 ? std::atol(argv[5]) : 0;
   print_header();
   std::unique_ptr<Solution> grid_sphere;
   for (int frequency : {16, 22, 32, 45, 63}) {  // 2,562 to 39,692 nodes
     const long nodes = 10L * frequency * frequency + 2;
     if (nodes > max_nodes) break;
+    if (nodes < min_nodes) continue;
     const Row row{"sphere", true};
     const std::vector<TriangleSurface> mesh = {geodesic_sphere(kRadius, frequency)};
     if (nodes <= dense_max_nodes) run_case(row, mesh, "dense", threads);
@@ -141,6 +144,7 @@ int main(int argc, char** argv) {
     std::size_t nodes = 0;
     for (const TriangleSurface& s : mesh) nodes += s.vertices.size();
     if (static_cast<long>(nodes) > max_nodes) break;
+    if (static_cast<long>(nodes) < min_nodes) continue;
     const Row row{"caverns", false};
     if (static_cast<long>(nodes) <= dense_max_nodes) run_case(row, mesh, "dense", threads);
     run_case(row, mesh, "compressed", threads);
@@ -148,7 +152,7 @@ int main(int argc, char** argv) {
   // Two 2,562-node spheres (5,124 nodes), 12 m apart.
   const std::vector<TriangleSurface> pair = {geodesic_sphere(kRadius, 16, {-6.0 - kRadius, 0, 0}),
                                              geodesic_sphere(kRadius, 16, {6.0 + kRadius, 0, 0})};
-  {
+  if (min_nodes <= 5124) {
     const Row row{"two-sphere", false};
     auto solution = run_case(row, pair, "compressed", threads);
     if (grid_max_side >= 50) grid_case(*solution, "the two-sphere model", 3.0 * 2 * kRadius, 50, 0);

@@ -13,6 +13,7 @@ namespace adit::bem {
 namespace {
 
 constexpr int kOutputs = 10;  // stress (6), displacement (3), winding number
+constexpr double kExpectedRank = 30;  // of a far block at the default tolerance
 
 // One element's field at one point with a fixed rule: the one-point rule
 // of add_far(), or the 3-point rule of add_element()'s middle range.
@@ -167,6 +168,19 @@ std::vector<PointEvaluation> evaluate_points_fast(const BoundaryMesh& mesh, cons
                         const bool one_point = t.box.distance(c.support) >= quad.far_ratio * largest[l.col];
                         const ElementFieldKernel kernel({mesh, elastic, state, one_point}, points, targets, elements);
                         const Eigen::Index m = kOutputs * Eigen::Index(t.size()), n = c.size();
+                        // Small blocks: ACA's k (m + n) kernel calls would cost more than the m n of the sums.
+                        if (kExpectedRank * double(t.size() + n) >= double(t.size()) * n) {
+                          sums[k].resize(m);
+                          const FixedRuleField field{mesh, elastic, state, one_point};
+                          for (std::uint32_t p = t.begin; p < t.end; ++p) {
+                            RawEvaluation r;
+                            for (std::uint32_t q = c.begin; q < c.end; ++q)
+                              field.add(elements.order[q], points[targets.order[p]], r);
+                            write_outputs(r, sums[k], kOutputs * (p - t.begin), 0);
+                          }
+                          ++counter.done;
+                          continue;
+                        }
                         LowRank lr;
                         if (cross_approximation(kernel, t, c, settings.tolerance, (m * n) / (m + n), lr)) {
                           sums[k] = lr.U * lr.V.colwise().sum().transpose();
