@@ -41,10 +41,10 @@ FieldRange round_range(const FieldRange& range, int intervals) {
   const double tolerance = 1e-5 * (hi - lo);
   const double decade = std::pow(10.0, std::floor(std::log10((hi - lo) / intervals)));
   // The smallest round step whose ticks, starting at a multiple of the
-  // step's power of ten, cover the range: ticks are then multiples of half
-  // that power (0, 6, 12 or 23, 26, 29 or -0.4, 0, 0.4).
+  // step's power of ten, cover the range: ticks are then multiples of a
+  // quarter of that power (0, 6, 12 or 23, 26, 29 or 0, 1.25, 2.5).
   for (double unit : {0.1 * decade, decade, 10 * decade})
-    for (double mantissa : {1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.5, 8.0}) {
+    for (double mantissa : {1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.5, 8.0}) {
       const double step = mantissa * unit;
       const double start = std::floor((lo + tolerance) / unit) * unit;
       if (start + step * intervals >= hi - tolerance) {

@@ -26,7 +26,7 @@ std::vector<FieldRange> field_ranges(const Scene& scene);
 void include_range(std::vector<FieldRange>& ranges, const FieldRange& range);
 
 // The smallest range covering [min, max] in `intervals` steps of a round
-// size (1, 1.5, 2, 2.5, 3, 4, 5, 6, 7.5 or 8 times a power of ten) from a
+// size (1, 1.25, 1.5, 2, 2.5, 3, 4, 5, 6, 7.5 or 8 times a power of ten) from a
 // multiple of that power, so every tick of the bar is a short number
 // (0, 6, 12, ... 48 or 23, 26, ... 53). Unchanged for such a range.
 FieldRange round_range(const FieldRange& range, int intervals);

@@ -174,15 +174,16 @@ TEST_CASE("bars are labelled at round numbers covering the values", "[render][co
   CHECK(rounded(2.6f, 31.9f, 8) == std::make_pair(2.0f, 34.0f));   // step 4
   CHECK(rounded(-0.4f, 2.3f, 8) == std::make_pair(-0.4f, 2.8f));    // step 0.4
   CHECK(rounded(12.0f, 12.5f, 5) == std::make_pair(12.0f, 12.5f));
+  CHECK(rounded(0.0f, 10.0f, 8) == std::make_pair(0.0f, 10.0f));  // step 1.25
   CHECK(rounded(-10.0f, 10.0f, 5) == std::make_pair(-10.0f, 10.0f));  // step 4 from -10
   CHECK(rounded(0.0f, 48.00001f, 8) == std::make_pair(0.0f, 48.0f));  // float noise of a rounded range
-  // Every tick of a rounded bar is a multiple of half its step's power of ten.
+  // Every tick of a rounded bar is a multiple of a quarter of its step's power of ten.
   for (auto [lo, hi] : {std::pair<float, float>{13.2f, 24.6f}, {-3.3e-4f, 7.1e-3f}, {4.2e5f, 9.9e5f}}) {
     const FieldRange r = round_range({"e", "", lo, hi}, 10);
     const double step = (double(r.max) - r.min) / 10;
-    const double half_unit = 0.5 * std::pow(10.0, std::floor(std::log10(step)));
+    const double quarter_unit = 0.25 * std::pow(10.0, std::floor(std::log10(step)));
     for (int i = 0; i <= 10; ++i) {
-      const double tick = (r.min + i * step) / half_unit;
+      const double tick = (r.min + i * step) / quarter_unit;
       CHECK(std::abs(tick - std::round(tick)) < 1e-3);
     }
   }

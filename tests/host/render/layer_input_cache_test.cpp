@@ -2,11 +2,13 @@
 // stored in it, between rebuilds (a plane sweep): the planes it builds must
 // be exactly what the plugin builds from the datasets directly, and new
 // data must be seen even without a call to inputs_changed().
+#include "render/colour_bars.h"
 #include "render/visual_layers.h"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
 
 using namespace adit;
 using namespace adit::render;
@@ -62,15 +64,22 @@ TEST_CASE("a swept plane built from the cached input equals the plugin's own pla
     return registry.create<Visualizer>("adit.visualizer.cutting_plane")->build(input, params, progress);
   };
   // Sweep: each position is rebuilt from the builder's one copy; the scene's
-  // plane must equal the plugin's own build (positions exactly; the scene
-  // keeps the scalars as given).
+  // plane must equal the plugin's own build over the colour bar's range
+  // (positions exactly; the scene keeps the scalars as given).
   for (const char* position : {"500004", "500009.5", "500013"}) {
     core::VisualLayerData layer = std::get<core::VisualLayerData>(document.at(plane_id).data);
     layer.parameters.set("positions", std::string(position));
     document.set_data(plane_id, layer);
     const Scene scene = scene_with_layers(document, builder, {}, errors);
     REQUIRE(errors.empty());
-    const RenderGeometry expected = direct(results, layer.parameters);
+    REQUIRE(scene.colour_bars.size() == 1);
+    ParamValues over_bar = layer.parameters;
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", double(scene.colour_bars[0].mapping.min));
+    over_bar.set("min", std::string(text));
+    std::snprintf(text, sizeof text, "%.9g", double(scene.colour_bars[0].mapping.max));
+    over_bar.set("max", std::string(text));
+    const RenderGeometry expected = direct(results, over_bar);
     REQUIRE(expected.triangle_meshes.size() == 1);
     const RenderMesh& got = first_plane(scene);
     CHECK(got.positions == expected.triangle_meshes[0].positions);
@@ -80,13 +89,22 @@ TEST_CASE("a swept plane built from the cached input equals the plugin's own pla
   }
 
   // New data through set_data, no inputs_changed(): the range follows
-  // (sigma1 scales with the tensor).
-  const float before = scene_with_layers(document, builder, {}, errors).colour_bars.at(0).mapping.max;
+  // (sigma1 scales with the tensor), rounded as the plugin's own range is.
+  const ParamValues& params = std::get<core::VisualLayerData>(document.at(plane_id).data).parameters;
+  auto bar_of = [&](const RenderGeometry& g) {
+    return round_range({g.scalar_name, g.scalar_unit, g.scalar_min, g.scalar_max},
+                       int(params.integer("count")));
+  };
+  CHECK(scene_with_layers(document, builder, {}, errors).colour_bars.at(0).mapping.max ==
+        bar_of(direct(results, params)).max);
   results.grids[0] = stress_grid(2.0);
   document.set_data(data_id, results);
   const Scene scene = scene_with_layers(document, builder, {}, errors);
   REQUIRE(scene.colour_bars.size() == 1);
-  CHECK(scene.colour_bars.front().mapping.max == Approx(2 * before).epsilon(1e-5));
+  const FieldRange doubled = bar_of(direct(results, params));
+  CHECK(doubled.max > 40.0f);  // twice the first grid's sigma1 (about 23 MPa)
+  CHECK(scene.colour_bars.front().mapping.min == doubled.min);
+  CHECK(scene.colour_bars.front().mapping.max == doubled.max);
 }
 
 TEST_CASE("a derived scalar is stored in the grids only for layers that read a grid", "[render][layers]") {

@@ -1,3 +1,4 @@
+#include "render/colour_bars.h"
 #include "render/mock_engine.h"
 #include "render/scene.h"
 #include "render/shapes.h"
@@ -133,6 +134,7 @@ TEST_CASE("render geometry with scalars brings a colour bar", "[mock_engine][sce
   geometry.scalar_max = 10.0f;
   Scene scene;
   scene.add_geometry(geometry, "contours");
+  share_colour_bars(scene);  // what every scene builder does last
   MockEngine engine;
   SceneRenderer renderer(engine);
   renderer.upload(scene);
