@@ -627,7 +627,8 @@ void GlEngine::end_frame() {
 
   Overlay overlay(m.font);
   if (m.triad) m.draw_triad(*m.triad, overlay);
-  for (const ColourBar& bar : m.bars) add_colour_bar(overlay, bar, m.frame.width, m.frame.height);
+  float bars_right = 0;
+  for (const ColourBar& bar : m.bars) bars_right = add_colour_bar(overlay, bar, m.frame.width, m.frame.height, bars_right);
   m.draw_overlay(overlay);
 
   m.targets.resolve();
