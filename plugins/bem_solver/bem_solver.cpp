@@ -80,7 +80,7 @@ std::vector<ParamDesc> BemSolver::parameters() const {
                  5.0),
       choice_param("field_evaluation", "auto", {"auto", "direct", "fast"},
                    "Stresses at points: direct sums over all elements, or fast (clustered far field with low-rank "
-                   "blocks at the tolerance, direct near the walls); auto: fast for many points."),
+                   "blocks at the tolerance, direct near the walls); auto: fast above 1e10 point-element pairs."),
       real_param("feature_angle", 30.0, "deg", "Wall stresses are averaged to nodes across edges sharper than this.",
                  0.0, 180.0),
   };
