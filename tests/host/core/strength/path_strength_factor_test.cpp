@@ -27,7 +27,7 @@ constexpr double kRelative = 1e-12;
 constexpr StrengthMethod kMethods[] = {StrengthMethod::StressRatio, StrengthMethod::ShearRatio};
 
 TEST_CASE(
-    "a sigma3-only envelope is not polyaxial; the bridge margin is sigma1 - sigma1f(sigma3)") {
+    "a sigma3-only envelope is not polyaxial, and the bridge margin is sigma1 - sigma1f(sigma3)") {
   const LinearEnvelope line(false, true);
   CHECK(as_polyaxial(line) == nullptr);
   const PrincipalMargin margin(line);
