@@ -15,7 +15,9 @@ function(adit_add_test name)
     ADIT_BINARY_DIR="${PROJECT_BINARY_DIR}"
     ADIT_BUILD_PLUGIN_DIR="${ADIT_BUILD_PLUGIN_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  # --warn NoTests: a case CTest names but Catch does not find (a name that
+  # discovery split, at ';' for one) fails instead of passing having run nothing.
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests)
 endfunction()
 
 file(GLOB_RECURSE test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
