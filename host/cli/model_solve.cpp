@@ -38,8 +38,10 @@ void with_solved_model(const SolveRequest& request, const SolvedModelUse& use) {
     if (request.plugin) analysis.solver_id = *request.plugin;
     if (request.threads) apply_threads(registry, analysis, *request.threads);
     if (!request.evaluate_grids) analysis.grids.clear();
+    analysis.accept_defective_meshes = request.force;
     const std::unique_ptr<MaterialStrength> strength = core::request_strength(registry, analysis);
     const core::AnalysisRun run = core::run_analysis(registry, analysis, strength.get(), progress);
+    for (const std::string& warning : run.solved.warnings) std::cerr << "adit: warning: " << warning << "\n";
     use(SolvedModel{model, *run.solved.solution, strength.get(), run.results, run.results_seconds}, progress);
   } catch (...) {
     progress.finish();

@@ -37,6 +37,7 @@ struct SolveRequest {
   std::optional<std::string> plugin;   // --plugin ID (solver component)
   std::optional<std::string> threads;  // --threads N
   bool evaluate_grids = true;          // false: walls only (probe evaluates its own points)
+  bool force = false;                  // --force: solve a mesh the mesh check refuses
 };
 
 // The failure criterion the model's material assigns, configured with the

@@ -90,7 +90,7 @@ FieldSet stress_fields(const std::vector<PointResult>& results) {
 }
 
 int run_probe(const std::vector<std::string>& args) {
-  Arguments arguments(args, {}, {"--points", "--out", "-o", "--plugin", "--threads"}, {"--set"});
+  Arguments arguments(args, {"--force"}, {"--points", "--out", "-o", "--plugin", "--threads"}, {"--set"});
   SolveRequest request;
   request.model_path = arguments.required_positional(0, "MODEL");
   if (arguments.positional().size() > 1) throw UsageError("unexpected argument '" + arguments.positional()[1] + "'");
@@ -102,6 +102,7 @@ int run_probe(const std::vector<std::string>& args) {
   request.overrides = arguments.repeated("--set");
   request.plugin = arguments.option("--plugin");
   request.threads = arguments.option("--threads");
+  request.force = arguments.flag("--force");
   request.evaluate_grids = false;
   const std::vector<Vec3> points = read_points(*points_path);
 
@@ -138,7 +139,9 @@ int run_probe(const std::vector<std::string>& args) {
 
 CommandRegistration registration(
     {"probe", "stresses and displacements at points listed in a CSV file",
-     "usage: adit probe MODEL --points P.csv -o OUT.csv [--set key=value]... [--plugin ID] [--threads N]\n\n"
+     "usage: adit probe MODEL --points P.csv -o OUT.csv [--set key=value]... [--plugin ID] [--threads N]\n"
+     "                  [--force]\n\n"
+     "The model's meshes are checked first; defects are refused (exit code 1).\n"
      "P.csv has x,y,z columns (model coordinates; a header line names them, other\n"
      "columns are ignored). OUT.csv has x,y,z,sxx,syy,szz,sxy,syz,szx,s1,s2,s3,\n"
      "ux,uy,uz,inside: stresses in MPa, compression positive, s1 >= s2 >= s3;\n"
@@ -147,7 +150,8 @@ CommandRegistration registration(
      "holds the strength factor by the model's method (see `adit solve --help`).\n\n"
      "  --set key=value   override a model value (repeatable)\n"
      "  --plugin ID       the solver component\n"
-     "  --threads N       worker threads\n",
+     "  --threads N       worker threads\n"
+     "  --force           solve even when the mesh check finds defects (wrong results)\n",
      run_probe});
 
 }  // namespace

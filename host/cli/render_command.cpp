@@ -57,19 +57,27 @@ void add_default_layer(const core::PluginRegistry& registry, core::Document& doc
 
 // The document's analysis, with strength factors when its material has a
 // criterion, stored as its results.
-void solve_into(const core::PluginRegistry& registry, core::Document& document) {
+void solve_into(const core::PluginRegistry& registry, core::Document& document, bool force) {
   TerminalProgress progress;
-  const core::AnalysisRequest request = core::document_analysis_request(document);
+  core::AnalysisRequest request = core::document_analysis_request(document);
+  request.accept_defective_meshes = force;
   const std::unique_ptr<core::MaterialStrength> strength = core::request_strength(registry, request);
-  core::AnalysisRun run = core::run_analysis(registry, request, strength.get(), progress);
+  core::AnalysisRun run;
+  try {
+    run = core::run_analysis(registry, request, strength.get(), progress);
+  } catch (...) {
+    progress.finish();
+    throw;
+  }
   core::store_results(document, std::move(run.results));
   progress.finish();
+  for (const std::string& warning : run.solved.warnings) std::cerr << "adit render: warning: " << warning << "\n";
   const SolveStats stats = run.solved.solution->stats();
   std::cout << "solved " << stats.nodes << " nodes (" << stats.method << ", " << stats.iterations << " iterations)\n";
 }
 
 int run_render(const std::vector<std::string>& args) {
-  Arguments arguments(args, {"--wireframe"}, {"-o", "--out", "--view", "--width", "--height", "--colour-map"},
+  Arguments arguments(args, {"--wireframe", "--force"}, {"-o", "--out", "--view", "--width", "--height", "--colour-map"},
                       {"--layer"});
   const std::string& input = arguments.required_positional(0, "MODEL, RESULT or SURFACE_FILE");
   if (arguments.positional().size() > 1)
@@ -123,7 +131,7 @@ int run_render(const std::vector<std::string>& args) {
         for (const std::string& w : warnings) std::cerr << "adit render: warning: " << w << "\n";
       }
       const bool wants_layers = !layer_specs.empty() || !document.ids(core::EntityKind::VisualLayer).empty();
-      if (wants_layers && !has_results(document)) solve_into(registry, document);
+      if (wants_layers && !has_results(document)) solve_into(registry, document, arguments.flag("--force"));
     } else if (is_result_file(input)) {
       const VisualInput result = core::read_vtk_result(input);
       core::DatasetData dataset;
@@ -176,7 +184,8 @@ int run_render(const std::vector<std::string>& args) {
 CommandRegistration registration(
     {"render", "draw a model, its results or a surface file into a PNG, without a display",
      "usage: adit render MODEL|RESULT|SURFACE_FILE -o PIC.png [--view NAME] [--width W --height H]\n"
-     "                   [--layer PLUGIN[:name=value,...]]... [--wireframe] [--colour-map NAME]\n\n"
+     "                   [--layer PLUGIN[:name=value,...]]... [--wireframe] [--colour-map NAME]\n"
+     "                   [--force]\n\n"
      "Draws the excavations, polylines and datasets of a model (.adit), a result file\n"
      "of `adit solve` (walls.vtu, GRID.vti), or what an importer reads from a file\n"
      "(OBJ, STL, OFF, ...), with visual layers and their colour bar, and writes a\n"
@@ -197,7 +206,9 @@ CommandRegistration registration(
      "  --width W           picture size in pixels (default 1280 x 800)\n"
      "  --height H\n"
      "  --wireframe         draw triangle edges over the surfaces\n"
-     "  --colour-map NAME   viridis (default), plasma, inferno, coolwarm, jet\n\n"
+     "  --colour-map NAME   viridis (default), plasma, inferno, coolwarm, jet\n"
+     "  --force             solve even when the mesh check finds defects (wrong results;\n"
+     "                      without it such a model is refused, exit code 1)\n\n"
      "Ctrl+C stops a solve cleanly. Exit code 0 on success, 1 when there is nothing\n"
      "to draw, the model is invalid or a layer fails, 2 on bad usage or unreadable input.\n",
      run_render});

@@ -68,7 +68,7 @@ nlohmann::ordered_json strength_summary(const MaterialStrength* strength, const 
 }
 
 int run_solve(const std::vector<std::string>& args) {
-  Arguments arguments(args, {}, {"--out", "-o", "--plugin", "--threads"}, {"--set"});
+  Arguments arguments(args, {"--force"}, {"--out", "-o", "--plugin", "--threads"}, {"--set"});
   SolveRequest request;
   request.model_path = arguments.required_positional(0, "MODEL");
   if (arguments.positional().size() > 1) throw UsageError("unexpected argument '" + arguments.positional()[1] + "'");
@@ -78,6 +78,7 @@ int run_solve(const std::vector<std::string>& args) {
   request.overrides = arguments.repeated("--set");
   request.plugin = arguments.option("--plugin");
   request.threads = arguments.option("--threads");
+  request.force = arguments.flag("--force");
 
   const auto t_start = std::chrono::steady_clock::now();
   return exit_code_of("solve", [&] {
@@ -130,9 +131,12 @@ int run_solve(const std::vector<std::string>& args) {
 
 CommandRegistration registration(
     {"solve", "run the stress analysis of a model and write VTK results",
-     "usage: adit solve MODEL --out DIR [--set key=value]... [--plugin ID] [--threads N]\n\n"
-     "Builds the model's excavation surfaces, solves for the stresses around them\n"
-     "and writes to DIR:\n"
+     "usage: adit solve MODEL --out DIR [--set key=value]... [--plugin ID] [--threads N]\n"
+     "                  [--force]\n\n"
+     "Builds the model's excavation surfaces, checks them as `adit check` does (a\n"
+     "mesh with holes, flipped or intersecting triangles, duplicate or NaN nodes is\n"
+     "refused with its defects named, exit code 1), solves for the stresses around\n"
+     "them and writes to DIR:\n"
      "  walls.vtu     the walls with point and cell data: displacement (m), stress\n"
      "                tensor, sigma1-3 and their directions (MPa, compression positive)\n"
      "  NAME.vti      each model grid with stress, sigma1-3, displacement and a mask\n"
@@ -149,7 +153,9 @@ CommandRegistration registration(
      "  --set key=value   override a model value (repeatable), e.g. material.E=50000\n"
      "                    or material.criterion.parameters.cohesion=8\n"
      "  --plugin ID       the solver component (default: the model's, or adit.solver.bem)\n"
-     "  --threads N       worker threads (0: all cores)\n\n"
+     "  --threads N       worker threads (0: all cores)\n"
+     "  --force           solve even when the mesh check finds defects (the results\n"
+     "                    are then wrong; for studying a defect, never for design)\n\n"
      "Ctrl+C stops cleanly and leaves DIR untouched (exit code 130). Exit code 1 for\n"
      "an invalid model (including a criterion parameter out of its range), 2 for\n"
      "bad usage or an unreadable model.\n",

@@ -40,7 +40,7 @@ void append(VisualInput& to, VisualInput&& from) {
   for (auto& p : from.point_sets) to.point_sets.push_back(std::move(p));
 }
 
-VisualInput read_input(const std::string& path, const std::vector<std::string>& overrides) {
+VisualInput read_input(const std::string& path, const std::vector<std::string>& overrides, bool force) {
   std::error_code error;
   const std::filesystem::path p(path);
   if (std::filesystem::is_directory(p, error)) {
@@ -61,6 +61,7 @@ VisualInput read_input(const std::string& path, const std::vector<std::string>& 
   SolveRequest request;
   request.model_path = path;
   request.overrides = overrides;
+  request.force = force;
   // The same walls and grids, with strength factors, that `adit solve` writes.
   with_solved_model(request, [&](const SolvedModel& solved, Progress&) {
     input.surfaces = solved.results.surfaces;
@@ -96,7 +97,7 @@ std::size_t count(const RenderGeometry& g, std::size_t& triangles, std::size_t& 
 const bool kBatteryLinked = (core::conformance::link_visualizer_battery(), true);
 
 int run_viz(const std::vector<std::string>& args) {
-  Arguments arguments(args, {}, {"--out", "-o"}, {"--input", "--param", "--set"});
+  Arguments arguments(args, {"--force"}, {"--out", "-o"}, {"--input", "--param", "--set"});
   const std::string& plugin = arguments.required_positional(0, "PLUGIN");
   if (arguments.positional().size() > 1) throw UsageError("unexpected argument '" + arguments.positional()[1] + "'");
   const std::vector<std::string> inputs = arguments.repeated("--input");
@@ -111,7 +112,7 @@ int run_viz(const std::vector<std::string>& args) {
   const ParamValues params = core::values_from_assignments(entry.parameters, arguments.repeated("--param"));
 
   VisualInput input;
-  for (const std::string& path : inputs) append(input, read_input(path, arguments.repeated("--set")));
+  for (const std::string& path : inputs) append(input, read_input(path, arguments.repeated("--set"), arguments.flag("--force")));
   std::shared_ptr<Visualizer> visualizer = registry.create<Visualizer>(entry.id);
   RenderGeometry geometry;
   {
@@ -144,7 +145,8 @@ CommandRegistration registration(
      "                      folder of them, or a model (solved first); repeatable\n"
      "  --param name=value  a visualizer parameter (repeatable), e.g. field=sigma1\n"
      "  -o, --out OUT.vtp   the file to write\n"
-     "  --set key=value     a model override when RESULT is a model (repeatable)\n\n"
+     "  --set key=value     a model override when RESULT is a model (repeatable)\n"
+     "  --force             solve a model RESULT even when the mesh check finds defects\n\n"
      "Exit code 0 on success, 2 on bad usage, unreadable input or invalid parameters.\n",
      run_viz});
 

@@ -9,7 +9,9 @@ add_library(adit_core STATIC ${core_sources})
 target_include_directories(adit_core PUBLIC ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(adit_core
   PUBLIC Adit::sdk Adit::viz nlohmann_json::nlohmann_json
-  PRIVATE Boost::headers ZLIB::ZLIB ${CMAKE_DL_LIBS} adit_warnings)
+  PRIVATE Boost::headers ZLIB::ZLIB ${CMAKE_DL_LIBS} adit_warnings
+  # the mesh check every solve passes first (analysis/analysis_pipeline.cpp)
+  adit_meshcheck)
 target_compile_definitions(adit_core
   PRIVATE BOOST_DLL_USE_STD_FS
   ADIT_INSTALL_PLUGIN_DIR_REL="${ADIT_INSTALL_PLUGIN_DIR}"

@@ -35,7 +35,9 @@ struct AppOptions {
 };
 
 // Which modal popup is open (ImGui path-entry dialogs and questions).
-enum class Dialog { None, Open, SaveAs, Import, SavePicture, ConfirmDiscard, RestoreRecovery, About };
+enum class Dialog {
+  None, Open, SaveAs, Import, SavePicture, ConfirmDiscard, RestoreRecovery, ConfirmDefectiveSolve, About
+};
 
 class App {
  public:
@@ -60,7 +62,11 @@ class App {
   // replace the "results" dataset and wall contours of sigma1 become the
   // first display. A far-field edit afterwards updates the results by
   // superposition (Solution::set_field_stress), without a new solve.
-  void run_analysis();
+  // A mesh the check refuses is not solved: its defects go to
+  // refused_mesh_defects and the ConfirmDefectiveSolve popup, whose "Solve
+  // anyway" runs again with accept_defective_meshes.
+  void run_analysis(bool accept_defective_meshes = false);
+  std::vector<std::string> refused_mesh_defects;
   void clear_results();
   bool has_solution() const { return analysis_ != nullptr; }
   // Adds a visual layer of that visualizer with its default parameters (one

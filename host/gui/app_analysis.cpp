@@ -5,10 +5,12 @@
 #include "core/analysis/analysis_pipeline.h"
 #include "core/analysis/document_analysis.h"
 #include "core/document/commands.h"
+#include "meshcheck/solve_gate.h"
 
 #include <adit/error.h>
 
 #include <algorithm>
+#include <cstdio>
 
 namespace adit::gui {
 namespace {
@@ -16,6 +18,12 @@ namespace {
 void drop_field(FieldSet& set, const std::string& name) {
   auto& f = set.fields;
   f.erase(std::remove_if(f.begin(), f.end(), [&](const Field& x) { return x.name == name; }), f.end());
+}
+
+std::string seconds_text(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f s", seconds);
+  return text;
 }
 
 bool same_field(const FieldStress& a, const FieldStress& b) {
@@ -85,7 +93,7 @@ void App::follow_criterion() {
   core::store_results(document, std::move(results));
 }
 
-void App::run_analysis() {
+void App::run_analysis(bool accept_defective_meshes) {
   if (worker.busy()) {
     log.warning("busy: wait for '" + worker.label() + "' or cancel it");
     return;
@@ -97,23 +105,40 @@ void App::run_analysis() {
     log.error(std::string("cannot run the analysis: ") + e.what());
     return;
   }
+  request.accept_defective_meshes = accept_defective_meshes;
   auto run = std::make_shared<core::AnalysisRun>();
+  auto refused = std::make_shared<std::vector<std::string>>();
   const int generation = analysis_generation_;
   // Configured before the solve, so a bad parameter shows at once.
   std::shared_ptr<const core::MaterialStrength> strength = configured_strength();
   worker.start(
       "Analysis",
-      [this, run, strength, request = std::move(request)](Progress& progress) {
-        *run = core::run_analysis(registry, request, strength.get(), progress);
+      [this, run, refused, strength, request = std::move(request)](Progress& progress) {
+        try {
+          *run = core::run_analysis(registry, request, strength.get(), progress);
+        } catch (const core::DefectiveMesh& e) {
+          *refused = e.lines();
+        }
       },
-      [this, run, generation] {
+      [this, run, refused, generation] {
         if (generation != analysis_generation_) return;  // the document was replaced meanwhile
+        if (!refused->empty()) {
+          refused_mesh_defects = *refused;
+          log.error("analysis not run: the mesh is not fit to solve (Geometry > Check meshes shows where)");
+          for (const std::string& line : refused_mesh_defects) log.error("  " + line);
+          dialog = Dialog::ConfirmDefectiveSolve;
+          return;
+        }
+        for (const std::string& warning : run->solved.warnings) log.warning(warning);
         analysis_ = std::make_shared<core::SolvedAnalysis>(std::move(run->solved));
         core::store_results(document, std::move(run->results));
         const SolveStats stats = analysis_->solution->stats();
+        // The whole wait, then its parts.
+        const double solve_seconds = stats.assembly_seconds + stats.solve_seconds;
         log.info("analysis: " + std::to_string(stats.nodes) + " nodes, " + stats.method + ", " +
-                 std::to_string(stats.iterations) + " iterations, " +
-                 std::to_string(stats.assembly_seconds + stats.solve_seconds) + " s");
+                 std::to_string(stats.iterations) + " iterations, " + seconds_text(solve_seconds + run->results_seconds) +
+                 " in all (solve " + seconds_text(solve_seconds) + ", walls and grids " +
+                 seconds_text(run->results_seconds) + ")");
         if (document.ids(core::EntityKind::VisualLayer).empty() && registry.find("adit.visualizer.wall_contours"))
           add_visual_layer("adit.visualizer.wall_contours");
         // A far-field edit made while solving.

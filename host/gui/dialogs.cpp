@@ -21,6 +21,7 @@ const char* popup_name(Dialog dialog) {
     case Dialog::SavePicture: return "Save picture";
     case Dialog::ConfirmDiscard: return "Unsaved changes";
     case Dialog::RestoreRecovery: return "Restore unsaved work?";
+    case Dialog::ConfirmDefectiveSolve: return "Solve a defective mesh?";
     case Dialog::About: return "About Adit";
     case Dialog::None: break;
   }
@@ -108,6 +109,29 @@ void confirm_discard(App& app) {
   if (ImGui::Button("Cancel")) finish(false);
 }
 
+// A solve refused by the mesh check: the defects, and a deliberate way on.
+void confirm_defective_solve(App& app) {
+  ImGui::TextUnformatted("The mesh is not fit to solve: the stresses would be wrong.");
+  for (const std::string& line : app.refused_mesh_defects) ImGui::BulletText("%s", line.c_str());
+  ImGui::TextUnformatted("Geometry > Check meshes shows each defect.");
+  ImGui::Spacing();
+  auto close = [&] {
+    app.dialog = Dialog::None;
+    ImGui::CloseCurrentPopup();
+  };
+  if (ImGui::Button("Check meshes")) {
+    close();
+    app.run_mesh_check();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Solve anyway")) {
+    close();
+    app.run_analysis(true);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) close();
+}
+
 void restore_recovery(App& app) {
   if (!app.offered_recovery) {
     app.dialog = Dialog::None;
@@ -148,6 +172,7 @@ void draw_dialogs(App& app) {
     case Dialog::SavePicture: path_dialog(app, "Save"); break;
     case Dialog::ConfirmDiscard: confirm_discard(app); break;
     case Dialog::RestoreRecovery: restore_recovery(app); break;
+    case Dialog::ConfirmDefectiveSolve: confirm_defective_solve(app); break;
     case Dialog::About:
       ImGui::TextUnformatted("Adit: 3D stress analysis of underground excavations.");
       if (ImGui::Button("Close")) {

@@ -1,6 +1,7 @@
 #include "core/analysis/analysis_pipeline.h"
 
 #include "core/analysis/grid_evaluation.h"
+#include "meshcheck/solve_gate.h"
 
 #include <adit/error.h>
 
@@ -12,16 +13,27 @@ std::string solver_id_or_default(const std::string& chosen) {
   return chosen.empty() ? std::string(kDefaultSolverId) : chosen;
 }
 
-void validate_problem(const SolveProblem& problem) {
+std::vector<std::string> validate_problem(const AnalysisRequest& request, Progress& progress) {
+  const SolveProblem& problem = request.problem;
   if (problem.excavations.empty()) throw Error("the model has no excavations to analyse");
   for (const TriangleSurface& excavation : problem.excavations)
     if (excavation.triangles.empty())
       throw Error("excavation '" + excavation.name + "' has no triangles to analyse");
+  progress.report(0.0, "checking the mesh");
+  try {
+    return refuse_defective_meshes(problem.excavations, progress);
+  } catch (const DefectiveMesh& e) {
+    if (!request.accept_defective_meshes) throw;
+    std::vector<std::string> warnings;
+    for (const std::string& line : e.lines()) warnings.push_back("solving a defective mesh as asked: " + line);
+    return warnings;
+  }
 }
 
 SolvedAnalysis solve_analysis(const PluginRegistry& registry, const AnalysisRequest& request, Progress& progress) {
-  validate_problem(request.problem);
+  std::vector<std::string> warnings = validate_problem(request, progress);
   SolvedAnalysis solved;
+  solved.warnings = std::move(warnings);
   solved.solver_id = request.solver_id;
   const std::shared_ptr<Solver> solver = registry.create<Solver>(request.solver_id);
   solved.solution = solver->solve(request.problem, request.solver_parameters, progress);

@@ -39,6 +39,9 @@ struct AnalysisRequest {
   std::optional<PluginChoice> criterion;  // the material's failure criterion, if any
   StrengthFactorMethod strength_method = StrengthFactorMethod::StressRatio;
   std::vector<Grid3D> grids;  // lattices without fields, evaluated after the solve
+  // Solve meshes the mesh check refuses (`--force`, or the desktop
+  // program's confirmation); their defects then come back as warnings.
+  bool accept_defective_meshes = false;
 };
 
 // The solver id a model or document chose, or kDefaultSolverId for "".
@@ -46,16 +49,19 @@ std::string solver_id_or_default(const std::string& chosen);
 
 // The check every problem passes before any solver sees it, whichever front
 // end asked (solve_analysis calls it first): at least one excavation, each
-// with triangles. Throws adit::Error naming the excavation. The place for
-// the mesh check that refuses defective meshes (host/meshcheck depends only
-// on the SDK, so adit_core may call it from here).
-void validate_problem(const SolveProblem& problem);
+// with triangles, and then the mesh check (meshcheck/solve_gate.h): a leaky,
+// inside-out, self-intersecting or doubled mesh would solve to wrong
+// stresses without a word, so it throws core::DefectiveMesh naming the
+// defects, unless the request accepts them. Returns warnings (shape, or
+// the defects accepted).
+std::vector<std::string> validate_problem(const AnalysisRequest& request, Progress& progress);
 
 // A solution with what it reflects. The solution is a guarded proxy
 // (guarded_results.h) that holds its plugin library, so it may outlive the
 // registry and the solver object.
 struct SolvedAnalysis {
   std::string solver_id;
+  std::vector<std::string> warnings;  // from validate_problem
   std::unique_ptr<Solution> solution;
   FieldStress field_stress;  // what the solution currently reflects
 };

@@ -116,3 +116,31 @@ TEST_CASE("Analysis > Run makes results and a far-field edit superposes without 
   CHECK_FALSE(app.has_solution());
   CHECK_FALSE(results_of(app));
 }
+
+TEST_CASE("Analysis > Run refuses a defective mesh and solves it only when confirmed", "[gui][analysis]") {
+  test::fresh_app_home("gui_analysis_defects_home");
+  App app(test::quiet_options());
+  REQUIRE(app.registry.find("adit.solver.bem"));
+  // A stope with a hole and a drift wound inward through its wall.
+  app.open(std::string(ADIT_SOURCE_DIR) + "/tests/host/gui/mesh_defects.adit");
+  app.worker.wait();
+  app.run_analysis();
+  app.worker.wait();
+  CHECK_FALSE(app.has_solution());
+  CHECK(results_of(app) == nullptr);
+  CHECK(app.dialog == Dialog::ConfirmDefectiveSolve);
+  REQUIRE(app.refused_mesh_defects.size() == 3);
+  CHECK(app.refused_mesh_defects[0].find("'stope' hole of 3 edges") != std::string::npos);
+  CHECK(app.refused_mesh_defects[1].find("inside-out surface") != std::string::npos);
+  CHECK(app.refused_mesh_defects[2].find("intersecting triangle pairs") != std::string::npos);
+
+  // "Solve anyway" in that popup.
+  app.dialog = Dialog::None;
+  app.run_analysis(true);
+  app.worker.wait();
+  CHECK(app.has_solution());
+  bool warned = false;
+  for (const LogLine& line : app.log.lines())
+    warned |= line.level == LogLevel::Warning && line.text.find("solving a defective mesh as asked") != std::string::npos;
+  CHECK(warned);
+}

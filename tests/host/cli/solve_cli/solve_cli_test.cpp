@@ -131,4 +131,57 @@ TEST_CASE("adit solve reports bad usage and invalid models with their exit codes
   CHECK_FALSE(fs::exists(dir / "x"));
 }
 
+// Runs a command; its standard error in *err.
+int run_capturing(const std::string& command, const fs::path& err_file, std::string& err) {
+  const int status = std::system((command + " > /dev/null 2> '" + err_file.string() + "'").c_str());
+  err = slurp(err_file);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// The sphere with one face removed (a leaky mesh) and one with a flipped face:
+// each solves to plausible-looking wrong stresses, so every command that
+// solves refuses them, naming the defect, unless told --force.
+TEST_CASE("commands that solve refuse a defective mesh naming the defect, and --force solves it") {
+  const fs::path dir = make_model_folder("defective");
+  const std::string sphere = slurp(dir / "sphere.obj");
+  std::ofstream(dir / "leaky.obj") << sphere.substr(0, sphere.rfind("f "));
+  const std::size_t last_face = sphere.rfind("f ");
+  std::istringstream face(sphere.substr(last_face + 2));
+  int a = 0, b = 0, c = 0;
+  face >> a >> b >> c;
+  std::ofstream(dir / "flipped.obj") << sphere.substr(0, last_face) << "f " << a << ' ' << c << ' ' << b << "\n";
+  const std::string model = slurp(dir / "model.adit");
+  for (const char* mesh : {"leaky", "flipped"}) {
+    INFO(mesh);
+    std::string text = model;
+    text.replace(text.find("sphere.obj"), 10, std::string(mesh) + ".obj");
+    const fs::path path = dir / (std::string(mesh) + ".adit");
+    std::ofstream(path) << text;
+    const fs::path err = dir / "stderr.txt";
+    std::string message;
+    CHECK(run_capturing(kAdit + " solve '" + path.string() + "' --out '" + (dir / "out").string() + "'", err,
+                        message) == 1);
+    CHECK(message.find("not fit to solve") != std::string::npos);
+    CHECK(message.find(std::string(mesh) == "leaky" ? "hole of 3 edges" : "3 inconsistently oriented edges") !=
+          std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "out"));
+    std::ofstream(dir / "points.csv") << "x,y,z\n3,0,0\n";
+    CHECK(run_capturing(kAdit + " probe '" + path.string() + "' --points '" + (dir / "points.csv").string() +
+                            "' -o '" + (dir / "probe.csv").string() + "'",
+                        err, message) == 1);
+    CHECK(message.find("not fit to solve") != std::string::npos);
+    CHECK(run_capturing(kAdit + " render '" + path.string() + "' -o '" + (dir / "pic.png").string() +
+                            "' --layer adit.visualizer.wall_contours",
+                        err, message) == 1);
+    CHECK(message.find("not fit to solve") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "pic.png"));
+    // Deliberately: solved, with the defects repeated as warnings.
+    CHECK(run_capturing(kAdit + " solve '" + path.string() + "' --out '" + (dir / "out").string() + "' --force", err,
+                        message) == 0);
+    CHECK(message.find("warning: solving a defective mesh as asked") != std::string::npos);
+    CHECK(fs::exists(dir / "out" / "summary.json"));
+    fs::remove_all(dir / "out");
+  }
+}
+
 }  // namespace
