@@ -54,10 +54,12 @@ void crash_with_unsaved_work(const fs::path& model) {
   REQUIRE(fs::exists(app.recovery.model_path()));
 }
 
+// Autosaved models in the state folder (which is also where the tests keep
+// their models: ADIT_GUI_HOME stands for both folders).
 std::size_t recovery_files() {
   std::size_t count = 0;
   for (const auto& entry : fs::directory_iterator(state_folder()))
-    count += entry.path().extension() == ".adit";
+    count += entry.path().extension() == ".adit" && entry.path().filename().string().rfind("recovery", 0) == 0;
   return count;
 }
 
