@@ -4,6 +4,7 @@
 // unattended runs and other sessions never remove it; restoring keeps a
 // copy at every moment; declining removes it.
 #include "gui/app.h"
+#include "app_test_home.h"
 
 #include "core/document/commands.h"
 #include "gui/settings_paths.h"
@@ -19,13 +20,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path fresh_home() {
-  const fs::path home = fs::path(ADIT_BINARY_DIR) / "tests" / "gui_recovery_home";
-  fs::remove_all(home);
-  fs::create_directories(home);
-  setenv("ADIT_GUI_HOME", home.c_str(), 1);
-  return home;
-}
+// A home of its own per test case: CTest runs the cases in parallel.
+fs::path fresh_home(const char* name) { return test::fresh_app_home(name); }
 
 core::PolylineSetData contour(double size) {
   Polyline p;
@@ -66,7 +62,7 @@ std::size_t recovery_files() {
 }  // namespace
 
 TEST_CASE("opening a model whose work was left unsaved offers it", "[gui][app][recovery]") {
-  const fs::path model = fresh_home() / "mine.adit";
+  const fs::path model = fresh_home("gui_recovery_offer") / "mine.adit";
   crash_with_unsaved_work(model);
 
   App app(options(true, model.string()));
@@ -92,7 +88,7 @@ TEST_CASE("opening a model whose work was left unsaved offers it", "[gui][app][r
 }
 
 TEST_CASE("a plain start offers the newest work left behind", "[gui][app][recovery]") {
-  const fs::path model = fresh_home() / "mine.adit";
+  const fs::path model = fresh_home("gui_recovery_plain") / "mine.adit";
   crash_with_unsaved_work(model);
   App app(options(true));
   REQUIRE(app.dialog == Dialog::RestoreRecovery);
@@ -104,7 +100,7 @@ TEST_CASE("a plain start offers the newest work left behind", "[gui][app][recove
 }
 
 TEST_CASE("unattended runs and clean quits of other sessions keep left work", "[gui][app][recovery]") {
-  const fs::path model = fresh_home() / "mine.adit";
+  const fs::path model = fresh_home("gui_recovery_unattended") / "mine.adit";
   crash_with_unsaved_work(model);
   {
     // What `adit-gui --screenshot MODEL` does: no offer, and it edits nothing.
@@ -129,7 +125,7 @@ TEST_CASE("unattended runs and clean quits of other sessions keep left work", "[
 }
 
 TEST_CASE("work left for another model is not offered when this one opens", "[gui][app][recovery]") {
-  const fs::path home = fresh_home();
+  const fs::path home = fresh_home("gui_recovery_other");
   crash_with_unsaved_work(home / "mine.adit");
   {
     App writer(options(false));

@@ -44,6 +44,22 @@ std::string good_with(const std::string& from, const std::string& to) {
   return s.replace(at, from.size(), to);
 }
 
+// What loading the file at path says: the UnreadableModel message,
+// "invalid" for an InvalidModel, "other: ..." for any other exception, or
+// "loaded".
+std::string load_message(const std::string& path) {
+  try {
+    load_model(path);
+  } catch (const UnreadableModel& e) {
+    return e.what();
+  } catch (const InvalidModel&) {
+    return "invalid";
+  } catch (const std::exception& e) {
+    return std::string("other: ") + e.what();
+  }
+  return "loaded";
+}
+
 }  // namespace
 
 TEST_CASE("the good model has no errors", "[model_errors]") {
@@ -160,16 +176,9 @@ TEST_CASE("unknown keys are warned about, with their path", "[model_errors]") {
 
 TEST_CASE("unreadable files are told apart from invalid ones", "[model_errors]") {
   TempFolder folder;
-  auto message = [&](const std::string& text) -> std::string {
+  auto message = [&](const std::string& text) {
     write_text(folder.file("m.adit"), text);
-    try {
-      load_model(folder.file("m.adit"));
-    } catch (const UnreadableModel& e) {
-      return e.what();
-    } catch (const InvalidModel&) {
-      return "invalid";
-    }
-    return "loaded";
+    return load_message(folder.file("m.adit"));
   };
   CHECK(message("{\"format\": \"adit-model\",\n \"version\": 1,,}").find("not valid JSON") !=
         std::string::npos);
@@ -188,16 +197,9 @@ TEST_CASE("unreadable files are told apart from invalid ones", "[model_errors]")
 
 TEST_CASE("a number too large for a double names its key path", "[model_errors]") {
   TempFolder folder;
-  auto message = [&](const std::string& text) -> std::string {
+  auto message = [&](const std::string& text) {
     write_text(folder.file("m.adit"), text);
-    try {
-      load_model(folder.file("m.adit"));
-    } catch (const UnreadableModel& e) {
-      return e.what();
-    } catch (const std::exception& e) {
-      return std::string("other exception: ") + e.what();
-    }
-    return "loaded";
+    return load_message(folder.file("m.adit"));
   };
   const std::string field = message(std::string("{") + kHeader + R"("field_stress": {"sxx": 1e999}})");
   INFO(field);
@@ -211,14 +213,7 @@ TEST_CASE("a number too large for a double names its key path", "[model_errors]"
 
 TEST_CASE("what is not a regular file is called what it is", "[model_errors]") {
   TempFolder folder;
-  auto message = [&](const std::string& path) -> std::string {
-    try {
-      load_model(path);
-    } catch (const UnreadableModel& e) {
-      return e.what();
-    }
-    return "loaded";
-  };
+  auto message = load_message;
   CHECK(message(folder.file("")) == folder.file("") + ": is a directory, not a file");
   CHECK(message("/dev/zero") == "/dev/zero: is a device, not a file");
   CHECK(message(folder.file("absent.adit")) == folder.file("absent.adit") + ": file not found");
