@@ -93,15 +93,6 @@ std::vector<Polyline> boundary_polylines(const TriangleSurface& part_surface, co
 
 }  // namespace
 
-std::vector<Polyline> part_polylines(const Model& model, const RecipePart& part, const std::string& where) {
-  std::vector<Polyline> out;
-  for (const PartInput& input : part.inputs) {
-    const std::vector<Polyline> lines = input_polylines(model, input, where);
-    out.insert(out.end(), lines.begin(), lines.end());
-  }
-  return out;
-}
-
 ExcavationMesh build_excavation(const Model& model, const ExcavationSpec& excavation, const MesherFactory& meshers,
                                 Progress& progress) {
   ExcavationMesh result;

@@ -34,12 +34,6 @@ struct ExcavationMesh {
   std::vector<std::string> notes;
 };
 
-// A part's input polylines: polyline sets by name, in order, and inline
-// polylines; boundary references ({"boundary_of": PART}) add nothing here,
-// since their loops exist only once PART is built. Throws adit::Error
-// naming `where` and the missing set.
-std::vector<Polyline> part_polylines(const Model& model, const RecipePart& part, const std::string& where);
-
 // A boundary reference's input is the open boundary loops of the earlier
 // part's triangles as welded, through its very nodes (so not conformed
 // again), running against that part's triangles: a facer with

@@ -131,23 +131,6 @@ std::vector<double> vertex_fractions(const std::vector<Vec3>& points) {
   return f;
 }
 
-Vec3 point_at_fraction(const std::vector<Vec3>& points, double t) {
-  const double total = chain_length(points, true);
-  t -= std::floor(t);
-  double target = t * total, s = 0;
-  const std::size_t n = points.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 a = points[i], b = points[(i + 1) % n];
-    const double len = norm(b - a);
-    if (s + len >= target || i + 1 == n) {
-      const double u = len > 0 ? std::clamp((target - s) / len, 0.0, 1.0) : 0.0;
-      return a + u * (b - a);
-    }
-    s += len;
-  }
-  return points.front();
-}
-
 std::vector<Vec3> subdivide(const std::vector<Vec3>& points, bool closed, double spacing) {
   std::vector<Vec3> out;
   const std::size_t n = points.size();

@@ -104,16 +104,6 @@ void append_banded_triangle(const ContourVertex (&corner)[3], const ContourLevel
   }
 }
 
-void append_smooth_triangle(const ContourVertex (&corner)[3], RenderMesh& out) {
-  const auto base = static_cast<std::uint32_t>(out.positions.size());
-  for (const ContourVertex& c : corner) {
-    out.positions.push_back(c.position);
-    out.normals.push_back(unit(c.normal));
-    out.scalars.push_back(static_cast<float>(c.value));
-  }
-  for (std::uint32_t n = 0; n < 3; ++n) out.indices.push_back(base + n);
-}
-
 void append_contour_segments(const ContourVertex (&corner)[3], const ContourLevels& levels, RenderMesh& out) {
   for (double level : levels.levels()) {
     ContourVertex ends[2];

@@ -39,8 +39,6 @@ double extent(const std::vector<Vec3>& points);
 std::vector<Vec3> resample(const std::vector<Vec3>& points, bool closed, double spacing,
                            double corner_deg);
 
-// Point at arc-length fraction t in [0, 1] of a closed chain (t wraps).
-Vec3 point_at_fraction(const std::vector<Vec3>& points, double t);
 // Arc-length fraction of each vertex of a closed chain, from vertex 0.
 std::vector<double> vertex_fractions(const std::vector<Vec3>& points);
 

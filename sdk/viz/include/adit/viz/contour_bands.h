@@ -36,9 +36,6 @@ struct ContourVertex {
 // gets positions, normals, scalars and indices), fan-triangulated.
 void append_banded_triangle(const ContourVertex (&corner)[3], const ContourLevels& levels, RenderMesh& out);
 
-// Appends the triangle as it is, scalars varying linearly (smooth mode).
-void append_smooth_triangle(const ContourVertex (&corner)[3], RenderMesh& out);
-
 // Appends to `out` the segments (2 indices each, scalar = level) where the
 // linear interpolant over the triangle crosses each level.
 void append_contour_segments(const ContourVertex (&corner)[3], const ContourLevels& levels, RenderMesh& out);
