@@ -6,7 +6,11 @@
 #include "command.h"
 #include "model_solve.h"
 
+#include "core/analysis/analysis_pipeline.h"
 #include "core/io/vtk_writer.h"
+#include "core/model/atomic_write.h"
+#include "core/model/field_stress.h"
+#include "core/plugins/parameter_parsing.h"
 #include "core/model/param_json.h"
 #include <adit/viz/principal_stress.h>
 #include "core/strength/strength_factor.h"
@@ -67,6 +71,19 @@ nlohmann::ordered_json strength_summary(const MaterialStrength* strength, const 
           {"lowest_on_walls", std::isnan(lowest) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(lowest)}};
 }
 
+// What the result files say about the run: the model, its far field (when
+// uniform: with gravity it varies with depth), the solver and its settings.
+core::ResultMetadata result_metadata(const SolvedModel& solved, const SolveRequest& request) {
+  core::ResultMetadata metadata;
+  metadata.model_name = std::filesystem::path(request.model_path).filename().string();
+  const FieldStress field = core::to_field_stress(solved.model.field_stress, solved.model.axes);
+  if (!field.gravitational) metadata.far_field = field.stress;
+  metadata.solver_id = core::solver_id_or_default(request.plugin.value_or(solved.model.analysis.solver));
+  for (const auto& [name, value] : solved.model.analysis.parameters.all())
+    metadata.solver_settings.emplace_back(name, core::format_value(value));
+  return metadata;
+}
+
 int run_solve(const std::vector<std::string>& args) {
   Arguments arguments(args, {"--force"}, {"--out", "-o", "--plugin", "--threads"}, {"--set"});
   SolveRequest request;
@@ -87,15 +104,20 @@ int run_solve(const std::vector<std::string>& args) {
     const std::vector<TriangleSurface>& walls = solved.results.surfaces;
     const std::vector<Grid3D>& grids = solved.results.grids;
     const double grid_seconds = solved.results_seconds;
-    // Everything is computed: only now touch the output folder.
+    // Everything is computed: only now touch the output folder. The old
+    // summary.json goes first and the new one is written last, atomically:
+    // it marks a complete set, so files a killed run half-replaced are never
+    // described by the summary of the run before.
     std::filesystem::create_directories(*out_dir);
     const std::filesystem::path dir(*out_dir);
+    std::filesystem::remove(dir / "summary.json");
+    const core::ResultMetadata metadata = result_metadata(solved, request);
     nlohmann::ordered_json files = nlohmann::ordered_json::array();
-    core::write_vtu((dir / "walls.vtu").string(), walls);
+    core::write_vtu((dir / "walls.vtu").string(), walls, metadata);
     files.push_back("walls.vtu");
     for (std::size_t g = 0; g < grids.size(); ++g) {
       const std::string leaf = safe_file_name(grids[g].name, g) + ".vti";
-      core::write_vti((dir / leaf).string(), grids[g]);
+      core::write_vti((dir / leaf).string(), grids[g], metadata);
       files.push_back(leaf);
     }
     const SolveStats st = solution.stats();
@@ -115,7 +137,9 @@ int run_solve(const std::vector<std::string>& args) {
                                             {"peak_memory_mb", peak_memory_mb()},
                                             {"strength_factor", strength_summary(solved.strength, walls)},
                                             {"files", files}};
-    std::ofstream(dir / "summary.json") << summary.dump(2) << "\n";
+    // A path with bytes that are not UTF-8 is written with U+FFFD in their place.
+    core::atomic_write((dir / "summary.json").string(),
+                       summary.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
     std::cout << "solved " << st.nodes << " nodes, " << st.elements << " elements (" << st.method << ", "
               << st.iterations << " iterations, residual " << st.residual << ") in "
               << st.assembly_seconds + st.solve_seconds << " s; wrote " << files.size() + 1 << " files to " << *out_dir

@@ -131,6 +131,25 @@ TEST_CASE("adit solve reports bad usage and invalid models with their exit codes
   CHECK_FALSE(fs::exists(dir / "x"));
 }
 
+// summary.json marks a complete result set: a run that fails while writing
+// leaves no summary, never the previous run's beside half-replaced files.
+TEST_CASE("a solve that fails while writing leaves no stale summary.json") {
+  const fs::path dir = make_model_folder("stale_summary");
+  fs::create_directories(dir / "out" / "box.vti");  // a folder where the grid file goes
+  std::ofstream(dir / "out" / "box.vti" / "keep") << "x";
+  std::ofstream(dir / "out" / "summary.json") << "{\"from\": \"the run before\"}";
+  CHECK(run(kAdit + " solve " + (dir / "model.adit").string() + " --out " + (dir / "out").string()) == 1);
+  CHECK_FALSE(fs::exists(dir / "out" / "summary.json"));
+  fs::remove_all(dir / "out" / "box.vti");
+  REQUIRE(run(kAdit + " solve " + (dir / "model.adit").string() + " --out " + (dir / "out").string()) == 0);
+  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "out" / "summary.json"));
+  CHECK(summary.at("files").size() == 2);
+  // The result files describe the run.
+  const std::string walls = slurp(dir / "out" / "walls.vtu");
+  for (const char* item : {"model_name", "far_field_stress", "solver", "stress_unit", "sign_convention"})
+    CHECK(walls.find(std::string("Name=\"") + item + "\"") != std::string::npos);
+}
+
 // Runs a command; its standard error in *err.
 int run_capturing(const std::string& command, const fs::path& err_file, std::string& err) {
   const int status = std::system((command + " > /dev/null 2> '" + err_file.string() + "'").c_str());
