@@ -122,9 +122,13 @@ PointEvaluation finish_point(const BoundaryMesh& mesh, const ElasticConstants& e
                              const CurrentBoundaryState& state, const EvaluationSettings& settings,
                              const RawEvaluation& raw) {
   PointEvaluation result;
-  result.inside = raw.winding > 0.5;
-  if (result.inside) return result;
   const Element& e = mesh.elements[raw.nearest_element];
+  // A point on the wall itself (to rounding) is rock and gets the wall's own
+  // values: its winding number is 1/2 but for the sign of a rounding error,
+  // which would classify such points one way or the other at random.
+  const bool on_wall = raw.nearest_distance <= 1e-9 * e.size;
+  result.inside = !on_wall && raw.winding > 0.5;
+  if (result.inside) return result;
   const double blend_distance = settings.blend_fraction * e.size;
   if (raw.nearest_distance >= blend_distance) {
     result.stress = raw.stress;

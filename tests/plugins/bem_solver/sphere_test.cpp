@@ -104,5 +104,29 @@ TEST_CASE("sphere: stresses close to the wall blend smoothly into the wall value
   }
 }
 
+TEST_CASE("sphere: points exactly on the wall are rock with the wall's own stresses") {
+  const Sym far = {0, 0, -10, 0, 0, 0};
+  const TriangleSurface mesh = icosphere(kRadius, 3);
+  const auto solution = run_solver({mesh}, constant_field_from_tension(far), {kE, kNu});
+  // The nodes, and the centroids of the triangles (on their faces): none
+  // may come out inside the opening.
+  std::vector<Vec3> on_wall = mesh.vertices;
+  for (const Triangle& t : mesh.triangles)
+    on_wall.push_back((1.0 / 3.0) * (mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]));
+  SilentProgress progress;
+  const std::vector<PointResult> results = solution->evaluate(on_wall, progress);
+  std::size_t inside = 0;
+  for (const PointResult& r : results) inside += r.inside;
+  CHECK(inside == 0);
+  // At a node the value is the wall's nodal stress exactly.
+  const std::vector<TriangleSurface> walls = solution->wall_results();
+  const Field* stress = walls.at(0).point_fields.find("stress");
+  REQUIRE(stress);
+  double worst = 0;
+  for (std::size_t n = 0; n < mesh.vertices.size(); ++n)
+    for (int c = 0; c < 6; ++c) worst = std::max(worst, std::abs(results[n].stress[c] - stress->values[6 * n + c]));
+  CHECK(worst < 1e-9);
+}
+
 }  // namespace
 }  // namespace adit::bem::test
