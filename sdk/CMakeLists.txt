@@ -1,7 +1,8 @@
 # The SDK: header-only interfaces and plain data (Adit::sdk) and the support
-# libraries Adit::viz (viz/) and Adit::meshing (meshing/). Depends on nothing
-# of the host, ImGui or OpenGL; installs with an exported CMake package:
-# find_package(Adit) gives all three.
+# libraries Adit::viz (viz/), Adit::meshing (meshing/) and
+# Adit::interpolation (interpolation/). Depends on nothing of the host, ImGui
+# or OpenGL; installs with an exported CMake package: find_package(Adit)
+# gives all four.
 add_library(adit_sdk INTERFACE)
 add_library(Adit::sdk ALIAS adit_sdk)
 target_include_directories(adit_sdk INTERFACE
@@ -12,10 +13,12 @@ set_target_properties(adit_sdk PROPERTIES EXPORT_NAME sdk)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/AditPlugin.cmake)
 
-# The support libraries: Adit::viz (what visualizers and importers share)
-# and Adit::meshing (what meshers share).
+# The support libraries: Adit::viz (what visualizers and importers share),
+# Adit::meshing (what meshers share) and Adit::interpolation (what
+# interpolators share).
 add_subdirectory(viz)
 add_subdirectory(meshing)
+add_subdirectory(interpolation)
 
 install(TARGETS adit_sdk EXPORT AditTargets)
 install(DIRECTORY include/adit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -4,5 +4,5 @@ find_library(TET_LIBRARY tet REQUIRED)
 find_path(TET_INCLUDE_DIR tetgen.h REQUIRED)
 adit_add_plugin(delaunay_linear
   SOURCES delaunay_linear.cpp tetrahedralization.cpp plugin.cpp
-  LIBRARIES adit_interpolation_support ${TET_LIBRARY})
+  LIBRARIES Adit::interpolation ${TET_LIBRARY})
 target_include_directories(delaunay_linear SYSTEM PRIVATE ${TET_INCLUDE_DIR})

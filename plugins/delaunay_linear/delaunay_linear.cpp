@@ -1,6 +1,6 @@
 #include "delaunay_linear.h"
 
-#include <interpolation_support/scattered_data.h>
+#include <adit/interpolation/scattered_data.h>
 #include "tetrahedralization.h"
 
 #include <adit/parameter_reading.h>

@@ -2,4 +2,4 @@
 # (partition of unity over overlapping patches of nearest neighbours).
 adit_add_plugin(hardy_multiquadric
   SOURCES hardy_multiquadric.cpp partition_of_unity.cpp plugin.cpp
-  LIBRARIES adit_interpolation_support)
+  LIBRARIES Adit::interpolation)

@@ -1,8 +1,8 @@
 #include "hardy_multiquadric.h"
 
 #include "partition_of_unity.h"
-#include <interpolation_support/rbf_model.h>
-#include <interpolation_support/scattered_data.h>
+#include <adit/interpolation/rbf_model.h>
+#include <adit/interpolation/scattered_data.h>
 
 #include <adit/parameter_reading.h>
 

@@ -11,9 +11,9 @@
 // reaches, the nearest patch's multiquadric is used.
 #pragma once
 
-#include <interpolation_support/neighbour_search.h>
-#include <interpolation_support/rbf_model.h>
-#include <interpolation_support/scattered_data.h>
+#include <adit/interpolation/neighbour_search.h>
+#include <adit/interpolation/rbf_model.h>
+#include <adit/interpolation/scattered_data.h>
 
 #include <adit/interpolator.h>
 

@@ -1,2 +1,2 @@
 # Thin-plate / polyharmonic spline interpolation with a linear term (global).
-adit_add_plugin(polyharmonic_spline SOURCES polyharmonic_spline.cpp plugin.cpp LIBRARIES adit_interpolation_support)
+adit_add_plugin(polyharmonic_spline SOURCES polyharmonic_spline.cpp plugin.cpp LIBRARIES Adit::interpolation)

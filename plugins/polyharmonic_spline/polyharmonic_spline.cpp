@@ -1,7 +1,7 @@
 #include "polyharmonic_spline.h"
 
-#include <interpolation_support/rbf_model.h>
-#include <interpolation_support/scattered_data.h>
+#include <adit/interpolation/rbf_model.h>
+#include <adit/interpolation/scattered_data.h>
 
 #include <adit/parameter_reading.h>
 

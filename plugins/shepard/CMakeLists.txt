@@ -3,4 +3,4 @@
 find_package(Eigen3 REQUIRED NO_MODULE)
 adit_add_plugin(shepard
   SOURCES inverse_distance.cpp quadratic_shepard.cpp plugin.cpp
-  LIBRARIES adit_interpolation_support Eigen3::Eigen)
+  LIBRARIES Adit::interpolation Eigen3::Eigen)

@@ -1,6 +1,6 @@
 #include "inverse_distance.h"
 
-#include <interpolation_support/scattered_data.h>
+#include <adit/interpolation/scattered_data.h>
 
 #include <adit/parameter_reading.h>
 

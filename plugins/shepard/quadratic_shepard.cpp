@@ -1,6 +1,6 @@
 #include "quadratic_shepard.h"
 
-#include <interpolation_support/scattered_data.h>
+#include <adit/interpolation/scattered_data.h>
 
 #include <adit/parameter_reading.h>
 

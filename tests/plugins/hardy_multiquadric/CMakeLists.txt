@@ -3,5 +3,5 @@
 set(dir ${PROJECT_SOURCE_DIR}/plugins/hardy_multiquadric)
 adit_add_test(test_hardy_multiquadric
   SOURCES hardy_multiquadric_test.cpp ${dir}/hardy_multiquadric.cpp ${dir}/partition_of_unity.cpp
-  LIBRARIES adit_interpolation_support)
+  LIBRARIES Adit::interpolation)
 target_include_directories(test_hardy_multiquadric PRIVATE ${dir} ${PROJECT_SOURCE_DIR}/tests/plugins)

@@ -24,9 +24,7 @@ set(standard_headers
 # Eigen, CGAL (with GMP/MPFR), nlohmann-json, Boost, TetGen, dxflib, GLM, nanoflann.
 set(dependency_patterns
   "^Eigen/" "^unsupported/Eigen/" "^CGAL/" "^gmpxx?\\.h$" "^mpfr\\.h$" "^nlohmann/" "^boost/"
-  "^tetgen\\.h$" "^dl_[a-z_]+\\.h$" "^glm/" "^nanoflann\\.hpp$"
-  # the interpolator plugins' shared static library (plugins/interpolation_support, SDK-only itself)
-  "^interpolation_support/")
+  "^tetgen\\.h$" "^dl_[a-z_]+\\.h$" "^glm/" "^nanoflann\\.hpp$")
 
 set(offences "")
 

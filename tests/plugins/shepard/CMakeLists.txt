@@ -4,5 +4,5 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 set(dir ${PROJECT_SOURCE_DIR}/plugins/shepard)
 adit_add_test(test_shepard
   SOURCES shepard_test.cpp ${dir}/inverse_distance.cpp ${dir}/quadratic_shepard.cpp
-  LIBRARIES adit_interpolation_support Eigen3::Eigen)
+  LIBRARIES Adit::interpolation Eigen3::Eigen)
 target_include_directories(test_shepard PRIVATE ${dir} ${PROJECT_SOURCE_DIR}/tests/plugins)

@@ -11,7 +11,7 @@
 // interpolant reproduces.
 #pragma once
 
-#include <interpolation_support/neighbour_search.h>
+#include <adit/interpolation/neighbour_search.h>
 
 #include <adit/geometry.h>
 #include <adit/progress.h>

@@ -1,4 +1,4 @@
-#include <interpolation_support/neighbour_search.h>
+#include <adit/interpolation/neighbour_search.h>
 
 #include <nanoflann.hpp>
 

@@ -1,4 +1,4 @@
-#include <interpolation_support/rbf_model.h>
+#include <adit/interpolation/rbf_model.h>
 
 #include <adit/error.h>
 

@@ -1,8 +1,8 @@
 // The checks every interpolator runs on its input: sizes, finite numbers,
 // duplicates named by index, the local frame and the data's spacing.
 #include "interpolation_samples.h"
-#include <interpolation_support/rbf_model.h>
-#include <interpolation_support/scattered_data.h>
+#include <adit/interpolation/rbf_model.h>
+#include <adit/interpolation/scattered_data.h>
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
 // The k-d tree's answers against brute force.
 #include "interpolation_samples.h"
-#include <interpolation_support/neighbour_search.h>
+#include <adit/interpolation/neighbour_search.h>
 
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-#include <interpolation_support/scattered_data.h>
+#include <adit/interpolation/scattered_data.h>
 
 #include <adit/error.h>
 
