@@ -1,7 +1,8 @@
 // The boundary between host and plugin code. Whatever plugin code throws is
 // caught here and rethrown as a host-made adit::Error (or Cancelled) whose
 // message is copied out, so no exception object made by a plugin outlives the
-// call, and a non-Adit exception is named after the component.
+// call, and a non-Adit exception is named after the component. Running out
+// of memory (a refusal or std::bad_alloc) stays NotEnoughMemory.
 //
 //   ImportedData data = call_plugin(entry.id, [&] { return importer->read(path, params, progress); });
 #pragma once
@@ -9,6 +10,7 @@
 #include <adit/error.h>
 
 #include <exception>
+#include <new>
 #include <string>
 #include <utility>
 
@@ -20,6 +22,10 @@ decltype(auto) call_plugin(const std::string& component_id, F&& f) {
     return std::forward<F>(f)();
   } catch (const Cancelled&) {
     throw Cancelled();
+  } catch (const NotEnoughMemory& e) {
+    throw NotEnoughMemory(std::string(e.what()));
+  } catch (const std::bad_alloc&) {
+    throw NotEnoughMemory("'" + component_id + "' ran out of memory (std::bad_alloc)");
   } catch (const Error& e) {
     throw Error(std::string(e.what()));
   } catch (const std::exception& e) {

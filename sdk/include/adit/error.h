@@ -20,4 +20,13 @@ class ADIT_SDK_API Cancelled : public Error {
   Cancelled() : Error("cancelled by the user") {}
 };
 
+// Thrown when work would need more memory than the machine has (or than a
+// memory_limit parameter allows): the message gives the estimate, what is
+// available and what to change. The command line exits with its own code
+// for it (3), since the input itself is valid.
+class ADIT_SDK_API NotEnoughMemory : public Error {
+ public:
+  explicit NotEnoughMemory(const std::string& message) : Error(message) {}
+};
+
 }  // namespace adit
