@@ -47,6 +47,16 @@ RenderGeometry GuardedVisualizer::build(const VisualInput& input, const ParamVal
   return object_.call([&](const Visualizer& v) { return v.build(input, params, progress); });
 }
 
+RenderGeometry GuardedFieldVisualizer::build(const VisualInput& input, const ParamValues& params,
+                                             Progress& progress) const {
+  return object_.call([&](const FieldVisualizer& v) { return v.build(input, params, progress); });
+}
+
+RenderGeometry GuardedFieldVisualizer::build(const VisualInput& input, const Solution& solution,
+                                             const ParamValues& params, Progress& progress) const {
+  return object_.call([&](const FieldVisualizer& v) { return v.build(input, solution, params, progress); });
+}
+
 std::unique_ptr<FailureEnvelope> GuardedCriterion::configure(const ParamValues& params) const {
   std::unique_ptr<FailureEnvelope> envelope =
       object_.call([&](const FailureCriterion& c) { return c.configure(params); });
@@ -75,7 +85,10 @@ std::shared_ptr<Component> guard_component(Kind kind, std::unique_ptr<Component>
     case Kind::Mesher: proxy = make_proxy<GuardedMesher, Mesher>(object, link); break;
     case Kind::Solver: proxy = make_proxy<GuardedSolver, Solver>(object, link); break;
     case Kind::Interpolator: proxy = make_proxy<GuardedInterpolator, Interpolator>(object, link); break;
-    case Kind::Visualizer: proxy = make_proxy<GuardedVisualizer, Visualizer>(object, link); break;
+    case Kind::Visualizer:
+      proxy = make_proxy<GuardedFieldVisualizer, FieldVisualizer>(object, link);
+      if (!proxy) proxy = make_proxy<GuardedVisualizer, Visualizer>(object, link);
+      break;
     case Kind::FailureCriterion: proxy = make_proxy<GuardedCriterion, FailureCriterion>(object, link); break;
   }
   if (!proxy) {

@@ -77,6 +77,16 @@ class GuardedVisualizer final : public GuardedComponent<Visualizer> {
   RenderGeometry build(const VisualInput& input, const ParamValues& params, Progress& progress) const override;
 };
 
+// A FieldVisualizer's proxy, so the host finds the interface by dynamic_cast
+// on what the registry hands out, as on the plugin's own object.
+class GuardedFieldVisualizer final : public GuardedComponent<FieldVisualizer> {
+ public:
+  using GuardedComponent::GuardedComponent;
+  RenderGeometry build(const VisualInput& input, const ParamValues& params, Progress& progress) const override;
+  RenderGeometry build(const VisualInput& input, const Solution& solution, const ParamValues& params,
+                       Progress& progress) const override;
+};
+
 class GuardedCriterion final : public GuardedComponent<FailureCriterion> {
  public:
   using GuardedComponent::GuardedComponent;

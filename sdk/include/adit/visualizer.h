@@ -7,6 +7,7 @@
 #include <adit/grid.h>
 #include <adit/progress.h>
 #include <adit/render_geometry.h>
+#include <adit/solver.h>
 
 #include <vector>
 
@@ -22,6 +23,21 @@ struct VisualInput {
 class ADIT_SDK_API Visualizer : public Component {
  public:
   virtual RenderGeometry build(const VisualInput& input, const ParamValues& params,
+                               Progress& progress) const = 0;
+};
+
+// SDK 2.1: a visualizer that can also evaluate the solution at its own
+// points (a cutting plane's vertices right at the wall), where the grids'
+// interpolation cannot resolve the gradient. The host finds it by
+// dynamic_cast and calls this build whenever it holds the solution the
+// input's results came from; without one it calls Visualizer::build, so
+// that one must still work from the grids alone. The solution's stresses
+// are the input's (same far field); Solution::evaluate marks points inside
+// an opening with `inside`, and a point on a wall is rock.
+class ADIT_SDK_API FieldVisualizer : public Visualizer {
+ public:
+  using Visualizer::build;
+  virtual RenderGeometry build(const VisualInput& input, const Solution& solution, const ParamValues& params,
                                Progress& progress) const = 0;
 };
 
