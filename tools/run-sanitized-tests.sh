@@ -9,7 +9,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 build_dir=${ADIT_SANITIZE_BUILD_DIR:-build-sanitize}
+# -O1 -g1: sanitized code needs no full optimisation, and line tables are
+# enough for the reports; both keep the build within the CI time.
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DADIT_SANITIZERS=address,undefined
 cmake --build "$build_dir" --parallel "$(nproc)"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"

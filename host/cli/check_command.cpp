@@ -7,6 +7,7 @@
 #include "command.h"
 #include "terminal_progress.h"
 
+#include "core/io/report_text.h"
 #include "core/mesh/excavation_builder.h"
 #include "core/model/model_file.h"
 #include "core/plugins/parameter_parsing.h"
@@ -233,7 +234,7 @@ int run_check(const std::vector<std::string>& args) {
       json["tetgen"] = {{"ran", tetgen->ran}, {"message", tetgen->message},
                         {"intersecting_pairs", tetgen->intersecting_pairs}, {"intersecting_triangles", listed}};
     }
-    std::cout << json.dump(2) << "\n";
+    std::cout << core::report_text(json) << "\n";
   } else {
     print_text(input, surfaces, report);
     if (fix) std::cout << "reoriented " << flipped << " triangles; wrote " << *out << "\n";

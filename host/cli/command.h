@@ -11,6 +11,7 @@ namespace adit::cli {
 constexpr int kExitOk = 0;
 constexpr int kExitInvalidInput = 1;  // the input was read but is invalid
 constexpr int kExitUsage = 2;         // bad usage or unreadable input
+constexpr int kExitNotEnoughMemory = 3;  // valid input, but the work would not fit in memory
 
 struct Command {
   std::string name;

@@ -4,6 +4,7 @@
 #include "arguments.h"
 #include "command.h"
 
+#include "core/io/report_text.h"
 #include "core/conformance/conformance_runner.h"
 #include "core/plugins/registry_json.h"
 
@@ -63,7 +64,7 @@ int run_conformance_command(const std::vector<std::string>& args) {
   }
   core::conformance::ConformanceRun run = core::conformance::run_conformance(file, context);
   if (arguments.flag("--json"))
-    std::cout << to_json(run).dump(2) << "\n";
+    std::cout << core::report_text(to_json(run)) << "\n";
   else
     print_text(run);
   return run.report.failed() == 0 ? kExitOk : kExitInvalidInput;

@@ -4,6 +4,7 @@
 #include "command.h"
 #include "terminal_progress.h"
 
+#include "core/io/report_text.h"
 #include "core/conformance/imported_data_checks.h"
 #include "core/plugins/parameter_parsing.h"
 #include "core/plugins/plugin_boundary.h"
@@ -141,7 +142,7 @@ int run_import(const std::vector<std::string>& args) {
     progress.finish();
   }
   if (arguments.flag("--json"))
-    std::cout << to_json(file, entry, data).dump(2) << "\n";
+    std::cout << core::report_text(to_json(file, entry, data)) << "\n";
   else
     print_text(file, entry, data);
   const std::string problem = core::conformance::find_problem(data);

@@ -61,6 +61,9 @@ int exit_code_of(const std::string& command, const std::function<int()>& body) {
     return kExitUsage;
   } catch (const Cancelled&) {
     throw;
+  } catch (const NotEnoughMemory& e) {
+    std::cerr << "adit " << command << ": not enough memory: " << e.what() << "\n";
+    return kExitNotEnoughMemory;
   } catch (const Error& e) {
     std::cerr << "adit " << command << ": " << e.what() << "\n";
     return kExitInvalidInput;

@@ -3,6 +3,7 @@
 #include "arguments.h"
 #include "command.h"
 
+#include "core/io/report_text.h"
 #include "core/plugins/parameter_parsing.h"
 #include "core/plugins/plugin_registry.h"
 #include "core/plugins/registry_json.h"
@@ -69,7 +70,7 @@ int run_plugins(const std::vector<std::string>& args) {
   if (arguments.flag("--json")) {
     nlohmann::json out = core::registry_to_json(registry);
     out["folders"] = registry.folders();
-    std::cout << out.dump(2) << "\n";
+    std::cout << core::report_text(out) << "\n";
   } else {
     print_text(registry);
   }

@@ -1,10 +1,13 @@
 // `adit probe MODEL --points P.csv -o OUT.csv [--set key=value]...`: stresses
 // and displacements at listed points (x,y,z columns, model coordinates), and
-// the strength factor when the material has a failure criterion.
+// the strength factor when the material has a failure criterion. With
+// `--line X0,Y0,Z0,X1,Y1,Z1 --samples N` the points are evenly spaced along a
+// line (the borehole or pillar-centre plot), with their distance from the start.
 #include "arguments.h"
 #include "command.h"
 #include "model_solve.h"
 
+#include "core/model/atomic_write.h"
 #include "core/model/model.h"
 #include <adit/viz/principal_stress.h>
 
@@ -12,6 +15,7 @@
 #include <adit/solver.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -79,6 +83,27 @@ std::vector<Vec3> read_points(const std::string& path) {
   return points;
 }
 
+// --line X0,Y0,Z0,X1,Y1,Z1 with --samples N: N points from start to end.
+std::vector<Vec3> line_points(const std::string& line, const std::string& samples_text) {
+  std::vector<std::string> cells = split_csv(line);
+  double v[6];
+  if (cells.size() != 6) throw UsageError("--line needs six numbers X0,Y0,Z0,X1,Y1,Z1, got '" + line + "'");
+  for (int k = 0; k < 6; ++k)
+    if (!parse_number(cells[k], v[k])) throw UsageError("--line: '" + cells[k] + "' is not a finite number");
+  double samples = 0;
+  if (!parse_number(samples_text, samples) || samples != std::floor(samples) || samples < 2 || samples > 1e6)
+    throw UsageError("--samples must be a whole number from 2 to 1000000, got '" + samples_text + "'");
+  const Vec3 a{v[0], v[1], v[2]}, b{v[3], v[4], v[5]};
+  if (distance(a, b) == 0) throw UsageError("--line: the start and end points are the same");
+  std::vector<Vec3> points;
+  const int n = static_cast<int>(samples);
+  for (int i = 0; i < n; ++i) {
+    const double t = double(i) / double(n - 1);
+    points.push_back(a + t * (b - a));
+  }
+  return points;
+}
+
 // The points' stresses as a field set (zero inside openings, never read).
 FieldSet stress_fields(const std::vector<PointResult>& results) {
   Field stress{"stress", FieldKind::SymTensor, "MPa", std::vector<double>(6 * results.size(), 0.0)};
@@ -90,12 +115,15 @@ FieldSet stress_fields(const std::vector<PointResult>& results) {
 }
 
 int run_probe(const std::vector<std::string>& args) {
-  Arguments arguments(args, {"--force"}, {"--points", "--out", "-o", "--plugin", "--threads"}, {"--set"});
+  Arguments arguments(args, {"--force"}, {"--points", "--line", "--samples", "--out", "-o", "--plugin", "--threads"},
+                      {"--set"});
   SolveRequest request;
   request.model_path = arguments.required_positional(0, "MODEL");
   if (arguments.positional().size() > 1) throw UsageError("unexpected argument '" + arguments.positional()[1] + "'");
-  const std::optional<std::string> points_path = arguments.option("--points");
-  if (!points_path) throw UsageError("missing --points P.csv");
+  const std::optional<std::string> points_path = arguments.option("--points"), line = arguments.option("--line");
+  if (!points_path && !line) throw UsageError("missing --points P.csv or --line X0,Y0,Z0,X1,Y1,Z1");
+  if (points_path && line) throw UsageError("give --points or --line, not both");
+  if (!line && arguments.option("--samples")) throw UsageError("--samples goes with --line");
   std::optional<std::string> out_path = arguments.option("-o");
   if (!out_path) out_path = arguments.option("--out");
   if (!out_path) throw UsageError("missing -o OUT.csv");
@@ -104,19 +132,22 @@ int run_probe(const std::vector<std::string>& args) {
   request.threads = arguments.option("--threads");
   request.force = arguments.flag("--force");
   request.evaluate_grids = false;
-  const std::vector<Vec3> points = read_points(*points_path);
+  const std::vector<Vec3> points =
+      line ? line_points(*line, arguments.option("--samples").value_or("101")) : read_points(*points_path);
+  const std::string source = line ? "--line" : *points_path;  // what a strength factor error names
 
   return exit_code_of("probe", [&] {
   with_solved_model(request, [&](const SolvedModel& solved, Progress& progress) {
     const std::vector<PointResult> results = solved.solution.evaluate(points, progress);
     std::vector<double> factors;
-    if (solved.strength) factors = solved.strength->factors(stress_fields(results), *points_path);
+    if (solved.strength) factors = solved.strength->factors(stress_fields(results), source);
     std::ostringstream out;
     out << std::setprecision(std::numeric_limits<double>::max_digits10);
-    out << "x,y,z,sxx,syy,szz,sxy,syz,szx,s1,s2,s3,ux,uy,uz,inside" << (solved.strength ? ",strength_factor" : "")
-        << "\n";
+    out << (line ? "distance," : "") << "x,y,z,sxx,syy,szz,sxy,syz,szx,s1,s2,s3,ux,uy,uz,inside"
+        << (solved.strength ? ",strength_factor" : "") << "\n";
     for (std::size_t i = 0; i < points.size(); ++i) {
       const PointResult& r = results[i];
+      if (line) out << distance(points.front(), points[i]) << ',';
       out << points[i].x << ',' << points[i].y << ',' << points[i].z;
       if (r.inside) {
         out << ",,,,,,,,,,,,,1" << (solved.strength ? "," : "") << "\n";  // no values inside an opening
@@ -129,8 +160,7 @@ int run_probe(const std::vector<std::string>& args) {
       if (solved.strength) out << ',' << factors[i];
       out << "\n";
     }
-    std::ofstream file(*out_path, std::ios::trunc);
-    if (!(file << out.str())) throw Error("cannot write '" + *out_path + "'");
+    core::atomic_write(*out_path, out.str());
     std::cout << "probed " << points.size() << " points; wrote " << *out_path << "\n";
   });
   return kExitOk;
@@ -140,14 +170,18 @@ int run_probe(const std::vector<std::string>& args) {
 CommandRegistration registration(
     {"probe", "stresses and displacements at points listed in a CSV file",
      "usage: adit probe MODEL --points P.csv -o OUT.csv [--set key=value]... [--plugin ID] [--threads N]\n"
-     "                  [--force]\n\n"
+     "                  [--force]\n"
+     "       adit probe MODEL --line X0,Y0,Z0,X1,Y1,Z1 [--samples N] -o OUT.csv [...]\n\n"
      "The model's meshes are checked first; defects are refused (exit code 1).\n"
      "P.csv has x,y,z columns (model coordinates; a header line names them, other\n"
      "columns are ignored). OUT.csv has x,y,z,sxx,syy,szz,sxy,syz,szx,s1,s2,s3,\n"
      "ux,uy,uz,inside: stresses in MPa, compression positive, s1 >= s2 >= s3;\n"
      "displacements in m; inside = 1 (and no values) for points in an opening.\n"
      "When the material assigns a failure criterion, a last column strength_factor\n"
-     "holds the strength factor by the model's method (see `adit solve --help`).\n\n"
+     "holds the strength factor by the model's method (see `adit solve --help`).\n"
+     "With --line, N points (default 101) evenly spaced from (X0,Y0,Z0) to\n"
+     "(X1,Y1,Z1), both ends included, and a first column distance (m from the\n"
+     "start): a borehole or pillar-centre plot. OUT.csv is written atomically.\n\n"
      "  --set key=value   override a model value (repeatable)\n"
      "  --plugin ID       the solver component\n"
      "  --threads N       worker threads\n"

@@ -163,6 +163,9 @@ int run_render(const std::vector<std::string>& args) {
     throw;
   } catch (const Error& e) {
     std::cerr << "adit render: " << e.what() << "\n";
+  } catch (const NotEnoughMemory& e) {
+    std::cerr << "adit render: not enough memory: " << e.what() << "\n";
+    return kExitNotEnoughMemory;
     return kExitInvalidInput;
   }
 

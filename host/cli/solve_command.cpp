@@ -7,6 +7,7 @@
 #include "model_solve.h"
 
 #include "core/analysis/analysis_pipeline.h"
+#include "core/io/result_set.h"
 #include "core/io/vtk_writer.h"
 #include "core/model/atomic_write.h"
 #include "core/model/field_stress.h"
@@ -99,25 +100,24 @@ int run_solve(const std::vector<std::string>& args) {
 
   const auto t_start = std::chrono::steady_clock::now();
   return exit_code_of("solve", [&] {
-  with_solved_model(request, [&](const SolvedModel& solved, Progress&) {
+  with_solved_model(request, [&](const SolvedModel& solved, Progress& progress) {
     const Solution& solution = solved.solution;
     const std::vector<TriangleSurface>& walls = solved.results.surfaces;
     const std::vector<Grid3D>& grids = solved.results.grids;
     const double grid_seconds = solved.results_seconds;
-    // Everything is computed: only now touch the output folder. The old
-    // summary.json goes first and the new one is written last, atomically:
-    // it marks a complete set, so files a killed run half-replaced are never
-    // described by the summary of the run before.
-    std::filesystem::create_directories(*out_dir);
+    // Everything is computed: only now touch the output folder, as a unit
+    // (core/io/result_set.h): Ctrl+C while writing leaves the old results.
     const std::filesystem::path dir(*out_dir);
-    std::filesystem::remove(dir / "summary.json");
+    core::ResultSet result_set(dir, progress);
     const core::ResultMetadata metadata = result_metadata(solved, request);
     nlohmann::ordered_json files = nlohmann::ordered_json::array();
-    core::write_vtu((dir / "walls.vtu").string(), walls, metadata);
+    progress.report(0.0, "writing results");
+    core::write_vtu(result_set.stage("walls.vtu"), walls, metadata);
     files.push_back("walls.vtu");
     for (std::size_t g = 0; g < grids.size(); ++g) {
+      progress.report(double(g + 1) / double(grids.size() + 1), "writing results");
       const std::string leaf = safe_file_name(grids[g].name, g) + ".vti";
-      core::write_vti((dir / leaf).string(), grids[g], metadata);
+      core::write_vti(result_set.stage(leaf), grids[g], metadata);
       files.push_back(leaf);
     }
     const SolveStats st = solution.stats();
@@ -138,8 +138,8 @@ int run_solve(const std::vector<std::string>& args) {
                                             {"strength_factor", strength_summary(solved.strength, walls)},
                                             {"files", files}};
     // A path with bytes that are not UTF-8 is written with U+FFFD in their place.
-    core::atomic_write((dir / "summary.json").string(),
-                       summary.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
+    result_set.commit("summary.json",
+                      summary.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
     std::cout << "solved " << st.nodes << " nodes, " << st.elements << " elements (" << st.method << ", "
               << st.iterations << " iterations, residual " << st.residual << ") in "
               << st.assembly_seconds + st.solve_seconds << " s; wrote " << files.size() + 1 << " files to " << *out_dir
@@ -180,9 +180,13 @@ CommandRegistration registration(
      "  --threads N       worker threads (0: all cores)\n"
      "  --force           solve even when the mesh check finds defects (the results\n"
      "                    are then wrong; for studying a defect, never for design)\n\n"
-     "Ctrl+C stops cleanly and leaves DIR untouched (exit code 130). Exit code 1 for\n"
-     "an invalid model (including a criterion parameter out of its range), 2 for\n"
-     "bad usage or an unreadable model.\n",
+     "Grids are checked against the memory available before the solve (512 bytes\n"
+     "per point); too large, they are refused with exit code 3, as is a model whose\n"
+     "solve would not fit. Ctrl+C stops cleanly, while writing too, and leaves DIR\n"
+     "as it was (exit code 130): files are written into a staging folder in DIR and\n"
+     "moved in when all are complete, summary.json last. Exit code 1 for an invalid\n"
+     "model (including a criterion parameter out of its range), 2 for bad usage or\n"
+     "an unreadable model.\n",
      run_solve});
 
 }  // namespace

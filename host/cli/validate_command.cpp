@@ -4,6 +4,7 @@
 #include "arguments.h"
 #include "command.h"
 
+#include "core/io/report_text.h"
 #include "core/model/json_override.h"
 #include "core/model/model_file.h"
 #include "core/model/model_plugin_check.h"
@@ -22,7 +23,7 @@ void print_json(const std::string& path, bool readable, const core::ModelDiagnos
   out["valid"] = readable && d.errors.empty();
   out["errors"] = d.errors;
   out["warnings"] = d.warnings;
-  std::cout << out.dump(2) << "\n";
+  std::cout << core::report_text(out) << "\n";
 }
 
 int run_validate(const std::vector<std::string>& args) {

@@ -29,7 +29,7 @@ bool uses_lu(const SolveOptions& o, std::size_t nodes) {
 
 [[noreturn]] void refuse(const std::string& what, std::size_t nodes, double need, double limit,
                          const std::string& advice) {
-  throw Error("the " + what + " needs about " + format_bytes(need) + " for " + std::to_string(nodes) +
+  throw NotEnoughMemory("the " + what + " needs about " + format_bytes(need) + " for " + std::to_string(nodes) +
               " nodes, more than the " + format_bytes(limit) + " allowed (parameter memory_limit, 0: 90% of the "
               "available memory): " + advice);
 }

@@ -1,6 +1,7 @@
 #include "core/analysis/analysis_pipeline.h"
 
 #include "core/analysis/grid_evaluation.h"
+#include "core/analysis/result_memory.h"
 #include "meshcheck/solve_gate.h"
 
 #include <adit/error.h>
@@ -19,6 +20,7 @@ std::vector<std::string> validate_problem(const AnalysisRequest& request, Progre
   for (const TriangleSurface& excavation : problem.excavations)
     if (excavation.triangles.empty())
       throw Error("excavation '" + excavation.name + "' has no triangles to analyse");
+  check_grid_memory(request.grids, available_memory_bytes());
   progress.report(0.0, "checking the mesh");
   try {
     return refuse_defective_meshes(problem.excavations, progress);

@@ -49,7 +49,8 @@ std::string solver_id_or_default(const std::string& chosen);
 
 // The check every problem passes before any solver sees it, whichever front
 // end asked (solve_analysis calls it first): at least one excavation, each
-// with triangles, and then the mesh check (meshcheck/solve_gate.h): a leaky,
+// with triangles, grids that fit in memory (result_memory.h: else
+// NotEnoughMemory before anything is solved), and then the mesh check (meshcheck/solve_gate.h): a leaky,
 // inside-out, self-intersecting or doubled mesh would solve to wrong
 // stresses without a word, so it throws core::DefectiveMesh naming the
 // defects, unless the request accepts them. Returns warnings (shape, or

@@ -204,3 +204,108 @@ TEST_CASE("commands that solve refuse a defective mesh naming the defect, and --
 }
 
 }  // namespace
+
+// A grid of 900^3 points (about 370 GB of results) is refused before the
+// solve, with the estimate and what to change, and its own exit code (3, not
+// "invalid input"); nothing is written.
+TEST_CASE("a grid too large for memory is refused before solving with exit code 3") {
+  const fs::path dir = make_model_folder("huge_grid");
+  std::string model = slurp(dir / "model.adit");
+  model.replace(model.find("\"cells\": [4, 4, 4]"), 18, "\"cells\": [899, 899, 899]");
+  std::ofstream(dir / "huge.adit") << model;
+  const fs::path err = dir / "stderr.txt";
+  std::string message;
+  const std::string huge = "'" + (dir / "huge.adit").string() + "'";
+  CHECK(run_capturing(kAdit + " solve " + huge + " --out '" + (dir / "out").string() + "'", err, message) == 3);
+  CHECK(message.find("not enough memory") != std::string::npos);
+  CHECK(message.find("grid 'box' with 900 x 900 x 900 points") != std::string::npos);
+  CHECK(message.find("available") != std::string::npos);
+  CHECK(message.find("fewer cells") != std::string::npos);
+  CHECK(message.find("solved") == std::string::npos);  // refused before the solve
+  CHECK_FALSE(fs::exists(dir / "out"));
+  // probe evaluates its points, not the grids: the same model is not refused.
+  std::ofstream(dir / "points.csv") << "x,y,z\n3,0,0\n";
+  CHECK(run_capturing(kAdit + " probe " + huge + " --points '" + (dir / "points.csv").string() + "' -o '" +
+                          (dir / "probe.csv").string() + "'",
+                      err, message) == 0);
+}
+
+// Linux file names are bytes, not necessarily UTF-8. Every command that
+// reports a path as JSON must still work (showing such bytes as U+FFFD),
+// and the analysis must not fail at the end.
+TEST_CASE("file names that are not UTF-8 are reported and solved, not failed on") {
+  const fs::path dir = make_model_folder("not_utf8");
+  const std::string odd = "sph\xff\xfe" "ere";  // two bytes that are never UTF-8
+  // A model file is UTF-8 JSON, so it names its surface in UTF-8; its own
+  // name and the surface checked alone need not be.
+  fs::copy_file(dir / "sphere.obj", dir / (odd + ".obj"));
+  fs::copy_file(dir / "model.adit", dir / (odd + ".adit"));
+  const std::string model_arg = "'" + (dir / (odd + ".adit")).string() + "'";
+  const std::string surface_arg = "'" + (dir / (odd + ".obj")).string() + "'";
+  const fs::path out = dir / "out.json", err = dir / "err.txt";
+  for (const std::string& command : {kAdit + " check " + surface_arg + " --json", kAdit + " import " + surface_arg + " --json",
+                                     kAdit + " validate " + model_arg + " --json"}) {
+    INFO(command);
+    const int status = std::system((command + " > '" + out.string() + "' 2> '" + err.string() + "'").c_str());
+    CHECK(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 0);
+    INFO(slurp(err));
+    const std::string text = slurp(out);
+    CHECK(text.find("\xef\xbf\xbd") != std::string::npos);  // U+FFFD where the bytes were
+    CHECK_NOTHROW(nlohmann::json::parse(text));
+  }
+  std::string message;
+  REQUIRE(run_capturing(kAdit + " solve " + model_arg + " --out '" + (dir / "results").string() + "'", err, message) == 0);
+  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "results" / "summary.json"));
+  CHECK(summary.at("model").get<std::string>().find("\xef\xbf\xbd") != std::string::npos);
+}
+
+// The line query against Kirsch's sphere: a spherical opening of radius a
+// under hydrostatic p has sigma_rr = p (1 - a^3/r^3) and sigma_tt = p (1 +
+// a^3 / (2 r^3)). Along the x axis those are sxx and syy = szz. The bundled
+// 642-node sphere (chord error about 1% of the radius) reproduces them
+// within 2% of p from r = 1.25a outwards; points with r < 0.85a are inside.
+TEST_CASE("adit probe --line samples a line and matches the analytic sphere") {
+  const fs::path dir = make_model_folder("line");
+  const std::string model = std::string(ADIT_SOURCE_DIR) + "/assets/examples/sphere.adit";
+  const fs::path csv = dir / "line.csv", err = dir / "err.txt";
+  std::string message;
+  REQUIRE(run_capturing(kAdit + " probe '" + model + "' --line 0,0,0,4,0,0 --samples 41 -o '" + csv.string() +
+                            "' --set field_stress.sigma1.magnitude=20 --set field_stress.sigma3.magnitude=20",
+                        err, message) == 0);
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  CHECK(header.rfind("distance,x,y,z,sxx,syy,szz,", 0) == 0);
+  const double p = 20.0;
+  int rows = 0, inside = 0, compared = 0;
+  std::string row;
+  while (std::getline(in, row)) {
+    ++rows;
+    std::vector<std::string> cells;
+    std::stringstream ss(row);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    const double d = std::stod(cells[0]), x = std::stod(cells[1]);
+    CHECK(d == Approx(x).margin(1e-12));  // the distance from (0,0,0)
+    if (x < 0.85) {
+      CHECK(row.substr(row.size() - 2) == ",1");  // inside = 1
+      CHECK(cells.size() == 17);
+      CHECK(cells[4].empty());  // and no values
+      ++inside;
+      continue;
+    }
+    if (x < 1.25) continue;
+    const double a3 = 1.0 / (x * x * x);
+    CHECK(std::stod(cells[4]) == Approx(p * (1 - a3)).margin(0.02 * p));
+    CHECK(std::stod(cells[5]) == Approx(p * (1 + a3 / 2)).margin(0.02 * p));
+    CHECK(std::stod(cells[6]) == Approx(p * (1 + a3 / 2)).margin(0.02 * p));
+    ++compared;
+  }
+  CHECK(rows == 41);
+  CHECK(inside == 9);    // x = 0, 0.1, ..., 0.8
+  CHECK(compared == 28);  // x = 1.3 ... 4.0
+  // Bad lines are usage errors.
+  CHECK(run(kAdit + " probe '" + model + "' --line 0,0,0,4,0 -o x.csv") == 2);
+  CHECK(run(kAdit + " probe '" + model + "' --line 0,0,0,4,0,0 --samples 1 -o x.csv") == 2);
+  CHECK(run(kAdit + " probe '" + model + "' --line 1,1,1,1,1,1 -o x.csv") == 2);
+}

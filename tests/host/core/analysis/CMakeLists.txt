@@ -1,0 +1,1 @@
+adit_add_test(test_result_memory SOURCES result_memory_test.cpp LIBRARIES adit_core)
