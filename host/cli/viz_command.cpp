@@ -93,6 +93,15 @@ std::size_t count(const RenderGeometry& g, std::size_t& triangles, std::size_t& 
   return triangles + segments + glyphs;
 }
 
+// How many equal intervals a contour visualizer banded its triangles in
+// (its "count" in "bands" mode), or 0: smooth colours or no contours.
+int contour_bands(const ParamValues& params) {
+  if (!params.has("mode") || !params.has("count")) return 0;
+  const auto* mode = std::get_if<std::string>(&params.all().at("mode"));
+  const auto* count = std::get_if<long long>(&params.all().at("count"));
+  return mode && count && *mode == "bands" ? static_cast<int>(*count) : 0;
+}
+
 // Keeps the visualizer conformance battery in the program (`adit conformance`).
 const bool kBatteryLinked = (core::conformance::link_visualizer_battery(), true);
 
@@ -120,7 +129,8 @@ int run_viz(const std::vector<std::string>& args) {
     geometry = visualizer->build(input, params, progress);
     progress.finish();
   }
-  core::write_vtp_file(geometry, *out);
+  // The true values stay in the scalar array; the bands go beside them.
+  core::write_vtp_file(geometry, *out, {}, core::VtkEncoding::Binary, contour_bands(params));
   std::size_t triangles, segments, glyphs;
   count(geometry, triangles, segments, glyphs);
   std::cout << entry.id << ": " << triangles << " triangles, " << segments << " line segments, " << glyphs

@@ -4,9 +4,12 @@
 #include "core/io/string_output.h"
 #include "core/model/atomic_write.h"
 
+#include <adit/viz/contour_bands.h>
+
 #include <adit/error.h>
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -44,6 +47,22 @@ struct Part {
   int id;
 };
 
+// Each cell's contour interval: a banded triangle lies within one, so the
+// mean of its corner values names it even where a corner sits on a level.
+void append_bands(const Part& part, bool banded, const viz::ContourLevels& levels, std::vector<std::int32_t>& band) {
+  const RenderMesh& mesh = *part.mesh;
+  const std::size_t per_cell = part.triangles ? 3 : 2;
+  for (std::size_t n = 0; n + per_cell <= mesh.indices.size(); n += per_cell) {
+    if (!banded || mesh.scalars.size() != mesh.positions.size()) {
+      band.push_back(-1);
+      continue;
+    }
+    const double mean = (double(mesh.scalars[mesh.indices[n]]) + mesh.scalars[mesh.indices[n + 1]] +
+                         mesh.scalars[mesh.indices[n + 2]]) / 3.0;
+    band.push_back(levels.band_of(mean));
+  }
+}
+
 }  // namespace
 
 RenderMesh expand_glyphs(const GlyphSet& glyphs) {
@@ -77,12 +96,13 @@ RenderMesh expand_glyphs(const GlyphSet& glyphs) {
 }
 
 void write_vtp(const RenderGeometry& geometry, std::ostream& out, const ResultMetadata& metadata,
-               VtkEncoding encoding) {
+               VtkEncoding encoding, int bands) {
   std::vector<RenderMesh> expanded;
   expanded.reserve(geometry.glyph_sets.size());
   for (const GlyphSet& g : geometry.glyph_sets) expanded.push_back(expand_glyphs(g));
 
   std::vector<Part> polys, lines;
+  const int mesh_count = static_cast<int>(geometry.triangle_meshes.size());
   int id = 0;
   for (std::size_t n = 0; n < geometry.triangle_meshes.size(); ++n) {
     check_indices(geometry.triangle_meshes[n], "triangle mesh " + std::to_string(n));
@@ -115,6 +135,8 @@ void write_vtp(const RenderGeometry& geometry, std::ostream& out, const ResultMe
   for (std::size_t n = 0; n < geometry.line_sets.size(); ++n) part_names.push_back("line set " + std::to_string(n));
   std::vector<StringArray> extra = {{"part_names", part_names}};
   if (!geometry.scalar_unit.empty()) extra.push_back({"scalar_unit", {geometry.scalar_unit}});
+  std::optional<viz::ContourLevels> levels;
+  if (bands > 0) levels.emplace(geometry.scalar_min, geometry.scalar_max, bands);
   std::ostringstream field_data;
   write_field_data(field_data, metadata, extra);
   std::string fields = field_data.str();
@@ -122,6 +144,13 @@ void write_vtp(const RenderGeometry& geometry, std::ostream& out, const ResultMe
   std::ostringstream range;
   range << "<DataArray type=\"Float32\" Name=\"scalar_range\" NumberOfTuples=\"2\" format=\"ascii\">"
         << geometry.scalar_min << " " << geometry.scalar_max << "</DataArray>\n";
+  if (levels) {
+    range << "<DataArray type=\"Float64\" Name=\"" << xml_escape(scalar_name) << "_band_levels\" NumberOfTuples=\""
+          << levels->levels().size() << "\" format=\"ascii\">";
+    range.precision(9);
+    for (double level : levels->levels()) range << level << (level == levels->levels().back() ? "" : " ");
+    range << "</DataArray>\n";
+  }
   fields.insert(fields.rfind("</FieldData>"), range.str());
   out << fields << "<Piece NumberOfPoints=\"" << points << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << line_count
       << "\" NumberOfStrips=\"0\" NumberOfPolys=\"" << poly_count << "\">\n";
@@ -151,17 +180,19 @@ void write_vtp(const RenderGeometry& geometry, std::ostream& out, const ResultMe
   out << "</PointData>\n";
 
   // Cell data follows VTK's cell order: verts, lines, strips, polys.
-  std::vector<std::int32_t> part;
+  std::vector<std::int32_t> part, band;
   std::vector<float> opacity;
   for (const std::vector<Part>* group : {&lines, &polys})
     for (const Part& p : *group) {
       const std::size_t cells = p.mesh->indices.size() / (p.triangles ? 3 : 2);
       part.insert(part.end(), cells, p.id);
       opacity.insert(opacity.end(), cells, p.mesh->opacity);
+      if (levels) append_bands(p, p.triangles && p.id < mesh_count, *levels, band);
     }
   out << "<CellData Scalars=\"part\">\n";
   arrays.write(out, "part", 1, part);
   arrays.write(out, "opacity", 1, opacity);
+  if (levels) arrays.write(out, scalar_name + "_band", 1, band);
   out << "</CellData>\n<Points>\n";
   arrays.write(out, "", 3, xyz);
   out << "</Points>\n";
@@ -192,10 +223,10 @@ void write_vtp(const RenderGeometry& geometry, std::ostream& out, const ResultMe
 }
 
 void write_vtp_file(const RenderGeometry& geometry, const std::string& path, const ResultMetadata& metadata,
-                    VtkEncoding encoding) {
+                    VtkEncoding encoding, int bands) {
   StringOutput out;
   try {
-    write_vtp(geometry, out, metadata, encoding);
+    write_vtp(geometry, out, metadata, encoding, bands);
   } catch (const Error& e) {
     throw Error("cannot write '" + path + "': " + e.what());
   }

@@ -72,11 +72,10 @@ void append_banded_triangle(const ContourVertex (&corner)[3], const ContourLevel
   if (first == last) {
     // Wholly inside one band, as most triangles of a smooth field are.
     const auto base = static_cast<std::uint32_t>(out.positions.size());
-    const float value = static_cast<float>(levels.band_value(first));
     for (const ContourVertex& c : corner) {
       out.positions.push_back(c.position);
       out.normals.push_back(unit(c.normal));
-      out.scalars.push_back(value);
+      out.scalars.push_back(static_cast<float>(c.value));
     }
     out.indices.insert(out.indices.end(), {base, base + 1, base + 2});
     return;
@@ -90,11 +89,10 @@ void append_banded_triangle(const ContourVertex (&corner)[3], const ContourLevel
     if (band < last) piece = clip(piece, level[band + 1], -1.0);
     if (piece.size < 3) continue;
     const auto base = static_cast<std::uint32_t>(out.positions.size());
-    const float value = static_cast<float>(levels.band_value(band));
     for (int n = 0; n < piece.size; ++n) {
       out.positions.push_back(piece.v[n].position);
       out.normals.push_back(unit(piece.v[n].normal));
-      out.scalars.push_back(value);
+      out.scalars.push_back(static_cast<float>(piece.v[n].value));
     }
     for (int n = 1; n + 1 < piece.size; ++n) {
       out.indices.push_back(base);

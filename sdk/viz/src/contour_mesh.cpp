@@ -61,13 +61,13 @@ void contour_triangles(const ScalarTriangles& in, const ContourLevels& levels, C
       const int band = levels.band_of(corner[0].value);
       if (band == levels.band_of(corner[1].value) && band == levels.band_of(corner[2].value)) {
         // Wholly inside one band, as most triangles of a smooth field are:
-        // each corner carries its own band's value, so it can be shared.
+        // each corner keeps its own value, so it can be shared.
         for (int c = 0; c < 3; ++c) {
           if (shared[id[c]] == kNone) {
             shared[id[c]] = static_cast<std::uint32_t>(mesh.positions.size());
             mesh.positions.push_back(corner[c].position);
             mesh.normals.push_back(unit(corner[c].normal));
-            mesh.scalars.push_back(static_cast<float>(levels.band_value(band)));
+            mesh.scalars.push_back(static_cast<float>(corner[c].value));
           }
           mesh.indices.push_back(shared[id[c]]);
         }

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <random>
@@ -119,7 +120,7 @@ TEST_CASE("a plane through a cube's centre normal to its diagonal is the regular
   CHECK(mesh_area(geometry.triangle_meshes[0]) == Approx(3 * std::sqrt(3.0) / 4 * L * L).epsilon(1e-9));
 }
 
-TEST_CASE("discrete bands: pieces carry their band value and lie within the band", "[cutting_plane]") {
+TEST_CASE("discrete bands: pieces keep the true values and lie within one band", "[cutting_plane]") {
   // A linear field is reproduced exactly by trilinear interpolation, so the
   // true value at every piece corner must lie inside the piece's band.
   auto f = [](Vec3 p) { return 3 * p.x - 2 * p.y + 0.5 * p.z; };
@@ -139,12 +140,12 @@ TEST_CASE("discrete bands: pieces carry their band value and lie within the band
   CHECK(geometry.scalar_max == 25.0f);
   const double width = 35.0 / 7;
   for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
-    const float s = m.scalars[m.indices[t]];
-    const int band = static_cast<int>(std::floor((s - -10.0) / width));
-    REQUIRE(s == Approx(-10.0 + (band + 0.5) * width));
+    double mean = 0;
+    for (int c = 0; c < 3; ++c) mean += m.scalars[m.indices[t + c]] / 3.0;
+    const int band = std::clamp(static_cast<int>(std::floor((mean - -10.0) / width)), 0, 6);
     for (int c = 0; c < 3; ++c) {
       const Vec3 p = m.positions[m.indices[t + c]];
-      REQUIRE(m.scalars[m.indices[t + c]] == s);
+      REQUIRE(m.scalars[m.indices[t + c]] == Approx(f(p)).margin(1e-4));
       REQUIRE(p.y == Approx(4.5));
       const double lo = band == 0 ? -1e300 : -10.0 + band * width, hi = band == 6 ? 1e300 : lo + width;
       REQUIRE(f(p) >= (band == 0 ? lo : lo - 1e-9));

@@ -72,12 +72,13 @@ TEST_CASE("filled bands split triangles exactly at the contour levels", "[wall_c
   REQUIRE(m.normals.size() == m.positions.size());
   const double width = 4.0;
   for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
-    const double s0 = m.scalars[m.indices[t]];
-    const int band = static_cast<int>(std::floor(s0 / width));
-    REQUIRE(s0 == Approx((band + 0.5) * width));
+    double mean = 0;
+    for (int c = 0; c < 3; ++c) mean += m.scalars[m.indices[t + c]] / 3.0;
+    const int band = static_cast<int>(std::floor(mean / width));
     for (int c = 0; c < 3; ++c) {
       const Vec3 p = m.positions[m.indices[t + c]];
-      REQUIRE(m.scalars[m.indices[t + c]] == s0);
+      // The true value at each corner (float), not the band's middle.
+      REQUIRE(m.scalars[m.indices[t + c]] == Approx(value_at(p)).margin(1e-5));
       // The field is linear on each triangle: piece corners lie in the band.
       REQUIRE(value_at(p) >= band * width - 1e-9);
       REQUIRE(value_at(p) <= (band + 1) * width + 1e-9);

@@ -28,28 +28,29 @@ TEST_CASE("a triangle split into bands keeps its area and its band limits", "[sc
   const viz::ContourLevels levels(0, 10, 5);
   RenderMesh out;
   viz::append_banded_triangle(corner, levels, out);
-  double area = 0;
+  // Every piece keeps the true value (= x) at its corners, all within one
+  // band; the band is named by the corners' mean.
+  auto band_of_piece = [&](std::size_t t) {
+    const double mean = (out.scalars[out.indices[t]] + out.scalars[out.indices[t + 1]] + out.scalars[out.indices[t + 2]]) / 3.0;
+    return levels.band_of(mean);
+  };
+  double area = 0, top = 0;
   for (std::size_t t = 0; t < out.indices.size(); t += 3) {
     const Vec3 a = out.positions[out.indices[t]], b = out.positions[out.indices[t + 1]], c = out.positions[out.indices[t + 2]];
     const Vec3 n = cross(b - a, c - a);
     CHECK(n.z >= 0);  // winding kept
     area += 0.5 * n.z;
-    const float s = out.scalars[out.indices[t]];
+    const int band = band_of_piece(t);
+    if (band == 4) top += 0.5 * n.z;
     for (int k = 0; k < 3; ++k) {
       const double x = out.positions[out.indices[t + k]].x;
-      REQUIRE(x >= s - 1 - 1e-12);
-      REQUIRE(x <= s + 1 + 1e-12);
+      REQUIRE(out.scalars[out.indices[t + k]] == Approx(x).margin(1e-6));
+      REQUIRE(x >= 2 * band - 1e-12);
+      REQUIRE(x <= 2 * band + 2 + 1e-12);
     }
   }
   CHECK(area == Approx(50));
   // The band [8, 10] is the corner triangle of legs 2: area 2.
-  double top = 0;
-  for (std::size_t t = 0; t < out.indices.size(); t += 3)
-    if (out.scalars[out.indices[t]] == 9.0f) {
-      const Vec3 n = cross(out.positions[out.indices[t + 1]] - out.positions[out.indices[t]],
-                           out.positions[out.indices[t + 2]] - out.positions[out.indices[t]]);
-      top += 0.5 * n.z;
-    }
   CHECK(top == Approx(2));
   RenderMesh lines;
   viz::append_contour_segments(corner, levels, lines);

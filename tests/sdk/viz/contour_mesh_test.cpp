@@ -34,12 +34,14 @@ Sheet sheet(int n, double (*f)(double, double)) {
   return s;
 }
 
-// Area per band value (z-up triangles: signed area is the area).
-std::map<float, double> band_areas(const RenderMesh& m) {
-  std::map<float, double> areas;
+// Area per band (z-up triangles: signed area is the area). A piece lies in
+// one band, so the mean of its corners' true values names it.
+std::map<int, double> band_areas(const RenderMesh& m, const viz::ContourLevels& levels) {
+  std::map<int, double> areas;
   for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
     const Vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
-    areas[m.scalars[m.indices[t]]] += 0.5 * cross(b - a, c - a).z;
+    const double mean = (m.scalars[m.indices[t]] + m.scalars[m.indices[t + 1]] + m.scalars[m.indices[t + 2]]) / 3.0;
+    areas[levels.band_of(mean)] += 0.5 * cross(b - a, c - a).z;
   }
   return areas;
 }
@@ -65,7 +67,7 @@ TEST_CASE("a banded mesh equals its triangles banded one by one, with shared ver
   // Same pieces: the same number of triangles and the same area in every
   // band, to rounding of sums of about 7000 areas (1e-9 relative).
   CHECK(mesh.indices.size() == one_by_one.indices.size());
-  const auto shared_areas = band_areas(mesh), own_areas = band_areas(one_by_one);
+  const auto shared_areas = band_areas(mesh, levels), own_areas = band_areas(one_by_one, levels);
   REQUIRE(shared_areas.size() == own_areas.size());
   for (const auto& [band, area] : own_areas) CHECK(shared_areas.at(band) == Approx(area).epsilon(1e-9));
   CHECK(lines.positions == lines_one_by_one.positions);
@@ -75,6 +77,18 @@ TEST_CASE("a banded mesh equals its triangles banded one by one, with shared ver
   REQUIRE(mesh.normals.size() == mesh.positions.size());
   REQUIRE(mesh.scalars.size() == mesh.positions.size());
   for (Vec3 n : mesh.normals) CHECK(n == Vec3{0, 0, 1});
+  // Every vertex keeps the field's own value, never its band's middle:
+  // shared ones the input value, split ones the interpolated one.
+  std::map<std::pair<double, double>, double> input_value;
+  for (std::size_t v = 0; v < s.positions.size(); ++v) input_value[{s.positions[v].x, s.positions[v].y}] = s.values[v];
+  std::size_t at_input_vertices = 0;
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    const auto it = input_value.find({mesh.positions[v].x, mesh.positions[v].y});
+    if (it == input_value.end()) continue;
+    ++at_input_vertices;
+    REQUIRE(mesh.scalars[v] == static_cast<float>(it->second));
+  }
+  CHECK(at_input_vertices >= s.positions.size());
 }
 
 TEST_CASE("smooth mode keeps the mesh and skips triangles with a missing value", "[scalars]") {
@@ -91,7 +105,7 @@ TEST_CASE("smooth mode keeps the mesh and skips triangles with a missing value",
   // Vertex 5 = (1, 1) is a corner of 6 of the 18 triangles.
   CHECK(smooth.indices.size() == 3 * (18 - 6));
   for (std::uint32_t v : smooth.indices) CHECK(v != 5);
-  CHECK(band_areas(banded).size() == 3);
+  CHECK(band_areas(banded, levels).size() == 3);
 }
 
 TEST_CASE("a stored derived scalar holds exactly what deriving gives", "[scalars]") {

@@ -1,5 +1,8 @@
 // Discrete filled contours: triangles split exactly at contour levels, each
-// piece carrying its band's constant value, and contour lines at the levels.
+// piece lying wholly in one band, and contour lines at the levels. The
+// pieces keep the true value at every corner (the level itself where a
+// piece edge crosses one), so probing a band plot gives the stress, not a
+// band midpoint; the host's colour mapping draws each band in one colour.
 // Shared by the wall-contour and cutting-plane displays.
 #pragma once
 
@@ -18,7 +21,7 @@ class ContourLevels {
   int count() const { return static_cast<int>(levels_.size()) - 1; }
   const std::vector<double>& levels() const { return levels_; }
   int band_of(double value) const;
-  // The constant scalar of a band's pieces: its middle value.
+  // A band's middle value (the colour a banded mapping gives the band).
   double band_value(int band) const { return 0.5 * (levels_[band] + levels_[band + 1]); }
 
  private:
@@ -33,7 +36,8 @@ struct ContourVertex {
 };
 
 // Appends the pieces of the triangle that lie in each band to `out` (which
-// gets positions, normals, scalars and indices), fan-triangulated.
+// gets positions, normals, the true scalars and indices), fan-triangulated:
+// all corners of a piece lie within one band.
 void append_banded_triangle(const ContourVertex (&corner)[3], const ContourLevels& levels, RenderMesh& out);
 
 // Appends to `out` the segments (2 indices each, scalar = level) where the

@@ -173,3 +173,22 @@ TEST_CASE("vtp carries units, part names and metadata as field data, binary by d
   CHECK(binary.str().find("<AppendedData encoding=\"raw\">") != std::string::npos);
   CHECK(ascii.str().find("AppendedData") == std::string::npos);
 }
+
+TEST_CASE("banded contours keep the true values, the band goes in its own cell array", "[vtp_writer]") {
+  // sample_geometry's square: sigma1 1, 2, 3, 4 at its corners over the range
+  // [1, 9] in 4 bands of 2: triangle (1, 2, 3) has mean 2 (band 0), triangle
+  // (1, 3, 4) mean 2.67 (band 0 too); scaled so the second reaches band 1.
+  RenderGeometry g = sample_geometry();
+  g.triangle_meshes[0].scalars = {1, 2, 3, 6};
+  std::ostringstream out;
+  core::write_vtp(g, out, {}, core::VtkEncoding::Ascii, 4);
+  const std::string text = out.str();
+  CHECK(array_values(text, "sigma1") == std::vector<double>{1, 2, 3, 6, 9, 9, 9, 5, 5, 5, 7, 8});
+  // Cells: the line (no band), the two triangles, the two glyph triangles.
+  CHECK(array_values(text, "sigma1_band") == std::vector<double>{-1, 0, 1, -1, -1});
+  CHECK(array_values(text, "sigma1_band_levels") == std::vector<double>{1, 3, 5, 7, 9});
+  // Smooth (no bands): no band array.
+  std::ostringstream smooth;
+  core::write_vtp(g, smooth, {}, core::VtkEncoding::Ascii);
+  CHECK(smooth.str().find("sigma1_band") == std::string::npos);
+}
