@@ -2,6 +2,8 @@
 #include "arguments.h"
 #include "command.h"
 
+#include "core/plugins/crash_report.h"
+
 #include <adit/error.h>
 
 #include <algorithm>
@@ -36,6 +38,8 @@ void print_overview(std::ostream& out) {
 
 int main(int argc, char** argv) {
   using namespace adit::cli;
+  // A plugin that crashes is named, with exit code 70 (crash_report.h).
+  adit::core::install_plugin_crash_handler("adit");
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     print_overview(std::cerr);

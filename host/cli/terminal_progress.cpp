@@ -1,28 +1,69 @@
 #include "terminal_progress.h"
 
+#include "core/plugins/crash_report.h"
+
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <sys/time.h>
 #include <unistd.h>
 
 namespace adit::cli {
 namespace {
 
 std::atomic<bool> interrupt_requested{false};
-void (*previous_handler)(int) = SIG_DFL;
+struct sigaction previous_sigint, previous_sigalrm;
 
-extern "C" void on_sigint(int) { interrupt_requested.store(true); }
+// Async-signal-safe: formats with the crash report's helpers, write(2),
+// _exit(2). Outputs are written atomically, so stopping here leaves the
+// previous ones as they were.
+[[noreturn]] void stop_now() {
+  char message[2048];
+  std::size_t used = 0;
+  core::append_text(message, sizeof message, &used, "\nadit: stopped on Ctrl+C");
+  char plugin[1900];
+  if (core::describe_running_plugin(plugin, sizeof plugin, " did not return from ")) {
+    core::append_text(message, sizeof message, &used, "; ");
+    core::append_text(message, sizeof message, &used, plugin);
+  }
+  core::append_text(message, sizeof message, &used, "\n");
+  ssize_t ignored = write(STDERR_FILENO, message, used);
+  (void)ignored;
+  _exit(130);
+}
+
+extern "C" void on_sigint(int) {
+  if (interrupt_requested.exchange(true)) stop_now();  // the second Ctrl+C
+  // The work gets 1 s to notice and return.
+  itimerval deadline{};
+  deadline.it_value.tv_sec = 1;
+  setitimer(ITIMER_REAL, &deadline, nullptr);
+}
+
+extern "C" void on_deadline(int) { stop_now(); }
+
+void install(int signal, void (*handler)(int), struct sigaction* previous) {
+  struct sigaction action {};
+  action.sa_handler = handler;
+  sigemptyset(&action.sa_mask);
+  sigaction(signal, &action, previous);
+}
 
 }  // namespace
 
 TerminalProgress::TerminalProgress() : interactive_(isatty(STDERR_FILENO) != 0) {
   interrupt_requested.store(false);
-  previous_handler = std::signal(SIGINT, on_sigint);
+  install(SIGALRM, on_deadline, &previous_sigalrm);
+  install(SIGINT, on_sigint, &previous_sigint);
 }
 
 TerminalProgress::~TerminalProgress() {
   finish();
-  std::signal(SIGINT, previous_handler);
+  sigaction(SIGINT, &previous_sigint, nullptr);
+  // The work returned: no watchdog once it is gone.
+  itimerval off{};
+  setitimer(ITIMER_REAL, &off, nullptr);
+  sigaction(SIGALRM, &previous_sigalrm, nullptr);
 }
 
 void TerminalProgress::report(double fraction, const std::string& stage) {

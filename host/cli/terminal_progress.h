@@ -1,6 +1,10 @@
 // Progress on the terminal for long commands, and Ctrl+C as cancellation:
 // the first SIGINT asks the running work to stop at its next check(); the
-// command then exits cleanly (code 130) with its outputs untouched.
+// command then exits cleanly (code 130) with its outputs untouched. Work
+// that does not stop (a plugin that never checks, or hangs) cannot keep the
+// program: a second Ctrl+C, or 1 s without the work returning, prints that
+// it stopped, naming the plugin call in progress, and exits 130 at once,
+// writing nothing more.
 #pragma once
 
 #include <adit/progress.h>
@@ -12,7 +16,8 @@ namespace adit::cli {
 
 class TerminalProgress final : public Progress {
  public:
-  // Installs the SIGINT handler for the lifetime of this object.
+  // Installs the SIGINT handler (and the 1 s watchdog's SIGALRM handler) for
+  // the lifetime of this object.
   TerminalProgress();
   ~TerminalProgress() override;
   TerminalProgress(const TerminalProgress&) = delete;

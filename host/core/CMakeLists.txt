@@ -15,4 +15,6 @@ target_link_libraries(adit_core
 target_compile_definitions(adit_core
   PRIVATE BOOST_DLL_USE_STD_FS
   ADIT_INSTALL_PLUGIN_DIR_REL="${ADIT_INSTALL_PLUGIN_DIR}"
-  ADIT_INSTALL_BINDIR_REL="${CMAKE_INSTALL_BINDIR}")
+  ADIT_INSTALL_BINDIR_REL="${CMAKE_INSTALL_BINDIR}"
+  # the plugin probe for programs outside bin/ (tests); see probe_settings.cpp
+  ADIT_BUILD_PLUGIN_PROBE="$<TARGET_FILE:adit-plugin-probe>")

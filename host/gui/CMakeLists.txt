@@ -11,4 +11,6 @@ add_executable(adit-gui ${gui_sources})
 target_include_directories(adit-gui PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(adit-gui PRIVATE adit_render adit_core ImGui::ImGui glfw OpenGL::OpenGL stb
   Threads::Threads adit_warnings)
+# Plugin libraries are first run in the probe, built beside adit-gui.
+add_dependencies(adit-gui adit-plugin-probe)
 install(TARGETS adit-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

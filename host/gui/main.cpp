@@ -11,6 +11,8 @@
 #include "gui/script.h"
 #include "gui/window.h"
 
+#include "core/plugins/crash_report.h"
+
 #include <adit/error.h>
 
 #include <algorithm>
@@ -202,6 +204,9 @@ int run(const CommandLine& line) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A plugin that crashes is named on stderr (exit code 70); the recovery
+  // file written before plugin work keeps the unsaved edit.
+  adit::core::install_plugin_crash_handler("adit-gui");
   try {
     CommandLine line;
     if (!parse(argc, argv, line)) return 0;

@@ -9,57 +9,57 @@
 namespace adit::core {
 
 std::vector<std::string> GuardedImporter::extensions() const {
-  return object_.call([](const Importer& i) { return i.extensions(); });
+  return object_.call("extensions", [](const Importer& i) { return i.extensions(); });
 }
 
 ImportedData GuardedImporter::read(const std::string& path, const ParamValues& params, Progress& progress) const {
-  return object_.call([&](const Importer& i) { return i.read(path, params, progress); });
+  return object_.call("read", [&](const Importer& i) { return i.read(path, params, progress); });
 }
 
 TriangleSurface GuardedMesher::mesh(const std::vector<Polyline>& inputs, const ParamValues& params,
                                     Progress& progress) const {
-  return object_.call([&](const Mesher& m) { return m.mesh(inputs, params, progress); });
+  return object_.call("mesh", [&](const Mesher& m) { return m.mesh(inputs, params, progress); });
 }
 
 std::unique_ptr<Solution> GuardedSolver::solve(const SolveProblem& problem, const ParamValues& params,
                                                Progress& progress) const {
   std::unique_ptr<Solution> solution =
-      object_.call([&](const Solver& s) { return s.solve(problem, params, progress); });
+      object_.call("solve", [&](const Solver& s) { return s.solve(problem, params, progress); });
   if (!solution) throw Error("solver '" + object_.component_id() + "' returned no solution");
   return std::make_unique<GuardedSolution>(std::move(solution), object_.link());
 }
 
 bool GuardedInterpolator::exact() const {
-  return object_.call([](const Interpolator& i) { return i.exact(); });
+  return object_.call("exact", [](const Interpolator& i) { return i.exact(); });
 }
 
 std::unique_ptr<Interpolant> GuardedInterpolator::fit(const std::vector<Vec3>& points,
                                                       const std::vector<double>& values,
                                                       const ParamValues& params, Progress& progress) const {
   std::unique_ptr<Interpolant> interpolant =
-      object_.call([&](const Interpolator& i) { return i.fit(points, values, params, progress); });
+      object_.call("fit", [&](const Interpolator& i) { return i.fit(points, values, params, progress); });
   if (!interpolant) throw Error("interpolator '" + object_.component_id() + "' returned no interpolant");
   return std::make_unique<GuardedInterpolant>(std::move(interpolant), object_.link());
 }
 
 RenderGeometry GuardedVisualizer::build(const VisualInput& input, const ParamValues& params,
                                         Progress& progress) const {
-  return object_.call([&](const Visualizer& v) { return v.build(input, params, progress); });
+  return object_.call("build", [&](const Visualizer& v) { return v.build(input, params, progress); });
 }
 
 RenderGeometry GuardedFieldVisualizer::build(const VisualInput& input, const ParamValues& params,
                                              Progress& progress) const {
-  return object_.call([&](const FieldVisualizer& v) { return v.build(input, params, progress); });
+  return object_.call("build", [&](const FieldVisualizer& v) { return v.build(input, params, progress); });
 }
 
 RenderGeometry GuardedFieldVisualizer::build(const VisualInput& input, const Solution& solution,
                                              const ParamValues& params, Progress& progress) const {
-  return object_.call([&](const FieldVisualizer& v) { return v.build(input, solution, params, progress); });
+  return object_.call("build", [&](const FieldVisualizer& v) { return v.build(input, solution, params, progress); });
 }
 
 std::unique_ptr<FailureEnvelope> GuardedCriterion::configure(const ParamValues& params) const {
   std::unique_ptr<FailureEnvelope> envelope =
-      object_.call([&](const FailureCriterion& c) { return c.configure(params); });
+      object_.call("configure", [&](const FailureCriterion& c) { return c.configure(params); });
   if (!envelope) throw Error("failure criterion '" + object_.component_id() + "' returned no envelope");
   return guard_envelope(std::move(envelope), object_.link());
 }

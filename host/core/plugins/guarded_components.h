@@ -27,13 +27,13 @@ class GuardedComponent : public Interface {
  public:
   GuardedComponent(std::unique_ptr<Interface> object, PluginLink link)
       : object_(std::move(object), std::move(link)) {}
-  std::string id() const override { return object_.call([](const Interface& c) { return c.id(); }); }
-  std::string name() const override { return object_.call([](const Interface& c) { return c.name(); }); }
+  std::string id() const override { return object_.call("id", [](const Interface& c) { return c.id(); }); }
+  std::string name() const override { return object_.call("name", [](const Interface& c) { return c.name(); }); }
   std::string description() const override {
-    return object_.call([](const Interface& c) { return c.description(); });
+    return object_.call("description", [](const Interface& c) { return c.description(); });
   }
   std::vector<ParamDesc> parameters() const override {
-    return object_.call([](const Interface& c) { return c.parameters(); });
+    return object_.call("parameters", [](const Interface& c) { return c.parameters(); });
   }
 
  protected:

@@ -4,10 +4,11 @@
 // are built on it; nothing else in the host holds a plugin object.
 //
 //   Guarded<Solver> solver(std::move(raw), PluginLink{"adit.solver.bem", library});
-//   auto stats = solver.call([&](const Solver& s) { return s.parameters(); });
+//   auto stats = solver.call("parameters", [&](const Solver& s) { return s.parameters(); });
 #pragma once
 
 #include "core/plugins/plugin_boundary.h"
+#include "core/plugins/plugin_call_marker.h"
 
 #include <memory>
 #include <string>
@@ -36,9 +37,12 @@ class Guarded {
   const PluginLink& link() const { return link_; }
   const std::string& component_id() const { return link_.component_id; }
 
-  // f(T&) through the boundary: plugin exceptions come back host-made.
+  // f(T&) through the boundary: plugin exceptions come back host-made, and
+  // a crash or hang meanwhile is reported as in `method` of this component
+  // (plugin_call_marker.h). `method` must be a string literal.
   template <class F>
-  decltype(auto) call(F&& f) const {
+  decltype(auto) call(const char* method, F&& f) const {
+    PluginCallMark mark(link_, method);
     return call_plugin(link_.component_id, [&]() -> decltype(auto) { return std::forward<F>(f)(*object_); });
   }
 

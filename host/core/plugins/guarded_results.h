@@ -48,10 +48,10 @@ class EnvelopeProxy : public Interface {
   EnvelopeProxy(std::unique_ptr<Interface> envelope, PluginLink link)
       : envelope_(std::move(envelope), std::move(link)) {}
   double sigma1_at_failure(double sigma3) const override {
-    return envelope_.call([&](const Interface& e) { return e.sigma1_at_failure(sigma3); });
+    return envelope_.call("sigma1_at_failure", [&](const Interface& e) { return e.sigma1_at_failure(sigma3); });
   }
   std::optional<double> max_shear_at_mean(double mean_stress) const override {
-    return envelope_.call([&](const Interface& e) { return e.max_shear_at_mean(mean_stress); });
+    return envelope_.call("max_shear_at_mean", [&](const Interface& e) { return e.max_shear_at_mean(mean_stress); });
   }
 
  protected:

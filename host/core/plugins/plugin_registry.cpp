@@ -3,6 +3,7 @@
 #include "core/plugins/guarded_components.h"
 #include "core/plugins/handshake.h"
 #include "core/plugins/kind_names.h"
+#include "core/plugins/library_probe.h"
 #include "core/plugins/loaded_library.h"
 #include "core/plugins/plugin_boundary.h"
 
@@ -10,6 +11,7 @@
 #include <cctype>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <system_error>
 
 namespace fs = std::filesystem;
@@ -107,7 +109,8 @@ std::vector<ComponentEntry> describe(const std::vector<Registration>& registrati
 
 }  // namespace
 
-PluginRegistry::PluginRegistry(std::vector<std::string> folders) : folders_(std::move(folders)) {}
+PluginRegistry::PluginRegistry(std::vector<std::string> folders, ProbeSettings probe)
+    : folders_(std::move(folders)), probe_(std::move(probe)), cache_(probe_.cache_file) {}
 
 PluginRegistry::~PluginRegistry() = default;
 
@@ -129,10 +132,12 @@ void PluginRegistry::rescan() {
     std::sort(files.begin(), files.end());  // the same order on every machine
     for (const std::string& file : files) examine(file);
   }
+  cache_.save();
 }
 
 LibraryEntry PluginRegistry::load_file(const std::string& path) {
   examine(path);
+  cache_.save();
   const std::string canonical = canonical_or_same(path);
   for (const LibraryEntry& entry : libraries_)
     if (entry.path == canonical) return entry;
@@ -162,6 +167,17 @@ void PluginRegistry::examine(const std::string& file) {
   for (const LibraryEntry& other : libraries_) {
     if (other.loaded && other.id == entry.id) {
       entry.reason = "plugin '" + entry.id + "' is already loaded from " + other.path;
+      libraries_.push_back(std::move(entry));
+      return;
+    }
+  }
+
+  // The library's code runs first in the probe: one that crashes, hangs or
+  // throws there is never loaded here.
+  if (!probe_.program.empty()) {
+    const ProbeVerdict verdict = probe_verdict(path);
+    if (!verdict.accepted) {
+      entry.reason = verdict.reason;
       libraries_.push_back(std::move(entry));
       return;
     }
@@ -197,6 +213,14 @@ void PluginRegistry::examine(const std::string& file) {
   }
   loaded_.push_back(library);
   libraries_.push_back(std::move(entry));
+}
+
+ProbeVerdict PluginRegistry::probe_verdict(const std::string& path) {
+  if (std::optional<ProbeVerdict> cached = cache_.find(path)) return *cached;
+  ++probes_started_;
+  ProbeVerdict verdict = probe_library(probe_.program, path, probe_.timeout);
+  if (verdict.conclusive) cache_.store(path, verdict);
+  return verdict;
 }
 
 std::vector<ComponentEntry> PluginRegistry::components(Kind kind) const {

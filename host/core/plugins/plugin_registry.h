@@ -1,7 +1,9 @@
 // The plugin registry: finds plugin libraries in the standard folders, reads
 // each one's handshake record from the file without running any of its code,
-// loads the compatible ones with Boost.DLL and lists every library as loaded
-// or refused, with the reason.
+// runs a compatible library's code first in a child process (the probe,
+// library_probe.h; verdicts cached by probe_cache.h), loads those the probe
+// accepted with Boost.DLL and lists every library as loaded or refused, with
+// the reason.
 //
 //   PluginRegistry registry(PluginRegistry::standard_folders());
 //   registry.rescan();
@@ -13,11 +15,13 @@
 #pragma once
 
 #include "core/plugins/plugin_entries.h"
+#include "core/plugins/probe_cache.h"
 
 #include <adit/component.h>
 #include <adit/error.h>
 #include <adit/plugin.h>
 
+#include <chrono>
 #include <memory>
 #include <type_traits>
 #include <string>
@@ -27,10 +31,24 @@ namespace adit::core {
 
 class LoadedLibrary;
 
+// How a library's code is first run: in the probe program, or (only in the
+// probe program itself) in this process.
+struct ProbeSettings {
+  std::string program;     // adit-plugin-probe; empty: load in this process
+  std::string cache_file;  // verdicts kept between runs; empty: none kept
+  std::chrono::milliseconds timeout{5000};
+
+  // The probe beside the running program (else $ADIT_PLUGIN_PROBE, else
+  // the build tree's), with the standard cache file (ProbeCache).
+  static ProbeSettings standard();
+  static ProbeSettings in_process() { return {"", "", std::chrono::milliseconds(0)}; }
+};
+
 class PluginRegistry {
  public:
   // Folders are scanned in the order given; nothing is scanned until rescan().
-  explicit PluginRegistry(std::vector<std::string> folders = {});
+  explicit PluginRegistry(std::vector<std::string> folders = {},
+                          ProbeSettings probe = ProbeSettings::standard());
   ~PluginRegistry();
   PluginRegistry(const PluginRegistry&) = delete;
   PluginRegistry& operator=(const PluginRegistry&) = delete;
@@ -42,6 +60,9 @@ class PluginRegistry {
   static std::vector<std::string> standard_folders();
 
   const std::vector<std::string>& folders() const { return folders_; }
+  const ProbeSettings& probe_settings() const { return probe_; }
+  // How many probe processes this registry started (cached verdicts start none).
+  std::size_t probes_started() const { return probes_started_; }
 
   // Scans every folder for *.so files. Libraries already loaded stay loaded
   // (their objects may be alive); refused ones are examined again, and new
@@ -102,9 +123,14 @@ class PluginRegistry {
   Component* make_object(const std::string& component_id, Kind kind,
                          std::shared_ptr<LoadedLibrary>& library) const;
   void examine(const std::string& path);
+  // The probe's verdict on the library, from the cache or a new probe.
+  ProbeVerdict probe_verdict(const std::string& path);
   void forget_refused();
 
   std::vector<std::string> folders_;
+  ProbeSettings probe_;
+  ProbeCache cache_;
+  std::size_t probes_started_ = 0;
   std::vector<LibraryEntry> libraries_;
   std::vector<ComponentEntry> components_;
   std::vector<std::shared_ptr<LoadedLibrary>> loaded_;

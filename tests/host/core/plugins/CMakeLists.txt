@@ -27,6 +27,17 @@ endforeach()
 set(ADIT_RESULTS_FIXTURE_DIR ${CMAKE_CURRENT_BINARY_DIR}/results_fixture)
 adit_add_fixture_plugin(faulty_results_plugin ${ADIT_RESULTS_FIXTURE_DIR})
 
+# Deliberately faulty plugins (crashing, throwing, hanging), in a folder of
+# their own: scanning must survive them and the host must name them.
+set(ADIT_FAULTY_FIXTURE_DIR ${CMAKE_CURRENT_BINARY_DIR}/faulty_fixtures)
+set(faulty_fixture_plugins crashing_id_plugin crashing_register_plugin throwing_id_plugin faulty_runtime_plugin)
+foreach(fixture ${faulty_fixture_plugins})
+  adit_add_fixture_plugin(${fixture} ${ADIT_FAULTY_FIXTURE_DIR})
+endforeach()
+# Alone, since every probe of it waits for the probe's timeout.
+set(ADIT_HANGING_FIXTURE_DIR ${CMAKE_CURRENT_BINARY_DIR}/hanging_fixture)
+adit_add_fixture_plugin(hanging_register_plugin ${ADIT_HANGING_FIXTURE_DIR})
+
 # A plain shared library, not a plugin: no handshake record, no entry point.
 add_library(not_a_plugin SHARED fixtures/not_a_plugin.cpp)
 set_target_properties(not_a_plugin PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${ADIT_FIXTURE_PLUGIN_DIR})
@@ -41,6 +52,18 @@ add_dependencies(plugin_registry_test ${fixture_plugins} not_a_plugin faulty_res
 target_compile_definitions(plugin_registry_test PRIVATE ADIT_RESULTS_FIXTURE_DIR="${ADIT_RESULTS_FIXTURE_DIR}")
 target_compile_definitions(plugin_registry_test PRIVATE ADIT_FIXTURE_PLUGIN_DIR="${ADIT_FIXTURE_PLUGIN_DIR}")
 target_compile_definitions(plugin_registry_test PRIVATE ADIT_INSTALL_PLUGIN_DIR_REL="${ADIT_INSTALL_PLUGIN_DIR}")
+
+# Scanning and the probe with the faulty fixtures, the probe cache, and the
+# marker of the plugin call in progress.
+adit_add_test(faulty_plugin_test
+  SOURCES faulty_plugin_test.cpp probe_cache_test.cpp plugin_call_marker_test.cpp test_folders.cpp
+  LIBRARIES adit_core)
+add_dependencies(faulty_plugin_test adit-plugin-probe good_plugin ${faulty_fixture_plugins} hanging_register_plugin)
+target_compile_definitions(faulty_plugin_test PRIVATE
+  ADIT_FIXTURE_PLUGIN_DIR="${ADIT_FIXTURE_PLUGIN_DIR}"
+  ADIT_FAULTY_FIXTURE_DIR="${ADIT_FAULTY_FIXTURE_DIR}"
+  ADIT_HANGING_FIXTURE_DIR="${ADIT_HANGING_FIXTURE_DIR}")
+add_dependencies(plugin_registry_test adit-plugin-probe)
 
 # The bundled plugins' ids against the documented scheme: needs every plugin.
 adit_add_test(bundled_plugin_ids_test SOURCES bundled_ids_test.cpp LIBRARIES adit_core)
