@@ -42,6 +42,8 @@ extern "C" void on_crash(int signal) {
   }
   char message[2048];
   std::size_t used = 0;
+  // On a line of its own, whatever progress line was being drawn.
+  append_text(message, sizeof message, &used, "\n");
   append_text(message, sizeof message, &used, program);
   append_text(message, sizeof message, &used, ": ");
   char plugin[1900];

@@ -26,7 +26,7 @@ std::string Run::last_line() const {
   return newline == std::string::npos ? text : text.substr(newline + 1);
 }
 
-Run run_adit(const std::string& arguments, const std::string& plugin_path) {
+Run run_adit(const std::string& arguments, const std::string& plugin_path, const std::string& environment) {
   char out_name[] = "/tmp/adit-cli-out-XXXXXX";
   char err_name[] = "/tmp/adit-cli-err-XXXXXX";
   const int out_fd = ::mkstemp(out_name);
@@ -34,7 +34,7 @@ Run run_adit(const std::string& arguments, const std::string& plugin_path) {
   if (out_fd < 0 || err_fd < 0) throw std::runtime_error("mkstemp failed");
   ::close(out_fd);
   ::close(err_fd);
-  const std::string command = "XDG_DATA_HOME=/nonexistent/adit-test ADIT_PLUGIN_PATH='" + plugin_path + "' '" +
+  const std::string command = environment + " XDG_DATA_HOME=/nonexistent/adit-test ADIT_PLUGIN_PATH='" + plugin_path + "' '" +
                               std::string(ADIT_BINARY_DIR) + "/bin/adit' " + arguments + " >" + out_name +
                               " 2>" + err_name + " </dev/null";
   const int status = std::system(command.c_str());

@@ -14,7 +14,8 @@ struct Run {
 };
 
 // arguments is appended to the program path as is (shell syntax). The
-// per-user folder points nowhere and ADIT_PLUGIN_PATH is plugin_path.
-Run run_adit(const std::string& arguments, const std::string& plugin_path = "");
+// per-user folder points nowhere and ADIT_PLUGIN_PATH is plugin_path;
+// environment ("NAME=value ...", shell syntax) is set too.
+Run run_adit(const std::string& arguments, const std::string& plugin_path = "", const std::string& environment = "");
 
 }  // namespace adit::test
