@@ -20,12 +20,12 @@ add_library(adit_bem STATIC
   low_rank.cpp
   memory_budget.cpp
   parallel.cpp
-  principal_stress.cpp
   triangle_quadrature.cpp
   wall_stress.cpp)
 target_include_directories(adit_bem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(adit_bem PUBLIC Adit::sdk Eigen3::Eigen Threads::Threads PRIVATE adit_warnings)
+# Adit::viz: the principal stresses every result shares (one convention).
+target_link_libraries(adit_bem PUBLIC Adit::sdk Adit::viz Eigen3::Eigen Threads::Threads PRIVATE adit_warnings)
 # The integration loops are the run time of a solve: vectorise them in the
 # optimised build types; a Debug build stays unoptimised for the debugger.
 target_compile_options(adit_bem PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3>)

@@ -3,7 +3,7 @@
 #include "far_field_basis.h"
 #include "fast_field.h"
 #include "parallel.h"
-#include "principal_stress.h"
+#include <adit/viz/principal_stress.h>
 
 #include <adit/error.h>
 
@@ -20,7 +20,9 @@ Sym compression_positive(const Sym& tension_positive) {
 }
 
 // Appends stress, principal values and directions of `stress` (compression
-// positive) to the per-item fields.
+// positive) to the per-item fields, in the one convention of
+// <adit/viz/principal_stress.h> (right-handed, sigma1 and sigma2 pointing
+// down), the grids' too.
 struct StressFields {
   Field stress{"stress", FieldKind::SymTensor, "MPa", {}};
   Field value[3] = {{"sigma1", FieldKind::Scalar, "MPa", {}},
@@ -38,12 +40,13 @@ struct StressFields {
 
   void add(const Sym& s) {
     stress.values.insert(stress.values.end(), s.begin(), s.end());
-    const Principal p = principal_stresses(s);
+    const viz::PrincipalStresses p = viz::principal_stresses(s);
     for (int k = 0; k < 3; ++k) {
-      value[k].values.push_back(p.value[k]);
-      direction[k].values.insert(direction[k].values.end(), {p.direction[k].x, p.direction[k].y, p.direction[k].z});
-      trend[k].values.push_back(p.trend[k]);
-      plunge[k].values.push_back(p.plunge[k]);
+      value[k].values.push_back(p.values[k]);
+      direction[k].values.insert(direction[k].values.end(), {p.axes[k].x, p.axes[k].y, p.axes[k].z});
+      const viz::TrendPlunge line = viz::trend_plunge(p.axes[k]);
+      trend[k].values.push_back(line.trend);
+      plunge[k].values.push_back(line.plunge);
     }
   }
   void move_into(FieldSet& set) {

@@ -64,8 +64,34 @@ PrincipalStresses principal_stresses(const SymTensor& t) {
     out.values[n] = a[order[n]][order[n]];
     out.axes[n] = {v[0][order[n]], v[1][order[n]], v[2][order[n]]};
   }
+  // The sign rule, then the third axis from the first two: the rotations
+  // keep v orthonormal, so the cross product is unit to rounding.
+  out.axes[0] = lower_hemisphere(out.axes[0]);
+  out.axes[1] = lower_hemisphere(out.axes[1]);
   out.axes[2] = cross(out.axes[0], out.axes[1]);
   return out;
+}
+
+Vec3 lower_hemisphere(Vec3 u) {
+  // A tolerance, not an exact zero: rounding must not send a horizontal
+  // axis to the opposite trend.
+  constexpr double kHorizontal = 1e-12;
+  bool flip;
+  if (std::abs(u.z) > kHorizontal) flip = u.z > 0;
+  else if (std::abs(u.y) > kHorizontal) flip = u.y < 0;
+  else flip = u.x < 0;
+  return flip ? -1.0 * u : u;
+}
+
+TrendPlunge trend_plunge(Vec3 u) {
+  const Vec3 d = lower_hemisphere(u);
+  constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+  const double plunge = std::asin(std::clamp(-d.z, 0.0, 1.0)) * kDegrees;
+  const double horizontal = std::hypot(d.x, d.y);
+  double trend = horizontal < 1e-12 ? 0.0 : std::atan2(d.x, d.y) * kDegrees;
+  if (trend < 0) trend += 360.0;
+  if (trend >= 360.0) trend -= 360.0;
+  return {trend, plunge};
 }
 
 }  // namespace adit::viz

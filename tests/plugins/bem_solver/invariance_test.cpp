@@ -2,11 +2,11 @@
 // translation and rotation invariance, linearity in the far field,
 // superposition equal to a fresh solve, determinism, and clean failures.
 #include "bem_solver.h"
-#include "principal_stress.h"
 #include "solve_helpers.h"
 #include "test_meshes.h"
 
 #include <adit/error.h>
+#include <adit/viz/principal_stress.h>
 
 #include <catch2/catch.hpp>
 
@@ -243,17 +243,55 @@ TEST_CASE("principal stresses and their directions are reported in the model fra
 TEST_CASE("trend is clockwise from north and plunge positive downward") {
   // sigma = 10 d d^T + 2 I with d at trend 30, plunge 0; then d at trend 270, plunge 45.
   const double c30 = std::cos(3.14159265358979323846 / 6), s30 = 0.5;
-  Principal p = principal_stresses({2 + 10 * s30 * s30, 2 + 10 * c30 * c30, 2, 10 * s30 * c30, 0, 0});
-  CHECK(p.value[0] == Approx(12));
-  CHECK(p.value[2] == Approx(2));
-  CHECK(p.trend[0] == Approx(30));
-  CHECK(p.plunge[0] == Approx(0).margin(1e-9));
+  viz::PrincipalStresses p = viz::principal_stresses({2 + 10 * s30 * s30, 2 + 10 * c30 * c30, 2, 10 * s30 * c30, 0, 0});
+  CHECK(p.values[0] == Approx(12));
+  CHECK(p.values[2] == Approx(2));
+  CHECK(viz::trend_plunge(p.axes[0]).trend == Approx(30));
+  CHECK(viz::trend_plunge(p.axes[0]).plunge == Approx(0).margin(1e-9));
   const double h = std::sqrt(0.5);  // d = (-h, 0, -h): west and down
-  p = principal_stresses({5 * h * h, 0, 5 * h * h, 0, 0, 5 * h * h});
-  CHECK(p.value[0] == Approx(5));
-  CHECK(p.trend[0] == Approx(270));
-  CHECK(p.plunge[0] == Approx(45));
-  CHECK(p.direction[0].z < 0);
+  p = viz::principal_stresses({5 * h * h, 0, 5 * h * h, 0, 0, 5 * h * h});
+  CHECK(p.values[0] == Approx(5));
+  CHECK(viz::trend_plunge(p.axes[0]).trend == Approx(270));
+  CHECK(viz::trend_plunge(p.axes[0]).plunge == Approx(45));
+  CHECK(p.axes[0].z < 0);
+}
+
+TEST_CASE("wall principal directions follow the one convention: right-handed, sigma1 and sigma2 downward") {
+  // A general far field around a sphere: every wall node's triad.
+  const auto solution = run_solver({icosphere(1.0, 2)}, general_field(), kRock);
+  const TriangleSurface wall = solution->wall_results()[0];
+  const Field& stress = *wall.point_fields.find("stress");
+  const Field* dir[3] = {wall.point_fields.find("sigma1_direction"), wall.point_fields.find("sigma2_direction"),
+                         wall.point_fields.find("sigma3_direction")};
+  const Field* value[3] = {wall.point_fields.find("sigma1"), wall.point_fields.find("sigma2"),
+                           wall.point_fields.find("sigma3")};
+  const Field* plunge = wall.point_fields.find("sigma3_plunge");
+  for (const Field* f : dir) REQUIRE(f);
+  for (const Field* f : value) REQUIRE(f);
+  REQUIRE(plunge);
+  std::size_t right_handed = 0;
+  for (std::size_t v = 0; v < wall.vertices.size(); ++v) {
+    Vec3 e[3];
+    for (int k = 0; k < 3; ++k) e[k] = {dir[k]->values[3 * v], dir[k]->values[3 * v + 1], dir[k]->values[3 * v + 2]};
+    if (dot(cross(e[0], e[1]), e[2]) > 1 - 1e-12) ++right_handed;
+    CHECK(e[0] == viz::lower_hemisphere(e[0]));
+    CHECK(e[1] == viz::lower_hemisphere(e[1]));
+    CHECK(value[0]->values[v] >= value[1]->values[v]);
+    CHECK(value[1]->values[v] >= value[2]->values[v]);
+    CHECK(plunge->values[v] >= 0);
+    // R diag(s) R^T is the stress itself.
+    const double* s = &stress.values[6 * v];
+    double rebuilt[6] = {0, 0, 0, 0, 0, 0}, scale = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double l = value[k]->values[v];
+      const Vec3 u = e[k];
+      rebuilt[0] += l * u.x * u.x, rebuilt[1] += l * u.y * u.y, rebuilt[2] += l * u.z * u.z;
+      rebuilt[3] += l * u.x * u.y, rebuilt[4] += l * u.y * u.z, rebuilt[5] += l * u.z * u.x;
+    }
+    for (int c = 0; c < 6; ++c) scale = std::max(scale, std::fabs(s[c]));
+    for (int c = 0; c < 6; ++c) CHECK(std::fabs(rebuilt[c] - s[c]) <= 1e-12 * scale);
+  }
+  CHECK(right_handed == wall.vertices.size());
 }
 
 }  // namespace
