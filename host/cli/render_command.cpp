@@ -56,8 +56,8 @@ void add_default_layer(const core::PluginRegistry& registry, core::Document& doc
 }
 
 // The document's analysis, with strength factors when its material has a
-// criterion, stored as its results.
-void solve_into(const core::PluginRegistry& registry, core::Document& document, bool force) {
+// criterion, stored as its results; returns its solution for the layers.
+std::shared_ptr<const Solution> solve_into(const core::PluginRegistry& registry, core::Document& document, bool force) {
   TerminalProgress progress;
   core::AnalysisRequest request = core::document_analysis_request(document);
   request.accept_defective_meshes = force;
@@ -74,6 +74,7 @@ void solve_into(const core::PluginRegistry& registry, core::Document& document, 
   for (const std::string& warning : run.solved.warnings) std::cerr << "adit render: warning: " << warning << "\n";
   const SolveStats stats = run.solved.solution->stats();
   std::cout << "solved " << stats.nodes << " nodes (" << stats.method << ", " << stats.iterations << " iterations)\n";
+  return std::shared_ptr<const Solution>(std::move(run.solved.solution));
 }
 
 int run_render(const std::vector<std::string>& args) {
@@ -118,6 +119,7 @@ int run_render(const std::vector<std::string>& args) {
   core::PluginRegistry registry(core::PluginRegistry::standard_folders());
   registry.rescan();
   core::Document document;
+  std::shared_ptr<const Solution> solution;  // when solved here
   try {
     // Checked before any solve, so a typo costs nothing.
     std::vector<core::VisualLayerData> layers;
@@ -131,7 +133,7 @@ int run_render(const std::vector<std::string>& args) {
         for (const std::string& w : warnings) std::cerr << "adit render: warning: " << w << "\n";
       }
       const bool wants_layers = !layer_specs.empty() || !document.ids(core::EntityKind::VisualLayer).empty();
-      if (wants_layers && !has_results(document)) solve_into(registry, document, arguments.flag("--force"));
+      if (wants_layers && !has_results(document)) solution = solve_into(registry, document, arguments.flag("--force"));
     } else if (is_result_file(input)) {
       const VisualInput result = core::read_vtk_result(input);
       core::DatasetData dataset;
@@ -161,15 +163,16 @@ int run_render(const std::vector<std::string>& args) {
     return kExitUsage;
   } catch (const Cancelled&) {
     throw;
-  } catch (const Error& e) {
-    std::cerr << "adit render: " << e.what() << "\n";
   } catch (const NotEnoughMemory& e) {
     std::cerr << "adit render: not enough memory: " << e.what() << "\n";
     return kExitNotEnoughMemory;
+  } catch (const Error& e) {
+    std::cerr << "adit render: " << e.what() << "\n";
     return kExitInvalidInput;
   }
 
   render::VisualLayerBuilder builder(registry);
+  builder.set_solution(solution);
   std::vector<std::string> layer_errors;
   const render::Scene scene = render::scene_with_layers(document, builder, scene_options, layer_errors);
   for (const std::string& e : layer_errors) std::cerr << "adit render: " << e << "\n";

@@ -40,6 +40,12 @@ void append(VisualInput& to, VisualInput&& from) {
   for (auto& p : from.point_sets) to.point_sets.push_back(std::move(p));
 }
 
+bool is_result_path(const std::string& path) {
+  std::error_code error;
+  const std::filesystem::path p(path);
+  return std::filesystem::is_directory(p, error) || has_extension(p, ".vti") || has_extension(p, ".vtu");
+}
+
 VisualInput read_input(const std::string& path, const std::vector<std::string>& overrides, bool force) {
   std::error_code error;
   const std::filesystem::path p(path);
@@ -120,11 +126,27 @@ int run_viz(const std::vector<std::string>& args) {
   const core::ComponentEntry& entry = find_visualizer(registry, plugin);
   const ParamValues params = core::values_from_assignments(entry.parameters, arguments.repeated("--param"));
 
-  VisualInput input;
-  for (const std::string& path : inputs) append(input, read_input(path, arguments.repeated("--set"), arguments.flag("--force")));
   std::shared_ptr<Visualizer> visualizer = registry.create<Visualizer>(entry.id);
+  const auto* field_visualizer = dynamic_cast<const FieldVisualizer*>(visualizer.get());
   RenderGeometry geometry;
-  {
+  if (field_visualizer && inputs.size() == 1 && !is_result_path(inputs[0])) {
+    // One model alone: its solution is the one its results came from, so
+    // the visualizer may evaluate stresses at its own points.
+    SolveRequest request;
+    request.model_path = inputs[0];
+    request.overrides = arguments.repeated("--set");
+    request.force = arguments.flag("--force");
+    with_solved_model(request, [&](const SolvedModel& solved, Progress&) {
+      VisualInput input;
+      input.surfaces = solved.results.surfaces;
+      input.grids = solved.results.grids;
+      TerminalProgress progress;
+      geometry = field_visualizer->build(input, solved.solution, params, progress);
+      progress.finish();
+    });
+  } else {
+    VisualInput input;
+    for (const std::string& path : inputs) append(input, read_input(path, arguments.repeated("--set"), arguments.flag("--force")));
     TerminalProgress progress;
     geometry = visualizer->build(input, params, progress);
     progress.finish();
@@ -152,7 +174,10 @@ CommandRegistration registration(
      "which ParaView opens: triangles and expanded glyphs as polygons, lines,\n"
      "point scalars and normals.\n\n"
      "  --input RESULT      a .vti grid or .vtu walls written by `adit solve`, a\n"
-     "                      folder of them, or a model (solved first); repeatable\n"
+     "                      folder of them, or a model (solved first); repeatable.\n"
+     "                      With one model alone, a visualizer that can (a cutting\n"
+     "                      plane) evaluates stresses at its own points with the\n"
+     "                      model's solution\n"
      "  --param name=value  a visualizer parameter (repeatable), e.g. field=sigma1\n"
      "  -o, --out OUT.vtp   the file to write\n"
      "  --set key=value     a model override when RESULT is a model (repeatable)\n"

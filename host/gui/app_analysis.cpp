@@ -53,6 +53,7 @@ void App::forget_solution() {
   // generation changed and drops the result.
   ++analysis_generation_;
   analysis_.reset();
+  layers.set_solution(nullptr);
   field_stress_pending_ = false;
 }
 
@@ -132,6 +133,8 @@ void App::run_analysis(bool accept_defective_meshes) {
         for (const std::string& warning : run->solved.warnings) log.warning(warning);
         analysis_ = std::make_shared<core::SolvedAnalysis>(std::move(run->solved));
         core::store_results(document, std::move(run->results));
+        // Layers that can evaluate stresses at their own points use it.
+        layers.set_solution(std::shared_ptr<const Solution>(analysis_, analysis_->solution.get()));
         const SolveStats stats = analysis_->solution->stats();
         // The whole wait, then its parts.
         const double solve_seconds = stats.assembly_seconds + stats.solve_seconds;
@@ -167,6 +170,8 @@ void App::follow_field_stress() {
   auto results = std::make_shared<core::DatasetData>();
   std::vector<Grid3D> grids = core::document_grids(document);
   std::shared_ptr<const core::MaterialStrength> strength = configured_strength();
+  // The worker changes the solution's far field: no layer evaluates it meanwhile.
+  layers.set_solution(nullptr);
   worker.start(
       "Update results",
       [analysis, results, field, strength, grids = std::move(grids)](Progress& progress) mutable {
@@ -176,6 +181,7 @@ void App::follow_field_stress() {
       [this, analysis, results] {
         if (analysis != analysis_) return;  // a new solve or document since
         core::store_results(document, std::move(*results));
+        layers.set_solution(std::shared_ptr<const Solution>(analysis_, analysis_->solution.get()));
         field_stress_pending_ = true;  // edits made meanwhile
       });
 }

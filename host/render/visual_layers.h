@@ -13,6 +13,7 @@
 #include <adit/visualizer.h>
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <string>
@@ -51,6 +52,18 @@ bool layers_draw_walls(const core::Document& document);
 class VisualLayerBuilder {
  public:
   explicit VisualLayerBuilder(const core::PluginRegistry& registry) : registry_(registry) {}
+
+  // The solution the document's results came from, or null (results read
+  // from files). A FieldVisualizer layer then gets it to evaluate the
+  // stresses at its own points; every layer builds again when it changes.
+  // The caller keeps the solution's far field that of the results, and
+  // unsets it while the solution changes on another thread.
+  void set_solution(std::shared_ptr<const Solution> solution) {
+    if (solution == solution_) return;
+    solution_ = std::move(solution);
+    cache_.clear();
+  }
+  const Solution* solution() const { return solution_.get(); }
 
   // Call when datasets changed: every layer builds again.
   void inputs_changed() {
@@ -93,6 +106,7 @@ class VisualLayerBuilder {
   std::vector<const void*> input_key_;
 
   const core::PluginRegistry& registry_;
+  std::shared_ptr<const Solution> solution_;
   std::map<core::EntityId, Built> cache_;
 };
 

@@ -1,8 +1,11 @@
 #include "cutting_plane_visualizer.h"
 
+#include "exact_section.h"
 #include "plane_section.h"
 
 #include <adit/viz/contour_display.h>
+#include <adit/error.h>
+#include <adit/viz/scalar_source.h>
 #include <adit/parameter_reading.h>
 #include <adit/viz/value_list.h>
 
@@ -25,11 +28,62 @@ Vec3 plane_normal(const ParameterReader& param) {
   return (1.0 / length) * n;
 }
 
+// The names a value computed from a point's stress and displacement can
+// take (sigma1, max_shear, ux, ...), as opposed to fields only the grid has
+// (strength_factor).
+bool derivable_from_solution(const std::string& field) {
+  FieldSet fields;
+  fields.set({"stress", FieldKind::SymTensor, "MPa", std::vector<double>(6, 0.0)});
+  fields.set({"displacement", FieldKind::Vector, "m", std::vector<double>(3, 0.0)});
+  try {
+    viz::ScalarSource::resolve(fields, field, 1, "solution");
+    return true;
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+// The field at each point from the solution; NaN inside an opening.
+std::vector<double> solution_values(const Solution& solution, const std::string& field,
+                                    const std::vector<Vec3>& points, Progress& progress) {
+  const std::vector<PointResult> results = solution.evaluate(points, progress);
+  const std::size_t n = points.size();
+  if (results.size() != n)
+    throw Error("the solution gave " + std::to_string(results.size()) + " results for " + std::to_string(n) + " points");
+  FieldSet fields;
+  Field stress{"stress", FieldKind::SymTensor, "MPa", std::vector<double>(6 * n, 0.0)};
+  Field displacement{"displacement", FieldKind::Vector, "m", std::vector<double>(3 * n, 0.0)};
+  for (std::size_t i = 0; i < n; ++i) {
+    if (results[i].inside) continue;
+    std::copy(results[i].stress.begin(), results[i].stress.end(), stress.values.begin() + 6 * i);
+    displacement.values[3 * i] = results[i].displacement.x;
+    displacement.values[3 * i + 1] = results[i].displacement.y;
+    displacement.values[3 * i + 2] = results[i].displacement.z;
+  }
+  fields.set(std::move(stress));
+  fields.set(std::move(displacement));
+  const auto source = viz::ScalarSource::resolve(fields, field, n, "the solution");
+  std::vector<double> values(n);
+  for (std::size_t i = 0; i < n; ++i) values[i] = results[i].inside ? std::nan("") : source.at(i);
+  return values;
+}
+
+// The walls a plane is cut by: the input's surfaces that carry stresses
+// (the solve's wall results), not other surfaces shown with them.
+std::vector<TriangleSurface> stressed_walls(const VisualInput& input) {
+  std::vector<TriangleSurface> walls;
+  for (const TriangleSurface& s : input.surfaces)
+    if (viz::stress_field(s.point_fields) || viz::stress_field(s.cell_fields)) walls.push_back(s);
+  return walls;
+}
+
 }  // namespace
 
 std::string CuttingPlaneVisualizer::description() const {
-  return "Planes through the grid (plan, north-south, east-west or any normal) coloured by a scalar "
-         "interpolated trilinearly, with discrete contour bands; openings are cut out.";
+  return "Planes through the grid (plan, north-south, east-west or any normal) coloured by a scalar, with "
+         "discrete contour bands. With the solution, a plane is cut exactly by the walls and valued at its "
+         "own vertices, refined near the walls; otherwise it is interpolated trilinearly from the grid and "
+         "its openings follow the grid.";
 }
 
 std::vector<ParamDesc> CuttingPlaneVisualizer::parameters() const {
@@ -48,13 +102,31 @@ std::vector<ParamDesc> CuttingPlaneVisualizer::parameters() const {
       text_param("max", "", "Upper end of the contour range; empty: the largest value shown."),
       choice_param("mode", "bands", {"bands", "smooth"}, "Discrete filled bands or smoothly varying colours."),
       boolean_param("lines", false, "Draw contour lines at the interval boundaries."),
-      real_param("step", 0, "m", "Sampling step in the plane; 0: the smallest grid spacing.", 0),
+      real_param("step", 0, "m", "Sampling step in the plane (direct: the largest starting triangle edge); 0: the smallest grid spacing.", 0),
+      choice_param("evaluation", "auto", {"auto", "grid", "direct"},
+                   "direct: cut exactly by the walls, values from the solution at the plane's own vertices "
+                   "(needs the solution: adit render or adit viz on a model, the desktop program after an "
+                   "analysis); grid: interpolated from the grid, fast while sweeping; auto: direct when the "
+                   "solution is there and the field comes from stresses or displacements."),
+      real_param("tolerance", 0.01, "",
+                 "Direct evaluation: triangles are split until splitting changes a value by less than this "
+                 "fraction of the plane's range.", 1e-6, 1),
       text_param("grid", "", "Name of the grid result; empty: the first grid."),
       real_param("opacity", 1.0, "", "Opacity of the planes (1 = opaque).", 0, 1)};
 }
 
 RenderGeometry CuttingPlaneVisualizer::build(const VisualInput& input, const ParamValues& params,
                                              Progress& progress) const {
+  return build_planes(input, nullptr, params, progress);
+}
+
+RenderGeometry CuttingPlaneVisualizer::build(const VisualInput& input, const Solution& solution,
+                                             const ParamValues& params, Progress& progress) const {
+  return build_planes(input, &solution, params, progress);
+}
+
+RenderGeometry CuttingPlaneVisualizer::build_planes(const VisualInput& input, const Solution* solution,
+                                                    const ParamValues& params, Progress& progress) const {
   const ParameterReader param(*this, params);
   const Grid3D& grid = viz::select_grid(input, param.text("grid"));
   const viz::GridSampler sampler(grid);
@@ -70,12 +142,40 @@ RenderGeometry CuttingPlaneVisualizer::build(const VisualInput& input, const Par
   if (!(step > 0)) step = std::min({grid.spacing.x, grid.spacing.y, grid.spacing.z});
   const viz::ContourDisplay display = viz::contour_display(param);
 
+  const std::string field = param.text("field");
+  const std::string evaluation = param.choice("evaluation");
+  bool direct = false;
+  if (evaluation == "direct") {
+    if (!solution)
+      throw Error("evaluation=direct needs the solution, which results read from files do not have; solve the "
+                  "model here (adit render / adit viz on the .adit file) or use evaluation=grid");
+    if (!derivable_from_solution(field))
+      throw Error("evaluation=direct: field '" + field + "' does not come from stresses or displacements; use "
+                  "evaluation=grid");
+    direct = true;
+  } else if (evaluation == "auto") {
+    direct = solution && derivable_from_solution(field);
+  }
+  const std::vector<TriangleSurface> walls = direct ? stressed_walls(input) : std::vector<TriangleSurface>{};
+  const Vec3 box_lo = grid.origin, box_hi = grid.point(grid.dims[0] - 1, grid.dims[1] - 1, grid.dims[2] - 1);
+  ExactSectionOptions exact;
+  exact.max_edge = step;
+  exact.min_edge = step / 128;
+  exact.tolerance = param.real("tolerance");
+
   thread_local std::vector<Section> sections;  // storage reused from refresh to refresh
   sections.resize(positions.size());
   for (std::size_t n = 0; n < positions.size(); ++n) {
     progress.check();
     progress.report(static_cast<double>(n) / positions.size(), "cutting planes");
-    cut(sampler, source, Plane{normal, positions[n]}, step, sections[n]);
+    const Plane plane{normal, positions[n]};
+    if (direct) {
+      cut_exact(walls, plane, box_lo, box_hi,
+                [&](const std::vector<Vec3>& points) { return solution_values(*solution, field, points, progress); },
+                exact, sections[n]);
+    } else {
+      cut(sampler, source, plane, step, sections[n]);
+    }
   }
   // Smallest and largest finite value over every plane; {0, 1} when there
   // is none, as viz::finite_range gives.
@@ -111,6 +211,6 @@ RenderGeometry CuttingPlaneVisualizer::build(const VisualInput& input, const Par
 
 }  // namespace adit::cutting_plane
 
-ADIT_PLUGIN("adit.cutting_plane", "Cutting planes through grid results", "1.0.0", "visualizer") {
+ADIT_PLUGIN("adit.cutting_plane", "Cutting planes through grid results", "1.1.0", "visualizer") {
   registrar.add<adit::cutting_plane::CuttingPlaneVisualizer>();
 }
