@@ -9,15 +9,20 @@
 #include "core/plugins/parameter_parsing.h"
 #include "core/plugins/plugin_boundary.h"
 #include "core/plugins/plugin_registry.h"
+#include "core/seismic/event_time.h"
 
 #include <adit/file_checks.h>
 #include <adit/importer.h>
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 
 namespace adit::cli {
 namespace {
@@ -48,6 +53,82 @@ std::vector<std::string> attribute_names(const PointSet& set) {
   return names;
 }
 
+// ------------------------------------------------ point sets (event catalogues)
+
+struct Range {
+  double min = NAN, max = NAN;
+  bool empty() const { return std::isnan(min); }
+};
+
+// Over the finite values of an attribute; empty when there is none.
+std::optional<Range> range_of(const PointSet& set, const std::string& name) {
+  const Field* f = set.attributes.find(name);
+  if (!f || f->kind != FieldKind::Scalar) return std::nullopt;
+  Range r;
+  for (double v : f->values) {
+    if (!std::isfinite(v)) continue;
+    if (r.empty()) r.min = r.max = v;
+    r.min = std::min(r.min, v);
+    r.max = std::max(r.max, v);
+  }
+  return r;
+}
+
+std::map<std::string, std::size_t> nan_counts(const PointSet& set) {
+  std::map<std::string, std::size_t> counts;
+  for (const Field& f : set.attributes.fields) {
+    std::size_t n = 0;
+    for (double v : f.values) n += std::isnan(v) ? 1 : 0;
+    if (n) counts[f.name] = n;
+  }
+  return counts;
+}
+
+// What a catalogue importer said in its warnings: the column mapping
+// ("mapped columns: ...") and the rows it skipped ("skipped rows: N ...").
+std::string warning_after(const ImportedData& data, const std::string& prefix) {
+  for (const std::string& w : data.warnings)
+    if (w.compare(0, prefix.size(), prefix) == 0) return w.substr(prefix.size());
+  return {};
+}
+std::size_t skipped_rows(const ImportedData& data) {
+  return static_cast<std::size_t>(std::strtoull(warning_after(data, "skipped rows: ").c_str(), nullptr, 10));
+}
+
+nlohmann::json point_set_json(const PointSet& set) {
+  nlohmann::json j = {{"name", set.name}, {"points", set.positions.size()}, {"attributes", attribute_names(set)}};
+  if (const auto t = range_of(set, "time"); t && !t->empty())
+    j["time_span"] = {{"first", core::seismic::format_time(t->min)},
+                      {"last", core::seismic::format_time(t->max)},
+                      {"first_s", t->min},
+                      {"last_s", t->max},
+                      {"days", (t->max - t->min) / 86400.0}};
+  if (const auto m = range_of(set, "magnitude"); m && !m->empty()) j["magnitude_range"] = {m->min, m->max};
+  if (const auto e = range_of(set, "energy"); e && !e->empty()) j["energy_range_J"] = {e->min, e->max};
+  j["nan_counts"] = nan_counts(set);
+  return j;
+}
+
+void print_point_set(const PointSet& set) {
+  std::cout << "  point set \"" << set.name << "\": " << set.positions.size() << " points";
+  const auto names = attribute_names(set);
+  for (std::size_t i = 0; i < names.size(); ++i) std::cout << (i ? ", " : "; attributes ") << names[i];
+  std::cout << "\n";
+  if (const auto t = range_of(set, "time"); t && !t->empty())
+    std::cout << "    origin times " << core::seismic::format_time(t->min) << " to " << core::seismic::format_time(t->max)
+              << " UTC (" << (t->max - t->min) / 86400.0 << " days)\n";
+  if (const auto m = range_of(set, "magnitude"); m && !m->empty())
+    std::cout << "    magnitude " << m->min << " to " << m->max << "\n";
+  if (const auto e = range_of(set, "energy"); e && !e->empty())
+    std::cout << "    energy " << e->min << " to " << e->max << " J\n";
+  const auto nans = nan_counts(set);
+  if (!nans.empty()) {
+    std::cout << "    NaN values:";
+    for (const auto& [name, n] : nans) std::cout << " " << name << " " << n;
+    std::cout << "\n";
+  }
+}
+
 nlohmann::json to_json(const std::string& file, const core::ComponentEntry& importer, const ImportedData& data) {
   nlohmann::json layers = nlohmann::json::array();
   LayerCounts total;
@@ -67,7 +148,7 @@ nlohmann::json to_json(const std::string& file, const core::ComponentEntry& impo
   nlohmann::json point_sets = nlohmann::json::array();
   std::size_t points = 0;
   for (const PointSet& set : data.point_sets) {
-    point_sets.push_back({{"name", set.name}, {"points", set.positions.size()}, {"attributes", attribute_names(set)}});
+    point_sets.push_back(point_set_json(set));
     points += set.positions.size();
   }
   return {{"file", file},
@@ -84,6 +165,8 @@ nlohmann::json to_json(const std::string& file, const core::ComponentEntry& impo
             {"triangles", total.triangles},
             {"point_sets", data.point_sets.size()},
             {"points", points}}},
+          {"column_mapping", warning_after(data, "mapped columns: ")},
+          {"skipped_rows", skipped_rows(data)},
           {"warnings", data.warnings}};
 }
 
@@ -104,12 +187,10 @@ void print_text(const std::string& file, const core::ComponentEntry& importer, c
     }
     std::cout << "\n";
   }
-  for (const PointSet& set : data.point_sets) {
-    std::cout << "  point set \"" << set.name << "\": " << set.positions.size() << " points";
-    const auto names = attribute_names(set);
-    for (std::size_t i = 0; i < names.size(); ++i) std::cout << (i ? ", " : "; attributes ") << names[i];
-    std::cout << "\n";
-  }
+  for (const PointSet& set : data.point_sets) print_point_set(set);
+  if (const std::string mapping = warning_after(data, "mapped columns: "); !mapping.empty())
+    std::cout << "  columns: " << mapping << "\n";
+  if (!data.point_sets.empty()) std::cout << "  skipped rows: " << skipped_rows(data) << "\n";
   if (!data.warnings.empty()) {
     std::cout << "warnings:\n";
     for (const std::string& w : data.warnings) std::cout << "  " << w << "\n";
@@ -158,7 +239,10 @@ CommandRegistration registration(
      "usage: adit import FILE [--json] [--plugin ID] [--param name=value]...\n\n"
      "Reads FILE with the importer for its extension (or the one named by --plugin;\n"
      "`adit plugins` lists them) and prints what it read: polylines, vertices,\n"
-     "surfaces and triangles by layer, point sets, and the importer's warnings.\n\n"
+     "surfaces and triangles by layer, point sets, and the importer's warnings. For\n"
+     "point sets (event catalogues): the number of events, the first and last origin\n"
+     "time (UTC), the magnitude and energy ranges, NaN values per attribute, how the\n"
+     "columns were mapped and how many rows were skipped.\n\n"
      "  --json               machine-readable output\n"
      "  --plugin ID          the importer to use\n"
      "  --param name=value   an importer parameter (repeatable)\n\n"

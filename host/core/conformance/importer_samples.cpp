@@ -94,6 +94,22 @@ std::string dxf() {
   return text;
 }
 
+// A seismic event catalogue: split origin time, depth positive down, a NaN
+// cell, as the ToC2ME catalogue is laid out.
+std::string event_catalogue(char delimiter) {
+  const std::string rows[] = {"EventID,Year,Month,Day,Hour,Minute,Second,Easting (m),Northing (m),Depth (m),Magnitude",
+                              "1,2016,10,26,3,15,35.882,484535.5,6023072.25,3613,-0.21",
+                              "2,2016,10,26,21,39,57.252,484685,6023172,3917,NaN",
+                              "3,2016,10,27,1,24,1.054,484535,6023122,3822,0.14"};
+  std::string text;
+  for (std::string row : rows) {
+    for (char& c : row)
+      if (c == ',') c = delimiter;
+    text += row + "\n";
+  }
+  return text;
+}
+
 }  // namespace
 
 std::vector<SampleFile> builtin_samples(const std::string& extension) {
@@ -101,6 +117,8 @@ std::vector<SampleFile> builtin_samples(const std::string& extension) {
   if (extension == ".off") return {{"OFF tetrahedron", off()}};
   if (extension == ".stl") return {{"ASCII STL tetrahedron", ascii_stl()}, {"binary STL tetrahedron", binary_stl()}};
   if (extension == ".dxf") return {{"DXF closed polyline and line", dxf()}};
+  if (extension == ".csv") return {{"CSV event catalogue", event_catalogue(',')}};
+  if (extension == ".tsv") return {{"TSV event catalogue", event_catalogue('\t')}};
   return {};
 }
 

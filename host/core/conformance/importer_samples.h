@@ -1,6 +1,7 @@
 // Small valid files in common formats, so the importer battery can check
 // reading (and truncation of a valid file) without a sample from the user.
-// Each is a unit tetrahedron (surfaces) or a closed square (drawings).
+// Each is a unit tetrahedron (surfaces), a closed square (drawings) or
+// three seismic events (catalogues, ".csv" and ".tsv").
 #pragma once
 
 #include <string>
@@ -14,7 +15,7 @@ struct SampleFile {
 };
 
 // The built-in samples for a lower-case extension with the dot (".obj",
-// ".stl", ".off", ".dxf"); none for other extensions.
+// ".stl", ".off", ".dxf", ".csv", ".tsv"); none for other extensions.
 std::vector<SampleFile> builtin_samples(const std::string& extension);
 
 }  // namespace adit::core::conformance

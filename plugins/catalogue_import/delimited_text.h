@@ -1,0 +1,23 @@
+// Splitting delimited text (CSV, semicolon, tab, whitespace) into cells.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace adit::catalogue {
+
+enum class Delimiter { Comma, Semicolon, Tab, Whitespace };
+
+// "comma", "semicolon", "tab", "whitespace".
+const char* delimiter_name(Delimiter d);
+
+// The delimiter of a header line: tab, semicolon or comma if present (in
+// that order of preference, the most frequent wins), else whitespace.
+Delimiter detect_delimiter(const std::string& header);
+
+// Cells of one line, each trimmed of blanks; double quotes around a cell are
+// removed ("" inside is one quote) and protect delimiters. Runs of blanks
+// are one delimiter for Whitespace.
+std::vector<std::string> split_cells(const std::string& line, Delimiter d);
+
+}  // namespace adit::catalogue
