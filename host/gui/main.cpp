@@ -8,7 +8,7 @@
 #include "gui/app.h"
 #include "gui/orbit_bench.h"
 #include "gui/panels.h"
-#include "gui/script.h"
+#include "gui/script_runner.h"
 #include "gui/window.h"
 
 #include "core/plugins/crash_report.h"
@@ -114,6 +114,15 @@ int run(const CommandLine& line) {
   int frames = 0;
   bool failed = false, analysis_started = false, check_started = false, defect_selected = false;
   bool script_done = false;
+  adit::gui::ScriptRunner script;
+  if (!line.script.empty()) {
+    try {
+      script.load(line.script);
+    } catch (const std::exception& e) {
+      app.log.error(e.what());
+      script_done = true;
+    }
+  }
   if (line.quality) app.viewport.set_quality(adit::render::QualityMeasure::AspectRatio);
   adit::gui::OrbitBench bench(line.orbit_bench);
   while (!app.quit_requested()) {
@@ -134,13 +143,11 @@ int run(const CommandLine& line) {
     if (screenshot) app.worker.wait();
     window.begin_frame(!screenshot && !bench.active() && !app.worker.busy() && !app.viewport.refine_pending());
     app.tick();
-    if (!line.script.empty() && !script_done && !app.worker.busy()) {
-      script_done = true;  // after the open job, like --analyse
-      try {
-        adit::gui::run_script(app, line.script);
-      } catch (const std::exception& e) {
-        app.log.error(e.what());
-      }
+    // A line at a time, each after the work the previous one started (the
+    // open job first, like --analyse): gui/script_runner.h.
+    if (!script.finished() && !app.worker.busy()) {
+      script.step(app);
+      if (script.finished()) script_done = true;
       app.tick();  // the meshes its edits call for
     }
     // After the open job has filled the document and the script has run
@@ -172,6 +179,7 @@ int run(const CommandLine& line) {
       failed = true;
     }
     if (screenshot && frames >= line.frames && (!app.picture_pending() || failed) &&
+        (line.script.empty() || script_done || failed) &&
         (!app.viewport.refine_pending() || frames >= line.frames + 10)) {
       try {
         adit::render::write_png(window.read_back_buffer(), line.screenshot);

@@ -4,6 +4,8 @@
 #include "core/modelling/polyline_commands.h"
 #include "core/plugins/parameter_parsing.h"
 #include "gui/app.h"
+#include "gui/script_settings.h"
+#include "core/document/commands.h"
 
 #include <adit/error.h>
 
@@ -134,11 +136,48 @@ void draw(App& app, const std::vector<std::string>& t) {
   }
 }
 
+// layer-set NAME param=value..., layer-show|layer-hide|layer-remove NAME:
+// one undo step each, as the visuals panel does.
+void layer_action(App& app, const std::vector<std::string>& t) {
+  const std::string& verb = t[0];
+  need(t, verb == "layer-set" ? 3 : 2, verb == "layer-set" ? "layer-set NAME param=value [...]" : "layer-show|layer-hide|layer-remove NAME");
+  const core::EntityId layer = named(app, t[1], core::EntityKind::VisualLayer);
+  if (verb == "layer-show" || verb == "layer-hide") {
+    app.undo_stack.push(core::SetVisualLayerCommand::visible(layer, verb == "layer-show"));
+  } else if (verb == "layer-remove") {
+    app.undo_stack.push(std::make_unique<core::RemoveEntityCommand>(layer));
+    if (app.selected == layer) app.selected = core::kNoEntity;
+  } else {
+    const auto& data = std::get<core::VisualLayerData>(app.document.at(layer).data);
+    const core::ComponentEntry* entry = app.registry.find(data.plugin);
+    if (!entry) throw Error("the visualizer '" + data.plugin + "' of layer '" + t[1] + "' is not loaded");
+    app.undo_stack.begin_macro("Set layer parameters");
+    try {
+      for (std::size_t i = 2; i < t.size(); ++i) {
+        ParamValues values = data.parameters;
+        core::apply_assignment(entry->parameters, values, t[i]);
+        const std::string name = t[i].substr(0, t[i].find('='));
+        app.undo_stack.push(std::make_unique<core::SetParameterCommand>(layer, name, values.all().at(name)));
+      }
+    } catch (...) {
+      app.undo_stack.end_macro();
+      throw;
+    }
+    app.undo_stack.end_macro();
+  }
+}
+
+std::size_t error_count(const App& app) {
+  std::size_t n = 0;
+  for (const LogLine& line : app.log.lines()) n += line.level == LogLevel::Error ? 1 : 0;
+  return n;
+}
+
 }  // namespace
 
-void run_script_line(App& app, const std::string& line) {
+ScriptEffect run_script_line(App& app, const std::string& line) {
   const std::vector<std::string> t = tokens(line);
-  if (t.empty()) return;
+  if (t.empty()) return ScriptEffect::Done;
   const std::string& verb = t[0];
   if (verb == "plane") {
     need(t, 3, "plane plan|north-south|east-west OFFSET [SPACING] | plane point-normal X Y Z NX NY NZ [SPACING]");
@@ -217,9 +256,40 @@ void run_script_line(App& app, const std::string& line) {
     const auto preset = render::parse_view(t[1]);
     if (!preset) throw Error("no view '" + t[1] + "'");
     app.viewport.set_view(*preset);
+  } else if (verb == "orbit") {
+    need(t, 3, "orbit YAW PITCH (degrees)");
+    constexpr double kRadians = 3.14159265358979323846 / 180.0;
+    app.viewport.orbit(float(number(t[1]) * kRadians), float(number(t[2]) * kRadians));
+  } else if (verb == "zoom") {
+    need(t, 2, "zoom FACTOR");
+    const double factor = number(t[1]);
+    if (!(factor > 0)) throw Error("the zoom factor must be above 0");
+    app.viewport.zoom(float(factor));
   } else if (verb == "layer") {
     need(t, 2, "layer PLUGIN[:name=value,...]");
     app.add_visual_layer(render::parse_layer_spec(t[1]));
+  } else if (verb == "layer-set" || verb == "layer-show" || verb == "layer-hide" || verb == "layer-remove") {
+    layer_action(app, t);
+    return ScriptEffect::Yield;
+  } else if (verb == "analyse") {
+    if (t.size() > 2 || (t.size() == 2 && t[1] != "force")) throw Error("usage: analyse [force]");
+    app.run_analysis(t.size() == 2);
+    return ScriptEffect::StartedAnalysis;
+  } else if (verb == "set") {
+    need(t, 2, "set KEY=VALUE");
+    if (t[1].find('=') == std::string::npos) throw Error("usage: set KEY=VALUE");
+    set_model_value(app, rest(t, 1));
+    return ScriptEffect::Yield;
+  } else if (verb == "save") {
+    if (t.size() > 2) throw Error("usage: save [FILE.adit]");
+    const std::string target = t.size() == 2 ? t[1] : app.path;
+    if (target.empty()) throw Error("the model has no file yet: save FILE.adit");
+    const std::size_t errors_before = error_count(app);
+    app.save_as(target);
+    if (error_count(app) > errors_before) throw Error("cannot save " + target + " (see the log)");
+  } else if (verb == "quit") {
+    if (app.dirty()) throw Error("quit: the model has unsaved changes (save it first)");
+    return ScriptEffect::Quit;
   } else if (verb == "picture") {
     need(t, 2, "picture FILE.png [WIDTH HEIGHT]");
     int width = 0, height = 0;
@@ -231,6 +301,7 @@ void run_script_line(App& app, const std::string& line) {
   } else {
     throw Error("unknown action '" + verb + "'");
   }
+  return ScriptEffect::Done;
 }
 
 void run_script(App& app, const std::string& path) {

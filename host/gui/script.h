@@ -17,9 +17,20 @@
 //   extrude|skin|face SET[,SET...] [into EXCAVATION | new NAME] [open-ends] [param=value ...]
 //                       (an extrusion of one closed contour gets end faces unless open-ends)
 //   undo | redo | rebuild | fit | view PRESET
+//   orbit YAW PITCH      degrees (yaw about the up axis, pitch about the screen's right)
+//   zoom FACTOR          > 1 moves closer
 //   picture FILE.png [WIDTH HEIGHT]              View > Save picture (at the next frame)
 //   layer PLUGIN[:name=value,...]                Visuals > Add layer, with parameters
+//   layer-set NAME param=value [...] | layer-show NAME | layer-hide NAME | layer-remove NAME
 //   show new-polyline|draw|extrude|skin|face [SET]   open that window (as the menu does)
+//   analyse [force]      Analysis > Run (force: solve a mesh the check refuses)
+//   set KEY=VALUE        a material.* or field_stress.* value, as `adit solve --set`
+//   save [FILE.adit]     File > Save (As)
+//   quit                 end the script and the program (refused with unsaved changes)
+//
+// docs/scripting.md describes every action with examples. Run from the
+// frame loop by ScriptRunner (script_runner.h), which waits for the work a
+// line starts before the next.
 #pragma once
 
 #include <string>
@@ -28,10 +39,19 @@ namespace adit::gui {
 
 class App;
 
-// Runs every line; throws adit::Error "FILE:LINE: ..." at the first that
-// fails (the actions before it stay done).
+// What a line started that the runner must let the frame loop see to.
+enum class ScriptEffect {
+  Done,             // finished (or waiting on the worker / a picture)
+  Yield,            // changed what the next frame's tick follows (far field...)
+  StartedAnalysis,  // the results must be there once the worker is idle
+  Quit,
+};
+
+// Runs every line at once, without waiting for frames (modelling scripts in
+// tests); throws adit::Error "FILE:LINE: ..." at the first that fails (the
+// actions before it stay done).
 void run_script(App& app, const std::string& path);
 // One line (without the file name in errors).
-void run_script_line(App& app, const std::string& line);
+ScriptEffect run_script_line(App& app, const std::string& line);
 
 }  // namespace adit::gui

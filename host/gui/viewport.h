@@ -40,6 +40,8 @@ class Viewport {
   void set_view(render::ViewPreset preset);
   // Turns the camera about its target (radians), as a left drag does.
   void orbit(float yaw, float pitch) { camera_.orbit(yaw, pitch); }
+  // factor > 1 moves closer, as the wheel does.
+  void zoom(float factor) { camera_.zoom(factor); }
   void set_wireframe(bool on);
   // Multisampled frames while the view moves too (by default only on a GPU:
   // a software renderer draws moving frames at one sample).

@@ -56,6 +56,18 @@ gui_screenshot_test(gui_screenshot 60 ${PROJECT_BINARY_DIR}/tests/gui_screenshot
 gui_screenshot_test(gui_screenshot_analysis 90 ${PROJECT_BINARY_DIR}/tests/gui_screenshot_analysis.png
   "--frames 8 --analyse --pick '${examples}/sphere.adit'")
 
+# A report's pictures from one script and one analysis (docs/scripting.md):
+# every `picture` line writes its own file, the first after `analyse` shows
+# the results (wall contours), a far-field `set` updates them by
+# superposition before the third; the three files differ.
+set(report_dir ${PROJECT_BINARY_DIR}/tests/gui_script_report)
+set(report_script ${PROJECT_BINARY_DIR}/tests/gui_script_report.script)
+file(WRITE ${report_script} "analyse\nview iso\npicture ${report_dir}/walls.png 640 400\n"
+  "view plan\npicture ${report_dir}/plan.png 640 400\n"
+  "set field_stress.sigma1.magnitude=60\nview iso\npicture ${report_dir}/walls_60.png 640 400\n")
+gui_test(gui_script_report 120
+  "rm -rf '${report_dir}' && mkdir -p '${report_dir}' && @GUI@ --screenshot '${report_dir}/window.png' --frames 3 --script '${report_script}' '${examples}/sphere.adit' && for p in walls plan walls_60; do '$<TARGET_FILE:gui_screenshot_check>' \"${report_dir}/$p.png\" 20 80 10 90 || exit 1; done && ! cmp -s '${report_dir}/walls.png' '${report_dir}/plan.png' && ! cmp -s '${report_dir}/walls.png' '${report_dir}/walls_60.png'")
+
 # The App's actions (no window: the viewport is never drawn).
 adit_add_test(gui_app_test
   SOURCES app_test.cpp app_recovery_test.cpp app_analysis_test.cpp app_strength_test.cpp ${gui_dir}/app.cpp ${gui_dir}/app_analysis.cpp ${gui_dir}/viewport.cpp ${gui_dir}/log.cpp
@@ -63,6 +75,7 @@ adit_add_test(gui_app_test
           ${gui_dir}/recent_files.cpp ${gui_dir}/recovery.cpp ${gui_dir}/worker.cpp
           ${gui_dir}/settings_paths.cpp
           app_modelling_test.cpp ${gui_dir}/modelling.cpp ${gui_dir}/work_plane_tool.cpp ${gui_dir}/script.cpp
+          app_script_test.cpp ${gui_dir}/script_runner.cpp ${gui_dir}/script_settings.cpp
           ${gui_dir}/viewport_overlay.cpp ${gui_dir}/motion_quality.cpp ${gui_dir}/opaque_image.cpp
   LIBRARIES adit_render adit_core ImGui::ImGui Threads::Threads)
 target_include_directories(gui_app_test PRIVATE ${PROJECT_SOURCE_DIR}/host)
