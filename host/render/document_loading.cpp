@@ -15,7 +15,7 @@
 namespace adit::render {
 
 ImportedData import_file(const core::PluginRegistry& registry, const std::string& path,
-                         const std::string& importer_id, Progress& progress) {
+                         const std::string& importer_id, Progress& progress, const ParamValues* params) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) throw Error("cannot read '" + path + "'");
   const core::ComponentEntry* entry = nullptr;
@@ -26,8 +26,10 @@ ImportedData import_file(const core::PluginRegistry& registry, const std::string
     if (!entry || entry->kind != Kind::Importer) registry.create<Importer>(importer_id);  // throws
   }
   std::shared_ptr<Importer> importer = registry.create<Importer>(entry->id);
-  const ParamValues params = core::default_values(entry->parameters);
-  return core::call_plugin(entry->id, [&] { return importer->read(path, params, progress); });
+  ParamValues values = core::default_values(entry->parameters);
+  if (params)
+    for (const auto& [name, value] : params->all()) values.set(name, value);
+  return core::call_plugin(entry->id, [&] { return importer->read(path, values, progress); });
 }
 
 TriangleSurface merge_surfaces(const std::vector<TriangleSurface>& surfaces, const std::string& name) {
@@ -82,6 +84,18 @@ ModelContents read_model(const std::string& path, const core::PluginRegistry& re
       contents.excavation_surfaces.emplace_back();
     }
   }
+  for (const core::DatasetSpec& dataset : contents.model.datasets) {
+    progress.check();
+    try {
+      contents.dataset_contents.push_back(import_file(registry, dataset.file, dataset.importer, progress, &dataset.parameters));
+    } catch (const Cancelled&) {
+      throw;
+    } catch (const std::exception& e) {
+      // The model still opens; the dataset shows empty.
+      contents.warnings.push_back("dataset '" + dataset.name + "': " + e.what());
+      contents.dataset_contents.emplace_back();
+    }
+  }
   return contents;
 }
 
@@ -94,6 +108,17 @@ void fill_document(const ModelContents& contents, core::Document& document) {
     if (next >= contents.excavation_surfaces.size())
       throw Error("excavation '" + excavation.name + "' was not read");
     return contents.excavation_surfaces[next++];
+  };
+  std::size_t next_dataset = 0;
+  loaders.dataset = [&](const core::DatasetSpec&) {
+    core::DatasetData data;
+    if (next_dataset < contents.dataset_contents.size()) {
+      const ImportedData& imported = contents.dataset_contents[next_dataset];
+      data.surfaces = imported.surfaces;
+      data.point_sets = imported.point_sets;
+    }
+    ++next_dataset;
+    return data;
   };
   core::load_into_document(contents.model, document, loaders);
   // Recipe excavations: the mesh built from their parts.

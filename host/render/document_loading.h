@@ -16,9 +16,10 @@
 namespace adit::render {
 
 // Reads `path` with importer `importer_id` ("" = by extension) and its
-// default parameters. Plugin exceptions come back as adit::Error.
+// default parameters, or `params` (a model's datasets entry) over them.
+// Plugin exceptions come back as adit::Error.
 ImportedData import_file(const core::PluginRegistry& registry, const std::string& path,
-                         const std::string& importer_id, Progress& progress);
+                         const std::string& importer_id, Progress& progress, const ParamValues* params = nullptr);
 
 // All surfaces of an import as one (vertices renumbered), named `name`.
 TriangleSurface merge_surfaces(const std::vector<TriangleSurface>& surfaces, const std::string& name);
@@ -32,12 +33,14 @@ bool is_model_file(const std::string& path);
 struct ModelContents {
   core::Model model;
   std::vector<TriangleSurface> excavation_surfaces;  // parallel to model.excavations
+  std::vector<ImportedData> dataset_contents;        // parallel to model.datasets; empty if unreadable
   std::vector<std::string> warnings;
 };
 
 // Touches no document, so it may run on a worker thread. Throws
 // core::UnreadableModel / core::InvalidModel, or adit::Error when a surface
-// file cannot be read; a recipe that fails to build is only a warning.
+// file cannot be read; a recipe that fails to build and a dataset file that
+// cannot be read are only warnings.
 ModelContents read_model(const std::string& path, const core::PluginRegistry& registry, Progress& progress);
 // Replaces the document's content by the model's.
 void fill_document(const ModelContents& contents, core::Document& document);
