@@ -35,6 +35,7 @@ App::App(const AppOptions& options)
   document_token_ = document.subscribe([this](const core::DocumentChange& change) { on_document_change(change); });
   viewport.set_overlay([this](Viewport& v) { draw_modelling_overlay(*this, v); });
   mesh_check_token_ = document.subscribe([this](const core::DocumentChange& change) { on_mesh_check_change(change); });
+  recovery_token_ = document.subscribe([this](const core::DocumentChange&) { ++document_edits_; });
   if (options.demo_mesh) {
     // A sphere with a height field: shows lighting, bands and the colour bar
     // without any plugin or file.
@@ -58,6 +59,7 @@ App::App(const AppOptions& options)
 App::~App() {
   document.unsubscribe(document_token_);
   document.unsubscribe(mesh_check_token_);
+  document.unsubscribe(recovery_token_);
 }
 
 void App::rescan_plugins() {
@@ -205,6 +207,9 @@ void App::request_quit() {
 
 void App::tick() {
   worker.poll();
+  // Every change is followed by plugin work (meshes, visual layers), which
+  // could crash: the change reaches the recovery file before it runs.
+  protect_unsaved_work();
   modelling.rebuild_meshes(worker);
   follow_field_stress();
   follow_criterion();
@@ -223,6 +228,15 @@ void App::autosave() {
   // Restored work is copied into this session's own file at once, so its
   // old file can go without a moment where no copy exists.
   if (!dirty() || (!recovery.due() && !restored_from_)) return;
+  write_recovery();
+}
+
+void App::protect_unsaved_work() {
+  if (dirty() && document_edits_ != edits_in_recovery_) write_recovery();
+}
+
+void App::write_recovery() {
+  edits_in_recovery_ = document_edits_;
   try {
     core::save_model(core::model_from_document(document), recovery.model_path());
     recovery.saved(path);

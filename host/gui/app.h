@@ -90,7 +90,7 @@ class App {
   void unless_unsaved(std::function<void()> action);
 
   // ---- per frame
-  void tick();  // worker completion, autosave
+  void tick();  // worker completion, autosave, recovery before plugin work
   bool dirty() const { return undo_stack.dirty() || restored_unsaved_; }
   std::string title() const;  // "sphere.adit* - Adit"
   bool quit_requested() const { return quit_; }
@@ -126,6 +126,12 @@ class App {
  private:
   std::optional<PictureRequest> pending_picture_;
   void autosave();
+  // Plugin code about to run (a mesher, a visualizer, the analysis) could
+  // crash the program: unsaved edits go to the recovery file first.
+  void protect_unsaved_work();
+  void write_recovery();
+  int recovery_token_ = 0;
+  long document_edits_ = 0, edits_in_recovery_ = 0;
   void on_document_change(const core::DocumentChange& change);
   void follow_field_stress();  // per frame: superpose a changed far field
   void forget_solution();

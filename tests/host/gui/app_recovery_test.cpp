@@ -7,6 +7,7 @@
 #include "app_test_home.h"
 
 #include "core/document/commands.h"
+#include "core/model/model_file.h"
 #include "gui/settings_paths.h"
 
 #include <catch2/catch.hpp>
@@ -139,4 +140,24 @@ TEST_CASE("work left for another model is not offered when this one opens", "[gu
   CHECK_FALSE(app.offered_recovery);
   app.shutdown();
   CHECK(recovery_files() == 1);
+}
+
+TEST_CASE("an edit reaches the recovery file before the plugin work it causes, whatever the interval",
+          "[gui][app][recovery]") {
+  fresh_home("app_recovery_before_plugin_work");
+  AppOptions slow = options(false);
+  slow.autosave_interval = std::chrono::hours(1);  // the autosave alone would not write for an hour
+  App app(slow);
+  app.tick();
+  CHECK_FALSE(fs::exists(app.recovery.model_path()));  // nothing unsaved yet
+  app.undo_stack.push(std::make_unique<core::AddEntityCommand>("drift", contour(10)));
+  app.tick();  // meshes and visual layers (plugin code) are rebuilt after this
+  REQUIRE(fs::exists(app.recovery.model_path()));
+  CHECK(core::load_model(app.recovery.model_path()).polyline_sets.size() == 1);
+  const auto written = fs::last_write_time(app.recovery.model_path());
+  app.tick();  // no new edit: not written again
+  CHECK(fs::last_write_time(app.recovery.model_path()) == written);
+  app.undo_stack.push(std::make_unique<core::AddEntityCommand>("stope", contour(20)));
+  app.tick();
+  CHECK(core::load_model(app.recovery.model_path()).polyline_sets.size() == 2);
 }
