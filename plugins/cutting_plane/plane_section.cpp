@@ -90,7 +90,6 @@ void cut(const viz::GridSampler& sampler, const viz::ScalarSource& source, const
   const Vec3 base = centre - dot(centre, u) * u - dot(centre, v) * v;  // the plane point with u = v = 0
   auto lattice_point = [&](int a, int b) { return base + (umin + a * du) * u + (vmin + b * dv) * v; };
 
-  auto value = [&](std::size_t n) { return source.at(n); };
   auto box_distance = [&](const Vec3& p) {
     return std::min({p.x - lo.x, hi.x - p.x, p.y - lo.y, hi.y - p.y, p.z - lo.z, hi.z - p.z}) + slack;
   };
@@ -100,7 +99,7 @@ void cut(const viz::GridSampler& sampler, const viz::ScalarSource& source, const
   };
   auto value_at = [&](const Vec3& p) {
     viz::GridSampler::Cell cell;
-    return sampler.locate(p, cell) ? sampler.interpolate(cell, value) : std::nan("");
+    return sampler.locate(p, cell) ? sampler.interpolate(cell, source) : std::nan("");
   };
   // Lattice corners: position, rock fraction and value, computed once; scratch
   // kept between calls so a sweep does not fault in fresh pages each time.
@@ -120,7 +119,7 @@ void cut(const viz::GridSampler& sampler, const viz::ScalarSource& source, const
       double rock = 1.0, x = std::nan("");
       if (sampler.locate(p, cell)) {
         rock = sampler.rock_fraction(cell);
-        if (rock >= 1.0) x = sampler.interpolate(cell, value);
+        if (rock >= 1.0) x = sampler.interpolate(cell, source);
       }
       corners[a + (nu + 1) * static_cast<std::size_t>(b)] = {p, rock, outside, x};
     }

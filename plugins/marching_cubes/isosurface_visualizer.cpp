@@ -41,12 +41,11 @@ RenderGeometry IsosurfaceVisualizer::build(const VisualInput& input, const Param
   std::vector<double> values(grid.point_count());
   std::vector<double> rock_values;
   rock_values.reserve(values.size());
-  auto value = [&](std::size_t n) { return source.at(n); };
   for (int k = 0; k < grid.dims[2]; ++k)
     for (int j = 0; j < grid.dims[1]; ++j)
       for (int i = 0; i < grid.dims[0]; ++i) {
         const std::size_t n = grid.index(i, j, k);
-        values[n] = sampler.value_or_extrapolated(i, j, k, value);
+        values[n] = sampler.value_or_extrapolated(i, j, k, source);
         if (!sampler.masked(n)) rock_values.push_back(values[n]);
       }
   const auto [lo, hi] = viz::finite_range(rock_values);

@@ -37,7 +37,14 @@ ScalarSource::ScalarSource(const Field& field, Op op, int component, std::string
       component_(component),
       op_(op),
       name_(std::move(name)),
-      unit_(field.unit) {}
+      unit_(field.unit) {
+  if (field.kind != FieldKind::Scalar) {
+    basis_ = values_;
+    basis_stride_ = stride_;
+    basis_op_ = op_;
+    basis_component_ = component_;
+  }
+}
 
 ScalarSource ScalarSource::resolve(const FieldSet& fields, const std::string& name,
                                    std::size_t item_count, const std::string& where) {
@@ -64,20 +71,27 @@ ScalarSource ScalarSource::resolve(const FieldSet& fields, const std::string& na
     return Found{};
   };
 
+  // The tensor or vector quantity a name derives from, ignoring stored scalars.
+  auto derivable = [&](const std::string& n) {
+    Found d;
+    if (auto dot = n.rfind('.'); dot != std::string::npos) {
+      const Field* f = fields.find(n.substr(0, dot));
+      const std::string q = n.substr(dot + 1);
+      if (f && f->kind == FieldKind::SymTensor) d = tensor_quantity(f, q);
+      if (f && f->kind == FieldKind::Vector) d = vector_quantity(f, q);
+      return d;
+    }
+    if (const Field* s = stress_field(fields); s && !n.empty() && (n[0] == 's' || n == "max_shear" || n == "mean_stress"))
+      d = tensor_quantity(s, n);
+    if (const Field* u = displacement_field(fields); u && !d.field && !n.empty() && (n[0] == 'u' || n == "displacement_magnitude"))
+      d = vector_quantity(u, n);
+    return d;
+  };
+
   if (const Field* f = fields.find(name); f && f->kind == FieldKind::Scalar) {
     found = {f, Op::Component, 0};
-  } else if (auto dot = name.rfind('.'); dot != std::string::npos) {
-    const Field* f = fields.find(name.substr(0, dot));
-    const std::string q = name.substr(dot + 1);
-    if (f && f->kind == FieldKind::SymTensor) found = tensor_quantity(f, q);
-    if (f && f->kind == FieldKind::Vector) found = vector_quantity(f, q);
   } else {
-    if (const Field* s = stress_field(fields); s && name.size() >= 3 && (name[0] == 's'))
-      found = tensor_quantity(s, name);
-    if (const Field* s = stress_field(fields); s && !found.field && (name == "max_shear" || name == "mean_stress"))
-      found = tensor_quantity(s, name);
-    if (const Field* u = displacement_field(fields); u && !found.field && (name[0] == 'u' || name == "displacement_magnitude"))
-      found = vector_quantity(u, name);
+    found = derivable(name);
   }
 
   if (!found.field) {
@@ -89,19 +103,36 @@ ScalarSource ScalarSource::resolve(const FieldSet& fields, const std::string& na
   if (found.field->size() != item_count || found.field->values.size() % found.field->components() != 0)
     throw Error(where + ": field '" + found.field->name + "' has " +
                 std::to_string(found.field->size()) + " values, expected " + std::to_string(item_count));
-  return ScalarSource(*found.field, found.op, found.component, name);
+  ScalarSource source(*found.field, found.op, found.component, name);
+  if (found.field->kind == FieldKind::Scalar) {
+    const Found basis = derivable(name);
+    if (basis.field && basis.field->size() == item_count) {
+      source.basis_ = basis.field->values.data();
+      source.basis_stride_ = static_cast<int>(basis.field->components());
+      source.basis_op_ = basis.op;
+      source.basis_component_ = basis.component;
+    }
+  }
+  return source;
+}
+
+double ScalarSource::of_basis(const double* components) const {
+  return apply(basis_op_, basis_component_, components);
 }
 
 double ScalarSource::derived(std::size_t item) const {
-  const double* v = values_ + item * static_cast<std::size_t>(stride_);
-  switch (op_) {
-    case Op::Component: return v[component_];
+  return apply(op_, component_, values_ + item * static_cast<std::size_t>(stride_));
+}
+
+double ScalarSource::apply(Op op, int component, const double* v) {
+  switch (op) {
+    case Op::Component: return v[component];
     case Op::Magnitude: return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     case Op::MeanStress: return (v[0] + v[1] + v[2]) / 3.0;
     default: break;
   }
   const auto s = principal_values({v[0], v[1], v[2], v[3], v[4], v[5]});
-  switch (op_) {
+  switch (op) {
     case Op::Sigma1: return s[0];
     case Op::Sigma2: return s[1];
     case Op::Sigma3: return s[2];

@@ -163,9 +163,14 @@ TEST_CASE("discrete bands: pieces keep the true values and lie within one band",
 }
 
 TEST_CASE("openings are cut out of the plane and nearby values stay finite", "[cutting_plane]") {
+  // A stress whose sxx = x + y: stresses are extrapolated linearly into the
+  // opening (a scalar with nothing to derive from is not: grid_sampler.h).
   Grid3D g = grid_of({21, 21, 21}, {0, 0, 0}, {1, 1, 1}, [](Vec3 p) { return p.x + p.y; });
+  Field stress{"stress", FieldKind::SymTensor, "MPa", std::vector<double>(6 * g.point_count(), 1.0)};
+  for (std::size_t n = 0; n < g.point_count(); ++n) stress.values[6 * n] = g.fields.find("value")->values[n];
+  g.fields.set(stress);
   g.mask.assign(g.point_count(), 0);
-  auto& values = g.fields.find("value")->values;
+  auto& values = g.fields.find("stress")->values;
   const Vec3 c{10, 10, 10};
   const double R = 5.0;
   for (int k = 0; k < 21; ++k)
@@ -174,11 +179,11 @@ TEST_CASE("openings are cut out of the plane and nearby values stay finite", "[c
         const Vec3 d = g.point(i, j, k) - c;
         if (dot(d, d) < R * R) {
           g.mask[g.index(i, j, k)] = 1;
-          values[g.index(i, j, k)] = 1e9;  // garbage that must not leak
+          values[6 * g.index(i, j, k)] = 1e9;  // garbage that must not leak
         }
       }
   ParamValues params;
-  params.set("field", std::string("value"));
+  params.set("field", std::string("sxx"));
   params.set("positions", std::string("10"));
   params.set("mode", std::string("smooth"));
   const RenderGeometry geometry = build(g, params);

@@ -1,4 +1,5 @@
 #include <adit/viz/grid_sampler.h>
+#include <adit/viz/principal_stress.h>
 
 #include <adit/error.h>
 
@@ -79,4 +80,94 @@ TEST_CASE("invalid grids are adit::Errors naming the grid", "[scalars]") {
   g.mask.clear();
   g.spacing = {1, 0, 1};
   CHECK_THROWS_WITH(viz::GridSampler(g), Catch::Contains("spacing"));
+}
+
+namespace {
+
+// A 6 x 5 x 4 grid of unit spacing whose points with i < 2 are an opening.
+Grid3D grid_with_opening() {
+  Grid3D g;
+  g.name = "walled";
+  g.dims = {6, 5, 4};
+  g.origin = {1e6, 2e6, -500};
+  g.spacing = {1, 1, 1};
+  g.mask.assign(g.point_count(), 0);
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 5; ++j)
+      for (int i = 0; i < 2; ++i) g.mask[g.index(i, j, k)] = 1;
+  return g;
+}
+
+// A stress field linear in position, with principal axes that turn.
+viz::SymTensor linear_stress(double i, double j, double k) {
+  return {20 + 3 * i, 12 - 2 * j, 8 + k, 4 - 1.5 * i + j, 0.5 * k - 1, 2 + 0.7 * i};
+}
+
+}  // namespace
+
+TEST_CASE("derived values are extrapolated from the extrapolated stress, so they stay physical", "[scalars]") {
+  Grid3D g = grid_with_opening();
+  Field stress{"stress", FieldKind::SymTensor, "MPa", {}};
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 5; ++j)
+      for (int i = 0; i < 6; ++i) {
+        const viz::SymTensor t = linear_stress(i, j, k);
+        stress.values.insert(stress.values.end(), t.begin(), t.end());
+      }
+  g.fields.set(stress);
+  const viz::GridSampler sampler(g);
+  const std::size_t n = g.point_count();
+  // A linear tensor field is extrapolated exactly, so sigma1 at an opening
+  // point is the exact tensor's sigma1: extrapolating sigma1 itself is not.
+  const auto sigma1 = viz::ScalarSource::resolve(g.fields, "sigma1", n, "test");
+  const double exact = viz::principal_values(linear_stress(1, 2, 1))[0];
+  CHECK(sampler.value_or_extrapolated(1, 2, 1, sigma1) == Approx(exact).epsilon(1e-12));
+  auto as_values = [&](std::size_t item) { return sigma1.at(item); };
+  CHECK(std::abs(sampler.value_or_extrapolated(1, 2, 1, as_values) - exact) > 1e-6);
+  // A stored sigma1 beside the tensor (as a solve's grid has) takes the same path.
+  FieldSet stored = g.fields;
+  Field s1{"sigma1", FieldKind::Scalar, "MPa", {}};
+  for (std::size_t p = 0; p < n; ++p) s1.values.push_back(sigma1.at(p));
+  stored.set(s1);
+  const auto stored_sigma1 = viz::ScalarSource::resolve(stored, "sigma1", n, "test");
+  CHECK(sampler.value_or_extrapolated(1, 2, 1, stored_sigma1) == Approx(exact).epsilon(1e-12));
+  // Everywhere in the mixed cells: sigma1 >= sigma2 >= sigma3 and shear >= 0.
+  const auto sigma2 = viz::ScalarSource::resolve(g.fields, "sigma2", n, "test");
+  const auto sigma3 = viz::ScalarSource::resolve(g.fields, "sigma3", n, "test");
+  const auto shear = viz::ScalarSource::resolve(g.fields, "max_shear", n, "test");
+  for (double x = 1.0; x <= 2.0; x += 0.125)
+    for (double y = 0; y <= 4; y += 0.5) {
+      viz::GridSampler::Cell cell;
+      REQUIRE(sampler.locate(g.origin + Vec3{x, y, 1.5}, cell));
+      const double a = sampler.interpolate(cell, sigma1), b = sampler.interpolate(cell, sigma2),
+                   c = sampler.interpolate(cell, sigma3);
+      REQUIRE(a >= b);
+      REQUIRE(b >= c);
+      REQUIRE(sampler.interpolate(cell, shear) >= 0);
+    }
+}
+
+TEST_CASE("a scalar with nothing to derive from is extrapolated within the rock's values", "[scalars]") {
+  // A strength factor falling steeply towards the opening: 0.1 at the wall
+  // (i = 2), 1 one step out. Linear extrapolation would put -0.8 at i = 1.
+  Grid3D g = grid_with_opening();
+  Field factor{"strength_factor", FieldKind::Scalar, "", std::vector<double>(g.point_count(), 1.5)};
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 5; ++j) {
+      factor.values[g.index(2, j, k)] = 0.1;
+      factor.values[g.index(3, j, k)] = 1.0;
+    }
+  g.fields.set(factor);
+  const viz::GridSampler sampler(g);
+  const auto sf = viz::ScalarSource::resolve(g.fields, "strength_factor", g.point_count(), "test");
+  auto as_values = [&](std::size_t item) { return sf.at(item); };
+  CHECK(sampler.value_or_extrapolated(1, 2, 1, as_values) == Approx(-0.8));  // what the cause was
+  CHECK(sampler.value_or_extrapolated(1, 2, 1, sf) == Approx(0.1));
+  for (double x = 1.0; x <= 3.0; x += 0.0625) {
+    viz::GridSampler::Cell cell;
+    REQUIRE(sampler.locate(g.origin + Vec3{x, 2.3, 1.5}, cell));
+    const double v = sampler.interpolate(cell, sf);
+    REQUIRE(v >= 0.1 - 1e-12);
+    REQUIRE(v <= 1.5 + 1e-12);
+  }
 }

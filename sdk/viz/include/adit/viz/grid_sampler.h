@@ -1,9 +1,19 @@
 // Trilinear sampling of per-point values on a Grid3D, with openings masked.
 // Points inside an opening (mask 1) carry no value; where a cell mixes rock
-// and opening corners, the opening corners get values linearly extrapolated
-// from the rock side (thesis section 4.4.2), so interpolated values and
-// isosurfaces continue up to the wall instead of blending in garbage.
+// and opening corners, the opening corners get values extrapolated from the
+// rock side (thesis section 4.4.2), so interpolated values and isosurfaces
+// continue up to the wall instead of blending in garbage.
+//
+// Given a ScalarSource as the value, the extrapolation never leaves the
+// quantity's physical range: the stress or displacement a value derives
+// from is extrapolated linearly, component by component, and the value
+// derived from that (principal stresses stay ordered, a shear or magnitude
+// positive); a scalar with nothing to derive from (strength_factor) takes
+// the mean of its nearest rock neighbours, so interpolation stays within
+// the rock's values. Any other callable is extrapolated linearly as it is.
 #pragma once
+
+#include <adit/viz/scalar_source.h>
 
 #include <adit/grid.h>
 
@@ -11,6 +21,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 
 namespace adit::viz {
 
@@ -57,7 +68,7 @@ class GridSampler {
   // value(point index) for rock points; for an opening point, the mean of
   // linear extrapolations 2 v(p+d) - v(p+2d) over the nearest directions d
   // (axes, then face diagonals, then body diagonals) that reach rock; NaN if
-  // no neighbour is rock.
+  // no neighbour is rock. For a ScalarSource, as the file comment says.
   template <class Value>
   double value_or_extrapolated(int i, int j, int k, Value&& value) const;
 
@@ -87,6 +98,29 @@ class GridSampler {
 template <class Value>
 double GridSampler::value_or_extrapolated(int i, int j, int k, Value&& value) const {
   if (!masked(i, j, k)) return value(grid_.index(i, j, k));
+  if constexpr (std::is_same_v<std::decay_t<Value>, ScalarSource>) {
+    const ScalarSource& source = value;
+    if (const int n = source.basis_size(); n > 0) {
+      double basis[6];
+      for (int c = 0; c < n; ++c)
+        basis[c] = value_or_extrapolated(i, j, k, [&](std::size_t item) { return source.basis(item, c); });
+      return std::isnan(basis[0]) ? basis[0] : source.of_basis(basis);
+    }
+    // Nothing to derive from: the nearest rock values themselves.
+    for (int distance2 = 1; distance2 <= 3; ++distance2) {
+      double sum = 0;
+      int count = 0;
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+            if (dx * dx + dy * dy + dz * dz == distance2 && rock(i + dx, j + dy, k + dz)) {
+              sum += source.at(grid_.index(i + dx, j + dy, k + dz));
+              ++count;
+            }
+      if (count > 0) return sum / count;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  }
   for (int distance2 = 1; distance2 <= 3; ++distance2) {
     double sum = 0;
     int count = 0;

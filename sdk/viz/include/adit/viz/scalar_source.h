@@ -9,6 +9,14 @@
 // field "displacement" (else the first vector field). Qualified forms pick
 // the field: "<tensor>.sigma1", "<tensor>.xx", "<vector>.x", "<vector>.magnitude".
 // Any other name is a scalar field of that name (e.g. "strength_factor").
+//
+// Next to an opening a grid sampler extrapolates values into it
+// (grid_sampler.h). A quantity is extrapolated where it is linear: the
+// tensor or vector it derives from (its basis), component by component,
+// then derived again, so principal stresses stay ordered and a magnitude or
+// shear stays positive. A stored scalar with a derivable name ("sigma1"
+// beside "stress", as a solve's grid has) keeps that basis. A scalar that
+// derives from nothing here (strength_factor) has no basis.
 #pragma once
 
 #include <adit/fields.h>
@@ -31,18 +39,32 @@ class ScalarSource {
     if (op_ == Op::Component) return values_[item * static_cast<std::size_t>(stride_) + component_];
     return derived(item);
   }
+  // So a source can be passed where a sampler takes a value callable.
+  double operator()(std::size_t item) const { return at(item); }
   const std::string& name() const { return name_; }
   const std::string& unit() const { return unit_; }
+
+  // The tensor (6) or vector (3) components the value derives from, or 0.
+  int basis_size() const { return basis_ ? basis_stride_ : 0; }
+  double basis(std::size_t item, int c) const { return basis_[item * static_cast<std::size_t>(basis_stride_) + c]; }
+  // The value of the given basis components (basis_size() of them).
+  double of_basis(const double* components) const;
 
  private:
   enum class Op { Component, Sigma1, Sigma2, Sigma3, MaxShear, MeanStress, Magnitude };
   ScalarSource(const Field& field, Op op, int component, std::string name);
   double derived(std::size_t item) const;
+  static double apply(Op op, int component, const double* v);
 
   const double* values_ = nullptr;
   int stride_ = 1;
   int component_ = 0;
   Op op_ = Op::Component;
+  // The basis: what values_ derive from (itself for a tensor or vector).
+  const double* basis_ = nullptr;
+  int basis_stride_ = 0;
+  Op basis_op_ = Op::Component;
+  int basis_component_ = 0;
   std::string name_, unit_;
 };
 
