@@ -21,3 +21,29 @@ add_dependencies(faulty_plugin_commands_test adit adit-plugin-probe good_plugin 
 target_compile_definitions(faulty_plugin_commands_test PRIVATE
   ADIT_FIXTURE_PLUGIN_DIR="$<TARGET_FILE_DIR:good_plugin>"
   ADIT_FAULTY_FIXTURE_DIR="$<TARGET_FILE_DIR:faulty_runtime_plugin>")
+
+# The desktop program with the faulty plugins on the path (under xvfb-run, as
+# tests/host/gui does): it starts and makes its picture; a visual layer whose
+# visualizer crashes is named on stderr with exit code 70, and the unsaved
+# edit made before it is in the recovery file.
+set(faulty_gui_dir ${PROJECT_BINARY_DIR}/tests/faulty_plugin_gui)
+set(faulty_gui "xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>'")
+set(faulty_gui_env "ADIT_PLUGIN_PATH=$<TARGET_FILE_DIR:faulty_runtime_plugin>")
+file(WRITE ${faulty_gui_dir}/picture.script "view iso\npicture ${faulty_gui_dir}/picture.png 800 500\n")
+add_test(NAME faulty_plugin_gui_starts_and_draws COMMAND sh -c
+  "rm -rf '${faulty_gui_dir}/starts' && mkdir -p '${faulty_gui_dir}/starts' && rm -f '${faulty_gui_dir}/picture.png' && \
+   ADIT_GUI_HOME='${faulty_gui_dir}/starts' XDG_CACHE_HOME='${faulty_gui_dir}/starts/cache' ${faulty_gui_env} \
+   ${faulty_gui} --screenshot '${faulty_gui_dir}/starts/window.png' --frames 3 --script '${faulty_gui_dir}/picture.script' \
+   '${PROJECT_SOURCE_DIR}/assets/examples/sphere.adit' && \
+   '$<TARGET_FILE:gui_screenshot_check>' '${faulty_gui_dir}/picture.png' 20 80 10 90 | grep -q '800x500, object'")
+file(WRITE ${faulty_gui_dir}/crash.script "set material.E=41250.5\nanalyse\nlayer test.visualizer.crashing\n")
+add_test(NAME faulty_plugin_gui_crash_is_named_and_the_edit_kept COMMAND sh -c
+  "rm -rf '${faulty_gui_dir}/crash' && mkdir -p '${faulty_gui_dir}/crash' && \
+   ADIT_GUI_HOME='${faulty_gui_dir}/crash' XDG_CACHE_HOME='${faulty_gui_dir}/crash/cache' ${faulty_gui_env} \
+   ${faulty_gui} --screenshot '${faulty_gui_dir}/crash/window.png' --frames 10 --script '${faulty_gui_dir}/crash.script' \
+   '${PROJECT_SOURCE_DIR}/assets/examples/sphere.adit' 2> '${faulty_gui_dir}/crash/err.txt'; code=$?; \
+   cat '${faulty_gui_dir}/crash/err.txt'; echo exit code $code; test $code -eq 70 && \
+   grep -q \"adit-gui: plugin 'test.visualizer.crashing' ($<TARGET_FILE:faulty_runtime_plugin>) crashed in build (signal 11, Segmentation fault)\" '${faulty_gui_dir}/crash/err.txt' && \
+   grep -l '41250.5' '${faulty_gui_dir}/crash'/recovery-*.adit")
+set_tests_properties(faulty_plugin_gui_starts_and_draws faulty_plugin_gui_crash_is_named_and_the_edit_kept
+  PROPERTIES TIMEOUT 120)
