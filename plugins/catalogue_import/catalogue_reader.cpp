@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace adit::catalogue {
 namespace {
@@ -125,6 +126,7 @@ class Reader {
     if (!next_line(line)) throw Error(path_ + ": no header line (only blank or '#' lines)");
     delimiter_ = options_.delimiter.value_or(detect_delimiter(line));
     header_ = split_cells(line, delimiter_);
+    if (delimiter_ == Delimiter::Whitespace) merge_units(header_);
     if (header_.size() < 3)
       throw Error(where() + "the header has " + std::to_string(header_.size()) +
                   " column(s) with the " + delimiter_name(delimiter_) + " delimiter; x, y and z at least are needed");
@@ -141,6 +143,18 @@ class Reader {
     for (Role r : {Role::X, Role::Y, Role::Z})
       scale_[static_cast<std::size_t>(r) - 7] = metres_per(unit_of(header_[*map_[r]]), header_[*map_[r]], warnings_);
     nan_counts_.assign(header_.size(), 0);
+  }
+
+  // Whitespace splits "Easting (m)" in two: the unit joins its name again.
+  static void merge_units(std::vector<std::string>& header) {
+    std::vector<std::string> merged;
+    for (const std::string& cell : header) {
+      if (!merged.empty() && !cell.empty() && (cell[0] == '(' || cell[0] == '['))
+        merged.back() += " " + cell;
+      else
+        merged.push_back(cell);
+    }
+    header = std::move(merged);
   }
 
   // An attribute's name: the header without its unit, "MWBB (Mw)" -> "MWBB".

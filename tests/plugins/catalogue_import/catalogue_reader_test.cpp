@@ -129,3 +129,21 @@ TEST_CASE("energy from magnitude when asked and there is no energy column") {
   const ImportedData data = read_text("derived.csv", "x,y,z,magnitude\n0,0,0,2\n", options);
   CHECK(attribute(data, "energy").values[0] == Approx(std::pow(10.0, 7.8)));
 }
+
+TEST_CASE("a whitespace header keeps each unit with its name") {
+  const ImportedData data = read_text("units.txt", "Easting (m)  Northing (m)  Depth [m]  Mw\n"
+                                                   "100.5  200.25  300  1.1\n");
+  const Vec3 p = data.point_sets.at(0).positions.at(0);
+  CHECK(p.x == 100.5);
+  CHECK(p.y == 200.25);
+  CHECK(p.z == -300.0);
+  CHECK_THAT(warning_starting(data, "mapped columns: "), Catch::Contains("z <- -'Depth [m]'"));
+}
+
+TEST_CASE("coordinates in kilometres or feet become metres") {
+  const ImportedData data = read_text("km.csv", "x (km),y (ft),z (m)\n1.5,1000,-2\n");
+  const Vec3 p = data.point_sets.at(0).positions.at(0);
+  CHECK(p.x == 1500.0);
+  CHECK(p.y == Approx(304.8));
+  CHECK(p.z == -2.0);
+}
