@@ -26,28 +26,33 @@ void apply_threads(const core::PluginRegistry& registry, core::AnalysisRequest& 
 }  // namespace
 
 void with_solved_model(const SolveRequest& request, const SolvedModelUse& use) {
+  core::AnalysisTiming timing;  // the wait starts here: plugins, model, meshes
   core::PluginRegistry registry(core::PluginRegistry::standard_folders());
-  registry.rescan();
+  timing.time("loading", [&] { registry.rescan(); });
   core::LoadOptions options;
   options.overrides = request.overrides;
   options.plugins = &registry.components();  // every plugin id and parameter checked before any run
-  const core::Model model = core::load_model(request.model_path, options);
+  const core::Model model = timing.time("loading", [&] { return core::load_model(request.model_path, options); });
   TerminalProgress progress;
   try {
-    core::AnalysisRequest analysis = core::model_analysis_request(model, registry, progress);
+    core::AnalysisRequest analysis =
+        timing.time("loading", [&] { return core::model_analysis_request(model, registry, progress); });
     if (request.plugin) analysis.solver_id = *request.plugin;
     if (request.threads) apply_threads(registry, analysis, *request.threads);
     if (!request.evaluate_grids) analysis.grids.clear();
     analysis.accept_defective_meshes = request.force;
     const std::unique_ptr<MaterialStrength> strength = core::request_strength(registry, analysis);
-    const core::AnalysisRun run = core::run_analysis(registry, analysis, strength.get(), progress);
+    core::AnalysisRun run = core::run_analysis(registry, analysis, strength.get(), progress, std::move(timing));
     for (const std::string& warning : run.solved.warnings) std::cerr << "adit: warning: " << warning << "\n";
-    use(SolvedModel{model, *run.solved.solution, strength.get(), run.results, run.results_seconds}, progress);
+    const SolvedModel solved{model, *run.solved.solution, strength.get(), run.results, run.results_seconds, run.timing};
+    if (request.work.empty()) use(solved, progress);
+    else run.timing.time(request.work, [&] { use(solved, progress); });
+    progress.finish();
+    if (!run.timing.reported()) std::cout << "time: " << run.timing.summary().text() << "\n";
   } catch (...) {
     progress.finish();
     throw;
   }
-  progress.finish();
 }
 
 int exit_code_of(const std::string& command, const std::function<int()>& body) {

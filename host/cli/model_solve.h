@@ -10,6 +10,7 @@
 //   });
 #pragma once
 
+#include "core/analysis/analysis_timing.h"
 #include "core/document/entity.h"
 #include "core/model/model.h"
 #include "core/strength/material_strength.h"
@@ -38,6 +39,9 @@ struct SolveRequest {
   std::optional<std::string> threads;  // --threads N
   bool evaluate_grids = true;          // false: walls only (probe evaluates its own points)
   bool force = false;                  // --force: solve a mesh the mesh check refuses
+  // The part of the wait the command's own work is reported as ("probing");
+  // empty: "other", or the parts the command times itself.
+  std::string work;
 };
 
 // The failure criterion the model's material assigns, configured with the
@@ -52,12 +56,17 @@ struct SolvedModel {
   // Walls and the model's grids with stresses (and strength_factor).
   const core::DatasetData& results;
   double results_seconds;            // time to evaluate them after the solve
+  // The whole wait since the command started, with its parts; a command
+  // that reports it itself (adit solve, with what it wrote) marks it so.
+  core::AnalysisTiming& timing;
 };
 
 using SolvedModelUse = std::function<void(const SolvedModel&, Progress&)>;
 
 // Loads, configures, meshes and solves the model, then calls `use` with the
-// results. Model, criterion and solver errors are thrown as adit::Error
+// results, then prints the whole wait with its parts ("time: 4.52 s in all:
+// loading 0.31 s, mesh check 0.02 s, solve 2.10 s, ...") unless `use`
+// reported it. Model, criterion and solver errors are thrown as adit::Error
 // (core::InvalidModel, core::UnreadableModel for the model file).
 void with_solved_model(const SolveRequest& request, const SolvedModelUse& use);
 

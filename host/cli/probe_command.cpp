@@ -132,6 +132,7 @@ int run_probe(const std::vector<std::string>& args) {
   request.threads = arguments.option("--threads");
   request.force = arguments.flag("--force");
   request.evaluate_grids = false;
+  request.work = "probing";
   const std::vector<Vec3> points =
       line ? line_points(*line, arguments.option("--samples").value_or("101")) : read_points(*points_path);
   const std::string source = line ? "--line" : *points_path;  // what a strength factor error names

@@ -73,7 +73,8 @@ std::shared_ptr<const Solution> solve_into(const core::PluginRegistry& registry,
   progress.finish();
   for (const std::string& warning : run.solved.warnings) std::cerr << "adit render: warning: " << warning << "\n";
   const SolveStats stats = run.solved.solution->stats();
-  std::cout << "solved " << stats.nodes << " nodes (" << stats.method << ", " << stats.iterations << " iterations)\n";
+  std::cout << "solved " << stats.nodes << " nodes (" << stats.method << ", " << stats.iterations << " iterations)\n"
+            << "time: " << run.timing.summary().text() << "\n";
   return std::shared_ptr<const Solution>(std::move(run.solved.solution));
 }
 

@@ -34,10 +34,6 @@
 namespace adit::cli {
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 double peak_memory_mb() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -98,7 +94,6 @@ int run_solve(const std::vector<std::string>& args) {
   request.threads = arguments.option("--threads");
   request.force = arguments.flag("--force");
 
-  const auto t_start = std::chrono::steady_clock::now();
   return exit_code_of("solve", [&] {
   with_solved_model(request, [&](const SolvedModel& solved, Progress& progress) {
     const Solution& solution = solved.solution;
@@ -111,16 +106,24 @@ int run_solve(const std::vector<std::string>& args) {
     core::ResultSet result_set(dir, progress);
     const core::ResultMetadata metadata = result_metadata(solved, request);
     nlohmann::ordered_json files = nlohmann::ordered_json::array();
-    progress.report(0.0, "writing results");
-    core::write_vtu(result_set.stage("walls.vtu"), walls, metadata);
-    files.push_back("walls.vtu");
-    for (std::size_t g = 0; g < grids.size(); ++g) {
-      progress.report(double(g + 1) / double(grids.size() + 1), "writing results");
-      const std::string leaf = safe_file_name(grids[g].name, g) + ".vti";
-      core::write_vti(result_set.stage(leaf), grids[g], metadata);
-      files.push_back(leaf);
-    }
+    solved.timing.time("writing", [&] {
+      progress.report(0.0, "writing results");
+      core::write_vtu(result_set.stage("walls.vtu"), walls, metadata);
+      files.push_back("walls.vtu");
+      for (std::size_t g = 0; g < grids.size(); ++g) {
+        progress.report(double(g + 1) / double(grids.size() + 1), "writing results");
+        const std::string leaf = safe_file_name(grids[g].name, g) + ".vti";
+        core::write_vti(result_set.stage(leaf), grids[g], metadata);
+        files.push_back(leaf);
+      }
+    });
     const SolveStats st = solution.stats();
+    // The whole wait up to here, with its parts: what summary.json and the
+    // last line say.
+    const core::TimingSummary timing = solved.timing.summary();
+    solved.timing.mark_reported();
+    nlohmann::ordered_json timing_parts = nlohmann::ordered_json::array();
+    for (const core::TimedPart& part : timing.parts) timing_parts.push_back({{"name", part.name}, {"seconds", part.seconds}});
     std::size_t grid_points = 0;
     for (const Grid3D& g : grids) grid_points += g.point_count();
     const nlohmann::ordered_json summary = {{"model", request.model_path},
@@ -133,7 +136,8 @@ int run_solve(const std::vector<std::string>& args) {
                                             {"solve_seconds", st.solve_seconds},
                                             {"grid_points", grid_points},
                                             {"grid_seconds", grid_seconds},
-                                            {"total_seconds", seconds_since(t_start)},
+                                            {"total_seconds", timing.total_seconds},
+                                            {"timing", timing_parts},
                                             {"peak_memory_mb", peak_memory_mb()},
                                             {"strength_factor", strength_summary(solved.strength, walls)},
                                             {"files", files}};
@@ -141,13 +145,14 @@ int run_solve(const std::vector<std::string>& args) {
     result_set.commit("summary.json",
                       summary.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
     std::cout << "solved " << st.nodes << " nodes, " << st.elements << " elements (" << st.method << ", "
-              << st.iterations << " iterations, residual " << st.residual << ") in "
-              << st.assembly_seconds + st.solve_seconds << " s; wrote " << files.size() + 1 << " files to " << *out_dir
+              << st.iterations << " iterations, residual " << st.residual << "; assembly " << st.assembly_seconds
+              << " s, solution " << st.solve_seconds << " s); wrote " << files.size() + 1 << " files to " << *out_dir
               << "\n";
     if (solved.strength)
       std::cout << "strength factor by " << solved.strength->criterion << " ("
                 << core::strength_method_name(solved.strength->options.method) << "): lowest on the walls "
                 << lowest_wall_factor(walls) << "\n";
+    std::cout << "time: " << timing.text() << "\n";
   });
   return kExitOk;
   });

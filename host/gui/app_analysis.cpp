@@ -10,7 +10,6 @@
 #include <adit/error.h>
 
 #include <algorithm>
-#include <cstdio>
 
 namespace adit::gui {
 namespace {
@@ -18,12 +17,6 @@ namespace {
 void drop_field(FieldSet& set, const std::string& name) {
   auto& f = set.fields;
   f.erase(std::remove_if(f.begin(), f.end(), [&](const Field& x) { return x.name == name; }), f.end());
-}
-
-std::string seconds_text(double seconds) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f s", seconds);
-  return text;
 }
 
 bool same_field(const FieldStress& a, const FieldStress& b) {
@@ -137,11 +130,8 @@ void App::run_analysis(bool accept_defective_meshes) {
         layers.set_solution(std::shared_ptr<const Solution>(analysis_, analysis_->solution.get()));
         const SolveStats stats = analysis_->solution->stats();
         // The whole wait, then its parts.
-        const double solve_seconds = stats.assembly_seconds + stats.solve_seconds;
         log.info("analysis: " + std::to_string(stats.nodes) + " nodes, " + stats.method + ", " +
-                 std::to_string(stats.iterations) + " iterations, " + seconds_text(solve_seconds + run->results_seconds) +
-                 " in all (solve " + seconds_text(solve_seconds) + ", walls and grids " +
-                 seconds_text(run->results_seconds) + ")");
+                 std::to_string(stats.iterations) + " iterations, " + run->timing.summary().text());
         if (document.ids(core::EntityKind::VisualLayer).empty() && registry.find("adit.visualizer.wall_contours"))
           add_visual_layer("adit.visualizer.wall_contours");
         // A far-field edit made while solving.

@@ -32,13 +32,20 @@ std::vector<std::string> validate_problem(const AnalysisRequest& request, Progre
   }
 }
 
-SolvedAnalysis solve_analysis(const PluginRegistry& registry, const AnalysisRequest& request, Progress& progress) {
-  std::vector<std::string> warnings = validate_problem(request, progress);
+SolvedAnalysis solve_analysis(const PluginRegistry& registry, const AnalysisRequest& request, Progress& progress,
+                              AnalysisTiming* timing) {
+  auto timed = [&](const char* part, auto&& step) -> decltype(auto) {
+    if (timing) return timing->time(part, step);
+    return step();
+  };
+  std::vector<std::string> warnings = timed("mesh check", [&] { return validate_problem(request, progress); });
   SolvedAnalysis solved;
   solved.warnings = std::move(warnings);
   solved.solver_id = request.solver_id;
-  const std::shared_ptr<Solver> solver = registry.create<Solver>(request.solver_id);
-  solved.solution = solver->solve(request.problem, request.solver_parameters, progress);
+  timed("solve", [&] {
+    const std::shared_ptr<Solver> solver = registry.create<Solver>(request.solver_id);
+    solved.solution = solver->solve(request.problem, request.solver_parameters, progress);
+  });
   solved.field_stress = request.problem.field_stress;
   return solved;
 }
@@ -58,24 +65,31 @@ void add_strength_factor(DatasetData& results, const MaterialStrength& strength)
 }
 
 DatasetData analysis_results(const Solution& solution, std::vector<Grid3D> grids, const MaterialStrength* strength,
-                             Progress& progress) {
+                             Progress& progress, AnalysisTiming* timing) {
+  auto timed = [&](const char* part, auto&& step) {
+    if (timing) timing->time(part, step);
+    else step();
+  };
   DatasetData results;
-  results.surfaces = solution.wall_results();
-  for (Grid3D& grid : grids) {
-    progress.check();
-    evaluate_grid(grid, solution, progress);
-    results.grids.push_back(std::move(grid));
-  }
-  if (strength) add_strength_factor(results, *strength);
+  timed("wall stresses", [&] { results.surfaces = solution.wall_results(); });
+  timed("grids", [&] {
+    for (Grid3D& grid : grids) {
+      progress.check();
+      evaluate_grid(grid, solution, progress);
+      results.grids.push_back(std::move(grid));
+    }
+  });
+  if (strength) timed("strength factor", [&] { add_strength_factor(results, *strength); });
   return results;
 }
 
 AnalysisRun run_analysis(const PluginRegistry& registry, const AnalysisRequest& request,
-                         const MaterialStrength* strength, Progress& progress) {
+                         const MaterialStrength* strength, Progress& progress, AnalysisTiming timing) {
   AnalysisRun run;
-  run.solved = solve_analysis(registry, request, progress);
+  run.timing = std::move(timing);
+  run.solved = solve_analysis(registry, request, progress, &run.timing);
   const auto start = std::chrono::steady_clock::now();
-  run.results = analysis_results(*run.solved.solution, request.grids, strength, progress);
+  run.results = analysis_results(*run.solved.solution, request.grids, strength, progress, &run.timing);
   run.results_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
 }

@@ -12,6 +12,7 @@
 // worker thread. Plugin objects are the registry's guarded proxies.
 #pragma once
 
+#include "core/analysis/analysis_timing.h"
 #include "core/document/entity.h"
 #include "core/model/model.h"
 #include "core/plugins/plugin_registry.h"
@@ -68,8 +69,10 @@ struct SolvedAnalysis {
 };
 
 // validate_problem, then the solver. Plugin exceptions come back as
-// adit::Error naming the solver; Cancelled passes through.
-SolvedAnalysis solve_analysis(const PluginRegistry& registry, const AnalysisRequest& request, Progress& progress);
+// adit::Error naming the solver; Cancelled passes through. With `timing`,
+// the parts "mesh check" and "solve".
+SolvedAnalysis solve_analysis(const PluginRegistry& registry, const AnalysisRequest& request, Progress& progress,
+                              AnalysisTiming* timing = nullptr);
 
 // Superposition: the solution follows a new far field without a new solve.
 void set_field_stress(SolvedAnalysis& solved, const FieldStress& field);
@@ -80,9 +83,10 @@ std::unique_ptr<MaterialStrength> request_strength(const PluginRegistry& registr
 
 // Wall results and the grids evaluated by the solution (stress, sigma1-3
 // with directions, displacement; mask 1 inside openings), with
-// "strength_factor" on every wall and grid when `strength` is given.
+// "strength_factor" on every wall and grid when `strength` is given. With
+// `timing`, the parts "wall stresses", "grids" and "strength factor".
 DatasetData analysis_results(const Solution& solution, std::vector<Grid3D> grids, const MaterialStrength* strength,
-                             Progress& progress);
+                             Progress& progress, AnalysisTiming* timing = nullptr);
 
 // Adds (or replaces) "strength_factor" on every wall and grid of the results.
 void add_strength_factor(DatasetData& results, const MaterialStrength& strength);
@@ -91,11 +95,14 @@ struct AnalysisRun {
   SolvedAnalysis solved;
   DatasetData results;
   double results_seconds = 0.0;  // walls, grids and strength factors, after the solve
+  // The whole wait with its parts, from when `timing` started (the caller
+  // may have timed loading the model before).
+  AnalysisTiming timing;
 };
 
 // The whole pipeline: solve_analysis, then analysis_results of the
-// request's grids.
+// request's grids, timed on `timing`.
 AnalysisRun run_analysis(const PluginRegistry& registry, const AnalysisRequest& request,
-                         const MaterialStrength* strength, Progress& progress);
+                         const MaterialStrength* strength, Progress& progress, AnalysisTiming timing = {});
 
 }  // namespace adit::core

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -308,4 +309,64 @@ TEST_CASE("adit probe --line samples a line and matches the analytic sphere") {
   CHECK(run(kAdit + " probe '" + model + "' --line 0,0,0,4,0 -o x.csv") == 2);
   CHECK(run(kAdit + " probe '" + model + "' --line 0,0,0,4,0,0 --samples 1 -o x.csv") == 2);
   CHECK(run(kAdit + " probe '" + model + "' --line 1,1,1,1,1,1 -o x.csv") == 2);
+}
+
+namespace {
+
+double seconds_of(const std::string& command) {
+  const auto start = std::chrono::steady_clock::now();
+  const int status = std::system(command.c_str());
+  REQUIRE(WIFEXITED(status));
+  REQUIRE(WEXITSTATUS(status) == 0);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+TEST_CASE("adit solve reports the whole wait and its parts, which add up to it") {
+  const fs::path dir = make_model_folder("timing");
+  const fs::path log = dir / "stdout.txt";
+  // Start-up and exit of the program alone, without any work.
+  const double startup = seconds_of(kAdit + " --help > /dev/null 2>&1");
+  const double wall = seconds_of(kAdit + " solve " + (dir / "model.adit").string() + " --out " +
+                                 (dir / "out").string() + " > " + log.string() + " 2>/dev/null");
+  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "out" / "summary.json"));
+  const double total = summary.at("total_seconds").get<double>();
+  std::map<std::string, double> parts;
+  double sum = 0;
+  for (const auto& part : summary.at("timing")) {
+    parts[part.at("name").get<std::string>()] = part.at("seconds").get<double>();
+    sum += part.at("seconds").get<double>();
+    CHECK(part.at("seconds").get<double>() >= 0);
+  }
+  for (const char* name : {"loading", "mesh check", "solve", "wall stresses", "grids", "writing"}) {
+    INFO(name);
+    CHECK(parts.count(name) == 1);
+  }
+  CHECK(sum == Approx(total).epsilon(1e-9));
+  // The whole wait: all of the run but the program's start-up and exit.
+  INFO("wall " << wall << " s, start-up " << startup << " s, reported " << total << " s");
+  CHECK(total >= wall - startup - 0.05);
+  CHECK(total <= wall);
+  // The last line says the same, its parts adding up to its total to rounding.
+  std::istringstream lines(slurp(log));
+  std::string line, time_line;
+  while (std::getline(lines, line))
+    if (line.rfind("time: ", 0) == 0) time_line = line;
+  REQUIRE(!time_line.empty());
+  const std::size_t colon = time_line.find(" in all: ");
+  REQUIRE(colon != std::string::npos);
+  const double shown_total = std::stod(time_line.substr(6));
+  CHECK(shown_total == Approx(total).margin(0.005));
+  double shown_sum = 0;
+  int shown_parts = 0;
+  std::istringstream items(time_line.substr(colon + 9));
+  for (std::string item; std::getline(items, item, ',');) {
+    const std::size_t s = item.rfind(" s");
+    const std::size_t space = item.rfind(' ', s - 1);
+    shown_sum += std::stod(item.substr(space + 1, s - space - 1));
+    ++shown_parts;
+  }
+  CHECK(shown_parts == static_cast<int>(parts.size()));
+  CHECK(shown_sum == Approx(shown_total).margin(0.005 * (shown_parts + 1)));
 }
