@@ -70,6 +70,9 @@ int main(int argc, char** argv) {
   } catch (const adit::Cancelled&) {
     std::cerr << "adit " << it->name << ": cancelled\n";
     return 130;
+  } catch (const adit::NotEnoughMemory& e) {
+    std::cerr << "adit " << it->name << ": not enough memory: " << e.what() << "\n";
+    return kExitNotEnoughMemory;
   } catch (const std::exception& e) {
     std::cerr << "adit " << it->name << ": " << e.what() << "\n";
     return kExitUsage;

@@ -106,6 +106,13 @@ void plugins_menu(App& app) {
   ImGui::EndMenu();
 }
 
+void help_menu() {
+  if (!ImGui::BeginMenu("Help")) return;
+  if (ImGui::MenuItem("Keyboard shortcuts")) open_help(HelpTopic::Shortcuts);
+  if (ImGui::MenuItem("Scripting")) open_help(HelpTopic::Scripting);
+  ImGui::EndMenu();
+}
+
 }  // namespace
 
 void draw_main_menu(App& app) {
@@ -116,9 +123,11 @@ void draw_main_menu(App& app) {
     geometry_check_menu(app);
     analysis_menu(app);
     plugins_menu(app);
+    help_menu();
     ImGui::EndMainMenuBar();
   }
   if (plugins_window_open) draw_plugins_window(app, &plugins_window_open);
+  draw_help_windows();
 }
 
 void handle_shortcuts(App& app) {

@@ -19,6 +19,9 @@ void draw_properties(App& app);      // properties_panel.cpp
 void draw_log_panel(App& app);       // log_panel.cpp
 void draw_dialogs(App& app);         // dialogs.cpp
 void draw_plugins_window(App& app, bool* open);  // plugins_window.cpp
+enum class HelpTopic { Shortcuts, Scripting };
+void open_help(HelpTopic topic);  // help_window.cpp: Help > Keyboard shortcuts / Scripting
+void draw_help_windows();          // the ones open
 void draw_visuals_panel(App& app);   // visuals_panel.cpp
 void draw_pick_panel(App& app);      // visuals_panel.cpp: values at the picked point
 void draw_criterion_settings(App& app);  // criterion_panel.cpp: the material's failure criterion

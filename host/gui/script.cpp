@@ -4,6 +4,7 @@
 #include "core/modelling/polyline_commands.h"
 #include "core/plugins/parameter_parsing.h"
 #include "gui/app.h"
+#include "gui/panels.h"
 #include "gui/script_settings.h"
 #include "core/document/commands.h"
 
@@ -234,13 +235,15 @@ ScriptEffect run_script_line(App& app, const std::string& line) {
   } else if (verb == "face") {
     part(app, core::kFacerId, t);
   } else if (verb == "show") {
-    need(t, 2, "show new-polyline|draw|extrude|skin|face [SET]");
+    need(t, 2, "show new-polyline|draw|extrude|skin|face [SET] | show shortcuts|scripting");
     const core::EntityId set = t.size() > 2 ? named(app, t[2], core::EntityKind::PolylineSet) : app.selected;
     if (t[1] == "new-polyline") app.modelling.typed.open = true;
     else if (t[1] == "draw") app.modelling.draw_window_open = true;
     else if (t[1] == "extrude") app.modelling.open_recipe_form("adit.mesher.extrusion", set);
     else if (t[1] == "skin") app.modelling.open_recipe_form("adit.mesher.skin", set);
     else if (t[1] == "face") app.modelling.open_recipe_form(core::kFacerId, set);
+    else if (t[1] == "shortcuts") open_help(HelpTopic::Shortcuts);
+    else if (t[1] == "scripting") open_help(HelpTopic::Scripting);
     else throw Error("nothing to show called '" + t[1] + "'");
   } else if (verb == "undo") {
     app.undo();

@@ -23,6 +23,7 @@
 //   layer PLUGIN[:name=value,...]                Visuals > Add layer, with parameters
 //   layer-set NAME param=value [...] | layer-show NAME | layer-hide NAME | layer-remove NAME
 //   show new-polyline|draw|extrude|skin|face [SET]   open that window (as the menu does)
+//   show shortcuts|scripting                     Help > Keyboard shortcuts / Scripting
 //   analyse [force]      Analysis > Run (force: solve a mesh the check refuses)
 //   set KEY=VALUE        a material.* or field_stress.* value, as `adit solve --set`
 //   save [FILE.adit]     File > Save (As)
