@@ -1,6 +1,7 @@
 #include "isosurface_visualizer.h"
 
 #include "isosurface.h"
+#include "opening_clip.h"
 
 #include <adit/viz/contour_bands.h>
 #include <adit/viz/grid_sampler.h>
@@ -14,10 +15,23 @@
 #include <cmath>
 
 namespace adit::marching_cubes {
+namespace {
+
+// The walls to clip at: the input's surfaces that carry stresses (the
+// solve's wall results), not other surfaces shown with them.
+std::vector<TriangleSurface> stressed_walls(const VisualInput& input) {
+  std::vector<TriangleSurface> walls;
+  for (const TriangleSurface& s : input.surfaces)
+    if (viz::stress_field(s.point_fields) || viz::stress_field(s.cell_fields)) walls.push_back(s);
+  return walls;
+}
+
+}  // namespace
 
 std::string IsosurfaceVisualizer::description() const {
   return "Surfaces of constant value through the grid; in voxels crossing an opening's wall the "
-         "values inside the opening are extrapolated from the rock so the surface meets the wall.";
+         "values inside the opening are extrapolated from the rock so the surface meets the wall, and "
+         "the surface is clipped exactly at the walls (when the input has them) so none of it lies in an opening.";
 }
 
 std::vector<ParamDesc> IsosurfaceVisualizer::parameters() const {
@@ -25,7 +39,8 @@ std::vector<ParamDesc> IsosurfaceVisualizer::parameters() const {
           text_param("values", "", "Iso values separated by commas; empty: 'count' values spread over the field's range."),
           integer_param("count", 1, 1, 64, "How many evenly spaced iso values to use when 'values' is empty."),
           text_param("grid", "", "Name of the grid result; empty: the first grid."),
-          real_param("opacity", 0.5, "", "Opacity of the surfaces (1 = opaque).", 0, 1)};
+          real_param("opacity", 0.5, "", "Opacity of the surfaces (1 = opaque).", 0, 1),
+          boolean_param("clip", true, "Clip the surfaces at the excavation walls, so nothing is drawn inside an opening.")};
 }
 
 RenderGeometry IsosurfaceVisualizer::build(const VisualInput& input, const ParamValues& params,
@@ -56,6 +71,7 @@ RenderGeometry IsosurfaceVisualizer::build(const VisualInput& input, const Param
     for (long long n = 0; n < count; ++n) isos.push_back(lo + (hi - lo) * (n + 1.0) / (count + 1.0));
   }
   const double opacity = param.real("opacity");
+  const std::vector<TriangleSurface> walls = param.boolean("clip") ? stressed_walls(input) : std::vector<TriangleSurface>{};
 
   ScalarVolume volume;
   volume.dims = grid.dims;
@@ -73,6 +89,8 @@ RenderGeometry IsosurfaceVisualizer::build(const VisualInput& input, const Param
     RenderMesh mesh = extract_isosurface(volume, iso, progress);
     mesh.scalars.assign(mesh.positions.size(), static_cast<float>(iso));
     mesh.opacity = static_cast<float>(std::clamp(opacity, 0.0, 1.0));
+    progress.check();
+    clip_to_rock(mesh, walls);
     out.triangle_meshes.push_back(std::move(mesh));
   }
   progress.report(1.0, "isosurface");
@@ -81,6 +99,6 @@ RenderGeometry IsosurfaceVisualizer::build(const VisualInput& input, const Param
 
 }  // namespace adit::marching_cubes
 
-ADIT_PLUGIN("adit.marching_cubes", "Isosurfaces by marching cubes", "1.0.0", "visualizer") {
+ADIT_PLUGIN("adit.marching_cubes", "Isosurfaces by marching cubes", "1.1.0", "visualizer") {
   registrar.add<adit::marching_cubes::IsosurfaceVisualizer>();
 }
