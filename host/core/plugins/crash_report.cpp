@@ -30,14 +30,17 @@ const char* signal_name(int signal) {
   return "signal";
 }
 
-extern "C" void on_crash(int signal) {
+extern "C" void on_crash(int signal, siginfo_t* info, void*) {
   const char* method = nullptr;
   const PluginLink* link = plugin_call_in_progress(&method);
   if (!link) {
-    // Not ours: hand the crash to whoever was there before.
+    // Not ours: hand the crash to whoever was there before. A fault the
+    // processor raised happens again on return, now to that handler, with
+    // its real address; abort() raises again itself; a signal sent from
+    // outside is sent on.
     for (int i = 0; i < kSignalCount; ++i)
       if (kCrashSignals[i] == signal) sigaction(signal, &previous_actions[i], nullptr);
-    raise(signal);
+    if (info && info->si_code <= 0 && signal != SIGABRT) raise(signal);
     return;
   }
   char message[2048];
@@ -109,9 +112,9 @@ void install_plugin_crash_handler(const char* program_name) {
   sigaltstack(&stack, nullptr);
   for (int i = 0; i < kSignalCount; ++i) {
     struct sigaction action {};
-    action.sa_handler = on_crash;
+    action.sa_sigaction = on_crash;
     sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_ONSTACK;
+    action.sa_flags = SA_ONSTACK | SA_SIGINFO;
     sigaction(kCrashSignals[i], &action, &previous_actions[i]);
   }
 }
