@@ -41,8 +41,9 @@ std::vector<double> numbers(const std::string& text, std::size_t count, const st
 // "ox,oy,oz,sx,sy,sz,nx,ny,nz", as `adit interpolate` takes it; every axis
 // needs a size and cells here (a density needs a cell volume).
 core::GridSpec parse_box(const std::string& text) {
-  const std::vector<double> n =
-      numbers(text, 9, "--grid needs ORIGIN,SIZE,CELLS as 9 numbers ox,oy,oz,sx,sy,sz,nx,ny,nz, got '" + text + "'");
+  const std::vector<double> n = numbers(
+      text, 9,
+      "--grid needs ORIGIN,SIZE,CELLS as 9 numbers ox,oy,oz,sx,sy,sz,nx,ny,nz, got '" + text + "'");
   core::GridSpec spec;
   spec.name = "density";
   spec.origin = {n[0], n[1], n[2]};
@@ -50,7 +51,9 @@ core::GridSpec parse_box(const std::string& text) {
   double points = 1;
   for (int a = 0; a < 3; ++a) {
     if (!(n[3 + a] > 0) || n[6 + a] < 1 || std::floor(n[6 + a]) != n[6 + a] || n[6 + a] > 1e5)
-      throw UsageError("--grid: each size must be > 0 and each cell count a whole number from 1, got '" + text + "'");
+      throw UsageError(
+          "--grid: each size must be > 0 and each cell count a whole number from 1, got '" + text +
+          "'");
     spec.cells[a] = static_cast<int>(n[6 + a]);
     points *= n[6 + a] + 1;
   }
@@ -60,15 +63,21 @@ core::GridSpec parse_box(const std::string& text) {
 
 double time_option(const std::string& name, const std::string& text) {
   const std::optional<double> t = core::seismic::parse_time(text);
-  if (!t) throw UsageError(name + " needs a time like 2016-10-26T03:15:00 (UTC) or seconds since 1970, got '" + text + "'");
+  if (!t)
+    throw UsageError(name +
+                     " needs a time like 2016-10-26T03:15:00 (UTC) or seconds since 1970, got '" +
+                     text + "'");
   return *t;
 }
 
 int run_density(const std::vector<std::string>& args) {
-  Arguments arguments(args, {"--energy"},
-                      {"--grid", "--method", "--from", "--to", "--magnitude", "--plugin", "--out", "-o"}, {"--param"});
+  Arguments arguments(
+      args, {"--energy"},
+      {"--grid", "--method", "--from", "--to", "--magnitude", "--plugin", "--out", "-o"},
+      {"--param"});
   const std::string& input = arguments.required_positional(0, "EVENTS");
-  if (arguments.positional().size() > 1) throw UsageError("unexpected argument '" + arguments.positional()[1] + "'");
+  if (arguments.positional().size() > 1)
+    throw UsageError("unexpected argument '" + arguments.positional()[1] + "'");
   const std::optional<std::string> grid_text = arguments.option("--grid");
   if (!grid_text) throw UsageError("--grid ORIGIN,SIZE,CELLS is required");
   std::optional<std::string> out = arguments.option("--out");
@@ -79,15 +88,18 @@ int run_density(const std::vector<std::string>& args) {
     throw UsageError("--method is count or distribute, got '" + method + "'");
 
   core::seismic::DensityOptions options;
-  options.method = method == "count" ? core::seismic::DensityMethod::Count : core::seismic::DensityMethod::Distribute;
+  options.method = method == "count" ? core::seismic::DensityMethod::Count
+                                     : core::seismic::DensityMethod::Distribute;
   options.quantity = arguments.flag("--energy") ? core::seismic::DensityQuantity::Energy
                                                 : core::seismic::DensityQuantity::Events;
-  if (const auto from = arguments.option("--from")) options.filter.from = time_option("--from", *from);
+  if (const auto from = arguments.option("--from"))
+    options.filter.from = time_option("--from", *from);
   if (const auto to = arguments.option("--to")) options.filter.to = time_option("--to", *to);
   if (options.filter.from && options.filter.to && *options.filter.to < *options.filter.from)
     throw UsageError("--to is before --from");
   if (const auto range = arguments.option("--magnitude")) {
-    const std::vector<double> m = numbers(*range, 2, "--magnitude needs MIN,MAX, got '" + *range + "'");
+    const std::vector<double> m =
+        numbers(*range, 2, "--magnitude needs MIN,MAX, got '" + *range + "'");
     if (m[1] < m[0]) throw UsageError("--magnitude: MAX is below MIN");
     options.filter.min_magnitude = m[0];
     options.filter.max_magnitude = m[1];
@@ -103,20 +115,25 @@ int run_density(const std::vector<std::string>& args) {
   const std::optional<std::string> chosen = arguments.option("--plugin");
   const core::ComponentEntry& entry = chosen ? [&]() -> const core::ComponentEntry& {
     const core::ComponentEntry* found = registry.find(*chosen);
-    if (!found || found->kind != Kind::Importer) registry.create<Importer>(*chosen);  // throws, listing importers
+    if (!found || found->kind != Kind::Importer)
+      registry.create<Importer>(*chosen);  // throws, listing importers
     return *found;
-  }() : registry.importer_for_file(input);
-  const ParamValues params = core::values_from_assignments(entry.parameters, arguments.repeated("--param"));
+  }()
+      : registry.importer_for_file(input);
+  const ParamValues params =
+      core::values_from_assignments(entry.parameters, arguments.repeated("--param"));
   const std::shared_ptr<Importer> importer = registry.create<Importer>(entry.id);
 
   core::seismic::DensityResult result;
   std::size_t events = 0;
   {
     TerminalProgress progress;  // Ctrl+C: exits 130 with nothing written
-    const ImportedData data = core::call_plugin(entry.id, [&] { return importer->read(input, params, progress); });
+    const ImportedData data =
+        core::call_plugin(entry.id, [&] { return importer->read(input, params, progress); });
     if (data.point_sets.empty()) {
       progress.finish();
-      std::cerr << "adit density: " << input << ": " << entry.id << " read no events (no point set)\n";
+      std::cerr << "adit density: " << input << ": " << entry.id
+                << " read no events (no point set)\n";
       return kExitInvalidInput;
     }
     PointSet all;
@@ -128,7 +145,8 @@ int run_density(const std::vector<std::string>& args) {
       all.positions.insert(all.positions.end(), set.positions.begin(), set.positions.end());
       for (Field& f : all.attributes.fields) {
         const Field* other = set.attributes.find(f.name);
-        std::vector<double> values = other ? other->values : std::vector<double>(set.positions.size(), NAN);
+        std::vector<double> values =
+            other ? other->values : std::vector<double>(set.positions.size(), NAN);
         f.values.insert(f.values.end(), values.begin(), values.end());
       }
     }
@@ -146,19 +164,23 @@ int run_density(const std::vector<std::string>& args) {
                               {"events_outside", std::to_string(result.outside)},
                               {"events_filtered", std::to_string(result.filtered)},
                               {"cell_volume_m3", std::to_string(result.cell_volume)}};
-  if (options.filter.from) metadata.solver_settings.emplace_back("from", core::seismic::format_time(*options.filter.from));
-  if (options.filter.to) metadata.solver_settings.emplace_back("to", core::seismic::format_time(*options.filter.to));
+  if (options.filter.from)
+    metadata.solver_settings.emplace_back("from", core::seismic::format_time(*options.filter.from));
+  if (options.filter.to)
+    metadata.solver_settings.emplace_back("to", core::seismic::format_time(*options.filter.to));
   if (options.filter.min_magnitude)
-    metadata.solver_settings.emplace_back("magnitude", std::to_string(*options.filter.min_magnitude) + "," +
-                                                           std::to_string(*options.filter.max_magnitude));
+    metadata.solver_settings.emplace_back("magnitude",
+                                          std::to_string(*options.filter.min_magnitude) + "," +
+                                              std::to_string(*options.filter.max_magnitude));
   core::write_vti(*out, result.grid, metadata);
   const bool energy = options.quantity == core::seismic::DensityQuantity::Energy;
-  std::cout << result.grid.name << " (" << method << ") of " << events << " events from " << input << " onto "
-            << result.grid.dims[0] << " x " << result.grid.dims[1] << " x " << result.grid.dims[2]
-            << " points: " << *out << "\n"
-            << "inside " << result.inside << ", outside the grid " << result.outside << ", left out by the filters "
-            << result.filtered << "; total " << result.total << (energy ? " J" : " events")
-            << " (sum of density x cell volume " << result.cell_volume << " m^3)\n";
+  std::cout << result.grid.name << " (" << method << ") of " << events << " events from " << input
+            << " onto " << result.grid.dims[0] << " x " << result.grid.dims[1] << " x "
+            << result.grid.dims[2] << " points: " << *out << "\n"
+            << "inside " << result.inside << ", outside the grid " << result.outside
+            << ", left out by the filters " << result.filtered << "; total " << result.total
+            << (energy ? " J" : " events") << " (sum of density x cell volume "
+            << result.cell_volume << " m^3)\n";
   return kExitOk;
 }
 

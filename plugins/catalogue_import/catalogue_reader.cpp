@@ -19,7 +19,8 @@ constexpr std::size_t kLinesListed = 10;  // line numbers named per kind of skip
 bool is_missing(const std::string& cell) {
   std::string lower;
   for (unsigned char c : cell) lower += static_cast<char>(std::tolower(c));
-  return lower.empty() || lower == "nan" || lower == "na" || lower == "n/a" || lower == "null" || lower == "-";
+  return lower.empty() || lower == "nan" || lower == "na" || lower == "n/a" || lower == "null" ||
+         lower == "-";
 }
 
 // A number, NaN for a missing cell, or nothing when the text is not a number.
@@ -35,7 +36,8 @@ std::optional<double> parse_number(const std::string& cell) {
 }
 
 // How a coordinate column's unit converts to metres.
-double metres_per(const std::string& unit, const std::string& column, std::vector<std::string>& warnings) {
+double metres_per(const std::string& unit, const std::string& column,
+                  std::vector<std::string>& warnings) {
   std::string u;
   for (unsigned char c : unit) u += static_cast<char>(std::tolower(c));
   if (u.empty() || u == "m" || u == "metres" || u == "meters") return 1.0;
@@ -88,11 +90,13 @@ std::string mapping_text(const std::vector<std::string>& header, const ColumnMap
 
 class Reader {
  public:
-  Reader(const std::string& path, const std::string& bytes, const CatalogueOptions& options, Progress& progress)
+  Reader(const std::string& path, const std::string& bytes, const CatalogueOptions& options,
+         Progress& progress)
       : path_(path), bytes_(bytes), options_(options), progress_(progress) {}
 
   ImportedData read() {
-    if (bytes_.empty()) throw Error(path_ + ": empty file (a header line naming the columns is expected)");
+    if (bytes_.empty())
+      throw Error(path_ + ": empty file (a header line naming the columns is expected)");
     if (const std::size_t nul = bytes_.find('\0'); nul != std::string::npos)
       throw Error(path_ + ": not a text file (a zero byte at offset " + std::to_string(nul) + ")");
     read_header();
@@ -110,7 +114,8 @@ class Reader {
       ++line_number_;
       if ((line_number_ & 4095) == 0) {
         progress_.check();
-        progress_.report(static_cast<double>(offset_) / static_cast<double>(bytes_.size()), "reading events");
+        progress_.report(static_cast<double>(offset_) / static_cast<double>(bytes_.size()),
+                         "reading events");
       }
       const std::size_t first = line.find_first_not_of(" \t\r");
       if (first == std::string::npos || line[first] == '#') continue;
@@ -129,7 +134,8 @@ class Reader {
     if (delimiter_ == Delimiter::Whitespace) merge_units(header_);
     if (header_.size() < 3)
       throw Error(where() + "the header has " + std::to_string(header_.size()) +
-                  " column(s) with the " + delimiter_name(delimiter_) + " delimiter; x, y and z at least are needed");
+                  " column(s) with the " + delimiter_name(delimiter_) +
+                  " delimiter; x, y and z at least are needed");
     for (std::size_t i = 0; i < header_.size(); ++i)
       if (header_[i].empty()) header_[i] = "column " + std::to_string(i + 1);
     ColumnRequest request = options_.columns;
@@ -139,9 +145,12 @@ class Reader {
     for (const auto& c : map_.column)
       if (c) mapped[*c] = true;
     for (std::size_t i = 0; i < header_.size(); ++i)
-      if (!mapped[i]) attributes_.push_back({i, normalised_name(header_[i]), unit_of(header_[i]), Attribute::State::Unknown, {}});
+      if (!mapped[i])
+        attributes_.push_back(
+            {i, normalised_name(header_[i]), unit_of(header_[i]), Attribute::State::Unknown, {}});
     for (Role r : {Role::X, Role::Y, Role::Z})
-      scale_[static_cast<std::size_t>(r) - 7] = metres_per(unit_of(header_[*map_[r]]), header_[*map_[r]], warnings_);
+      scale_[static_cast<std::size_t>(r) - 7] =
+          metres_per(unit_of(header_[*map_[r]]), header_[*map_[r]], warnings_);
     nan_counts_.assign(header_.size(), 0);
   }
 
@@ -167,7 +176,9 @@ class Reader {
   // The number in a mapped column; NaN when missing; an error when not a number.
   double number(const std::vector<std::string>& cells, std::size_t column) {
     const std::optional<double> v = parse_number(cells[column]);
-    if (!v) throw Error(where() + "column '" + header_[column] + "': '" + cells[column] + "' is not a number");
+    if (!v)
+      throw Error(where() + "column '" + header_[column] + "': '" + cells[column] +
+                  "' is not a number");
     if (std::isnan(*v)) ++nan_counts_[column];
     return *v;
   }
@@ -175,8 +186,9 @@ class Reader {
   void read_row(const std::string& line) {
     const std::vector<std::string> cells = split_cells(line, delimiter_);
     if (cells.size() != header_.size())
-      throw Error(where() + std::to_string(cells.size()) + " cells, the header has " + std::to_string(header_.size()) +
-                  " (" + delimiter_name(delimiter_) + " delimited)");
+      throw Error(where() + std::to_string(cells.size()) + " cells, the header has " +
+                  std::to_string(header_.size()) + " (" + delimiter_name(delimiter_) +
+                  " delimited)");
     double xyz[3];
     for (Role r : {Role::X, Role::Y, Role::Z}) {
       const std::size_t a = static_cast<std::size_t>(r) - 7;
@@ -192,14 +204,16 @@ class Reader {
         parts[k++] = map_[r] ? number(cells, *map_[r]) : 0.0;
       if (std::none_of(parts, parts + 6, [](double v) { return std::isnan(v); })) {
         std::string problem;
-        const std::optional<double> t = epoch_seconds(parts[0], parts[1], parts[2], parts[3], parts[4], parts[5], problem);
+        const std::optional<double> t =
+            epoch_seconds(parts[0], parts[1], parts[2], parts[3], parts[4], parts[5], problem);
         if (!t) throw Error(where() + "origin time: " + problem);
         time = *t;
       }
     }
     const double magnitude = map_[Role::Magnitude] ? number(cells, *map_[Role::Magnitude]) : kNaN;
     const double energy = map_[Role::Energy] ? number(cells, *map_[Role::Energy]) : kNaN;
-    if (energy < 0) throw Error(where() + "column '" + header_[*map_[Role::Energy]] + "': energy is negative");
+    if (energy < 0)
+      throw Error(where() + "column '" + header_[*map_[Role::Energy]] + "': energy is negative");
     for (Attribute& a : attributes_) attribute_cell(a, cells[a.column]);
     if (std::isnan(xyz[0]) || std::isnan(xyz[1]) || std::isnan(xyz[2])) {
       no_coordinates_.add(line_number_);
@@ -225,7 +239,8 @@ class Reader {
     }
     std::string problem;
     if (const std::optional<double> t = parse_iso_time(cell, problem)) return *t;
-    if (const std::optional<double> seconds = parse_number(cell)) return *seconds;  // already epoch seconds
+    if (const std::optional<double> seconds = parse_number(cell))
+      return *seconds;  // already epoch seconds
     throw Error(where() + "column '" + header_[column] + "': " + problem);
   }
 
@@ -239,8 +254,10 @@ class Reader {
       a.values.clear();
       return;
     }
-    if (std::isnan(*v)) ++nan_counts_[a.column];
-    else a.state = Attribute::State::Numeric;
+    if (std::isnan(*v))
+      ++nan_counts_[a.column];
+    else
+      a.state = Attribute::State::Numeric;
     a.values.push_back(*v);
   }
 
@@ -252,17 +269,21 @@ class Reader {
   ImportedData finish() {
     const std::string skipped = skipped_text();
     if (positions_.empty())
-      throw Error(path_ + ": no usable rows" + (skipped.empty() ? " after the header" : "; skipped rows: " + skipped));
+      throw Error(path_ + ": no usable rows" +
+                  (skipped.empty() ? " after the header" : "; skipped rows: " + skipped));
     PointSet set;
     set.name = "events";
     set.positions = std::move(positions_);
-    if (map_[Role::Time] || map_.split_time()) set.attributes.set({"time", FieldKind::Scalar, kTimeUnit, times_});
-    if (map_[Role::Magnitude]) set.attributes.set({"magnitude", FieldKind::Scalar, "", magnitudes_});
+    if (map_[Role::Time] || map_.split_time())
+      set.attributes.set({"time", FieldKind::Scalar, kTimeUnit, times_});
+    if (map_[Role::Magnitude])
+      set.attributes.set({"magnitude", FieldKind::Scalar, "", magnitudes_});
     if (map_[Role::Energy]) {
       set.attributes.set({"energy", FieldKind::Scalar, "J", energies_});
     } else if (options_.energy_from_magnitude && map_[Role::Magnitude]) {
       std::vector<double> energy(magnitudes_.size());
-      for (std::size_t i = 0; i < energy.size(); ++i) energy[i] = std::pow(10.0, 1.5 * magnitudes_[i] + 4.8);
+      for (std::size_t i = 0; i < energy.size(); ++i)
+        energy[i] = std::pow(10.0, 1.5 * magnitudes_[i] + 4.8);
       set.attributes.set({"energy", FieldKind::Scalar, "J", std::move(energy)});
       warnings_.push_back("energy from magnitude: log10 E[J] = 1.5 M + 4.8 (Gutenberg-Richter)");
     } else if (options_.energy_from_magnitude) {
@@ -275,17 +296,22 @@ class Reader {
         continue;
       }
       kept += (kept.empty() ? "" : ", ") + a.name;
-      if (!set.attributes.find(a.name)) set.attributes.set({a.name, FieldKind::Scalar, a.unit, std::move(a.values)});
+      if (!set.attributes.find(a.name))
+        set.attributes.set({a.name, FieldKind::Scalar, a.unit, std::move(a.values)});
     }
     ImportedData data;
     std::vector<std::string> warnings;
-    warnings.push_back("mapped columns: " + mapping_text(header_, map_) + (kept.empty() ? "" : "; attributes: " + kept) +
-                       " (" + delimiter_name(delimiter_) + " delimited)");
-    if (!map_[Role::Time] && !map_.split_time()) warnings.push_back("no origin time column: events have no time");
+    warnings.push_back("mapped columns: " + mapping_text(header_, map_) +
+                       (kept.empty() ? "" : "; attributes: " + kept) + " (" +
+                       delimiter_name(delimiter_) + " delimited)");
+    if (!map_[Role::Time] && !map_.split_time())
+      warnings.push_back("no origin time column: events have no time");
     if (!dropped.empty()) warnings.push_back("not numeric, not kept: " + dropped);
     std::string nan;
     for (std::size_t i = 0; i < header_.size(); ++i)
-      if (nan_counts_[i]) nan += (nan.empty() ? "" : ", ") + ("'" + header_[i] + "' " + std::to_string(nan_counts_[i]));
+      if (nan_counts_[i])
+        nan +=
+            (nan.empty() ? "" : ", ") + ("'" + header_[i] + "' " + std::to_string(nan_counts_[i]));
     if (!nan.empty()) warnings.push_back("NaN cells: " + nan);
     if (!skipped.empty()) warnings.push_back("skipped rows: " + skipped);
     warnings.insert(warnings.end(), warnings_.begin(), warnings_.end());
@@ -323,8 +349,8 @@ class Reader {
 
 }  // namespace
 
-ImportedData read_catalogue(const std::string& path, const std::string& bytes, const CatalogueOptions& options,
-                            Progress& progress) {
+ImportedData read_catalogue(const std::string& path, const std::string& bytes,
+                            const CatalogueOptions& options, Progress& progress) {
   return Reader(path, bytes, options, progress).read();
 }
 

@@ -25,7 +25,7 @@ struct CatalogueOptions {
 // missing mapped column or a file with no usable rows. Rows whose
 // coordinates or origin time are empty or NaN are skipped and counted in
 // the warnings ("skipped rows: N ..."), as are NaN cells per column.
-ImportedData read_catalogue(const std::string& path, const std::string& bytes, const CatalogueOptions& options,
-                            Progress& progress);
+ImportedData read_catalogue(const std::string& path, const std::string& bytes,
+                            const CatalogueOptions& options, Progress& progress);
 
 }  // namespace adit::catalogue

@@ -8,8 +8,9 @@
 namespace adit::catalogue {
 
 const char* role_name(Role role) {
-  static const char* const names[kRoleCount] = {"time", "year", "month", "day", "hour", "minute",
-                                                "second", "x", "y", "z", "magnitude", "energy"};
+  static const char* const names[kRoleCount] = {"time", "year",   "month",     "day",
+                                                "hour", "minute", "second",    "x",
+                                                "y",    "z",      "magnitude", "energy"};
   return names[static_cast<std::size_t>(role)];
 }
 
@@ -24,13 +25,16 @@ struct Preset {
 const Preset kPresets[] = {
     {"auto", {}, Vertical::Auto},
     {"toc2me",
-     {nullptr, "Year", "Month", "Day", "Hour", "minute", "second", "Easting", "Northing", "TVD", "MW", nullptr},
+     {nullptr, "Year", "Month", "Day", "Hour", "minute", "second", "Easting", "Northing", "TVD",
+      "MW", nullptr},
      Vertical::Down},
-    {"xyz", {"time", nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, "x", "y", "z", "magnitude", "energy"},
+    {"xyz",
+     {"time", nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, "x", "y", "z", "magnitude",
+      "energy"},
      Vertical::Up},
     {"en_depth",
-     {"time", nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, "easting", "northing", "depth", "magnitude",
-      "energy"},
+     {"time", nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, "easting", "northing", "depth",
+      "magnitude", "energy"},
      Vertical::Down},
 };
 
@@ -83,9 +87,12 @@ std::string normalised(const std::string& cell) {
   std::string out;
   int depth = 0;
   for (unsigned char c : cell) {
-    if (c == '(' || c == '[') ++depth;
-    else if ((c == ')' || c == ']') && depth > 0) --depth;
-    else if (depth == 0 && !std::isspace(c) && c != '_' && c != '-' && c != '.') out += static_cast<char>(std::tolower(c));
+    if (c == '(' || c == '[')
+      ++depth;
+    else if ((c == ')' || c == ']') && depth > 0)
+      --depth;
+    else if (depth == 0 && !std::isspace(c) && c != '_' && c != '-' && c != '.')
+      out += static_cast<char>(std::tolower(c));
   }
   return out;
 }
@@ -101,7 +108,8 @@ std::string unit_of(const std::string& cell) {
   return unit;
 }
 
-ColumnMap map_columns(const std::vector<std::string>& header, const ColumnRequest& request, const std::string& where) {
+ColumnMap map_columns(const std::vector<std::string>& header, const ColumnRequest& request,
+                      const std::string& where) {
   std::vector<std::string> keys;
   for (const std::string& h : header) keys.push_back(normalised(h));
   std::vector<bool> used(header.size(), false);
@@ -118,8 +126,8 @@ ColumnMap map_columns(const std::vector<std::string>& header, const ColumnReques
     const std::optional<std::size_t> column = find(normalised(name));
     if (!column)
       throw Error(where + "no column '" + name + "' for " + role_name(static_cast<Role>(r)) +
-                  " (parameter " + role_name(static_cast<Role>(r)) + "_column or the preset); the header has " +
-                  header_list(header));
+                  " (parameter " + role_name(static_cast<Role>(r)) +
+                  "_column or the preset); the header has " + header_list(header));
     map.column[r] = column;
     used[*column] = true;
   }
@@ -138,7 +146,8 @@ ColumnMap map_columns(const std::vector<std::string>& header, const ColumnReques
   if (map.column[z]) {
     map.z_is_depth = request.vertical == Vertical::Down ||
                      (request.vertical == Vertical::Auto &&
-                      std::find(kDepthNames.begin(), kDepthNames.end(), keys[*map.column[z]]) != kDepthNames.end());
+                      std::find(kDepthNames.begin(), kDepthNames.end(), keys[*map.column[z]]) !=
+                          kDepthNames.end());
   } else {
     // z_positive = up or down says what the column holds, whatever its name.
     detect(Role::Z);
@@ -153,19 +162,22 @@ ColumnMap map_columns(const std::vector<std::string>& header, const ColumnReques
         }
     }
   }
-  static const char* const looked_for[3] = {"x, easting, east", "y, northing, north",
-                                            "z, elevation, elev, rl, or depth, tvd (positive down)"};
+  static const char* const looked_for[3] = {
+      "x, easting, east", "y, northing, north",
+      "z, elevation, elev, rl, or depth, tvd (positive down)"};
   for (Role role : {Role::X, Role::Y, Role::Z}) {
     const std::size_t r = static_cast<std::size_t>(role);
     if (!map.column[r])
-      throw Error(where + "no " + role_name(role) + " coordinate column (looked for " + looked_for[r - 7] +
-                  "; name it with " + role_name(role) + "_column); the header has " + header_list(header));
+      throw Error(where + "no " + role_name(role) + " coordinate column (looked for " +
+                  looked_for[r - 7] + "; name it with " + role_name(role) +
+                  "_column); the header has " + header_list(header));
   }
   // Time: one column, or split. A named split column means split time.
   const bool split_named = std::any_of(request.names.begin() + 1, request.names.begin() + 7,
                                        [](const std::string& n) { return !n.empty(); });
   if (!map[Role::Time] || split_named) {
-    for (Role role : {Role::Year, Role::Month, Role::Day, Role::Hour, Role::Minute, Role::Second}) detect(role);
+    for (Role role : {Role::Year, Role::Month, Role::Day, Role::Hour, Role::Minute, Role::Second})
+      detect(role);
     // Year, month or day makes the time split; an hour or second column alone does not.
     const bool any_split = map[Role::Year] || map[Role::Month] || map[Role::Day];
     if (!any_split)
@@ -178,8 +190,8 @@ ColumnMap map_columns(const std::vector<std::string>& header, const ColumnReques
       for (Role role : {Role::Year, Role::Month, Role::Day})
         if (!map[role])
           throw Error(where + "the origin time is split across columns but no " + role_name(role) +
-                      " column was found (name it with " + role_name(role) + "_column); the header has " +
-                      header_list(header));
+                      " column was found (name it with " + role_name(role) +
+                      "_column); the header has " + header_list(header));
     }
   }
   if (!map[Role::Time] && !map[Role::Year]) detect(Role::Time);

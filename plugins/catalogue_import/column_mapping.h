@@ -40,12 +40,15 @@ struct ColumnMap {
   std::array<std::optional<std::size_t>, kRoleCount> column;  // header index per role
   bool z_is_depth = false;
   bool split_time() const { return column[static_cast<std::size_t>(Role::Year)].has_value(); }
-  const std::optional<std::size_t>& operator[](Role r) const { return column[static_cast<std::size_t>(r)]; }
+  const std::optional<std::size_t>& operator[](Role r) const {
+    return column[static_cast<std::size_t>(r)];
+  }
 };
 
 // Resolves the request against a header. Throws adit::Error (prefixed by
 // `where`, "file:line: ") when a named column is missing, a coordinate
 // column cannot be found, or time is split without year, month and day.
-ColumnMap map_columns(const std::vector<std::string>& header, const ColumnRequest& request, const std::string& where);
+ColumnMap map_columns(const std::vector<std::string>& header, const ColumnRequest& request,
+                      const std::string& where);
 
 }  // namespace adit::catalogue

@@ -6,10 +6,14 @@ namespace adit::catalogue {
 
 const char* delimiter_name(Delimiter d) {
   switch (d) {
-    case Delimiter::Comma: return "comma";
-    case Delimiter::Semicolon: return "semicolon";
-    case Delimiter::Tab: return "tab";
-    case Delimiter::Whitespace: return "whitespace";
+    case Delimiter::Comma:
+      return "comma";
+    case Delimiter::Semicolon:
+      return "semicolon";
+    case Delimiter::Tab:
+      return "tab";
+    case Delimiter::Whitespace:
+      return "whitespace";
   }
   return "?";
 }
@@ -24,7 +28,9 @@ Delimiter detect_delimiter(const std::string& header) {
 
 namespace {
 
-bool blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+bool blank(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n';
+}
 
 std::string trim(const std::string& s) {
   std::size_t a = 0, b = s.size();
@@ -37,7 +43,9 @@ std::string trim(const std::string& s) {
 
 std::vector<std::string> split_cells(const std::string& line, Delimiter d) {
   const char separator = d == Delimiter::Comma ? ',' : d == Delimiter::Semicolon ? ';' : '\t';
-  const auto is_separator = [&](char c) { return d == Delimiter::Whitespace ? blank(c) : c == separator; };
+  const auto is_separator = [&](char c) {
+    return d == Delimiter::Whitespace ? blank(c) : c == separator;
+  };
   std::vector<std::string> cells;
   std::string cell;
   bool quoted = false, in_cell = false;

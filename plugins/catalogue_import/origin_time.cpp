@@ -16,7 +16,9 @@ long long days_from_civil(long long year, unsigned month, unsigned day) {
 
 namespace {
 
-bool whole(double v) { return std::isfinite(v) && std::floor(v) == v; }
+bool whole(double v) {
+  return std::isfinite(v) && std::floor(v) == v;
+}
 
 unsigned days_in_month(long long year, unsigned month) {
   static const unsigned days[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
@@ -26,18 +28,24 @@ unsigned days_in_month(long long year, unsigned month) {
 
 }  // namespace
 
-std::optional<double> epoch_seconds(double year, double month, double day, double hour, double minute,
-                                    double second, std::string& problem) {
-  if (!whole(year) || year < 1000 || year > 9999) problem = "year " + std::to_string(year) + " is not a year";
-  else if (!whole(month) || month < 1 || month > 12) problem = "month must be 1 to 12";
-  else if (!whole(day) || day < 1 || day > days_in_month(static_cast<long long>(year), static_cast<unsigned>(month)))
+std::optional<double> epoch_seconds(double year, double month, double day, double hour,
+                                    double minute, double second, std::string& problem) {
+  if (!whole(year) || year < 1000 || year > 9999)
+    problem = "year " + std::to_string(year) + " is not a year";
+  else if (!whole(month) || month < 1 || month > 12)
+    problem = "month must be 1 to 12";
+  else if (!whole(day) || day < 1 ||
+           day > days_in_month(static_cast<long long>(year), static_cast<unsigned>(month)))
     problem = "day is not in that month";
-  else if (!whole(hour) || hour < 0 || hour > 23) problem = "hour must be 0 to 23";
-  else if (!whole(minute) || minute < 0 || minute > 59) problem = "minute must be 0 to 59";
-  else if (!std::isfinite(second) || second < 0 || second >= 61) problem = "second must be 0 to below 61";
+  else if (!whole(hour) || hour < 0 || hour > 23)
+    problem = "hour must be 0 to 23";
+  else if (!whole(minute) || minute < 0 || minute > 59)
+    problem = "minute must be 0 to 59";
+  else if (!std::isfinite(second) || second < 0 || second >= 61)
+    problem = "second must be 0 to below 61";
   else {
-    const long long days =
-        days_from_civil(static_cast<long long>(year), static_cast<unsigned>(month), static_cast<unsigned>(day));
+    const long long days = days_from_civil(
+        static_cast<long long>(year), static_cast<unsigned>(month), static_cast<unsigned>(day));
     return static_cast<double>(days) * 86400.0 + hour * 3600.0 + minute * 60.0 + second;
   }
   return std::nullopt;

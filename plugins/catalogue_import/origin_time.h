@@ -15,8 +15,8 @@ long long days_from_civil(long long year, unsigned month, unsigned day);
 
 // Seconds since the epoch; an empty optional when a field is out of range
 // (month 13, hour 24, second 61...). `problem` then says which.
-std::optional<double> epoch_seconds(double year, double month, double day, double hour, double minute,
-                                    double second, std::string& problem);
+std::optional<double> epoch_seconds(double year, double month, double day, double hour,
+                                    double minute, double second, std::string& problem);
 
 // "2016-10-26T03:15:35.882", "2016-10-26 03:15:35", "2016/10/26 03:15",
 // "2016-10-26", with an optional trailing "Z". Empty optional when it is

@@ -10,7 +10,9 @@ namespace adit::core::seismic {
 std::string density_field_name(DensityQuantity quantity) {
   return quantity == DensityQuantity::Energy ? "energy_density" : "event_density";
 }
-std::string density_unit(DensityQuantity quantity) { return quantity == DensityQuantity::Energy ? "J/m^3" : "1/m^3"; }
+std::string density_unit(DensityQuantity quantity) {
+  return quantity == DensityQuantity::Energy ? "J/m^3" : "1/m^3";
+}
 
 namespace {
 
@@ -24,7 +26,8 @@ const Field& attribute(const PointSet& events, const std::string& name, const st
 bool passes(const EventFilter& filter, const Field* time, const Field* magnitude, std::size_t i) {
   if (time) {
     const double t = time->values[i];
-    if (std::isnan(t) || (filter.from && t < *filter.from) || (filter.to && t > *filter.to)) return false;
+    if (std::isnan(t) || (filter.from && t < *filter.from) || (filter.to && t > *filter.to))
+      return false;
   }
   if (magnitude) {
     const double m = magnitude->values[i];
@@ -37,14 +40,15 @@ bool passes(const EventFilter& filter, const Field* time, const Field* magnitude
 
 }  // namespace
 
-DensityResult event_density(const PointSet& events, const GridSpec& box, const DensityOptions& options,
-                            Progress& progress) {
+DensityResult event_density(const PointSet& events, const GridSpec& box,
+                            const DensityOptions& options, Progress& progress) {
   const double size[3] = {box.size.x, box.size.y, box.size.z};
   for (int a = 0; a < 3; ++a)
     if (!(size[a] > 0) || box.cells[a] < 1)
-      throw Error("the density grid needs a size > 0 and at least one cell along every axis (axis " +
-                  std::string(1, "xyz"[a]) + " has size " + std::to_string(size[a]) + " and " +
-                  std::to_string(box.cells[a]) + " cells)");
+      throw Error(
+          "the density grid needs a size > 0 and at least one cell along every axis (axis " +
+          std::string(1, "xyz"[a]) + " has size " + std::to_string(size[a]) + " and " +
+          std::to_string(box.cells[a]) + " cells)");
   const Field* time = options.filter.from || options.filter.to
                           ? &attribute(events, "time", "for the time window (--from, --to)")
                           : nullptr;
@@ -72,7 +76,8 @@ DensityResult event_density(const PointSet& events, const GridSpec& box, const D
   for (std::size_t i = 0; i < events.positions.size(); ++i) {
     if ((i & 65535) == 0) {
       progress.check();
-      progress.report(static_cast<double>(i) / static_cast<double>(events.positions.size()), "binning events");
+      progress.report(static_cast<double>(i) / static_cast<double>(events.positions.size()),
+                      "binning events");
     }
     if (!passes(options.filter, time, magnitude, i)) {
       ++result.filtered;
@@ -89,7 +94,8 @@ DensityResult event_density(const PointSet& events, const GridSpec& box, const D
         inside = false;
         break;
       }
-      cell[a] = std::min(static_cast<int>(u), box.cells[a] - 1);  // the far face belongs to the last cell
+      cell[a] =
+          std::min(static_cast<int>(u), box.cells[a] - 1);  // the far face belongs to the last cell
       local[a] = u - cell[a];
     }
     if (!inside) {
@@ -99,7 +105,9 @@ DensityResult event_density(const PointSet& events, const GridSpec& box, const D
     double weight = 1.0;
     if (energy) {
       weight = energy->values[i];
-      if (!(weight >= 0)) throw Error("event #" + std::to_string(i) + " has no usable energy (" + std::to_string(weight) + ")");
+      if (!(weight >= 0))
+        throw Error("event #" + std::to_string(i) + " has no usable energy (" +
+                    std::to_string(weight) + ")");
     }
     ++result.inside;
     result.total += weight;
@@ -123,7 +131,8 @@ DensityResult event_density(const PointSet& events, const GridSpec& box, const D
     }
     for (int v = 0; v < 8; ++v) {
       const double share = on_vertex >= 0 ? (v == on_vertex ? 1.0 : 0.0) : w[v] / w_sum;
-      sum[grid.index(cell[0] + (v & 1), cell[1] + ((v >> 1) & 1), cell[2] + ((v >> 2) & 1))] += weight * share;
+      sum[grid.index(cell[0] + (v & 1), cell[1] + ((v >> 1) & 1), cell[2] + ((v >> 2) & 1))] +=
+          weight * share;
     }
   }
   for (double& s : sum) s /= result.cell_volume;

@@ -23,7 +23,7 @@ enum class DensityMethod { Count, Distribute };
 enum class DensityQuantity { Events, Energy };  // 1/m^3, or J/m^3 from the "energy" attribute
 
 struct EventFilter {
-  std::optional<double> from, to;            // the "time" attribute, s (inclusive)
+  std::optional<double> from, to;                      // the "time" attribute, s (inclusive)
   std::optional<double> min_magnitude, max_magnitude;  // the "magnitude" attribute (inclusive)
 };
 
@@ -46,8 +46,8 @@ struct DensityResult {
 // box's far faces are inside. Throws adit::Error when the box is flat, a
 // filter needs an attribute the events lack (naming it), or an event's
 // energy is NaN or negative for the energy density.
-DensityResult event_density(const PointSet& events, const GridSpec& box, const DensityOptions& options,
-                            Progress& progress);
+DensityResult event_density(const PointSet& events, const GridSpec& box,
+                            const DensityOptions& options, Progress& progress);
 
 // "event_density" / "energy_density" and its unit "1/m^3" / "J/m^3".
 std::string density_field_name(DensityQuantity quantity);

@@ -44,8 +44,8 @@ std::string format_time(double seconds) {
   unsigned month, day;
   civil_from_days(days, year, month, day);
   char text[64];
-  std::snprintf(text, sizeof text, "%04lld-%02u-%02uT%02lld:%02lld:%02lld.%03lld", year, month, day, rest / 3'600'000,
-                rest / 60'000 % 60, rest / 1000 % 60, rest % 1000);
+  std::snprintf(text, sizeof text, "%04lld-%02u-%02uT%02lld:%02lld:%02lld.%03lld", year, month, day,
+                rest / 3'600'000, rest / 60'000 % 60, rest / 1000 % 60, rest % 1000);
   return text;
 }
 
@@ -55,7 +55,8 @@ std::optional<double> parse_time(const std::string& text) {
   if (std::sscanf(text.c_str(), "%4d-%2d-%2d%n", &year, &month, &day, &used) == 3) {
     const char* rest = text.c_str() + used;
     int more = 0;
-    if ((*rest == 'T' || *rest == ' ') && std::sscanf(rest + 1, "%2d:%2d%n", &hour, &minute, &more) == 2) {
+    if ((*rest == 'T' || *rest == ' ') &&
+        std::sscanf(rest + 1, "%2d:%2d%n", &hour, &minute, &more) == 2) {
       rest += 1 + more;
       if (*rest == ':') {
         char* end = nullptr;
@@ -65,11 +66,13 @@ std::optional<double> parse_time(const std::string& text) {
       }
     }
     if (*rest == 'Z') ++rest;
-    if (*rest != '\0' || month < 1 || month > 12 || day < 1 || day > 31 || hour > 23 || minute > 59 || second < 0 ||
-        second >= 61)
+    if (*rest != '\0' || month < 1 || month > 12 || day < 1 || day > 31 || hour > 23 ||
+        minute > 59 || second < 0 || second >= 61)
       return std::nullopt;
-    return static_cast<double>(days_from_civil(year, static_cast<unsigned>(month), static_cast<unsigned>(day))) *
-               86400.0 + hour * 3600.0 + minute * 60.0 + second;
+    return static_cast<double>(
+               days_from_civil(year, static_cast<unsigned>(month), static_cast<unsigned>(day))) *
+               86400.0 +
+           hour * 3600.0 + minute * 60.0 + second;
   }
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);

@@ -32,7 +32,8 @@ fs::path folder(const std::string& name) {
 
 TEST_CASE("a model's catalogue dataset is read with the parameters of its entry") {
   const fs::path dir = folder("parameters");
-  std::ofstream(dir / "events.csv") << "E;N;Z;Mag\n1000000.25;6000000.5;120;1.5\n1000001;6000001;130;0.5\n";
+  std::ofstream(dir / "events.csv")
+      << "E;N;Z;Mag\n1000000.25;6000000.5;120;1.5\n1000001;6000001;130;0.5\n";
   std::ofstream(dir / "model.adit")
       << kModelStart
       << R"({"name": "events", "file": "events.csv", "importer": "adit.importer.catalogue_csv",
@@ -40,7 +41,8 @@ TEST_CASE("a model's catalogue dataset is read with the parameters of its entry"
   core::PluginRegistry registry({ADIT_BUILD_PLUGIN_DIR});
   registry.rescan();
   SilentProgress progress;
-  const render::ModelContents contents = render::read_model((dir / "model.adit").string(), registry, progress);
+  const render::ModelContents contents =
+      render::read_model((dir / "model.adit").string(), registry, progress);
   INFO(contents.warnings.size());
   REQUIRE(contents.dataset_contents.size() == 1);
   REQUIRE(contents.dataset_contents[0].point_sets.size() == 1);
@@ -62,13 +64,16 @@ TEST_CASE("a dataset file the importer refuses is a warning, and the model opens
   const fs::path dir = folder("refused");
   std::ofstream(dir / "bad.csv") << "x,y,z\n1,2,oops\n";
   std::ofstream(dir / "model.adit")
-      << kModelStart << R"({"name": "events", "file": "bad.csv", "importer": "adit.importer.catalogue_csv"}]})";
+      << kModelStart
+      << R"({"name": "events", "file": "bad.csv", "importer": "adit.importer.catalogue_csv"}]})";
   core::PluginRegistry registry({ADIT_BUILD_PLUGIN_DIR});
   registry.rescan();
   SilentProgress progress;
-  const render::ModelContents contents = render::read_model((dir / "model.adit").string(), registry, progress);
+  const render::ModelContents contents =
+      render::read_model((dir / "model.adit").string(), registry, progress);
   REQUIRE(contents.dataset_contents.size() == 1);
   CHECK(contents.dataset_contents[0].point_sets.empty());
   REQUIRE_FALSE(contents.warnings.empty());
-  CHECK_THAT(contents.warnings.back(), Catch::Contains("dataset 'events'") && Catch::Contains("bad.csv:2"));
+  CHECK_THAT(contents.warnings.back(),
+             Catch::Contains("dataset 'events'") && Catch::Contains("bad.csv:2"));
 }

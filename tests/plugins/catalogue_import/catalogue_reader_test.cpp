@@ -10,10 +10,11 @@ using namespace adit::catalogue;
 using namespace adit::catalogue::test;
 
 TEST_CASE("a comma catalogue with split time and depth positive down") {
-  const ImportedData data = read_text("toc2me-like.csv",
-                                      "EventID,Year,Month,Day,Hour,minute,second,Easting (m),Northing (m),TVD (m),MW,MWBB\n"
-                                      "1,2016,10,26,3,15,35.882,484535,6023072,3613,-0.21,       NaN\n"
-                                      "2,2016,12,31,23,59,59.5,484685.125,6023172.5,3917,-0.07,0.11\n");
+  const ImportedData data = read_text(
+      "toc2me-like.csv",
+      "EventID,Year,Month,Day,Hour,minute,second,Easting (m),Northing (m),TVD (m),MW,MWBB\n"
+      "1,2016,10,26,3,15,35.882,484535,6023072,3613,-0.21,       NaN\n"
+      "2,2016,12,31,23,59,59.5,484685.125,6023172.5,3917,-0.07,0.11\n");
   REQUIRE(data.point_sets.size() == 1);
   const PointSet& set = data.point_sets[0];
   REQUIRE(set.positions.size() == 2);
@@ -32,20 +33,24 @@ TEST_CASE("a comma catalogue with split time and depth positive down") {
   CHECK_FALSE(set.attributes.find("Year"));  // time columns make "time", not attributes
   const std::string mapping = warning_starting(data, "mapped columns: ");
   CHECK_THAT(mapping, Catch::Contains("z <- -'TVD (m)' (depth positive down)") &&
-                          Catch::Contains("magnitude <- 'MW'") && Catch::Contains("'Year' 'Month' 'Day'"));
+                          Catch::Contains("magnitude <- 'MW'") &&
+                          Catch::Contains("'Year' 'Month' 'Day'"));
   CHECK(warning_starting(data, "NaN cells: ") == "NaN cells: 'MWBB' 1");
 }
 
 TEST_CASE("delimiters are detected: semicolon, tab and whitespace read alike") {
-  const std::string rows[] = {"x;y;z;time;mag", "10.5;20;-30;2020-01-02T03:04:05.25;1.5", "11;21;-31;2020-01-02 03:04;2"};
-  for (const auto& [name, separator] : {std::pair<const char*, const char*>{"semicolon", ";"}, {"tab", "\t"},
+  const std::string rows[] = {"x;y;z;time;mag", "10.5;20;-30;2020-01-02T03:04:05.25;1.5",
+                              "11;21;-31;2020-01-02 03:04;2"};
+  for (const auto& [name, separator] : {std::pair<const char*, const char*>{"semicolon", ";"},
+                                        {"tab", "\t"},
                                         {"whitespace", "   "}}) {
     std::string text;
     for (std::string row : rows) {
       std::string out;
       for (char c : row) out += c == ';' ? std::string(separator) : std::string(1, c);
       if (std::string(name) == "whitespace") {  // an ISO time with a blank would split: use 'T'
-        for (std::size_t p = out.find(" 03:04"); p != std::string::npos; p = out.find(" 03:04")) out[p] = 'T';
+        for (std::size_t p = out.find(" 03:04"); p != std::string::npos; p = out.find(" 03:04"))
+          out[p] = 'T';
       }
       text += out + "\n";
     }
@@ -54,16 +59,20 @@ TEST_CASE("delimiters are detected: semicolon, tab and whitespace read alike") {
     REQUIRE(data.point_sets.at(0).positions.size() == 2);
     CHECK(data.point_sets[0].positions[0].x == 10.5);
     CHECK(data.point_sets[0].positions[1].z == -31.0);
-    CHECK(attribute(data, "time").values[0] == Approx(utc_seconds(2020, 1, 2, 3, 4, 5.25)).margin(1e-6));
-    CHECK(attribute(data, "time").values[1] == Approx(utc_seconds(2020, 1, 2, 3, 4, 0)).margin(1e-6));
-    CHECK_THAT(warning_starting(data, "mapped columns: "), Catch::Contains(std::string("(") + name + " delimited)"));
+    CHECK(attribute(data, "time").values[0] ==
+          Approx(utc_seconds(2020, 1, 2, 3, 4, 5.25)).margin(1e-6));
+    CHECK(attribute(data, "time").values[1] ==
+          Approx(utc_seconds(2020, 1, 2, 3, 4, 0)).margin(1e-6));
+    CHECK_THAT(warning_starting(data, "mapped columns: "),
+               Catch::Contains(std::string("(") + name + " delimited)"));
   }
 }
 
 TEST_CASE("header names are matched without case and units, energy in joules") {
-  const ImportedData data = read_text("names.csv",
-                                      "Origin Time,EASTING [m],Northing (m),Elevation (m),Local_Magnitude,Energy (J),Type\n"
-                                      "2021-03-04T05:06:07Z,1,2,3,0.5,1e6,blast\n");
+  const ImportedData data = read_text(
+      "names.csv",
+      "Origin Time,EASTING [m],Northing (m),Elevation (m),Local_Magnitude,Energy (J),Type\n"
+      "2021-03-04T05:06:07Z,1,2,3,0.5,1e6,blast\n");
   const PointSet& set = data.point_sets.at(0);
   CHECK(set.positions.at(0).z == 3.0);  // elevation: up
   CHECK(attribute(data, "energy").values == std::vector<double>{1e6});
@@ -90,13 +99,15 @@ TEST_CASE("columns named by parameters override detection, and z_positive sets t
 TEST_CASE("presets name the columns of common layouts") {
   CatalogueOptions options;
   options.preset = "en_depth";
-  const ImportedData data = read_text("preset.csv", "time,easting,northing,depth,magnitude,energy\n"
-                                                    "2019-06-01,100,200,300,1,2\n",
+  const ImportedData data = read_text("preset.csv",
+                                      "time,easting,northing,depth,magnitude,energy\n"
+                                      "2019-06-01,100,200,300,1,2\n",
                                       options);
   CHECK(data.point_sets.at(0).positions.at(0).z == -300.0);
   CHECK(attribute(data, "time").values[0] == utc_seconds(2019, 6, 1, 0, 0, 0));
   options.preset = "no_such_layout";
-  CHECK_THROWS_WITH(read_text("preset-bad.csv", "x,y,z\n1,2,3\n", options), Catch::Contains("no_such_layout"));
+  CHECK_THROWS_WITH(read_text("preset-bad.csv", "x,y,z\n1,2,3\n", options),
+                    Catch::Contains("no_such_layout"));
 }
 
 TEST_CASE("rows without usable coordinates or time are skipped and counted with their lines") {
@@ -110,7 +121,8 @@ TEST_CASE("rows without usable coordinates or time are skipped and counted with 
                                       "4,5,6,2020-01-02\n");
   CHECK(data.point_sets.at(0).positions.size() == 2);
   CHECK(warning_starting(data, "skipped rows: ") ==
-        "skipped rows: 3 (2 without usable coordinates: lines 3, 5; 1 without a usable origin time: line 6)");
+        "skipped rows: 3 (2 without usable coordinates: lines 3, 5; 1 without a usable origin "
+        "time: line 6)");
   CHECK(warning_starting(data, "NaN cells: ") == "NaN cells: 'x' 1, 'y' 1, 'time' 1");
 }
 
@@ -131,8 +143,9 @@ TEST_CASE("energy from magnitude when asked and there is no energy column") {
 }
 
 TEST_CASE("a whitespace header keeps each unit with its name") {
-  const ImportedData data = read_text("units.txt", "Easting (m)  Northing (m)  Depth [m]  Mw\n"
-                                                   "100.5  200.25  300  1.1\n");
+  const ImportedData data = read_text("units.txt",
+                                      "Easting (m)  Northing (m)  Depth [m]  Mw\n"
+                                      "100.5  200.25  300  1.1\n");
   const Vec3 p = data.point_sets.at(0).positions.at(0);
   CHECK(p.x == 100.5);
   CHECK(p.y == 200.25);

@@ -18,7 +18,8 @@ inline std::filesystem::path case_folder() {
   const std::string name = Catch::getResultCapture().getCurrentTestName();
   std::string safe;
   for (char c : name) safe += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("adit-catalogue-" + safe.substr(0, 80));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("adit-catalogue-" + safe.substr(0, 80));
   std::filesystem::create_directories(dir);
   return dir;
 }

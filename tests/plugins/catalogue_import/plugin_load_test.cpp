@@ -19,7 +19,8 @@ TEST_CASE("the catalogue plugin registers one importer for .csv and .tsv") {
   CHECK(importer->id() == "adit.importer.catalogue_csv");
   CHECK(importer->extensions() == std::vector<std::string>{".csv", ".tsv"});
 
-  const std::string path = write_text("plugin-read.csv", "E;N;Z;Mag\n1000000.25;6000000.5;120;1.5\n");
+  const std::string path =
+      write_text("plugin-read.csv", "E;N;Z;Mag\n1000000.25;6000000.5;120;1.5\n");
   ParamValues params;
   params.set("delimiter", std::string("semicolon"));
   params.set("x_column", std::string("E"));
@@ -34,5 +35,6 @@ TEST_CASE("the catalogue plugin registers one importer for .csv and .tsv") {
   CHECK(data.point_sets[0].attributes.find("magnitude"));
 
   params.set("magnitude_column", std::string("Mw"));
-  CHECK_THROWS_WITH(importer->read(path, params, progress), Catch::Contains("plugin-read.csv:1: no column 'Mw'"));
+  CHECK_THROWS_WITH(importer->read(path, params, progress),
+                    Catch::Contains("plugin-read.csv:1: no column 'Mw'"));
 }

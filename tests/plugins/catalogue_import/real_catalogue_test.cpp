@@ -19,7 +19,8 @@ using namespace adit::catalogue::test;
 
 namespace {
 
-const char* const kCatalogue = "/work/shared/data/seismic/ToC2ME-Eaton2018/Catalog_Eaton2018_SRL.csv";
+const char* const kCatalogue =
+    "/work/shared/data/seismic/ToC2ME-Eaton2018/Catalog_Eaton2018_SRL.csv";
 
 struct Row {
   std::vector<std::string> cells;
@@ -43,7 +44,8 @@ std::vector<Row> plain_rows() {
 
 bool catalogue_present() {
   if (std::ifstream(kCatalogue)) return true;
-  WARN("skipped: " << kCatalogue << " is absent (the ToC2ME catalogue is read from /work/shared, not shipped)");
+  WARN("skipped: " << kCatalogue
+                   << " is absent (the ToC2ME catalogue is read from /work/shared, not shipped)");
   return false;
 }
 
@@ -81,13 +83,15 @@ TEST_CASE("the ToC2ME catalogue imports every event with its time span and magni
   const Field& magnitude = attribute(data, "magnitude");
   CHECK(*std::min_element(magnitude.values.begin(), magnitude.values.end()) == m_min);
   CHECK(*std::max_element(magnitude.values.begin(), magnitude.values.end()) == m_max);
-  for (const char* kept : {"EventID", "MWBB", "MWg", "MLBB", "MLg"}) CHECK(set.attributes.find(kept));
+  for (const char* kept : {"EventID", "MWBB", "MWg", "MLBB", "MLg"})
+    CHECK(set.attributes.find(kept));
 
   // NaN cells counted per column, as the text has them.
   std::size_t nan_mwbb = 0;
   for (const Row& r : rows) nan_mwbb += r.cells.at(11).find("NaN") != std::string::npos;
   CHECK(nan_mwbb > 0);
-  CHECK_THAT(warning_starting(data, "NaN cells: "), Catch::Contains("'MWBB' " + std::to_string(nan_mwbb)));
+  CHECK_THAT(warning_starting(data, "NaN cells: "),
+             Catch::Contains("'MWBB' " + std::to_string(nan_mwbb)));
 }
 
 TEST_CASE("the ToC2ME events at 6e6 m northing are placed to the millimetre") {

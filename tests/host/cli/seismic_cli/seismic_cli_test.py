@@ -152,6 +152,13 @@ check(adit("density", csv, "--grid", grid, "--from", "soon", "-o", out).returnco
 # ---------------------------------------------------------------- the ToC2ME catalogue
 if os.path.exists(TOC2ME):
     rows = np.genfromtxt(TOC2ME, delimiter=",", skip_header=1)
+    report = json.loads(adit("import", TOC2ME, "--json").stdout)
+    events = report["point_sets"][0]
+    check(events["points"] == len(rows) == 4083, f"ToC2ME import: {events['points']} events")
+    first = min(calendar.timegm(tuple(int(v) for v in r[1:6]) + (0,)) + r[6] for r in rows)
+    check(abs(events["time_span"]["first_s"] - first) < 1e-3, "ToC2ME import: first origin time")
+    check(events["magnitude_range"] == [rows[:, 10].min(), rows[:, 10].max()], "ToC2ME import: magnitudes")
+    check(events["nan_counts"].get("MWBB") == int(np.isnan(rows[:, 11]).sum()), "ToC2ME import: NaN count of MWBB")
     e, n, tvd = rows[:, 7], rows[:, 8], rows[:, 9]
     lo = np.array([e.min() - 50, n.min() - 50, -tvd.max() - 50])
     size = np.array([e.max() - e.min() + 100, n.max() - n.min() + 100, tvd.max() - tvd.min() + 100])

@@ -31,7 +31,8 @@ PointSet random_events(std::size_t n, Vec3 centre, double lo, double hi, unsigne
   PointSet set;
   std::vector<double> time, mag, energy;
   for (std::size_t i = 0; i < n; ++i) {
-    set.positions.push_back(centre + Vec3{coordinate(generator), coordinate(generator), coordinate(generator)});
+    set.positions.push_back(
+        centre + Vec3{coordinate(generator), coordinate(generator), coordinate(generator)});
     time.push_back(static_cast<double>(i));
     mag.push_back(magnitude(generator));
     energy.push_back(std::pow(10.0, 1.5 * mag.back() + 4.8));
@@ -55,7 +56,8 @@ DensityResult density(const PointSet& events, const GridSpec& spec, DensityMetho
 
 }  // namespace
 
-TEST_CASE("density totals equal the number and energy of the events inside, both methods, near and far") {
+TEST_CASE(
+    "density totals equal the number and energy of the events inside, both methods, near and far") {
   for (const Vec3 offset : {Vec3{0, 0, 0}, Vec3{484000, 6023000, -3600}}) {
     // Events from -20 to 120 m in a box of 0..100 m: some fall outside.
     const PointSet events = random_events(5000, offset, -20, 120, 11);
@@ -71,7 +73,8 @@ TEST_CASE("density totals equal the number and energy of the events inside, both
       }
     }
     for (const DensityMethod method : {DensityMethod::Count, DensityMethod::Distribute}) {
-      INFO("offset " << offset.x << ", method " << (method == DensityMethod::Count ? "count" : "distribute"));
+      INFO("offset " << offset.x << ", method "
+                     << (method == DensityMethod::Count ? "count" : "distribute"));
       const DensityResult n = density(events, spec, method);
       CHECK(n.inside == inside);
       CHECK(n.outside == 5000 - inside);
@@ -95,23 +98,27 @@ TEST_CASE("count: cell centres hold a plain histogram over the cell volume") {
   CHECK(r.cell_volume == 10.0 * 8.0 * 5.0);
   std::vector<double> histogram(4 * 5 * 8, 0.0);
   for (const Vec3 p : events.positions) {
-    const int i = std::min(3, static_cast<int>((p.x - 10) / 10)), j = std::min(4, static_cast<int>((p.y - 20) / 8)),
+    const int i = std::min(3, static_cast<int>((p.x - 10) / 10)),
+              j = std::min(4, static_cast<int>((p.y - 20) / 8)),
               k = std::min(7, static_cast<int>((p.z - 30) / 5));
     histogram[i + 4 * (j + 5 * k)] += 1;
   }
   const std::vector<double>& v = r.grid.fields.fields[0].values;
-  for (std::size_t c = 0; c < histogram.size(); ++c) CHECK(v[c] * r.cell_volume == Approx(histogram[c]));
+  for (std::size_t c = 0; c < histogram.size(); ++c)
+    CHECK(v[c] * r.cell_volume == Approx(histogram[c]));
 }
 
 TEST_CASE("distribute: one event's inverse-distance shares by hand") {
   // One 2 x 2 x 2 m cell; the event at (0.5, 0.5, 0.5) from its corner.
   PointSet one;
   one.positions = {{0.5, 0.5, 0.5}};
-  const DensityResult r = density(one, box({0, 0, 0}, {2, 2, 2}, {1, 1, 1}), DensityMethod::Distribute);
+  const DensityResult r =
+      density(one, box({0, 0, 0}, {2, 2, 2}, {1, 1, 1}), DensityMethod::Distribute);
   REQUIRE(r.grid.dims == std::array<int, 3>{2, 2, 2});
   // Distances to the corners: sqrt(0.75) once, sqrt(2.75) three times,
   // sqrt(4.75) three times, sqrt(6.75) once.
-  const double w0 = 1 / std::sqrt(0.75), w1 = 1 / std::sqrt(2.75), w2 = 1 / std::sqrt(4.75), w3 = 1 / std::sqrt(6.75);
+  const double w0 = 1 / std::sqrt(0.75), w1 = 1 / std::sqrt(2.75), w2 = 1 / std::sqrt(4.75),
+               w3 = 1 / std::sqrt(6.75);
   const double total = w0 + 3 * w1 + 3 * w2 + w3;
   const std::vector<double>& v = r.grid.fields.fields[0].values;
   const double volume = 8;
@@ -122,7 +129,8 @@ TEST_CASE("distribute: one event's inverse-distance shares by hand") {
   CHECK(std::accumulate(v.begin(), v.end(), 0.0) * volume == Approx(1.0));
 
   one.positions = {{2, 0, 2}};  // on a vertex (the far faces are inside): all of it there
-  const DensityResult on = density(one, box({0, 0, 0}, {2, 2, 2}, {1, 1, 1}), DensityMethod::Distribute);
+  const DensityResult on =
+      density(one, box({0, 0, 0}, {2, 2, 2}, {1, 1, 1}), DensityMethod::Distribute);
   CHECK(on.grid.fields.fields[0].values[on.grid.index(1, 0, 1)] * volume == 1.0);
   CHECK(on.inside == 1);
 }
@@ -133,7 +141,8 @@ TEST_CASE("time window and magnitude range leave events out, and are counted") {
   EventFilter filter;
   filter.from = 100;
   filter.to = 299;  // times are 0..999 s: 200 events
-  const DensityResult window = density(events, spec, DensityMethod::Distribute, DensityQuantity::Events, filter);
+  const DensityResult window =
+      density(events, spec, DensityMethod::Distribute, DensityQuantity::Events, filter);
   CHECK(window.inside == 200);
   CHECK(window.filtered == 800);
   CHECK(grid_total(window) == Approx(200.0));
@@ -142,9 +151,10 @@ TEST_CASE("time window and magnitude range leave events out, and are counted") {
   filter.min_magnitude = 0.5;
   filter.max_magnitude = 1.5;
   const Field& m = *events.attributes.find("magnitude");
-  const auto in_range = static_cast<std::size_t>(
-      std::count_if(m.values.begin(), m.values.end(), [](double v) { return v >= 0.5 && v <= 1.5; }));
-  const DensityResult range = density(events, spec, DensityMethod::Count, DensityQuantity::Events, filter);
+  const auto in_range = static_cast<std::size_t>(std::count_if(
+      m.values.begin(), m.values.end(), [](double v) { return v >= 0.5 && v <= 1.5; }));
+  const DensityResult range =
+      density(events, spec, DensityMethod::Count, DensityQuantity::Events, filter);
   CHECK(range.inside == in_range);
   CHECK(range.filtered == 1000 - in_range);
   CHECK(grid_total(range) == Approx(static_cast<double>(in_range)));

@@ -21,7 +21,8 @@ double utc(int year, int month, int day, int hour, int minute, int second) {
 }  // namespace
 
 TEST_CASE("origin times parse and format as ISO 8601 UTC") {
-  CHECK(parse_time("2016-10-26T03:15:35.882").value() == Approx(utc(2016, 10, 26, 3, 15, 35) + 0.882));
+  CHECK(parse_time("2016-10-26T03:15:35.882").value() ==
+        Approx(utc(2016, 10, 26, 3, 15, 35) + 0.882));
   CHECK(parse_time("2016-10-26 03:15").value() == utc(2016, 10, 26, 3, 15, 0));
   CHECK(parse_time("2000-02-29").value() == utc(2000, 2, 29, 0, 0, 0));
   CHECK(parse_time("1477451735").value() == 1477451735.0);
