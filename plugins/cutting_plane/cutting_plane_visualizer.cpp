@@ -2,6 +2,7 @@
 
 #include "exact_section.h"
 #include "plane_section.h"
+#include "wall_values.h"
 
 #include <adit/viz/contour_display.h>
 #include <adit/error.h>
@@ -13,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace adit::cutting_plane {
 namespace {
@@ -43,11 +45,24 @@ bool derivable_from_solution(const std::string& field) {
   }
 }
 
-// The field at each point from the solution; NaN inside an opening.
-std::vector<double> solution_values(const Solution& solution, const std::string& field,
+// The field at each point: on a wall the wall's own (wall_values.h), else
+// the solution's; NaN inside an opening.
+std::vector<double> solution_values(const Solution& solution, const WallValues& on_walls, const std::string& field,
                                     const std::vector<Vec3>& points, Progress& progress) {
-  const std::vector<PointResult> results = solution.evaluate(points, progress);
-  const std::size_t n = points.size();
+  std::vector<double> values(points.size(), std::nan(""));
+  std::vector<Vec3> rock;
+  std::vector<std::size_t> rock_index;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (const std::optional<double> wall = on_walls.at(points[i])) {
+      values[i] = *wall;
+    } else {
+      rock.push_back(points[i]);
+      rock_index.push_back(i);
+    }
+  }
+  if (rock.empty()) return values;
+  const std::vector<PointResult> results = solution.evaluate(rock, progress);
+  const std::size_t n = rock.size();
   if (results.size() != n)
     throw Error("the solution gave " + std::to_string(results.size()) + " results for " + std::to_string(n) + " points");
   FieldSet fields;
@@ -63,8 +78,7 @@ std::vector<double> solution_values(const Solution& solution, const std::string&
   fields.set(std::move(stress));
   fields.set(std::move(displacement));
   const auto source = viz::ScalarSource::resolve(fields, field, n, "the solution");
-  std::vector<double> values(n);
-  for (std::size_t i = 0; i < n; ++i) values[i] = results[i].inside ? std::nan("") : source.at(i);
+  for (std::size_t i = 0; i < n; ++i) values[rock_index[i]] = results[i].inside ? std::nan("") : source.at(i);
   return values;
 }
 
@@ -82,7 +96,7 @@ std::vector<TriangleSurface> stressed_walls(const VisualInput& input) {
 std::string CuttingPlaneVisualizer::description() const {
   return "Planes through the grid (plan, north-south, east-west or any normal) coloured by a scalar, with "
          "discrete contour bands. With the solution, a plane is cut exactly by the walls and valued at its "
-         "own vertices, refined near the walls; otherwise it is interpolated trilinearly from the grid and "
+         "own vertices (on a wall, the wall's own values), refined near the walls; otherwise it is interpolated trilinearly from the grid and "
          "its openings follow the grid.";
 }
 
@@ -157,6 +171,7 @@ RenderGeometry CuttingPlaneVisualizer::build_planes(const VisualInput& input, co
     direct = solution && derivable_from_solution(field);
   }
   const std::vector<TriangleSurface> walls = direct ? stressed_walls(input) : std::vector<TriangleSurface>{};
+  const WallValues on_walls(walls, field);
   const Vec3 box_lo = grid.origin, box_hi = grid.point(grid.dims[0] - 1, grid.dims[1] - 1, grid.dims[2] - 1);
   ExactSectionOptions exact;
   exact.max_edge = step;
@@ -171,7 +186,9 @@ RenderGeometry CuttingPlaneVisualizer::build_planes(const VisualInput& input, co
     const Plane plane{normal, positions[n]};
     if (direct) {
       cut_exact(walls, plane, box_lo, box_hi,
-                [&](const std::vector<Vec3>& points) { return solution_values(*solution, field, points, progress); },
+                [&](const std::vector<Vec3>& points) {
+                  return solution_values(*solution, on_walls, field, points, progress);
+                },
                 exact, sections[n]);
     } else {
       cut(sampler, source, plane, step, sections[n]);

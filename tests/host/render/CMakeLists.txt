@@ -69,3 +69,10 @@ add_dependencies(render_layer_input_cache_test cutting_plane wall_contours)
 # A model's datasets read on opening, with their entries' importer parameters.
 adit_add_test(render_dataset_loading_test SOURCES dataset_loading_test.cpp LIBRARIES adit_render)
 add_dependencies(render_dataset_loading_test catalogue_import)
+
+# The powerhouse solved through the plugins: exact cutting plane against the
+# wall stresses where they meet, isosurface clipped at the walls.
+find_package(CGAL REQUIRED)
+adit_add_test(render_exact_planes_test SOURCES exact_planes_test.cpp LIBRARIES adit_render CGAL::CGAL)
+add_dependencies(render_exact_planes_test cutting_plane marching_cubes bem_solver extrusion_mesher skin_mesher
+                 quadtree_facer generalized_hoek_brown)

@@ -221,7 +221,10 @@ VisualInput tunnel_results(double r, int n) {
   g.fields.set(sf);
   input.grids.push_back(g);
   TriangleSurface wall = test::cylinder_surface(r, n, 20);
-  wall.point_fields.set({"stress", FieldKind::SymTensor, "MPa", std::vector<double>(6 * wall.vertices.size(), 1.0)});
+  // The walls carry the same field at their vertices, as a solve's do.
+  Field wall_stress{"stress", FieldKind::SymTensor, "MPa", {}};
+  for (const Vec3& p : wall.vertices) wall_stress.values.insert(wall_stress.values.end(), {30 + p.x, 5, 2, 0, 0, 0});
+  wall.point_fields.set(wall_stress);
   input.surfaces.push_back(wall);
   // A surface without stresses (an imported fault, say) is not a wall.
   TriangleSurface fault;
