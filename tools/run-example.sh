@@ -34,7 +34,9 @@ step "solve: BEM stresses on the walls and on the model's grids"
 step "visualizations as VTK polydata (open in ParaView)"
 "$bin/adit" viz adit.visualizer.wall_contours --input "$out/results/walls.vtu" \
   --param field=sigma1 --param count=10 -o "$out/wall_contours.vtp"
-"$bin/adit" viz adit.visualizer.cutting_plane --input "$out/results" \
+# On the model (solved again) rather than the results folder: with the
+# solution the plane is cut exactly by the walls and valued at its own points.
+"$bin/adit" viz adit.visualizer.cutting_plane --input "$model" \
   --param field=sigma1 --param grid=volume --param orientation=north-south --param positions=30 -o "$out/cutting_plane.vtp"
 "$bin/adit" viz adit.visualizer.isosurface --input "$out/results" \
   --param field=sigma1 --param grid=volume --param values=20 -o "$out/isosurface.vtp"
@@ -44,8 +46,11 @@ step "visualizations as VTK polydata (open in ParaView)"
 step "pictures"
 "$bin/adit" render "$model" -o "$out/wall_contours.png" \
   --layer adit.visualizer.wall_contours:field=sigma1,count=10
-"$bin/adit" render "$model" -o "$out/cutting_plane.png" \
-  --layer adit.visualizer.cutting_plane:field=sigma1,grid=volume,orientation=north-south,positions=30
+# Seen from the east: the plane's exact section through both caverns and the
+# busbar, with the walls' contours behind it in the openings, one bar.
+"$bin/adit" render "$model" -o "$out/cutting_plane.png" --view east \
+  --layer adit.visualizer.wall_contours:field=sigma1,count=10 \
+  --layer adit.visualizer.cutting_plane:field=sigma1,grid=volume,orientation=north-south,positions=30,count=10
 "$bin/adit" render "$model" -o "$out/isosurface.png" \
   --layer adit.visualizer.isosurface:field=sigma1,grid=volume,values=20
 "$bin/adit" render "$model" -o "$out/ribbons.png" --layer adit.visualizer.stress_ribbons:grid=volume,start=-10,20,12,end=70,20,12,count=12
