@@ -1,5 +1,7 @@
 #include "render/colour_bars.h"
 
+#include "render/strength_colours.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -33,6 +35,14 @@ std::vector<FieldRange> field_ranges(const Scene& scene) {
 }
 
 FieldRange round_range(const FieldRange& range, int intervals) {
+  if (is_strength_factor(range.field)) {
+    // Always 0 to 2, so SF = 1 is the middle edge (strength_colours.h).
+    const ScalarMapping mapping = strength_factor_mapping(intervals);
+    FieldRange fixed = range;
+    fixed.min = mapping.min;
+    fixed.max = mapping.max;
+    return fixed;
+  }
   intervals = std::max(intervals, 1);
   const double lo = range.min, hi = range.max > range.min ? range.max : range.min + 1.0;
   if (!std::isfinite(lo) || !std::isfinite(hi)) return range;
@@ -57,7 +67,9 @@ FieldRange round_range(const FieldRange& range, int intervals) {
   return range;
 }
 
-int field_intervals(const Scene& scene, const std::string& field, const std::string& unit) {
+namespace {
+
+int requested_intervals(const Scene& scene, const std::string& field, const std::string& unit) {
   const SceneLayer* first = nullptr;
   for (const SceneLayer& layer : scene.layers) {
     if (!shows_field(layer) || layer.field != field || layer.unit != unit) continue;
@@ -65,6 +77,13 @@ int field_intervals(const Scene& scene, const std::string& field, const std::str
     if (!first) first = &layer;
   }
   return first && first->style.scalars.bands > 0 ? first->style.scalars.bands : 8;
+}
+
+}  // namespace
+
+int field_intervals(const Scene& scene, const std::string& field, const std::string& unit) {
+  const int requested = requested_intervals(scene, field, unit);
+  return is_strength_factor(field) ? strength_factor_intervals(requested) : requested;
 }
 
 void share_colour_bars(Scene& scene) {
@@ -79,6 +98,8 @@ void share_colour_bars(Scene& scene) {
     }
     ScalarMapping mapping = (banded ? banded : first)->style.scalars;
     if (banded) mapping.bands = banded->fixed_bands;
+    // A strength factor looks the same in every picture, banded or smooth.
+    if (is_strength_factor(range.field)) mapping = strength_factor_mapping(mapping.bands);
     const FieldRange rounded = round_range(range, mapping.bands > 0 ? mapping.bands : 8);
     mapping.min = rounded.min;
     mapping.max = rounded.max;

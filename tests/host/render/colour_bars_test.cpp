@@ -6,6 +6,7 @@
 #include "render/colour_bars.h"
 #include "render/mock_engine.h"
 #include "render/shapes.h"
+#include "render/strength_colours.h"
 #include "render/surface_mesh.h"
 #include "render/visual_layers.h"
 
@@ -138,10 +139,19 @@ TEST_CASE("result walls beside a cutting plane: one bar, the plane contoured at 
     INFO(layer.name);
     CHECK(same_mapping(layer.style.scalars, bar));
     if (layer.name != "plane") continue;
-    // Band values are the middles of the bar's own bands.
-    for (float v : layer.mesh.scalars) {
-      const double t = (double(v) - bar.min) / (bar.max - bar.min) * bar.bands;
-      CHECK(std::abs(t - std::floor(t) - 0.5) < 1e-3);
+    // The plane keeps the true values and each triangle lies within one of
+    // the bar's own bands, so the bands drawn are its contours.
+    const RenderMesh& m = layer.mesh;
+    for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+      double mean = 0;
+      for (int c = 0; c < 3; ++c) mean += m.scalars[m.indices[t + c]] / 3.0;
+      const double width = (double(bar.max) - bar.min) / bar.bands;
+      const double band = std::floor((mean - bar.min) / width);
+      for (int c = 0; c < 3; ++c) {
+        const double v = m.scalars[m.indices[t + c]];
+        CHECK(v >= bar.min + band * width - 1e-3);
+        CHECK(v <= bar.min + (band + 1) * width + 1e-3);
+      }
       ++plane_values;
     }
   }
@@ -187,4 +197,73 @@ TEST_CASE("bars are labelled at round numbers covering the values", "[render][co
       CHECK(std::abs(tick - std::round(tick)) < 1e-3);
     }
   }
+}
+
+namespace {
+
+// Red well above blue: the warm half of the strength map.
+bool warm(glm::vec3 c) { return c.r > c.b + 0.2f; }
+
+}  // namespace
+
+TEST_CASE("strength factor colours: SF = 1 is a band edge, below it warm, above it cool", "[render][colour_bars]") {
+  for (int requested : {0, 3, 7, 8, 10, 12}) {
+    INFO("requested " << requested);
+    const ScalarMapping m = strength_factor_mapping(requested);
+    CHECK(m.map == ColourMapId::Strength);
+    CHECK(m.min == 0.0f);
+    CHECK(m.max == 2.0f);
+    // 1 is a band edge, and every edge a round number (steps 0.5, 0.25, 0.2).
+    REQUIRE(m.bands % 2 == 0);
+    const double step = 2.0 / m.bands;
+    CHECK((step == 0.5 || step == 0.25 || step == 0.2));
+    CHECK(warm(mapped_colour(m, 0.8f)));
+    CHECK(warm(mapped_colour(m, 0.999f)));
+    CHECK(warm(mapped_colour(m, 0.05f)));
+    for (float cool : {1.0f, 1.2f, 1.9f, 5.0f}) {
+      INFO("SF " << cool);
+      CHECK_FALSE(warm(mapped_colour(m, cool)));
+      CHECK(mapped_colour(m, cool).b > mapped_colour(m, cool).r);
+    }
+    // The edge at 1 is where warm turns cool: just below and at it differ.
+    CHECK(mapped_colour(m, 0.999f) != mapped_colour(m, 1.0f));
+  }
+  CHECK(is_strength_factor("strength_factor"));
+  CHECK(is_strength_factor("walls.strength_factor"));
+  CHECK_FALSE(is_strength_factor("sigma1"));
+  CHECK_FALSE(is_strength_factor("xstrength_factor"));
+}
+
+TEST_CASE("every layer showing strength factor uses the strength map over 0 to 2", "[render][colour_bars]") {
+  Fixture f;
+  REQUIRE(f.registry.find("adit.visualizer.wall_contours"));
+  // The walls' SF spans 0.5 to 2.5: the bar still spans 0 to 2.
+  f.document.add("sf walls", layer_data(f.registry, parse_layer_spec(
+                                                        "adit.visualizer.wall_contours:field=strength_factor,count=10")));
+  const Scene scene = f.scene();
+  const ColourBar* bar = nullptr;
+  for (const ColourBar& b : scene.colour_bars)
+    if (b.title == "strength_factor") bar = &b;
+  REQUIRE(bar);
+  CHECK(bar->mapping.map == ColourMapId::Strength);
+  CHECK(bar->mapping.min == 0.0f);
+  CHECK(bar->mapping.max == 2.0f);
+  CHECK(bar->mapping.bands == 10);
+  std::size_t shown = 0;
+  for (const SceneLayer& layer : scene.layers)
+    if (layer.style.use_scalars && layer.field == "strength_factor") {
+      CHECK(same_mapping(layer.style.scalars, bar->mapping));
+      ++shown;
+    }
+  CHECK(shown > 0);
+  check_frame_agrees(scene);
+  // Result walls coloured by strength factor directly, whatever map they had.
+  Scene direct;
+  direct.add_surface(walls(), "strength_factor");
+  direct.layers.back().style.scalars = {ColourMapId::Viridis, 0.5f, 2.5f, 0};
+  share_colour_bars(direct);
+  REQUIRE(direct.colour_bars.size() == 1);
+  CHECK(direct.colour_bars[0].mapping.map == ColourMapId::Strength);
+  CHECK(direct.colour_bars[0].mapping.bands == 8);
+  CHECK(same_mapping(direct.layers[0].style.scalars, direct.colour_bars[0].mapping));
 }
