@@ -3,6 +3,7 @@
 #include "core/document/commands.h"
 #include "core/document/document_model.h"
 #include "core/model/model_file.h"
+#include "core/plugins/crash_report.h"
 #include "gui/panels.h"
 #include "gui/settings_paths.h"
 #include "render/document_loading.h"
@@ -36,6 +37,11 @@ App::App(const AppOptions& options)
   viewport.set_overlay([this](Viewport& v) { draw_modelling_overlay(*this, v); });
   mesh_check_token_ = document.subscribe([this](const core::DocumentChange& change) { on_mesh_check_change(change); });
   recovery_token_ = document.subscribe([this](const core::DocumentChange&) { ++document_edits_; });
+  // A job that ignores Cancel is reported with the plugin call it is stuck in.
+  worker.set_blame([] {
+    char running[1024];
+    return core::describe_running_plugin(running, sizeof running) ? std::string(running) : std::string();
+  });
   if (options.demo_mesh) {
     // A sphere with a height field: shows lighting, bands and the colour bar
     // without any plugin or file.

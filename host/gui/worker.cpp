@@ -4,7 +4,6 @@
 
 #include <adit/error.h>
 
-#include <chrono>
 
 namespace adit::gui {
 
@@ -15,51 +14,75 @@ void Worker::WorkerProgress::report(double value, const std::string& text) {
 }
 
 std::string Worker::stage() const {
-  std::lock_guard<std::mutex> lock(progress_.mutex);
-  return progress_.stage;
+  if (!job_) return {};
+  std::lock_guard<std::mutex> lock(job_->progress.mutex);
+  return job_->progress.stage;
 }
 
 Worker::~Worker() {
   cancel();
+  const auto give_up = std::chrono::steady_clock::now() + grace_;
+  while (job_ && !job_->done && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  // One that still runs is left to end with the process: the objects it
+  // calls hold their plugin library loaded themselves (guarded_object.h).
+  if (job_ && !job_->done) abandon();
   if (thread_.joinable()) thread_.join();
 }
 
 bool Worker::start(const std::string& label, std::function<void(Progress&)> job,
                    std::function<void()> finish) {
-  if (running_) return false;
+  if (job_) return false;
   if (thread_.joinable()) thread_.join();
   label_ = label;
-  error_.clear();
-  cancelled_ = false;
   finish_ = std::move(finish);
-  progress_.fraction = 0.0f;
-  progress_.cancel = false;
-  progress_.report(0.0, label);
-  running_ = true;
-  done_ = false;
-  thread_ = std::thread([this, job = std::move(job)] {
+  cancelled_at_.reset();
+  job_ = std::make_shared<JobState>();
+  job_->progress.report(0.0, label);
+  thread_ = std::thread([state = job_, job = std::move(job)] {
     try {
-      job(progress_);
+      job(state->progress);
     } catch (const Cancelled&) {
-      cancelled_ = true;
+      state->cancelled = true;
     } catch (const std::exception& e) {
-      error_ = e.what();
+      state->error = e.what();
     } catch (...) {
-      error_ = "unknown failure";
+      state->error = "unknown failure";
     }
-    done_ = true;
+    state->done = true;
   });
   return true;
 }
 
+void Worker::cancel() {
+  if (!job_) return;
+  job_->progress.cancel = true;
+  if (!cancelled_at_) cancelled_at_ = std::chrono::steady_clock::now();
+}
+
+void Worker::abandon() {
+  const std::string running = blame_ ? blame_() : std::string();
+  log_.error(label_ + ": not responding " + std::to_string(grace_.count()) + " ms after Cancel" +
+             (running.empty() ? std::string() : "; " + running + " did not return") +
+             ". Its work is abandoned (it may keep a processor busy until Adit quits).");
+  thread_.detach();
+  job_.reset();
+  finish_ = nullptr;
+  ++abandoned_;
+}
+
 void Worker::poll() {
-  if (!running_ || !done_) return;
+  if (!job_) return;
+  if (!job_->done) {
+    if (cancelled_at_ && std::chrono::steady_clock::now() - *cancelled_at_ >= grace_) abandon();
+    return;
+  }
   thread_.join();
-  running_ = false;
-  if (cancelled_) {
+  const std::shared_ptr<JobState> state = std::move(job_);
+  if (state->cancelled) {
     log_.warning(label_ + ": cancelled");
-  } else if (!error_.empty()) {
-    log_.error(label_ + ": " + error_);
+  } else if (!state->error.empty()) {
+    log_.error(label_ + ": " + state->error);
   } else if (finish_) {
     try {
       finish_();
@@ -71,7 +94,10 @@ void Worker::poll() {
 }
 
 void Worker::wait() {
-  while (running_ && !done_) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  while (job_ && !job_->done) {
+    if (cancelled_at_ && std::chrono::steady_clock::now() - *cancelled_at_ >= grace_) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
   poll();
 }
 

@@ -1,16 +1,24 @@
-// Long work (opening a model, importing a file) on a background thread, so
-// the window keeps drawing; its progress shows in the log panel, where
-// Cancel stops it at the job's next Progress::check(). One job at a time.
-// The job must not touch the document: it returns its result to `finish`,
-// which runs on the GUI thread (in poll()).
+// Long work (opening a model, importing a file, the analysis) on a
+// background thread, so the window keeps drawing; its progress shows in the
+// log panel, where Cancel stops it at the job's next Progress::check(). One
+// job at a time. The job must not touch the document: it returns its result
+// to `finish`, which runs on the GUI thread (in poll()).
+//
+// A job that does not stop within 1 s of Cancel (a plugin that hangs, or
+// never checks) is abandoned: it is reported as not responding, naming what
+// blame() says is running, the program gets control back, and the thread is
+// left to itself; whatever it returns later is dropped. Its state is its own
+// (JobState), so the next job cannot be disturbed by it.
 #pragma once
 
 #include <adit/progress.h>
 
 #include <atomic>
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -21,23 +29,35 @@ class Log;
 class Worker {
  public:
   explicit Worker(Log& log) : log_(log) {}
-  ~Worker();  // cancels and joins a running job
+  // Cancels and joins a running job; one that does not stop within the
+  // grace period is abandoned too, and ends with the process.
+  ~Worker();
 
   // job runs on the worker thread; finish (may be empty) on the GUI thread
   // after the job succeeded. Errors and cancellation go to the log.
   // Returns false (and starts nothing) while another job runs.
   bool start(const std::string& label, std::function<void(Progress&)> job,
              std::function<void()> finish);
-  // On the GUI thread every frame: completes a finished job.
+  // On the GUI thread every frame: completes a finished job, or abandons
+  // one that ignored Cancel for longer than the grace period.
   void poll();
-  // Blocks until the current job is done, then polls (screenshot mode).
+  // Blocks until the current job is done (or abandoned), then polls
+  // (screenshot mode).
   void wait();
 
-  bool busy() const { return running_; }
-  void cancel() { progress_.cancel = true; }
+  bool busy() const { return static_cast<bool>(job_); }
+  void cancel();
   const std::string& label() const { return label_; }
-  float fraction() const { return progress_.fraction; }
+  float fraction() const { return job_ ? job_->progress.fraction.load() : 0.0f; }
   std::string stage() const;
+
+  // What is running when a job does not respond ("plugin 'x' (path) in
+  // evaluate"), for the log; empty when unknown.
+  void set_blame(std::function<std::string()> blame) { blame_ = std::move(blame); }
+  // How long a cancelled job may take to return before it is abandoned.
+  void set_grace(std::chrono::milliseconds grace) { grace_ = grace; }
+  // Jobs abandoned so far (their threads may still run).
+  int abandoned() const { return abandoned_; }
 
  private:
   class WorkerProgress final : public Progress {
@@ -49,14 +69,24 @@ class Worker {
     mutable std::mutex mutex;
     std::string stage;
   };
+  // Shared by the GUI thread and the job's thread, which keeps it alive.
+  struct JobState {
+    WorkerProgress progress;
+    std::string error;
+    bool cancelled = false;
+    std::atomic<bool> done{false};
+  };
+  void abandon();
 
   Log& log_;
   std::thread thread_;
-  std::atomic<bool> running_{false}, done_{false};
-  WorkerProgress progress_;
-  std::string label_, error_;
-  bool cancelled_ = false;
+  std::shared_ptr<JobState> job_;  // null when idle
+  std::string label_;
   std::function<void()> finish_;
+  std::function<std::string()> blame_;
+  std::chrono::milliseconds grace_{1000};
+  std::optional<std::chrono::steady_clock::time_point> cancelled_at_;
+  int abandoned_ = 0;
 };
 
 }  // namespace adit::gui

@@ -140,3 +140,43 @@ TEST_CASE("worker: Cancel stops a job at its next check", "[gui]") {
   CHECK_FALSE(finished);
   CHECK(log.lines().back().text == "long: cancelled");
 }
+
+TEST_CASE("worker: a job that ignores Cancel is abandoned within the grace period, and the next job runs", "[gui]") {
+  Log log;
+  Worker worker(log);
+  worker.set_grace(std::chrono::milliseconds(300));
+  worker.set_blame([] { return std::string("plugin 'test.failure_criterion.hanging' in sigma1_at_failure"); });
+  // Stands for a plugin that hangs: it never checks; released at the end so
+  // the thread does not outlive the test.
+  auto release = std::make_shared<std::atomic<bool>>(false);
+  bool finished = false;
+  REQUIRE(worker.start("Analysis", [release](Progress&) {
+    while (!*release) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }, [&] { finished = true; }));
+  worker.cancel();
+  const auto start = std::chrono::steady_clock::now();
+  while (worker.busy() && std::chrono::steady_clock::now() - start < std::chrono::seconds(5)) {
+    worker.poll();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  CHECK_FALSE(worker.busy());
+  CHECK(seconds >= 0.3);
+  CHECK(seconds < 1.0);
+  CHECK(worker.abandoned() == 1);
+  CHECK(log.lines().back().level == LogLevel::Error);
+  CHECK_THAT(log.lines().back().text,
+             Catch::StartsWith("Analysis: not responding 300 ms after Cancel; plugin "
+                               "'test.failure_criterion.hanging' in sigma1_at_failure did not return."));
+
+  // Control is back: the next job runs and finishes; the abandoned one,
+  // when it returns at last, finishes nothing.
+  bool second = false;
+  REQUIRE(worker.start("second", [](Progress& p) { p.report(1.0, "done"); }, [&] { second = true; }));
+  worker.wait();
+  CHECK(second);
+  *release = true;
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  worker.poll();
+  CHECK_FALSE(finished);
+}
