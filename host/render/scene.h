@@ -26,8 +26,9 @@ struct SceneLayer {
   // What the scalars of a scalar-coloured layer are ("sigma1", "MPa"):
   // every layer of one field is coloured by one mapping, its colour bar's.
   std::string field, unit;
-  // > 0: the scalars are band values of this many intervals over the
-  // layer's range, fixed by its visualizer, so the field's bar must use them.
+  // > 0: the visualizer contoured the layer in this many intervals over its
+  // range (each triangle within one, the scalars the true values), so the
+  // field's bar uses them.
   int fixed_bands = 0;
   // The range of the values themselves, before any sharing or rounding of
   // the mapping (min > max: not known, the mapping's range stands in).
