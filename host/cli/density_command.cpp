@@ -163,6 +163,7 @@ int run_density(const std::vector<std::string>& args) {
                               {"events_inside", std::to_string(result.inside)},
                               {"events_outside", std::to_string(result.outside)},
                               {"events_filtered", std::to_string(result.filtered)},
+                              {"events_without_energy", std::to_string(result.without_energy)},
                               {"cell_volume_m3", std::to_string(result.cell_volume)}};
   if (options.filter.from)
     metadata.solver_settings.emplace_back("from", core::seismic::format_time(*options.filter.from));
@@ -178,9 +179,10 @@ int run_density(const std::vector<std::string>& args) {
             << " onto " << result.grid.dims[0] << " x " << result.grid.dims[1] << " x "
             << result.grid.dims[2] << " points: " << *out << "\n"
             << "inside " << result.inside << ", outside the grid " << result.outside
-            << ", left out by the filters " << result.filtered << "; total " << result.total
-            << (energy ? " J" : " events") << " (sum of density x cell volume "
-            << result.cell_volume << " m^3)\n";
+            << ", left out by the filters " << result.filtered
+            << (energy ? ", without an energy " + std::to_string(result.without_energy) : "")
+            << "; total " << result.total << (energy ? " J" : " events")
+            << " (sum of density x cell volume " << result.cell_volume << " m^3)\n";
   return kExitOk;
 }
 
@@ -204,7 +206,8 @@ CommandRegistration registration(
      "  -o, --out OUT.vti     the grid file to write\n"
      "  --method M            count (default) or distribute\n"
      "  --energy              energy density (J/m^3) from the 'energy' attribute\n"
-     "                        (catalogues with magnitude only: --param\n"
+     "                        (events whose energy is NaN are left out and counted;\n"
+     "                        catalogues with magnitude only: --param\n"
      "                        energy_from_magnitude=true)\n"
      "  --from T0, --to T1    time window, inclusive: 2016-10-26T03:15:00 (UTC) or\n"
      "                        seconds since 1970-01-01\n"

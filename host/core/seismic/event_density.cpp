@@ -105,9 +105,13 @@ DensityResult event_density(const PointSet& events, const GridSpec& box,
     double weight = 1.0;
     if (energy) {
       weight = energy->values[i];
+      if (std::isnan(weight)) {  // a NaN cell in the catalogue: left out, and counted
+        ++result.without_energy;
+        continue;
+      }
       if (!(weight >= 0))
-        throw Error("event #" + std::to_string(i) + " has no usable energy (" +
-                    std::to_string(weight) + ")");
+        throw Error("event #" + std::to_string(i) + " has a negative energy (" +
+                    std::to_string(weight) + " J)");
     }
     ++result.inside;
     result.total += weight;

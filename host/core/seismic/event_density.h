@@ -34,18 +34,20 @@ struct DensityOptions {
 };
 
 struct DensityResult {
-  Grid3D grid;               // one scalar field, "event_density" or "energy_density"
-  std::size_t inside = 0;    // events that passed the filters and lie in the box
-  std::size_t outside = 0;   // passed the filters, outside the box
-  std::size_t filtered = 0;  // left out by the time or magnitude filter
-  double total = 0;          // their number or energy (J): sum(density) * cell volume
-  double cell_volume = 0;    // m^3
+  Grid3D grid;                     // one scalar field, "event_density" or "energy_density"
+  std::size_t inside = 0;          // events that passed the filters and lie in the box
+  std::size_t outside = 0;         // passed the filters, outside the box
+  std::size_t filtered = 0;        // left out by the time or magnitude filter
+  std::size_t without_energy = 0;  // inside, left out of the energy density: energy NaN
+  double total = 0;                // their number or energy (J): sum(density) * cell volume
+  double cell_volume = 0;          // m^3
 };
 
 // box: every axis with a size > 0 and at least one cell. Events on the
 // box's far faces are inside. Throws adit::Error when the box is flat, a
 // filter needs an attribute the events lack (naming it), or an event's
-// energy is NaN or negative for the energy density.
+// energy is negative; events with a NaN energy are left out of the energy
+// density and counted.
 DensityResult event_density(const PointSet& events, const GridSpec& box,
                             const DensityOptions& options, Progress& progress);
 

@@ -174,3 +174,23 @@ TEST_CASE("the density refuses a flat grid and a filter on an attribute the even
                             DensityQuantity::Energy),
                     Catch::Contains("no 'energy' attribute"));
 }
+
+TEST_CASE("events with a NaN energy are left out of the energy density and counted") {
+  PointSet events = random_events(100, {0, 0, 0}, 0, 10, 9);
+  Field& energy = *events.attributes.find("energy");
+  double expected = 0;
+  for (std::size_t i = 0; i < energy.values.size(); ++i) {
+    if (i % 10 == 0)
+      energy.values[i] = std::nan("");
+    else
+      expected += energy.values[i];
+  }
+  const GridSpec spec = box({0, 0, 0}, {10, 10, 10}, {4, 4, 4});
+  const DensityResult r = density(events, spec, DensityMethod::Distribute, DensityQuantity::Energy);
+  CHECK(r.without_energy == 10);
+  CHECK(r.inside == 90);
+  CHECK(grid_total(r) == Approx(expected).epsilon(1e-12));
+  energy.values[1] = -5;
+  CHECK_THROWS_WITH(density(events, spec, DensityMethod::Count, DensityQuantity::Energy),
+                    Catch::Contains("event #1 has a negative energy"));
+}
