@@ -2,11 +2,11 @@
 
 #include "core/plugins/crash_report.h"
 
+#include <sys/time.h>
+#include <unistd.h>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
-#include <sys/time.h>
-#include <unistd.h>
 
 namespace adit::cli {
 namespace {
@@ -40,7 +40,9 @@ extern "C" void on_sigint(int) {
   setitimer(ITIMER_REAL, &deadline, nullptr);
 }
 
-extern "C" void on_deadline(int) { stop_now(); }
+extern "C" void on_deadline(int) {
+  stop_now();
+}
 
 void install(int signal, void (*handler)(int), struct sigaction* previous) {
   struct sigaction action {};
@@ -90,7 +92,9 @@ void TerminalProgress::report(double fraction, const std::string& stage) {
   last_print_ = now;
 }
 
-bool TerminalProgress::cancelled() const { return interrupt_requested.load(); }
+bool TerminalProgress::cancelled() const {
+  return interrupt_requested.load();
+}
 
 void TerminalProgress::finish() {
   if (interactive_ && !last_stage_.empty()) std::fputc('\n', stderr);

@@ -4,7 +4,6 @@
 
 #include <adit/error.h>
 
-
 namespace adit::gui {
 
 void Worker::WorkerProgress::report(double value, const std::string& text) {

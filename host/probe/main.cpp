@@ -13,10 +13,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cstdio>
 #include <fcntl.h>
-#include <string>
 #include <unistd.h>
+#include <cstdio>
+#include <string>
 
 namespace {
 
@@ -42,7 +42,8 @@ int main(int argc, char** argv) {
   PluginRegistry registry({}, ProbeSettings::in_process());
   const LibraryEntry entry = registry.load_file(argv[1]);
   nlohmann::json components = nlohmann::json::array();
-  for (const ComponentEntry& component : registry.components()) components.push_back(component_to_json(component));
+  for (const ComponentEntry& component : registry.components())
+    components.push_back(component_to_json(component));
   const nlohmann::json verdict = {{"accepted", entry.loaded},
                                   {"reason", entry.reason},
                                   {"library", library_to_json(entry)},

@@ -4,9 +4,9 @@
 #include "core/plugins/loaded_library.h"
 #include "core/plugins/plugin_call_marker.h"
 
+#include <unistd.h>
 #include <csignal>
 #include <cstring>
-#include <unistd.h>
 
 namespace adit::core {
 
@@ -21,11 +21,16 @@ alignas(16) char alternate_stack[64 * 1024];
 
 const char* signal_name(int signal) {
   switch (signal) {
-    case SIGSEGV: return "Segmentation fault";
-    case SIGBUS: return "Bus error";
-    case SIGFPE: return "Floating point exception";
-    case SIGILL: return "Illegal instruction";
-    case SIGABRT: return "Aborted";
+    case SIGSEGV:
+      return "Segmentation fault";
+    case SIGBUS:
+      return "Bus error";
+    case SIGFPE:
+      return "Floating point exception";
+    case SIGILL:
+      return "Illegal instruction";
+    case SIGABRT:
+      return "Aborted";
   }
   return "signal";
 }
@@ -73,7 +78,8 @@ void append_text(char* buffer, std::size_t size, std::size_t* used, const char* 
 void append_number(char* buffer, std::size_t size, std::size_t* used, long number) {
   char digits[24];
   int count = 0;
-  unsigned long value = number < 0 ? 0UL - static_cast<unsigned long>(number) : static_cast<unsigned long>(number);
+  unsigned long value =
+      number < 0 ? 0UL - static_cast<unsigned long>(number) : static_cast<unsigned long>(number);
   do {
     digits[count++] = static_cast<char>('0' + value % 10);
     value /= 10;

@@ -2,15 +2,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cerrno>
-#include <csignal>
-#include <cstring>
 #include <fcntl.h>
 #include <poll.h>
 #include <spawn.h>
 #include <sys/wait.h>
-#include <thread>
 #include <unistd.h>
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <thread>
 
 extern char** environ;
 
@@ -55,7 +55,8 @@ Outputs read_until(int verdict_fd, int error_fd, std::chrono::steady_clock::time
   int open = 2;
   char buffer[4096];
   while (open > 0) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) return out;
     const int ready = ::poll(fds, 2, static_cast<int>(left.count()));
     if (ready < 0 && errno == EINTR) continue;
@@ -148,21 +149,29 @@ ProbeVerdict probe_library(const std::string& probe_program, const std::string& 
   verdict_pipe.close_write();
   error_pipe.close_write();
   if (spawned != 0)
-    return {false, "cannot start the plugin probe " + probe_program + ": " + std::strerror(spawned), false};
+    return {false, "cannot start the plugin probe " + probe_program + ": " + std::strerror(spawned),
+            false};
 
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   const Outputs outputs = read_until(verdict_pipe.read, error_pipe.read, deadline);
   bool killed = false;
-  const int status = reap(child, outputs.finished ? deadline + std::chrono::seconds(1) : deadline, &killed);
+  const int status =
+      reap(child, outputs.finished ? deadline + std::chrono::seconds(1) : deadline, &killed);
 
-  if (killed) return {false, "did not finish in the probe within " + seconds_text(timeout) + " s (hangs while loading)"};
+  if (killed)
+    return {false, "did not finish in the probe within " + seconds_text(timeout) +
+                       " s (hangs while loading)"};
   if (WIFSIGNALED(status)) {
     const int signal = WTERMSIG(status);
     // Ctrl+C reaches the probe too (the same process group): not its fault.
-    if (signal == SIGINT || signal == SIGTERM || signal == SIGHUP || signal == SIGKILL || signal == SIGQUIT)
-      return {false, "the plugin probe was stopped by signal " + std::to_string(signal) + " (" + strsignal(signal) + ")",
+    if (signal == SIGINT || signal == SIGTERM || signal == SIGHUP || signal == SIGKILL ||
+        signal == SIGQUIT)
+      return {false,
+              "the plugin probe was stopped by signal " + std::to_string(signal) + " (" +
+                  strsignal(signal) + ")",
               false};
-    return {false, "crashed in the probe: signal " + std::to_string(signal) + " (" + strsignal(signal) + ")"};
+    return {false, "crashed in the probe: signal " + std::to_string(signal) + " (" +
+                       strsignal(signal) + ")"};
   }
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   try {

@@ -4,14 +4,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sys/stat.h>
+#include <unistd.h>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <system_error>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -50,7 +50,8 @@ std::optional<ProbeCache::Stamp> ProbeCache::stamp_of(const std::string& library
   if (::stat(library.c_str(), &status) != 0) return std::nullopt;
   Stamp stamp;
   stamp.size = size;
-  stamp.mtime_ns = static_cast<std::int64_t>(status.st_mtim.tv_sec) * 1000000000 + status.st_mtim.tv_nsec;
+  stamp.mtime_ns =
+      static_cast<std::int64_t>(status.st_mtim.tv_sec) * 1000000000 + status.st_mtim.tv_nsec;
   return stamp;
 }
 

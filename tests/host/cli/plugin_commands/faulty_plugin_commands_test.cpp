@@ -8,6 +8,8 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -15,9 +17,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <thread>
-#include <unistd.h>
 
 using adit::test::run_adit;
 using nlohmann::json;
@@ -48,9 +48,12 @@ struct Workspace {
     std::ofstream(file) << R"({
   "format": "adit-model", "version": 1,
   "material": {"E": 50000.0, "nu": 0.25,
-    "criterion": {"plugin": ")" << criterion << R"(", "parameters": )" << parameters << R"(}},
+    "criterion": {"plugin": ")"
+                        << criterion << R"(", "parameters": )" << parameters
+                        << R"(}},
   "field_stress": {"sxx": 30, "syy": 20, "szz": 15, "sxy": 0, "syz": 0, "szx": 0},
-  "excavations": [{"name": "sphere", "surface": ")" ADIT_SOURCE_DIR R"(/assets/examples/surfaces/icosphere_2.obj"}],
+  "excavations": [{"name": "sphere", "surface": ")" ADIT_SOURCE_DIR
+                           R"(/assets/examples/surfaces/icosphere_2.obj"}],
   "grids": [{"name": "box", "origin": [-2.5, -2.5, -2.5], "size": [5, 5, 5], "cells": [4, 4, 4]}],
   "analysis": {"strength_factor": "stress_ratio"}
 })";
@@ -76,9 +79,12 @@ const std::string kMohrCoulombParameters = R"({"cohesion": 10.0, "friction_angle
 
 }  // namespace
 
-TEST_CASE("adit plugins lists libraries that crash or throw while loading as refused, and the good ones") {
+TEST_CASE(
+    "adit plugins lists libraries that crash or throw while loading as refused, and the good "
+    "ones") {
   Workspace work;
-  const auto run = run_adit("plugins --json", kFaulty + ":" + ADIT_FIXTURE_PLUGIN_DIR, work.environment());
+  const auto run =
+      run_adit("plugins --json", kFaulty + ":" + ADIT_FIXTURE_PLUGIN_DIR, work.environment());
   INFO(run.err);
   REQUIRE(run.exit_code == 0);
   const json listing = json::parse(run.out);
@@ -107,8 +113,9 @@ TEST_CASE("adit plugins lists libraries that crash or throw while loading as ref
 TEST_CASE("adit solve with a good criterion works with faulty libraries on the plugin path") {
   Workspace work;
   const std::string out = (work.path / "out").string();
-  const auto run = run_adit("solve '" + work.model(kMohrCoulomb, kMohrCoulombParameters) + "' --out '" + out + "'",
-                            kFaulty, work.environment());
+  const auto run = run_adit(
+      "solve '" + work.model(kMohrCoulomb, kMohrCoulombParameters) + "' --out '" + out + "'",
+      kFaulty, work.environment());
   INFO(run.err);
   CHECK(run.exit_code == 0);
   CHECK(fs::exists(fs::path(out) / "summary.json"));
@@ -118,24 +125,27 @@ TEST_CASE("adit solve with a good criterion works with faulty libraries on the p
 TEST_CASE("adit solve with a criterion that crashes names it and exits 70, writing no results") {
   Workspace work;
   const std::string out = (work.path / "out").string();
-  const auto run = run_adit("solve '" + work.model("test.failure_criterion.crashing") + "' --out '" + out + "'",
-                            kFaulty, work.environment());
+  const auto run =
+      run_adit("solve '" + work.model("test.failure_criterion.crashing") + "' --out '" + out + "'",
+               kFaulty, work.environment());
   CHECK(run.exit_code == 70);
-  CHECK_THAT(run.err, Catch::Contains("adit: plugin 'test.failure_criterion.crashing' (" + kRuntimePlugin +
-                                      ") crashed in sigma1_at_failure (signal 11, Segmentation fault)"));
+  CHECK_THAT(run.err,
+             Catch::Contains("adit: plugin 'test.failure_criterion.crashing' (" + kRuntimePlugin +
+                             ") crashed in sigma1_at_failure (signal 11, Segmentation fault)"));
   CHECK_FALSE(fs::exists(fs::path(out) / "summary.json"));
 }
 
 TEST_CASE("adit viz with a visualizer that crashes names it and exits 70") {
   Workspace work;
   const std::string results = (work.path / "results").string();
-  const auto solved = run_adit("solve '" + work.model(kMohrCoulomb, kMohrCoulombParameters) + "' --out '" +
-                                   results + "'",
-                               kFaulty, work.environment());
+  const auto solved = run_adit(
+      "solve '" + work.model(kMohrCoulomb, kMohrCoulombParameters) + "' --out '" + results + "'",
+      kFaulty, work.environment());
   REQUIRE(solved.exit_code == 0);
   const std::string picture = (work.path / "layer.vtp").string();
-  const auto run = run_adit("viz test.visualizer.crashing --input '" + results + "' -o '" + picture + "'", kFaulty,
-                            work.environment());
+  const auto run =
+      run_adit("viz test.visualizer.crashing --input '" + results + "' -o '" + picture + "'",
+               kFaulty, work.environment());
   CHECK(run.exit_code == 70);
   CHECK_THAT(run.err, Catch::Contains("adit: plugin 'test.visualizer.crashing' (" + kRuntimePlugin +
                                       ") crashed in build (signal 11, Segmentation fault)"));
@@ -156,9 +166,10 @@ struct HangingSolve {
     const std::string model = work.model("test.failure_criterion.hanging");
     pid = ::fork();
     if (pid == 0) {
-      const std::string command = work.environment() + " XDG_DATA_HOME=/nonexistent ADIT_PLUGIN_PATH='" + kFaulty +
-                                  "' exec '" ADIT_BINARY_DIR "/bin/adit' solve '" + model + "' --out '" +
-                                  out.string() + "' >/dev/null 2>'" + err.string() + "' </dev/null";
+      const std::string command =
+          work.environment() + " XDG_DATA_HOME=/nonexistent ADIT_PLUGIN_PATH='" + kFaulty +
+          "' exec '" ADIT_BINARY_DIR "/bin/adit' solve '" + model + "' --out '" + out.string() +
+          "' >/dev/null 2>'" + err.string() + "' </dev/null";
       ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
       ::_exit(127);
     }
@@ -209,8 +220,9 @@ TEST_CASE("Ctrl+C ends adit solve with 130 within 2 s when the criterion never r
   CHECK(code == 130);
   CHECK(seconds < 2.0);
   CHECK(seconds > 0.8);  // the work had its second to return
-  CHECK_THAT(slurp(solve.err), Catch::Contains("adit: stopped on Ctrl+C; plugin 'test.failure_criterion.hanging' (" +
-                                               kRuntimePlugin + ") did not return from sigma1_at_failure"));
+  CHECK_THAT(slurp(solve.err),
+             Catch::Contains("adit: stopped on Ctrl+C; plugin 'test.failure_criterion.hanging' (" +
+                             kRuntimePlugin + ") did not return from sigma1_at_failure"));
   CHECK_FALSE(fs::exists(solve.out / "summary.json"));
 }
 

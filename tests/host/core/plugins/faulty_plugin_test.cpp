@@ -27,7 +27,9 @@ const LibraryEntry& library(const PluginRegistry& registry, const std::string& f
   throw std::logic_error("unreachable");
 }
 
-std::string faulty(const std::string& file_name) { return std::string(ADIT_FAULTY_FIXTURE_DIR) + "/" + file_name; }
+std::string faulty(const std::string& file_name) {
+  return std::string(ADIT_FAULTY_FIXTURE_DIR) + "/" + file_name;
+}
 
 // The standard probe with a cache of the test's own.
 ProbeSettings probe_with_cache(const TemporaryFolder& folder) {
@@ -40,7 +42,8 @@ ProbeSettings probe_with_cache(const TemporaryFolder& folder) {
 
 TEST_CASE("a library that crashes while loading is refused with the signal and never loaded here") {
   TemporaryFolder cache;
-  PluginRegistry registry({ADIT_FAULTY_FIXTURE_DIR, ADIT_FIXTURE_PLUGIN_DIR}, probe_with_cache(cache));
+  PluginRegistry registry({ADIT_FAULTY_FIXTURE_DIR, ADIT_FIXTURE_PLUGIN_DIR},
+                          probe_with_cache(cache));
   registry.rescan();  // survives: the crashes happen in the probe
 
   for (const char* file : {"crashing_id_plugin.so", "crashing_register_plugin.so"}) {
@@ -61,15 +64,17 @@ TEST_CASE("a library that crashes while loading is refused with the signal and n
   const LibraryEntry& runtime = library(registry, "faulty_runtime_plugin.so");
   CHECK(runtime.loaded);
   CHECK(runtime.component_ids == std::vector<std::string>{"test.failure_criterion.crashing",
-                                                         "test.failure_criterion.hanging",
-                                                         "test.visualizer.crashing"});
+                                                          "test.failure_criterion.hanging",
+                                                          "test.visualizer.crashing"});
   CHECK(registry.create<adit::FailureCriterion>("test.failure_criterion.crashing")->name() ==
         "Crashing criterion fixture");
   // Probed: what the handshake accepted, and only that.
   std::size_t past_handshake = 0;
   for (const LibraryEntry& e : registry.libraries())
-    if (e.loaded || e.reason.find("probe") != std::string::npos || e.reason.find("failed") != std::string::npos ||
-        e.reason.find("threw") != std::string::npos || e.reason.find("already provided") != std::string::npos)
+    if (e.loaded || e.reason.find("probe") != std::string::npos ||
+        e.reason.find("failed") != std::string::npos ||
+        e.reason.find("threw") != std::string::npos ||
+        e.reason.find("already provided") != std::string::npos)
       ++past_handshake;
   CHECK(past_handshake >= 8);
   CHECK(registry.probes_started() == past_handshake);
@@ -82,14 +87,16 @@ TEST_CASE("a library that hangs while loading is refused after the probe's timeo
   PluginRegistry registry({ADIT_HANGING_FIXTURE_DIR}, settings);
   const auto start = std::chrono::steady_clock::now();
   registry.rescan();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const LibraryEntry& hanging = library(registry, "hanging_register_plugin.so");
   CHECK_FALSE(hanging.loaded);
   CHECK(hanging.reason == "did not finish in the probe within 0.5 s (hangs while loading)");
   CHECK(seconds < 2.0);
 }
 
-TEST_CASE("a probe program that is missing refuses the library, naming the program, and is not cached") {
+TEST_CASE(
+    "a probe program that is missing refuses the library, naming the program, and is not cached") {
   TemporaryFolder cache;
   ProbeSettings settings = probe_with_cache(cache);
   settings.program = cache.file("no-such-probe");

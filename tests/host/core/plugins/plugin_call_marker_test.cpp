@@ -1,9 +1,9 @@
 // The marker of the plugin call in progress, which the crash and Ctrl+C
 // handlers read: set for exactly the duration of a guarded call, nested
 // calls restore the outer one, and another thread's call is found too.
+#include "core/plugins/plugin_call_marker.h"
 #include "core/plugins/crash_report.h"
 #include "core/plugins/guarded_object.h"
-#include "core/plugins/plugin_call_marker.h"
 
 #include <catch2/catch.hpp>
 
@@ -39,7 +39,8 @@ TEST_CASE("a guarded call marks its component and method for its duration only")
 
 TEST_CASE("a nested guarded call restores the outer mark") {
   Guarded<Probe> outer(std::make_unique<Probe>(), PluginLink{"test.solver.outer", nullptr});
-  Guarded<Probe> inner(std::make_unique<Probe>(), PluginLink{"test.failure_criterion.inner", nullptr});
+  Guarded<Probe> inner(std::make_unique<Probe>(),
+                       PluginLink{"test.failure_criterion.inner", nullptr});
   const std::string after_inner = outer.call("solve", [&](const Probe& p) {
     CHECK(inner.call("failure_margin", [](const Probe& q) { return q.running(); }) ==
           "plugin 'test.failure_criterion.inner' in failure_margin");

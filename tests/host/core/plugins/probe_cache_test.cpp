@@ -26,7 +26,9 @@ ProbeSettings settings_for(const std::string& cache_file) {
   return settings;
 }
 
-std::string faulty(const std::string& file_name) { return std::string(ADIT_FAULTY_FIXTURE_DIR) + "/" + file_name; }
+std::string faulty(const std::string& file_name) {
+  return std::string(ADIT_FAULTY_FIXTURE_DIR) + "/" + file_name;
+}
 
 }  // namespace
 
@@ -68,7 +70,8 @@ TEST_CASE("a library file that changed is probed again") {
   }
   // Fixed: the good plugin under the same name (another size and time).
   copy_file(fixture("good_plugin.so"), library);
-  std::filesystem::last_write_time(library, std::filesystem::last_write_time(library) + std::chrono::seconds(5));
+  std::filesystem::last_write_time(
+      library, std::filesystem::last_write_time(library) + std::chrono::seconds(5));
   PluginRegistry registry({folder.path()}, settings_for(cache));
   registry.rescan();
   CHECK(registry.probes_started() == 1);
@@ -93,7 +96,8 @@ TEST_CASE("a corrupt probe cache is ignored and rewritten") {
   }
 }
 
-TEST_CASE("the cache keeps each verdict with the file's size and time, and drops files that are gone") {
+TEST_CASE(
+    "the cache keeps each verdict with the file's size and time, and drops files that are gone") {
   TemporaryFolder folder;
   const std::string cache = folder.file("probes.json");
   const std::string kept = folder.file("kept.so"), gone = folder.file("gone.so");
@@ -129,7 +133,10 @@ TEST_CASE("the standard cache file follows XDG_CACHE_HOME, else HOME") {
   CHECK(ProbeCache::standard_file() == "/somewhere/cache/adit/plugin-probes.json");
   ::setenv("XDG_CACHE_HOME", "relative", 1);  // ignored, as the XDG spec says
   const char* home = std::getenv("HOME");
-  if (home) CHECK(ProbeCache::standard_file() == std::string(home) + "/.cache/adit/plugin-probes.json");
-  if (saved_xdg) ::setenv("XDG_CACHE_HOME", xdg.c_str(), 1);
-  else ::unsetenv("XDG_CACHE_HOME");
+  if (home)
+    CHECK(ProbeCache::standard_file() == std::string(home) + "/.cache/adit/plugin-probes.json");
+  if (saved_xdg)
+    ::setenv("XDG_CACHE_HOME", xdg.c_str(), 1);
+  else
+    ::unsetenv("XDG_CACHE_HOME");
 }
