@@ -40,11 +40,12 @@ double current_offset(const ParamValues& params, std::pair<double, double> range
   return 0.5 * (range.first + range.second);
 }
 
-void plane_sweep(App& app, const core::Entity& entity, const core::VisualLayerData& layer) {
+// True while the slider is held.
+bool plane_sweep(App& app, const core::Entity& entity, const core::VisualLayerData& layer) {
   const auto range = render::plane_sweep_range(app.document, layer.parameters);
   if (!range) {
     ImGui::TextDisabled("no grid results to sweep through (Analysis > Run)");
-    return;
+    return false;
   }
   double offset = current_offset(layer.parameters, *range);
   ImGui::SetNextItemWidth(-1.0f);
@@ -54,7 +55,9 @@ void plane_sweep(App& app, const core::Entity& entity, const core::VisualLayerDa
     std::snprintf(text, sizeof text, "%.6g", offset);
     app.undo_stack.push(std::make_unique<core::SetParameterCommand>(entity.id, "positions", std::string(text)));
   }
+  const bool held = ImGui::IsItemActive();
   if (ImGui::IsItemDeactivatedAfterEdit()) app.undo_stack.break_merge();
+  return held;
 }
 
 }  // namespace
@@ -67,6 +70,8 @@ void draw_visuals_panel(App& app) {
     ImGui::Separator();
     const std::vector<core::EntityId> ids = app.document.ids(core::EntityKind::VisualLayer);
     if (ids.empty()) ImGui::TextDisabled("no visual layers");
+    // A plane follows its slider from the grid; exact again when let go.
+    bool sweeping = false;
     for (core::EntityId id : ids) {
       const core::Entity& entity = app.document.at(id);
       const auto& layer = std::get<core::VisualLayerData>(entity.data);
@@ -77,9 +82,11 @@ void draw_visuals_panel(App& app) {
       ImGui::SameLine();
       const std::string label = entity.name + "  (" + layer.plugin + ")";
       if (ImGui::Selectable(label.c_str(), app.selected == id)) app.selected = id;
-      if (app.selected == id && layer.plugin == "adit.visualizer.cutting_plane") plane_sweep(app, entity, layer);
+      if (app.selected == id && layer.plugin == "adit.visualizer.cutting_plane")
+        sweeping = plane_sweep(app, entity, layer) || sweeping;
       ImGui::PopID();
     }
+    app.layers.set_sweeping(sweeping);
   } catch (const std::exception& e) {
     app.log.error(e.what());  // a command refused the edit: nothing changed
   }

@@ -293,7 +293,7 @@ RenderGeometry VisualLayerBuilder::build_layer(const core::Document& document, c
   const auto visualizer = registry_.create<Visualizer>(layer.plugin);
   SilentProgress progress;
   const VisualInput& input = input_for(document, parameters);
-  if (const auto* field = dynamic_cast<const FieldVisualizer*>(visualizer.get()); field && solution_)
+  if (const auto* field = dynamic_cast<const FieldVisualizer*>(visualizer.get()); field && solution_ && !sweeping_)
     return core::call_plugin(layer.plugin, [&] { return field->build(input, *solution_, parameters, progress); });
   return core::call_plugin(layer.plugin, [&] { return visualizer->build(input, parameters, progress); });
 }

@@ -64,6 +64,14 @@ class VisualLayerBuilder {
     cache_.clear();
   }
   const Solution* solution() const { return solution_.get(); }
+  // While a plane is swept (a slider held), layers build without the
+  // solution: the grid version is fast enough to follow the slider. Every
+  // layer builds again, with the solution, once the sweep stops.
+  void set_sweeping(bool sweeping) {
+    if (sweeping == sweeping_) return;
+    sweeping_ = sweeping;
+    if (!sweeping_ && solution_) cache_.clear();
+  }
 
   // Call when datasets changed: every layer builds again.
   void inputs_changed() {
@@ -107,6 +115,7 @@ class VisualLayerBuilder {
 
   const core::PluginRegistry& registry_;
   std::shared_ptr<const Solution> solution_;
+  bool sweeping_ = false;
   std::map<core::EntityId, Built> cache_;
 };
 

@@ -8,6 +8,7 @@
 // The walls are classified and measured with CGAL (AABB tree,
 // Side_of_triangle_mesh) here, independently of the plugins' code.
 #include "render/document_loading.h"
+#include "render/visual_layers.h"
 
 #include "core/analysis/analysis_pipeline.h"
 #include "core/analysis/document_analysis.h"
@@ -230,4 +231,48 @@ TEST_CASE("powerhouse: the 20 MPa sigma1 isosurface stops at the walls", "[rende
   CHECK(clipped_inside == 0.0);
   CHECK(on_wall > 20);
   CHECK(clipped_total == Approx(unclipped_total - unclipped_inside).epsilon(0.05));
+}
+
+TEST_CASE("layer builder: exact planes with the solution, grid planes while sweeping and without it",
+          "[render][exact_planes]") {
+  const Solved& s = solved();
+  const Walls walls(s.input.surfaces);
+  core::Document document;
+  document.add(core::kResultsDatasetName, s.run.results);
+  const core::EntityId plane = document.add(
+      "plane", render::layer_data(s.registry, render::parse_layer_spec("adit.visualizer.cutting_plane:field=sigma1,"
+                                                                       "grid=volume,orientation=north-south,positions=30")));
+  // The plane layer's area in the scene: the exact plane's openings are the
+  // walls' section, the grid plane's follow the grid's cells.
+  auto area = [&](render::VisualLayerBuilder& builder) {
+    std::vector<std::string> errors;
+    const render::Scene scene = render::scene_with_layers(document, builder, {}, errors);
+    REQUIRE(errors.empty());
+    double sum = 0;
+    for (const render::SceneLayer& layer : scene.layers)
+      if (layer.name == "plane")
+        for (std::size_t t = 0; t + 2 < layer.mesh.indices.size(); t += 3) {
+          const Vec3 a = layer.mesh.positions[layer.mesh.indices[t]], b = layer.mesh.positions[layer.mesh.indices[t + 1]],
+                     c = layer.mesh.positions[layer.mesh.indices[t + 2]];
+          sum += 0.5 * norm(cross(b - a, c - a));
+        }
+    return sum;
+  };
+  render::VisualLayerBuilder without(s.registry), with(s.registry);
+  with.set_solution(std::shared_ptr<const Solution>(s.run.solved.solution.get(), [](const Solution*) {}));
+  const double grid30 = area(without), exact30 = area(with);
+  CHECK(std::abs(exact30 - grid30) > 1.0);
+  // The slider moves the plane: the builder follows with the grid's plane.
+  with.set_sweeping(true);
+  core::VisualLayerData moved = std::get<core::VisualLayerData>(document.at(plane).data);
+  moved.parameters.set("positions", std::string("31"));
+  document.set_data(plane, moved);
+  const double grid31 = area(without), swept31 = area(with);
+  CHECK(swept31 == Approx(grid31).epsilon(1e-12));
+  // Let go: exact again.
+  with.set_sweeping(false);
+  const double exact31 = area(with);
+  CHECK(std::abs(exact31 - grid31) > 1.0);
+  std::cout << "plane areas (m^2): x = 30 grid " << grid30 << ", exact " << exact30 << "; x = 31 grid " << grid31
+            << ", swept " << swept31 << ", exact " << exact31 << "\n";
 }
