@@ -5,11 +5,12 @@
 #   bench_viz_ribbons  100 stress trajectory ribbons
 # Each links one plugin's sources, since a program may hold one ADIT_PLUGIN.
 if(TARGET adit_marching_cubes_algo AND TARGET adit_ribbons_algo)
-  add_executable(bench_viz viz_bench.cpp
-    ${PROJECT_SOURCE_DIR}/plugins/cutting_plane/plane_section.cpp
-    ${PROJECT_SOURCE_DIR}/plugins/cutting_plane/cutting_plane_visualizer.cpp)
-  target_include_directories(bench_viz PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cutting_plane)
-  target_link_libraries(bench_viz PRIVATE adit_marching_cubes_algo Adit::viz adit_warnings)
+  find_package(CGAL REQUIRED)  # the cutting plane's exact sections
+  set(plane_dir ${PROJECT_SOURCE_DIR}/plugins/cutting_plane)
+  add_executable(bench_viz viz_bench.cpp ${plane_dir}/plane_section.cpp ${plane_dir}/wall_section.cpp
+    ${plane_dir}/wall_values.cpp ${plane_dir}/exact_section.cpp ${plane_dir}/cutting_plane_visualizer.cpp)
+  target_include_directories(bench_viz PRIVATE ${plane_dir})
+  target_link_libraries(bench_viz PRIVATE adit_marching_cubes_algo Adit::viz CGAL::CGAL adit_warnings)
   target_compile_definitions(bench_viz PRIVATE ADIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   add_executable(bench_viz_ribbons ribbons_bench.cpp ${PROJECT_SOURCE_DIR}/plugins/trajectory_ribbons/ribbon_visualizer.cpp)
