@@ -1,6 +1,7 @@
 // The main menu bar and the keyboard shortcuts.
 #include "gui/app.h"
 #include "gui/panels.h"
+#include "gui/view_along.h"
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -52,12 +53,21 @@ void edit_menu(App& app) {
 
 void view_menu(App& app) {
   if (!ImGui::BeginMenu("View")) return;
-  for (render::ViewPreset preset : render::all_views()) {
+  // Plan and the horizontal views are orthographic, iso perspective.
+  for (std::size_t k = 0; k < render::all_views().size(); ++k) {
+    const render::ViewPreset preset = render::all_views()[k];
     std::string name = render::view_name(preset);
     name[0] = char(std::toupper(static_cast<unsigned char>(name[0])));
-    if (ImGui::MenuItem(name.c_str())) app.viewport.set_view(preset);
+    if (ImGui::MenuItem(name.c_str(), std::to_string(k + 1).c_str())) app.viewport.set_view(preset);
   }
+  const bool plane_selected = app.selected != core::kNoEntity && app.document.contains(app.selected) &&
+                              app.document.at(app.selected).kind() == core::EntityKind::VisualLayer &&
+                              cutting_plane_normal(std::get<core::VisualLayerData>(app.document.at(app.selected).data));
+  if (ImGui::MenuItem("Along cutting plane", "V", false, plane_selected)) view_along_cutting_plane(app, "");
   ImGui::Separator();
+  bool orthographic = app.viewport.camera().orthographic();
+  if (ImGui::MenuItem("Orthographic", "O", &orthographic))
+    app.viewport.set_projection(orthographic ? render::Projection::Orthographic : render::Projection::Perspective);
   if (ImGui::MenuItem("Fit", "F")) app.viewport.request_fit();
   if (ImGui::MenuItem("Save picture...")) {
     app.dialog = Dialog::SavePicture;
@@ -154,6 +164,19 @@ void handle_shortcuts(App& app) {
   if (ctrl && pressed('K') && !app.worker.busy()) app.run_mesh_check();
   if (!ctrl && !io.WantTextInput && pressed('W'))
     app.viewport.set_wireframe(!app.viewport.wireframe());
+  if (!ctrl && !io.WantTextInput && pressed('O'))
+    app.viewport.set_projection(app.viewport.camera().orthographic() ? render::Projection::Perspective
+                                                                     : render::Projection::Orthographic);
+  // Number keys: the view presets (1 plan, 2 north, 3 east, 4 south, 5 west, 6 iso).
+  for (int k = 0; !ctrl && !io.WantTextInput && k < int(render::all_views().size()); ++k)
+    if (pressed(char('1' + k))) app.viewport.set_view(render::all_views()[std::size_t(k)]);
+  if (!ctrl && !io.WantTextInput && pressed('V')) {
+    try {
+      view_along_cutting_plane(app, "");
+    } catch (const std::exception& e) {
+      app.log.warning(e.what());
+    }
+  }
 }
 
 }  // namespace adit::gui

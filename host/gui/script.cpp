@@ -6,6 +6,7 @@
 #include "gui/app.h"
 #include "gui/panels.h"
 #include "gui/script_settings.h"
+#include "gui/view_along.h"
 #include "core/document/commands.h"
 
 #include <adit/error.h>
@@ -254,8 +255,14 @@ ScriptEffect run_script_line(App& app, const std::string& line) {
     app.worker.wait();
   } else if (verb == "fit") {
     app.viewport.request_fit();
+  } else if (verb == "view" && t.size() == 3 && t[1] == "along") {
+    view_along_cutting_plane(app, t[2]);
+  } else if (verb == "projection") {
+    need(t, 2, "projection ortho|perspective");
+    if (t[1] != "ortho" && t[1] != "perspective") throw Error("usage: projection ortho|perspective");
+    app.viewport.set_projection(t[1] == "ortho" ? render::Projection::Orthographic : render::Projection::Perspective);
   } else if (verb == "view") {
-    need(t, 2, "view plan|north|east|south|west|iso");
+    need(t, 2, "view plan|north|east|south|west|iso | view along LAYER");
     const auto preset = render::parse_view(t[1]);
     if (!preset) throw Error("no view '" + t[1] + "'");
     app.viewport.set_view(*preset);

@@ -17,6 +17,8 @@
 //   extrude|skin|face SET[,SET...] [into EXCAVATION | new NAME] [open-ends] [param=value ...]
 //                       (an extrusion of one closed contour gets end faces unless open-ends)
 //   undo | redo | rebuild | fit | view PRESET
+//   view along LAYER     straight at a cutting plane layer, orthographic
+//   projection ortho|perspective   (view presets: plan and horizontal ortho, iso perspective)
 //   orbit YAW PITCH      degrees (yaw about the up axis, pitch about the screen's right)
 //   zoom FACTOR          > 1 moves closer
 //   picture FILE.png [WIDTH HEIGHT]              View > Save picture (at the next frame)

@@ -27,6 +27,11 @@ void Viewport::set_view(render::ViewPreset preset) {
   fit_pending_ = true;
 }
 
+void Viewport::look_along(glm::vec3 direction) {
+  camera_.look_along(direction);
+  fit_pending_ = true;
+}
+
 void Viewport::set_wireframe(bool on) {
   options_.wireframe = on;
   scene_dirty_ = true;

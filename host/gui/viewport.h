@@ -38,6 +38,9 @@ class Viewport {
   void scene_changed() { scene_dirty_ = true; }
   void request_fit() { fit_pending_ = true; }
   void set_view(render::ViewPreset preset);
+  // Orthographic, straight along `direction` (scene = model directions), then fits.
+  void look_along(glm::vec3 direction);
+  void set_projection(render::Projection projection) { camera_.set_projection(projection); }
   // Turns the camera about its target (radians), as a left drag does.
   void orbit(float yaw, float pitch) { camera_.orbit(yaw, pitch); }
   // factor > 1 moves closer, as the wheel does.

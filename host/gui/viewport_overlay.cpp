@@ -34,29 +34,49 @@ class Projector {
     tan_half_ = std::tan(0.5 * camera.vertical_fov());
     near_ = 1e-3 * camera.distance();
     rect_ = viewport.image_rect();
+    orthographic_ = camera.orthographic();
+    half_height_ = camera.half_height();
+    // Orthographic rays start this far behind the eye (render::pick_ray).
+    ray_back_ = 100.0 * camera.distance();
   }
 
-  Vec3 eye() const { return eye_; }
-  // The angle one pixel spans at the centre of the picture.
-  double pixel_angle() const { return 2.0 * tan_half_ / std::max(double(rect_[3]), 1.0); }
+  // Where the line of sight to p starts (the eye, or in an orthographic
+  // view the point on the pick rays' starting plane behind p).
+  Vec3 eye_for(Vec3 p) const {
+    if (!orthographic_) return eye_;
+    return p - (camera_space(p).z + ray_back_) * forward_;
+  }
+  // The angle one pixel spans at the centre of the picture, seen from the
+  // pick ray's start.
+  double pixel_angle() const {
+    const double pixels = std::max(double(rect_[3]), 1.0);
+    if (orthographic_) return 2.0 * half_height_ / pixels / (ray_back_ + viewport_.camera().distance());
+    return 2.0 * tan_half_ / pixels;
+  }
 
   Vec3 camera_space(Vec3 p) const {
     const Vec3 d = p - eye_;
     return {dot(d, right_), dot(d, up_), dot(d, forward_)};
   }
-  ImVec2 screen(Vec3 c) const {  // c in camera space, c.z > 0
+  ImVec2 screen(Vec3 c) const {  // c in camera space, c.z > 0 (perspective)
     const double aspect = rect_[2] / std::max(rect_[3], 1.0f);
-    const double x = c.x / (c.z * tan_half_ * aspect), y = c.y / (c.z * tan_half_);
+    const double scale = orthographic_ ? half_height_ : c.z * tan_half_;
+    const double x = c.x / (scale * aspect), y = c.y / scale;
     return ImVec2(rect_[0] + float(0.5 * (x + 1.0) * rect_[2]), rect_[1] + float(0.5 * (1.0 - y) * rect_[3]));
   }
   std::optional<ImVec2> point(Vec3 p) const {
     const Vec3 c = camera_space(p);
-    if (c.z <= near_) return std::nullopt;
+    if (c.z <= near_ && !orthographic_) return std::nullopt;
     return screen(c);
   }
   // The part of segment a-b in front of the camera.
   bool segment(Vec3 a, Vec3 b, ImVec2& sa, ImVec2& sb) const {
     Vec3 ca = camera_space(a), cb = camera_space(b);
+    if (orthographic_) {  // no vanishing point: nothing to clip
+      sa = screen(ca);
+      sb = screen(cb);
+      return true;
+    }
     if (ca.z <= near_ && cb.z <= near_) return false;
     if (ca.z < near_) ca = ca + ((near_ - ca.z) / (cb.z - ca.z)) * (cb - ca);
     if (cb.z < near_) cb = cb + ((near_ - cb.z) / (ca.z - cb.z)) * (ca - cb);
@@ -77,6 +97,8 @@ class Projector {
   Vec3 eye_, right_, up_, forward_;
   double tan_half_ = 0.4, near_ = 1e-3;
   std::array<float, 4> rect_{};
+  bool orthographic_ = false;
+  double half_height_ = 1.0, ray_back_ = 1.0;
 };
 
 void draw_grid(App& app, const Projector& project, const Viewport& viewport, ImDrawList* draw) {
@@ -147,9 +169,9 @@ std::optional<WorkPlaneTool::Handle> handle_under(App& app, const Viewport& view
       if (!s) continue;
       const bool active = dragged && dragged->polyline == i && dragged->vertex == v;
       const Vec3 p = set->polylines[i].points[v];
-      const Vec3 to = p - project.eye();
+      const Vec3 from = project.eye_for(p), to = p - from;
       const bool hidden = test_occlusion && !active &&
-                          render::point_hidden(viewport.scene(), project.eye(), p, 1e-5 * norm(to));
+                          render::point_hidden(viewport.scene(), from, p, 1e-5 * norm(to));
       const ImVec2 lo(s->x - 3.5f, s->y - 3.5f), hi(s->x + 3.5f, s->y + 3.5f);
       if (hidden)
         draw->AddRect(lo, hi, IM_COL32(255, 220, 90, 110));

@@ -75,8 +75,10 @@ void Camera::orbit(float yaw, float pitch) {
   orientation_ = glm::normalize(glm::angleAxis(-yaw, axes_.up) * orientation_);
 }
 
+float Camera::half_height() const { return distance_ * std::tan(0.5f * fov_y_); }
+
 void Camera::pan(float dx, float dy) {
-  const float view_height = 2.0f * distance_ * std::tan(0.5f * fov_y_);
+  const float view_height = 2.0f * half_height();
   target_ -= (right() * dx + up() * dy) * view_height;
 }
 
@@ -99,14 +101,16 @@ void Camera::fit(const Bounds& bounds, float aspect) {
     const glm::vec3 corner(i & 1 ? bounds.max.x : bounds.min.x, i & 2 ? bounds.max.y : bounds.min.y,
                            i & 4 ? bounds.max.z : bounds.min.z);
     const glm::vec3 o = corner - target_;
-    needed = std::max({needed, std::abs(glm::dot(o, r)) / tan_x - glm::dot(o, f),
-                       std::abs(glm::dot(o, u)) / tan_y - glm::dot(o, f)});
+    // Orthographic: the half-height must hold the corner at any depth.
+    const float depth = orthographic() ? 0.0f : glm::dot(o, f);
+    needed = std::max({needed, std::abs(glm::dot(o, r)) / tan_x - depth, std::abs(glm::dot(o, u)) / tan_y - depth});
   }
   distance_ = std::max(needed, 1e-6f + bounds.radius() * 0.05f);
 }
 
 void Camera::set_view(ViewPreset preset) {
   const AxisFrame& a = axes_;
+  projection_ = preset == ViewPreset::Iso ? Projection::Perspective : Projection::Orthographic;
   switch (preset) {
     case ViewPreset::Plan: orientation_ = look_rotation(-a.up, a.north); break;
     case ViewPreset::North: orientation_ = look_rotation(a.north, a.up); break;
@@ -122,6 +126,16 @@ void Camera::set_view(ViewPreset preset) {
   }
 }
 
+void Camera::look_along(glm::vec3 direction) {
+  const float length = glm::length(direction);
+  if (!(length > 0.0f) || !std::isfinite(length)) return;
+  const glm::vec3 f = direction / length;
+  // Straight down or up: north is screen-up, as in the plan view.
+  const glm::vec3 up = std::abs(glm::dot(f, axes_.up)) > 0.999f ? axes_.north : axes_.up;
+  orientation_ = look_rotation(f, up);
+  projection_ = Projection::Orthographic;
+}
+
 glm::mat4 Camera::view_matrix() const { return glm::lookAt(eye(), target_, up()); }
 
 glm::mat4 Camera::projection_matrix(float aspect, const Bounds& bounds) const {
@@ -132,9 +146,16 @@ glm::mat4 Camera::projection_matrix(float aspect, const Bounds& bounds) const {
     const float depth = glm::dot(bounds.centre() - eye(), forward());
     const float radius = bounds.radius() * 1.01f + 1e-6f;
     far_plane = std::max(depth + radius, 1e-3f);
-    near_plane = std::max(depth - radius, far_plane * 1e-4f);
+    // Orthographic: what lies behind the eye is in view too (no vanishing point).
+    near_plane = orthographic() ? std::min(depth - radius, far_plane - 1e-3f)
+                                : std::max(depth - radius, far_plane * 1e-4f);
   }
-  return glm::perspective(fov_y_, std::max(aspect, 1e-3f), near_plane, far_plane);
+  aspect = std::max(aspect, 1e-3f);
+  if (orthographic()) {
+    const float h = half_height();
+    return glm::ortho(-h * aspect, h * aspect, -h, h, near_plane, far_plane);
+  }
+  return glm::perspective(fov_y_, aspect, near_plane, far_plane);
 }
 
 }  // namespace adit::render

@@ -32,6 +32,10 @@ struct AxisFrame {
   glm::vec3 up{0, 0, 1};
 };
 
+// Perspective for 3D views; orthographic for plan and section views, where
+// distances on the screen must read the same at every depth.
+enum class Projection { Perspective, Orthographic };
+
 class Camera {
  public:
   Camera();
@@ -49,8 +53,18 @@ class Camera {
   // Places the target at the box centre and backs off until the whole box
   // is inside the view for this aspect ratio (width / height).
   void fit(const Bounds& bounds, float aspect);
-  // Looks along the preset's direction; keeps target and distance.
+  // Looks along the preset's direction; keeps target and distance. Plan
+  // and the four horizontal presets become orthographic, iso perspective.
   void set_view(ViewPreset preset);
+  // Looks along `direction` (scene coordinates), screen-up as near world up
+  // as it can be (north when looking straight down or up); orthographic: a
+  // section along a cutting plane's normal.
+  void look_along(glm::vec3 direction);
+  void set_projection(Projection projection) { projection_ = projection; }
+  Projection projection() const { return projection_; }
+  bool orthographic() const { return projection_ == Projection::Orthographic; }
+  // Half the view's height at the target, in scene units (both projections).
+  float half_height() const;
 
   glm::vec3 target() const { return target_; }
   float distance() const { return distance_; }
@@ -72,6 +86,7 @@ class Camera {
   float distance_ = 10.0f;
   float fov_y_;
   glm::quat orientation_;  // camera to scene: camera looks along -z, up +y
+  Projection projection_ = Projection::Perspective;
 };
 
 }  // namespace adit::render

@@ -31,6 +31,14 @@ const char* const kVectorParts[3] = {"x", "y", "z"};
 }  // namespace
 
 Ray pick_ray(const Camera& camera, Vec3 scene_origin, float ndc_x, float ndc_y, float aspect) {
+  if (camera.orthographic()) {
+    // Parallel rays from the pixel's place on a plane far behind the eye:
+    // the view shows what lies behind the eye too.
+    const float h = camera.half_height();
+    const glm::vec3 offset = camera.right() * (ndc_x * h * aspect) + camera.up() * (ndc_y * h);
+    const Vec3 start = to_vec3(camera.eye() + offset - camera.forward() * (100.0f * camera.distance()));
+    return {scene_origin + start, to_vec3(camera.forward())};
+  }
   const float h = std::tan(0.5f * camera.vertical_fov());
   const glm::vec3 d = camera.forward() + camera.right() * (ndc_x * h * aspect) + camera.up() * (ndc_y * h);
   Vec3 direction = to_vec3(d);

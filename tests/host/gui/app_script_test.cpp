@@ -65,7 +65,9 @@ TEST_CASE("a script analyses, sets model values, drives layers and saves, waitin
   script.load(write_script(home, "set material.E=60000\n"
                                  "analyse\n"
                                  "layer adit.visualizer.cutting_plane:orientation=plan\n"
-                                 "layer-set adit.visualizer.cutting_plane positions=0.5\n"
+                                 "layer-set adit.visualizer.cutting_plane positions=0.5 orientation=east-west\n"
+                                 "view iso\n"
+                                 "view along adit.visualizer.cutting_plane\n"
                                  "layer-hide adit.visualizer.cutting_plane\n"
                                  "save " + (home / "saved.adit").string() + "\n")
                   .string());
@@ -79,6 +81,9 @@ TEST_CASE("a script analyses, sets model values, drives layers and saves, waitin
   const auto& layer = std::get<core::VisualLayerData>(app.document.at(plane).data);
   CHECK_FALSE(layer.visible);
   CHECK(layer.parameters.text("positions") == "0.5");
+  // Looking straight at the east-west plane (normal north), orthographic.
+  CHECK(app.viewport.camera().orthographic());
+  CHECK(app.viewport.camera().forward().y == Approx(-1.0).margin(1e-5));
   // The saved model holds the value set.
   const core::Model saved = core::load_model((home / "saved.adit").string());
   CHECK(saved.material.E == 60000.0);
@@ -101,6 +106,7 @@ TEST_CASE("a failing script line stops the script and names the file and line", 
       {"set grids.box=1\n", "test.script:1: set grids.box: a script sets material.* and field_stress.*"},
       {"view plan\nlayer-hide nothing\n", "test.script:2: no visual layer named 'nothing'"},
       {"zoom -1\n", "test.script:1: the zoom factor must be above 0"},
+      {"view along nothing\n", "test.script:1: no visual layer named 'nothing'"},
       {"analyse now\n", "test.script:1: usage: analyse [force]"},
       {"set material.E=70000\nquit\n", "test.script:2: quit: the model has unsaved changes"},
   };

@@ -145,3 +145,54 @@ TEST_CASE("view names parse", "[camera]") {
   CHECK(parse_view("PLAN") == ViewPreset::Plan);
   CHECK_FALSE(parse_view("diagonal").has_value());
 }
+
+// Plan and section views are orthographic: a point's place on the screen
+// does not depend on its depth, so a 10 m pillar reads 10 m at the front
+// and at the back. Iso stays perspective.
+TEST_CASE("plan and section views are orthographic, iso perspective", "[camera]") {
+  const Bounds box{{-10, -10, -10}, {10, 10, 10}};
+  const float aspect = 1.6f;
+  auto ndc = [&](const Camera& camera, glm::vec3 p) {
+    const glm::vec4 clip = camera.projection_matrix(aspect, box) * camera.view_matrix() * glm::vec4(p, 1.0f);
+    return glm::vec2(clip.x / clip.w, clip.y / clip.w);
+  };
+  for (ViewPreset view : all_views()) {
+    INFO(view_name(view));
+    Camera camera;
+    camera.set_view(view);
+    camera.fit(box, aspect);
+    CHECK(camera.orthographic() == (view != ViewPreset::Iso));
+    // Two points on one line of sight, 15 m apart in depth.
+    const glm::vec3 side = 4.0f * camera.right() + 3.0f * camera.up();
+    const glm::vec2 near_point = ndc(camera, side - 7.5f * camera.forward());
+    const glm::vec2 far_point = ndc(camera, side + 7.5f * camera.forward());
+    if (camera.orthographic()) {
+      CHECK(near_point.x == Approx(far_point.x).margin(1e-5));
+      CHECK(near_point.y == Approx(far_point.y).margin(1e-5));
+      // The scale: half the view's height is half_height() scene units.
+      CHECK(near_point.y == Approx(3.0f / camera.half_height()).epsilon(1e-4));
+    } else {
+      CHECK(std::abs(near_point.x) > std::abs(far_point.x) * 1.05f);  // nearer looks bigger
+    }
+  }
+  // The projection can be switched either way, keeping the direction.
+  Camera camera;
+  camera.set_view(ViewPreset::Plan);
+  camera.set_projection(Projection::Perspective);
+  CHECK_FALSE(camera.orthographic());
+  check_vec(camera.forward(), {0, 0, -1});
+}
+
+TEST_CASE("look_along views a plane straight on, orthographic", "[camera]") {
+  Camera camera;
+  const glm::vec3 normal = glm::normalize(glm::vec3(1, 1, 0));  // a plane striking north-west
+  camera.look_along(-normal);
+  CHECK(camera.orthographic());
+  check_vec(camera.forward(), -normal);
+  check_vec(camera.up(), {0, 0, 1});  // the horizon stays level
+  camera.look_along({0, 0, -5});      // straight down: north up the screen, as the plan view
+  check_vec(camera.up(), {0, 1, 0});
+  const glm::vec3 before = camera.forward();
+  camera.look_along({0, 0, 0});  // no direction: nothing changes
+  check_vec(camera.forward(), before);
+}

@@ -117,6 +117,38 @@ TEST_CASE("a ray through the picture centre hits the sphere facing the camera", 
   CHECK_FALSE(pick(scene, Ray{ray.origin, -1.0 * ray.direction}));
 }
 
+// Orthographic (plan) picking: parallel rays along the view, each through
+// the point the pixel shows; off-centre pixels hit the sphere where x, y
+// match the pixel's place, even for a sphere partly behind the eye.
+TEST_CASE("orthographic pick rays are parallel and hit what the pixel shows", "[render][picking]") {
+  const Vec3 centre{5.0e5, 7.0e6, 300.0};
+  const double radius = 10.0;
+  Scene scene;
+  scene.add_surface(sphere_with_height(centre, radius), "sigma1");
+  Camera camera;
+  camera.set_view(ViewPreset::Plan);
+  REQUIRE(camera.orthographic());
+  Bounds bounds;
+  bounds.add(glm::vec3(-float(radius)));
+  bounds.add(glm::vec3(float(radius)));
+  camera.fit(bounds, 1.0f);
+  camera.zoom(100.0f);  // the eye now sits inside the sphere: ortho still sees it
+  const float h = camera.half_height();
+  for (float ndc_x : {0.0f, 0.3f, -0.5f})
+    for (float ndc_y : {0.0f, 0.4f}) {
+      const Ray ray = pick_ray(camera, centre, ndc_x, ndc_y, 1.0f);
+      CHECK(ray.direction.z == Approx(-1.0).margin(1e-6));  // straight down
+      const double x = ndc_x * h, y = ndc_y * h;
+      if (x * x + y * y >= radius * radius * 0.9) continue;
+      const auto hit = pick(scene, ray);
+      REQUIRE(hit);
+      const Vec3 d = hit->position - centre;
+      CHECK(d.x == Approx(x).margin(1e-3));
+      CHECK(d.y == Approx(y).margin(1e-3));
+      CHECK(d.z > 0);  // the top of the sphere, facing the camera
+    }
+}
+
 TEST_CASE("a point behind a surface is hidden, one on it or in front is not", "[render][picking]") {
   const Vec3 centre{5.0e5, 7.0e6, 300.0};
   Scene scene;

@@ -9,7 +9,8 @@ add_executable(compare_reference_image compare_reference_image.cpp)
 target_link_libraries(compare_reference_image PRIVATE stb adit_warnings)
 set_target_properties(compare_reference_image PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 
-# `adit render` of the bundled cylinder, seen looking north, with DISPLAY
+# `adit render` of the bundled cylinder, seen looking north (orthographic: its
+# outline is a rectangle, no top or bottom ellipse), with DISPLAY
 # removed, against its reference.
 set(reference_dir ${CMAKE_CURRENT_SOURCE_DIR}/expected)
 set(cli_out ${PROJECT_BINARY_DIR}/tests/reference_images_cylinder_north.png)
