@@ -8,7 +8,8 @@ namespace adit::render {
 bool is_strength_factor(const std::string& field) {
   static const std::string name = "strength_factor";
   return field == name ||
-         (field.size() > name.size() && field.compare(field.size() - name.size() - 1, std::string::npos, "." + name) == 0);
+         (field.size() > name.size() &&
+          field.compare(field.size() - name.size() - 1, std::string::npos, "." + name) == 0);
 }
 
 int strength_factor_intervals(int requested) {

@@ -19,7 +19,8 @@ TimingSummary AnalysisTiming::summary() const {
   s.total_seconds = elapsed();
   s.parts = parts_;
   // Below a microsecond is rounding, not a part of the wait.
-  if (const double other = s.total_seconds - claimed_; other > 1e-6) s.parts.push_back({"other", other});
+  if (const double other = s.total_seconds - claimed_; other > 1e-6)
+    s.parts.push_back({"other", other});
   return s;
 }
 
