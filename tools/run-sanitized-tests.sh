@@ -20,4 +20,7 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/tools/sanitizer-suppressions/lsan.txt:print_suppressions=0"
 cd "$build_dir"
 # Sanitized code runs a few times slower: a longer per-test limit.
-ctest --output-on-failure --timeout 1800 -j "$(nproc)" ${ADIT_SANITIZE_CTEST_ARGS:-}
+# The libFuzzer runs (fuzz_run_*) are left out: their fuzzers carry
+# AddressSanitizer and UndefinedBehaviorSanitizer of their own in every
+# build, and replaying their corpora (fuzz_replay_*) stays in.
+ctest --output-on-failure --timeout 1800 -j "$(nproc)" ${ADIT_SANITIZE_CTEST_ARGS:--E ^fuzz_run_}

@@ -6,6 +6,8 @@
 #include <adit/version.h>
 
 #include <catch2/catch.hpp>
+
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -28,7 +30,9 @@ const json* library_named(const json& listing, const std::string& file_name) {
 
 struct TempFile {
   std::string path;
-  TempFile(const std::string& name, const std::string& contents) : path("/tmp/adit-cli-test-" + name) {
+  // The pid keeps two runs of the suite at once (two build trees) apart.
+  TempFile(const std::string& name, const std::string& contents)
+      : path("/tmp/adit-cli-test-" + std::to_string(getpid()) + "-" + name) {
     std::ofstream(path, std::ios::binary) << contents;
   }
   ~TempFile() { std::remove(path.c_str()); }
