@@ -122,9 +122,9 @@ std::vector<ParamDesc> CuttingPlaneVisualizer::parameters() const {
                    "(needs the solution: adit render or adit viz on a model, the desktop program after an "
                    "analysis); grid: interpolated from the grid, fast while sweeping; auto: direct when the "
                    "solution is there and the field comes from stresses or displacements."),
-      real_param("tolerance", 0.01, "",
-                 "Direct evaluation: triangles are split until splitting changes a value by less than this "
-                 "fraction of the plane's range.", 1e-6, 1),
+      real_param("tolerance", 0.02, "",
+                 "Direct evaluation: triangles within two steps of a wall are split until splitting changes a "
+                 "value by less than this fraction of the plane's range.", 1e-6, 1),
       text_param("grid", "", "Name of the grid result; empty: the first grid."),
       real_param("opacity", 1.0, "", "Opacity of the planes (1 = opaque).", 0, 1)};
 }
@@ -176,6 +176,7 @@ RenderGeometry CuttingPlaneVisualizer::build_planes(const VisualInput& input, co
   ExactSectionOptions exact;
   exact.max_edge = step;
   exact.min_edge = step / 128;
+  exact.near_wall = 2 * step;
   exact.tolerance = param.real("tolerance");
 
   thread_local std::vector<Section> sections;  // storage reused from refresh to refresh

@@ -164,8 +164,23 @@ ExactSectionStats cut_exact(const std::vector<TriangleSurface>& walls, const Pla
     }
   const double tolerance = options.tolerance * (vmax > vmin ? vmax - vmin : 1.0);
 
-  // Refinement: split every rock edge whose midpoint value differs from the
-  // linear interpolation by more than the tolerance, until none does.
+  // Within near_wall of a wall segment (2D), where refinement is tried.
+  const double near2 = options.near_wall * options.near_wall;
+  auto near_wall = [&](const P2& p) {
+    for (const Segment2& s : segments) {
+      const double dx = s.b[0] - s.a[0], dy = s.b[1] - s.a[1];
+      const double length2 = dx * dx + dy * dy;
+      double t = length2 > 0 ? ((p.x() - s.a[0]) * dx + (p.y() - s.a[1]) * dy) / length2 : 0;
+      t = std::clamp(t, 0.0, 1.0);
+      const double ex = s.a[0] + t * dx - p.x(), ey = s.a[1] + t * dy - p.y();
+      if (ex * ex + ey * ey <= near2) return true;
+    }
+    return false;
+  };
+
+  // Refinement: split every rock edge near a wall whose midpoint value
+  // differs from the linear interpolation by more than the tolerance, until
+  // none does.
   std::set<EdgeKey> linear;  // edges whose midpoint was tested and found linear enough
   const double min_length2 = 4 * options.min_edge * options.min_edge;
   for (int round = 0; round < options.max_rounds; ++round) {
@@ -183,6 +198,10 @@ ExactSectionStats cut_exact(const std::vector<TriangleSurface>& walls, const Pla
         if (linear.count(key) || CGAL::squared_distance(a->point(), b->point()) < min_length2 ||
             !listed.insert(key).second)
           continue;
+        if (!near_wall(a->point()) && !near_wall(b->point())) {
+          linear.insert(key);
+          continue;
+        }
         candidates.push_back({a, b, CGAL::midpoint(a->point(), b->point())});
       }
     }

@@ -21,8 +21,9 @@ using PointValues = std::function<std::vector<double>(const std::vector<Vec3>&)>
 
 struct ExactSectionOptions {
   double max_edge = 1.0;   // m: the starting triangles' largest edge
-  double tolerance = 0.01;  // of the plane's value range: the largest change a refinement may still make
+  double tolerance = 0.02;  // of the plane's value range: the largest change a refinement may still make
   double min_edge = 0.02;  // m: edges no shorter are not split
+  double near_wall = 2.0;  // m: only edges with an end this close to a wall are tested (the grid's step is enough further out)
   int max_rounds = 8;      // refinement rounds at most
   std::size_t max_points = 400'000;  // triangulation vertices at most
 };

@@ -129,6 +129,7 @@ TEST_CASE("refinement near a wall: values linear across triangles within the tol
   fine.max_rounds = 12;
   fine.tolerance = 0.005;
   fine.min_edge = 0.005;
+  fine.near_wall = 30;  // everywhere in the box: the bound below is over the whole plane
   const ExactSectionStats stats =
       cut_exact(walls, Plane{{0, 1, 0}, 0.0}, {-15, -15, -15}, {15, 15, 15}, values, fine, refined);
   const double range = 30.0 * (1 - r * r / (2 * 15.0 * 15.0));  // wall 40, box corner 10 + 30 r^2 / 450
