@@ -32,7 +32,8 @@ struct VertexInfo {
   double value = std::numeric_limits<double>::quiet_NaN();
   std::uint32_t index = kNoIndex;
 };
-using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, K, CGAL::Delaunay_mesh_vertex_base_2<K>>;
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, K,
+                                                       CGAL::Delaunay_mesh_vertex_base_2<K>>;
 using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 // Exact_predicates_tag: constraints may cross (two openings' sections that
@@ -52,15 +53,19 @@ class OpeningTest {
       for (const Vec3& p : wall.vertices) ids.push_back(mesh_.add_vertex({p.x, p.y, p.z}));
       for (const Triangle& t : wall.triangles)
         if (mesh_.add_face(ids[t[0]], ids[t[1]], ids[t[2]]) == Mesh::null_face())
-          throw Error("wall '" + wall.name + "': a triangle joins the surface non-manifoldly, so the plane cannot "
+          throw Error("wall '" + wall.name +
+                      "': a triangle joins the surface non-manifoldly, so the plane cannot "
                       "be cut exactly by it (evaluation=grid does not need the walls)");
       if (!wall.triangles.empty() && !CGAL::is_closed(mesh_))
-        throw Error("wall '" + wall.name + "' is not a closed surface, so its inside is not defined and the plane "
+        throw Error("wall '" + wall.name +
+                    "' is not a closed surface, so its inside is not defined and the plane "
                     "cannot be cut exactly by it (evaluation=grid does not need the walls)");
     }
     if (!mesh_.is_empty()) side_.emplace(mesh_);
   }
-  bool inside(const Vec3& p) const { return side_ && (*side_)(K::Point_3(p.x, p.y, p.z)) == CGAL::ON_BOUNDED_SIDE; }
+  bool inside(const Vec3& p) const {
+    return side_ && (*side_)(K::Point_3(p.x, p.y, p.z)) == CGAL::ON_BOUNDED_SIDE;
+  }
 
  private:
   Mesh mesh_;
@@ -103,8 +108,9 @@ EdgeKey edge_key(CDT::Vertex_handle a, CDT::Vertex_handle b) {
 
 }  // namespace
 
-ExactSectionStats cut_exact(const std::vector<TriangleSurface>& walls, const Plane& plane, Vec3 lo, Vec3 hi,
-                            const PointValues& values, const ExactSectionOptions& options, Section& out) {
+ExactSectionStats cut_exact(const std::vector<TriangleSurface>& walls, const Plane& plane, Vec3 lo,
+                            Vec3 hi, const PointValues& values, const ExactSectionOptions& options,
+                            Section& out) {
   out.positions.clear();
   out.values.clear();
   out.triangles.clear();
@@ -130,7 +136,8 @@ ExactSectionStats cut_exact(const std::vector<TriangleSurface>& walls, const Pla
   std::vector<P2> seeds;
   for (CDT::Face_handle f : cdt.finite_face_handles())
     if (openings.inside(at(centroid(f)))) seeds.push_back(centroid(f));
-  CGAL::refine_Delaunay_mesh_2(cdt, seeds.begin(), seeds.end(), Criteria(0.125, options.max_edge), false);
+  CGAL::refine_Delaunay_mesh_2(cdt, seeds.begin(), seeds.end(), Criteria(0.125, options.max_edge),
+                               false);
   mark_domain(cdt, seeds);
 
   // Values at every rock vertex still without one.
@@ -149,8 +156,9 @@ ExactSectionStats cut_exact(const std::vector<TriangleSurface>& walls, const Pla
     points.reserve(missing.size());
     for (const CDT::Vertex_handle v : missing) points.push_back(at(v->point()));
     const std::vector<double> got = values(points);
-    if (got.size() != points.size()) throw Error("cutting plane: values for " + std::to_string(got.size()) + " of " +
-                                                 std::to_string(points.size()) + " points");
+    if (got.size() != points.size())
+      throw Error("cutting plane: values for " + std::to_string(got.size()) + " of " +
+                  std::to_string(points.size()) + " points");
     for (std::size_t n = 0; n < missing.size(); ++n) missing[n]->info().value = got[n];
     stats.evaluated += points.size();
   };
@@ -210,8 +218,9 @@ ExactSectionStats cut_exact(const std::vector<TriangleSurface>& walls, const Pla
     points.reserve(candidates.size());
     for (const Candidate& c : candidates) points.push_back(at(c.mid));
     const std::vector<double> got = values(points);
-    if (got.size() != points.size()) throw Error("cutting plane: values for " + std::to_string(got.size()) + " of " +
-                                                 std::to_string(points.size()) + " points");
+    if (got.size() != points.size())
+      throw Error("cutting plane: values for " + std::to_string(got.size()) + " of " +
+                  std::to_string(points.size()) + " points");
     stats.evaluated += points.size();
     std::vector<std::pair<P2, double>> split;
     stats.largest_change = 0;
@@ -224,11 +233,15 @@ ExactSectionStats cut_exact(const std::vector<TriangleSurface>& walls, const Pla
         continue;
       }
       stats.largest_change = std::max(stats.largest_change, change);
-      if (change > tolerance) split.emplace_back(c.mid, got[n]);
-      else linear.insert(edge_key(c.a, c.b));
+      if (change > tolerance)
+        split.emplace_back(c.mid, got[n]);
+      else
+        linear.insert(edge_key(c.a, c.b));
     }
     if (split.empty()) break;
-    const std::size_t room = options.max_points > cdt.number_of_vertices() ? options.max_points - cdt.number_of_vertices() : 0;
+    const std::size_t room = options.max_points > cdt.number_of_vertices()
+                                 ? options.max_points - cdt.number_of_vertices()
+                                 : 0;
     if (split.size() > room) split.resize(room);
     if (split.empty()) break;
     for (const auto& [p, value] : split) cdt.insert(p)->info().value = value;

@@ -26,7 +26,9 @@ std::vector<Point2> box_section(const PlaneFrame& frame, Vec3 lo, Vec3 hi) {
   for (int face = 0; face < 6 && poly.size() >= 3; ++face) {
     const int axis = face / 2;
     const double sign = face % 2 == 0 ? 1.0 : -1.0;
-    auto inside = [&](const Vec3& p) { return sign * ((axis == 0 ? p.x : axis == 1 ? p.y : p.z) - bounds[face]); };
+    auto inside = [&](const Vec3& p) {
+      return sign * ((axis == 0 ? p.x : axis == 1 ? p.y : p.z) - bounds[face]);
+    };
     std::vector<Vec3> out;
     for (std::size_t n = 0; n < poly.size(); ++n) {
       const Vec3& a = poly[n];
@@ -42,10 +44,12 @@ std::vector<Point2> box_section(const PlaneFrame& frame, Vec3 lo, Vec3 hi) {
   for (const Vec3& p : poly) {
     const Point2 q = frame.coordinates(p);
     // Corners that clipping made twice.
-    if (result.empty() || std::hypot(q[0] - result.back()[0], q[1] - result.back()[1]) > 1e-12 * reach)
+    if (result.empty() ||
+        std::hypot(q[0] - result.back()[0], q[1] - result.back()[1]) > 1e-12 * reach)
       result.push_back(q);
   }
-  if (result.size() > 1 && std::hypot(result.front()[0] - result.back()[0], result.front()[1] - result.back()[1]) <= 1e-12 * reach)
+  if (result.size() > 1 && std::hypot(result.front()[0] - result.back()[0],
+                                      result.front()[1] - result.back()[1]) <= 1e-12 * reach)
     result.pop_back();
   if (result.size() < 3) result.clear();
   return result;
@@ -70,8 +74,10 @@ bool clip_to_polygon(Segment2& s, const std::vector<Point2>& polygon) {
       continue;
     }
     const double t = -at_a / rate;
-    if (rate > 0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
+    if (rate > 0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
     if (t0 > t1) return false;
   }
   // Ends inside stay bit for bit, so the cuts of neighbouring triangles
@@ -84,7 +90,8 @@ bool clip_to_polygon(Segment2& s, const std::vector<Point2>& polygon) {
 
 }  // namespace
 
-std::vector<Segment2> wall_section(const PlaneFrame& frame, const std::vector<TriangleSurface>& walls,
+std::vector<Segment2> wall_section(const PlaneFrame& frame,
+                                   const std::vector<TriangleSurface>& walls,
                                    const std::vector<Point2>& polygon) {
   std::vector<Segment2> segments;
   if (polygon.size() < 3) return segments;
@@ -92,7 +99,8 @@ std::vector<Segment2> wall_section(const PlaneFrame& frame, const std::vector<Tr
   std::vector<double> height;
   for (const TriangleSurface& wall : walls) {
     height.resize(wall.vertices.size());
-    for (std::size_t n = 0; n < wall.vertices.size(); ++n) height[n] = dot(frame.normal, wall.vertices[n]) - offset;
+    for (std::size_t n = 0; n < wall.vertices.size(); ++n)
+      height[n] = dot(frame.normal, wall.vertices[n]) - offset;
     // The crossing of edge (i, j), the same whichever triangle asks.
     auto crossing = [&](std::uint32_t i, std::uint32_t j) {
       if (j < i) std::swap(i, j);

@@ -18,7 +18,9 @@ namespace adit::cutting_plane {
 struct PlaneFrame {
   Vec3 origin, u, v, normal;
   Vec3 point(double a, double b) const { return origin + a * u + b * v; }
-  std::array<double, 2> coordinates(const Vec3& p) const { return {dot(p - origin, u), dot(p - origin, v)}; }
+  std::array<double, 2> coordinates(const Vec3& p) const {
+    return {dot(p - origin, u), dot(p - origin, v)};
+  }
 };
 PlaneFrame plane_frame(const Plane& plane);
 
@@ -36,7 +38,8 @@ std::vector<Point2> box_section(const PlaneFrame& frame, Vec3 lo, Vec3 hi);
 // made once and neighbouring triangles share their end points exactly
 // (each edge's crossing is computed from its end points in one order).
 // Triangles lying in the plane give nothing.
-std::vector<Segment2> wall_section(const PlaneFrame& frame, const std::vector<TriangleSurface>& walls,
+std::vector<Segment2> wall_section(const PlaneFrame& frame,
+                                   const std::vector<TriangleSurface>& walls,
                                    const std::vector<Point2>& polygon);
 
 }  // namespace adit::cutting_plane

@@ -31,18 +31,21 @@ WallValues::WallValues(const std::vector<TriangleSurface>& walls, const std::str
   for (const TriangleSurface& wall : walls) {
     std::optional<viz::ScalarSource> source;
     try {
-      source = viz::ScalarSource::resolve(wall.point_fields, field, wall.vertices.size(), "wall '" + wall.name + "'");
+      source = viz::ScalarSource::resolve(wall.point_fields, field, wall.vertices.size(),
+                                          "wall '" + wall.name + "'");
     } catch (const Error&) {
       continue;  // the wall does not carry the field
     }
     for (const Triangle& t : wall.triangles) {
       const Vec3 a = wall.vertices[t[0]], b = wall.vertices[t[1]], c = wall.vertices[t[2]];
-      index_->triangles.emplace_back(K::Point_3(a.x, a.y, a.z), K::Point_3(b.x, b.y, b.z), K::Point_3(c.x, c.y, c.z));
+      index_->triangles.emplace_back(K::Point_3(a.x, a.y, a.z), K::Point_3(b.x, b.y, b.z),
+                                     K::Point_3(c.x, c.y, c.z));
       index_->values.push_back({source->at(t[0]), source->at(t[1]), source->at(t[2])});
       index_->size.push_back(std::max({distance(a, b), distance(b, c), distance(c, a)}));
     }
   }
-  if (!index_->triangles.empty()) index_->tree.emplace(index_->triangles.begin(), index_->triangles.end());
+  if (!index_->triangles.empty())
+    index_->tree.emplace(index_->triangles.begin(), index_->triangles.end());
 }
 
 WallValues::~WallValues() = default;

@@ -24,8 +24,12 @@ using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 constexpr std::uint32_t kNew = 0xffffffffu;
 
-Point point(const Vec3& p) { return {p.x, p.y, p.z}; }
-Vec3 vec(const Point& p) { return {p.x(), p.y(), p.z()}; }
+Point point(const Vec3& p) {
+  return {p.x, p.y, p.z};
+}
+Vec3 vec(const Point& p) {
+  return {p.x(), p.y(), p.z()};
+}
 
 Mesh wall_mesh(const std::vector<TriangleSurface>& walls) {
   Mesh mesh;
@@ -35,10 +39,12 @@ Mesh wall_mesh(const std::vector<TriangleSurface>& walls) {
     for (const Vec3& p : wall.vertices) ids.push_back(one.add_vertex(point(p)));
     for (const Triangle& t : wall.triangles)
       if (one.add_face(ids[t[0]], ids[t[1]], ids[t[2]]) == Mesh::null_face())
-        throw Error("wall '" + wall.name + "': a triangle joins the surface non-manifoldly; isosurfaces cannot be "
+        throw Error("wall '" + wall.name +
+                    "': a triangle joins the surface non-manifoldly; isosurfaces cannot be "
                     "clipped by it (clip=false draws them unclipped)");
     if (!CGAL::is_closed(one))
-      throw Error("wall '" + wall.name + "' is not a closed surface, so its inside is not defined; isosurfaces "
+      throw Error("wall '" + wall.name +
+                  "' is not a closed surface, so its inside is not defined; isosurfaces "
                   "cannot be clipped by it (clip=false draws them unclipped)");
     mesh.join(one);
   }
@@ -48,7 +54,8 @@ Mesh wall_mesh(const std::vector<TriangleSurface>& walls) {
 // The isosurface as a CGAL mesh, each vertex knowing its index in `mesh`;
 // degenerate triangles (marching cubes makes them where a grid value
 // equals the iso value) are left out, as corefinement requires.
-Mesh surface_mesh(const RenderMesh& mesh, Mesh::Property_map<Mesh::Vertex_index, std::uint32_t>& source) {
+Mesh surface_mesh(const RenderMesh& mesh,
+                  Mesh::Property_map<Mesh::Vertex_index, std::uint32_t>& source) {
   Mesh out;
   source = out.add_property_map<Mesh::Vertex_index, std::uint32_t>("v:source", kNew).first;
   std::vector<Mesh::Vertex_index> ids;
@@ -113,12 +120,14 @@ ClipStats clip_to_rock(RenderMesh& mesh, const std::vector<TriangleSurface>& wal
   }
 
   const Tree tree(faces(original).first, faces(original).second, original);
-  const auto original_source = original.property_map<Mesh::Vertex_index, std::uint32_t>("v:source").first;
+  const auto original_source =
+      original.property_map<Mesh::Vertex_index, std::uint32_t>("v:source").first;
   RenderMesh out;
   out.opacity = mesh.opacity;
   const bool has_normals = mesh.normals.size() == mesh.positions.size();
   const bool has_scalars = mesh.scalars.size() == mesh.positions.size();
-  std::vector<std::uint32_t> index(surface.number_of_vertices() + surface.number_of_removed_vertices(), kNew);
+  std::vector<std::uint32_t> index(
+      surface.number_of_vertices() + surface.number_of_removed_vertices(), kNew);
   auto add_vertex = [&](Mesh::Vertex_index v) {
     std::uint32_t& at = index[v.idx()];
     if (at != kNew) return at;
@@ -134,7 +143,8 @@ ClipStats clip_to_rock(RenderMesh& mesh, const std::vector<TriangleSurface>& wal
       // A vertex corefinement made: interpolated in the triangle it lies on.
       const auto [q, f] = tree.closest_point_and_primitive(p);
       const auto h = original.halfedge(f);
-      const std::uint32_t c[3] = {original_source[original.source(h)], original_source[original.target(h)],
+      const std::uint32_t c[3] = {original_source[original.source(h)],
+                                  original_source[original.target(h)],
                                   original_source[original.target(original.next(h))]};
       const Vec3 a = mesh.positions[c[0]], b = mesh.positions[c[1]], d = mesh.positions[c[2]];
       const Vec3 n = cross(b - a, d - a);
@@ -161,7 +171,8 @@ ClipStats clip_to_rock(RenderMesh& mesh, const std::vector<TriangleSurface>& wal
       ++stats.removed_faces;
       continue;
     }
-    for (Mesh::Vertex_index v : vertices_around_face(surface.halfedge(f), surface)) out.indices.push_back(add_vertex(v));
+    for (Mesh::Vertex_index v : vertices_around_face(surface.halfedge(f), surface))
+      out.indices.push_back(add_vertex(v));
   }
   mesh = std::move(out);
   return stats;

@@ -15,7 +15,8 @@ namespace adit::marching_cubes {
 
 struct ClipStats {
   std::size_t removed_faces = 0;  // faces inside an opening
-  bool exact = true;              // false: corefinement failed, whole triangles touching an opening were dropped
+  bool exact =
+      true;  // false: corefinement failed, whole triangles touching an opening were dropped
 };
 
 // Clips `mesh` to the rock outside every closed wall surface. New vertices

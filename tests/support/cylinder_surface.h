@@ -12,8 +12,8 @@
 namespace adit::test {
 
 // axis: 0 = x, 1 = y, 2 = z.
-inline TriangleSurface cylinder_surface(double r, int n, double half_length, int axis = 1, Vec3 centre = {},
-                                        const std::string& name = "tunnel") {
+inline TriangleSurface cylinder_surface(double r, int n, double half_length, int axis = 1,
+                                        Vec3 centre = {}, const std::string& name = "tunnel") {
   const double pi = std::acos(-1.0);
   auto place = [&](double along, double a, double b) {
     // (a, b) across the axis, right-handed with it.
@@ -25,7 +25,8 @@ inline TriangleSurface cylinder_surface(double r, int n, double half_length, int
   for (int end = 0; end < 2; ++end)
     for (int k = 0; k < n; ++k) {
       const double t = 2 * pi * k / n;
-      s.vertices.push_back(place(end ? half_length : -half_length, r * std::cos(t), r * std::sin(t)));
+      s.vertices.push_back(
+          place(end ? half_length : -half_length, r * std::cos(t), r * std::sin(t)));
     }
   const auto c0 = static_cast<std::uint32_t>(s.vertices.size());
   s.vertices.push_back(place(-half_length, 0, 0));

@@ -39,8 +39,12 @@ using Mesh = CGAL::Surface_mesh<K::Point_3>;
 using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
-K::Point_3 point(Vec3 p) { return {p.x, p.y, p.z}; }
-Vec3 vec(const K::Point_3& p) { return {p.x(), p.y(), p.z()}; }
+K::Point_3 point(Vec3 p) {
+  return {p.x, p.y, p.z};
+}
+Vec3 vec(const K::Point_3& p) {
+  return {p.x(), p.y(), p.z()};
+}
 
 // The walls with their sigma1 point field, for distances, sides and values.
 struct Walls {
@@ -65,9 +69,11 @@ struct Walls {
     const auto [q, f] = tree->closest_point_and_primitive(point(p));
     const auto h = mesh.halfedge(f);
     const Mesh::Vertex_index v[3] = {mesh.source(h), mesh.target(h), mesh.target(mesh.next(h))};
-    const Vec3 a = vec(mesh.point(v[0])), b = vec(mesh.point(v[1])), c = vec(mesh.point(v[2])), x = vec(q);
+    const Vec3 a = vec(mesh.point(v[0])), b = vec(mesh.point(v[1])), c = vec(mesh.point(v[2])),
+               x = vec(q);
     const Vec3 n = cross(b - a, c - a);
-    const double w0 = dot(cross(b - x, c - x), n) / dot(n, n), w1 = dot(cross(c - x, a - x), n) / dot(n, n);
+    const double w0 = dot(cross(b - x, c - x), n) / dot(n, n),
+                 w1 = dot(cross(c - x, a - x), n) / dot(n, n);
     return w0 * value[v[0]] + w1 * value[v[1]] + (1 - w0 - w1) * value[v[2]];
   }
   Mesh mesh;
@@ -85,8 +91,10 @@ struct Solved {
     registry.rescan();
     core::Document document;
     SilentProgress progress;
-    render::open_model(std::string(ADIT_SOURCE_DIR) + "/assets/examples/powerhouse.adit", registry, document, progress);
-    run = core::run_analysis(registry, core::document_analysis_request(document), nullptr, progress);
+    render::open_model(std::string(ADIT_SOURCE_DIR) + "/assets/examples/powerhouse.adit", registry,
+                       document, progress);
+    run =
+        core::run_analysis(registry, core::document_analysis_request(document), nullptr, progress);
     input.surfaces = run.results.surfaces;
     input.grids = run.results.grids;
   }
@@ -121,14 +129,16 @@ ParamValues plane(const std::string& evaluation) {
 // sees at the edge of the hole.
 double plane_value(const RenderMesh& m, Vec3 p) {
   for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
-    const Vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+    const Vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]],
+               c = m.positions[m.indices[t + 2]];
     const double det = (b.y - a.y) * (c.z - a.z) - (c.y - a.y) * (b.z - a.z);
     if (det == 0) continue;
     const double w1 = ((p.y - a.y) * (c.z - a.z) - (c.y - a.y) * (p.z - a.z)) / det;
     const double w2 = ((b.y - a.y) * (p.z - a.z) - (p.y - a.y) * (b.z - a.z)) / det;
     const double eps = 1e-9;
     if (w1 >= -eps && w2 >= -eps && w1 + w2 <= 1 + eps)
-      return (1 - w1 - w2) * m.scalars[m.indices[t]] + w1 * m.scalars[m.indices[t + 1]] + w2 * m.scalars[m.indices[t + 2]];
+      return (1 - w1 - w2) * m.scalars[m.indices[t]] + w1 * m.scalars[m.indices[t + 1]] +
+             w2 * m.scalars[m.indices[t + 2]];
   }
   std::size_t nearest = 0;
   for (std::size_t v = 1; v < m.positions.size(); ++v)
@@ -150,8 +160,10 @@ Agreement agreement(std::vector<double> relative) {
 
 }  // namespace
 
-TEST_CASE("powerhouse: the exact plane agrees with the wall stresses where they meet, the grid plane does not",
-          "[render][exact_planes]") {
+TEST_CASE(
+    "powerhouse: the exact plane agrees with the wall stresses where they meet, the grid plane "
+    "does not",
+    "[render][exact_planes]") {
   const Walls walls(solved().input.surfaces);
   const RenderGeometry exact = build("adit.visualizer.cutting_plane", plane("auto"), true);
   const RenderGeometry grid = build("adit.visualizer.cutting_plane", plane("grid"), true);
@@ -165,7 +177,8 @@ TEST_CASE("powerhouse: the exact plane agrees with the wall stresses where they 
   std::vector<Vec3> section;
   for (Mesh::Face_index f : walls.mesh.faces()) {
     std::vector<Vec3> corners;
-    for (Mesh::Vertex_index v : vertices_around_face(walls.mesh.halfedge(f), walls.mesh)) corners.push_back(vec(walls.mesh.point(v)));
+    for (Mesh::Vertex_index v : vertices_around_face(walls.mesh.halfedge(f), walls.mesh))
+      corners.push_back(vec(walls.mesh.point(v)));
     std::vector<Vec3> cut;
     for (int k = 0; k < 3; ++k) {
       const Vec3 a = corners[k], b = corners[(k + 1) % 3];
@@ -182,16 +195,18 @@ TEST_CASE("powerhouse: the exact plane agrees with the wall stresses where they 
     grid_error.push_back(std::abs(plane_value(g, p) - wall) / std::abs(wall));
   }
   const Agreement a = agreement(exact_error), b = agreement(grid_error);
-  std::cout << "powerhouse plane x = 30 meets the walls at " << section.size() << " points; |plane - wall| / wall:\n"
-            << "  exact plane: max " << 100 * a.max << "%, 95th percentile " << 100 * a.p95 << "%, mean "
-            << 100 * a.mean << "%\n"
-            << "  grid plane:  max " << 100 * b.max << "%, 95th percentile " << 100 * b.p95 << "%, mean "
-            << 100 * b.mean << "%\n";
+  std::cout << "powerhouse plane x = 30 meets the walls at " << section.size()
+            << " points; |plane - wall| / wall:\n"
+            << "  exact plane: max " << 100 * a.max << "%, 95th percentile " << 100 * a.p95
+            << "%, mean " << 100 * a.mean << "%\n"
+            << "  grid plane:  max " << 100 * b.max << "%, 95th percentile " << 100 * b.p95
+            << "%, mean " << 100 * b.mean << "%\n";
   CHECK(a.max <= 0.02);
   CHECK(b.max > 0.02);
   // Both planes are within the grid's box, so the section points checked
   // are the walls' cut inside it; no vertex of the exact plane lies in an opening.
-  for (const Vec3& p : e.positions) REQUIRE_FALSE((walls.strictly_inside(p) && walls.distance(p) > 1e-7));
+  for (const Vec3& p : e.positions)
+    REQUIRE_FALSE((walls.strictly_inside(p) && walls.distance(p) > 1e-7));
 }
 
 TEST_CASE("powerhouse: the 20 MPa sigma1 isosurface stops at the walls", "[render][exact_planes]") {
@@ -204,7 +219,8 @@ TEST_CASE("powerhouse: the 20 MPa sigma1 isosurface stops at the walls", "[rende
     double inside = 0;
     total = 0;
     for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
-      const Vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+      const Vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]],
+                 c = m.positions[m.indices[t + 2]];
       const double area = 0.5 * norm(cross(b - a, c - a));
       total += area;
       if (walls.strictly_inside((1.0 / 3) * (a + b + c))) inside += area;
@@ -213,9 +229,11 @@ TEST_CASE("powerhouse: the 20 MPa sigma1 isosurface stops at the walls", "[rende
   };
   params.set("clip", false);
   double unclipped_total = 0;
-  const double unclipped_inside = area_inside(build("adit.visualizer.isosurface", params, false).triangle_meshes.at(0), unclipped_total);
+  const double unclipped_inside = area_inside(
+      build("adit.visualizer.isosurface", params, false).triangle_meshes.at(0), unclipped_total);
   params.set("clip", true);
-  const RenderMesh clipped = build("adit.visualizer.isosurface", params, false).triangle_meshes.at(0);
+  const RenderMesh clipped =
+      build("adit.visualizer.isosurface", params, false).triangle_meshes.at(0);
   double clipped_total = 0;
   const double clipped_inside = area_inside(clipped, clipped_total);
   std::size_t inside = 0, on_wall = 0;
@@ -223,9 +241,10 @@ TEST_CASE("powerhouse: the 20 MPa sigma1 isosurface stops at the walls", "[rende
     inside += walls.strictly_inside(p) && walls.distance(p) > 1e-7;
     on_wall += walls.distance(p) < 1e-7;
   }
-  std::cout << "powerhouse sigma1 = 20 MPa isosurface: unclipped " << unclipped_total << " m^2 with "
-            << unclipped_inside << " m^2 inside openings; clipped " << clipped_total << " m^2 with " << clipped_inside
-            << " m^2 inside, " << on_wall << " vertices on the walls\n";
+  std::cout << "powerhouse sigma1 = 20 MPa isosurface: unclipped " << unclipped_total
+            << " m^2 with " << unclipped_inside << " m^2 inside openings; clipped " << clipped_total
+            << " m^2 with " << clipped_inside << " m^2 inside, " << on_wall
+            << " vertices on the walls\n";
   CHECK(unclipped_inside > 0.05 * unclipped_total);  // today's surface runs into the openings
   CHECK(inside == 0);
   CHECK(clipped_inside == 0.0);
@@ -233,15 +252,18 @@ TEST_CASE("powerhouse: the 20 MPa sigma1 isosurface stops at the walls", "[rende
   CHECK(clipped_total == Approx(unclipped_total - unclipped_inside).epsilon(0.05));
 }
 
-TEST_CASE("layer builder: exact planes with the solution, grid planes while sweeping and without it",
-          "[render][exact_planes]") {
+TEST_CASE(
+    "layer builder: exact planes with the solution, grid planes while sweeping and without it",
+    "[render][exact_planes]") {
   const Solved& s = solved();
   const Walls walls(s.input.surfaces);
   core::Document document;
   document.add(core::kResultsDatasetName, s.run.results);
   const core::EntityId plane = document.add(
-      "plane", render::layer_data(s.registry, render::parse_layer_spec("adit.visualizer.cutting_plane:field=sigma1,"
-                                                                       "grid=volume,orientation=north-south,positions=30")));
+      "plane", render::layer_data(
+                   s.registry,
+                   render::parse_layer_spec("adit.visualizer.cutting_plane:field=sigma1,"
+                                            "grid=volume,orientation=north-south,positions=30")));
   // The plane layer's area in the scene: the exact plane's openings are the
   // walls' section, the grid plane's follow the grid's cells.
   auto area = [&](render::VisualLayerBuilder& builder) {
@@ -252,14 +274,16 @@ TEST_CASE("layer builder: exact planes with the solution, grid planes while swee
     for (const render::SceneLayer& layer : scene.layers)
       if (layer.name == "plane")
         for (std::size_t t = 0; t + 2 < layer.mesh.indices.size(); t += 3) {
-          const Vec3 a = layer.mesh.positions[layer.mesh.indices[t]], b = layer.mesh.positions[layer.mesh.indices[t + 1]],
+          const Vec3 a = layer.mesh.positions[layer.mesh.indices[t]],
+                     b = layer.mesh.positions[layer.mesh.indices[t + 1]],
                      c = layer.mesh.positions[layer.mesh.indices[t + 2]];
           sum += 0.5 * norm(cross(b - a, c - a));
         }
     return sum;
   };
   render::VisualLayerBuilder without(s.registry), with(s.registry);
-  with.set_solution(std::shared_ptr<const Solution>(s.run.solved.solution.get(), [](const Solution*) {}));
+  with.set_solution(
+      std::shared_ptr<const Solution>(s.run.solved.solution.get(), [](const Solution*) {}));
   const double grid30 = area(without), exact30 = area(with);
   CHECK(std::abs(exact30 - grid30) > 1.0);
   // The slider moves the plane: the builder follows with the grid's plane.
@@ -273,6 +297,6 @@ TEST_CASE("layer builder: exact planes with the solution, grid planes while swee
   with.set_sweeping(false);
   const double exact31 = area(with);
   CHECK(std::abs(exact31 - grid31) > 1.0);
-  std::cout << "plane areas (m^2): x = 30 grid " << grid30 << ", exact " << exact30 << "; x = 31 grid " << grid31
-            << ", swept " << swept31 << ", exact " << exact31 << "\n";
+  std::cout << "plane areas (m^2): x = 30 grid " << grid30 << ", exact " << exact30
+            << "; x = 31 grid " << grid31 << ", swept " << swept31 << ", exact " << exact31 << "\n";
 }

@@ -1,8 +1,8 @@
 // The exact cutting plane: clipped by the walls' own section (areas against
 // the analytic section of a faceted tunnel), valued at its vertices, and
 // refined until the values are linear across its triangles.
-#include "cutting_plane_visualizer.h"
 #include "exact_section.h"
+#include "cutting_plane_visualizer.h"
 
 #include "cylinder_surface.h"
 
@@ -22,14 +22,17 @@ const double kPi = std::acos(-1.0);
 double section_area(const Section& s) {
   double area = 0;
   for (std::size_t t = 0; t + 2 < s.triangles.size(); t += 3) {
-    const Vec3 a = s.positions[s.triangles[t]], b = s.positions[s.triangles[t + 1]], c = s.positions[s.triangles[t + 2]];
+    const Vec3 a = s.positions[s.triangles[t]], b = s.positions[s.triangles[t + 1]],
+               c = s.positions[s.triangles[t + 2]];
     area += 0.5 * norm(cross(b - a, c - a));
   }
   return area;
 }
 
 // Distance from the y axis (the test tunnel's).
-double radius(Vec3 p) { return std::hypot(p.x, p.z); }
+double radius(Vec3 p) {
+  return std::hypot(p.x, p.z);
+}
 
 std::vector<double> linear_values(const std::vector<Vec3>& points) {
   std::vector<double> v;
@@ -39,15 +42,16 @@ std::vector<double> linear_values(const std::vector<Vec3>& points) {
 
 }  // namespace
 
-TEST_CASE("exact plane normal to a tunnel: the square less the tunnel's polygon", "[cutting_plane][exact]") {
+TEST_CASE("exact plane normal to a tunnel: the square less the tunnel's polygon",
+          "[cutting_plane][exact]") {
   const double r = 3;
   const int n = 32;
   const std::vector<TriangleSurface> walls{test::cylinder_surface(r, n, 20)};
   Section s;
   ExactSectionOptions options;
   options.max_edge = 2;
-  const ExactSectionStats stats =
-      cut_exact(walls, Plane{{0, 1, 0}, 0.0}, {-10, -10, -10}, {10, 10, 10}, linear_values, options, s);
+  const ExactSectionStats stats = cut_exact(walls, Plane{{0, 1, 0}, 0.0}, {-10, -10, -10},
+                                            {10, 10, 10}, linear_values, options, s);
   // Each facet is two triangles, each cut once.
   CHECK(stats.wall_segments == static_cast<std::size_t>(2 * n));
   // The faceted wall is cut exactly: only rounding separates the areas...
@@ -65,10 +69,12 @@ TEST_CASE("exact plane normal to a tunnel: the square less the tunnel's polygon"
   CHECK(on_wall >= static_cast<std::size_t>(n));
   // Values are the function's own at the vertices.
   const std::vector<double> expected = linear_values(s.positions);
-  for (std::size_t v = 0; v < s.positions.size(); ++v) REQUIRE(s.values[v] == Approx(expected[v]).margin(1e-12));
+  for (std::size_t v = 0; v < s.positions.size(); ++v)
+    REQUIRE(s.values[v] == Approx(expected[v]).margin(1e-12));
 }
 
-TEST_CASE("exact plane oblique to a tunnel: both areas grow by 1 / cos of the tilt", "[cutting_plane][exact]") {
+TEST_CASE("exact plane oblique to a tunnel: both areas grow by 1 / cos of the tilt",
+          "[cutting_plane][exact]") {
   const double r = 3, tilt = 30 * kPi / 180;
   const int n = 48;
   const std::vector<TriangleSurface> walls{test::cylinder_surface(r, n, 40)};
@@ -78,7 +84,8 @@ TEST_CASE("exact plane oblique to a tunnel: both areas grow by 1 / cos of the ti
   const Vec3 normal{0, std::cos(tilt), std::sin(tilt)};
   cut_exact(walls, Plane{normal, 0.0}, {-10, -10, -10}, {10, 10, 10}, linear_values, options, s);
   // The box's section is 20 by 20 / cos(tilt); the tunnel's an elongated polygon.
-  CHECK(section_area(s) == Approx((400 - test::regular_polygon_area(r, n)) / std::cos(tilt)).epsilon(1e-12));
+  CHECK(section_area(s) ==
+        Approx((400 - test::regular_polygon_area(r, n)) / std::cos(tilt)).epsilon(1e-12));
   for (const Vec3& p : s.positions) REQUIRE(std::abs(dot(p, normal)) < 1e-12);
 }
 
@@ -87,8 +94,9 @@ TEST_CASE("exact plane through two tunnels and one leaving the box", "[cutting_p
   const int n = 24;
   // One tunnel in the box; one whose section crosses the box's edge, so the
   // plane keeps only what is in the box and outside both.
-  const std::vector<TriangleSurface> walls{test::cylinder_surface(r, n, 20, 1, {-4, 0, 0}, "west"),
-                                           test::cylinder_surface(r, n, 20, 1, {10, 0, 0}, "east edge")};
+  const std::vector<TriangleSurface> walls{
+      test::cylinder_surface(r, n, 20, 1, {-4, 0, 0}, "west"),
+      test::cylinder_surface(r, n, 20, 1, {10, 0, 0}, "east edge")};
   Section s;
   ExactSectionOptions options;
   options.max_edge = 1;
@@ -97,7 +105,8 @@ TEST_CASE("exact plane through two tunnels and one leaving the box", "[cutting_p
   CHECK(section_area(s) == Approx(400 - 1.5 * test::regular_polygon_area(r, n)).epsilon(1e-12));
 }
 
-TEST_CASE("refinement near a wall: values linear across triangles within the tolerance", "[cutting_plane][exact]") {
+TEST_CASE("refinement near a wall: values linear across triangles within the tolerance",
+          "[cutting_plane][exact]") {
   // Kirsch-like decay r^2 / rho^2: steep at the wall, flat far away.
   const double r = 3;
   const int n = 64;
@@ -114,8 +123,11 @@ TEST_CASE("refinement near a wall: values linear across triangles within the tol
   auto worst_error = [&](const Section& s) {
     double worst = 0;
     for (std::size_t t = 0; t + 2 < s.triangles.size(); t += 3) {
-      const Vec3 a = s.positions[s.triangles[t]], b = s.positions[s.triangles[t + 1]], c = s.positions[s.triangles[t + 2]];
-      const double linear = (s.values[s.triangles[t]] + s.values[s.triangles[t + 1]] + s.values[s.triangles[t + 2]]) / 3;
+      const Vec3 a = s.positions[s.triangles[t]], b = s.positions[s.triangles[t + 1]],
+                 c = s.positions[s.triangles[t + 2]];
+      const double linear =
+          (s.values[s.triangles[t]] + s.values[s.triangles[t + 1]] + s.values[s.triangles[t + 2]]) /
+          3;
       worst = std::max(worst, std::abs(linear - kirsch((1.0 / 3) * (a + b + c))));
     }
     return worst;
@@ -132,9 +144,10 @@ TEST_CASE("refinement near a wall: values linear across triangles within the tol
   fine.near_wall = 30;  // everywhere in the box: the bound below is over the whole plane
   const ExactSectionStats stats =
       cut_exact(walls, Plane{{0, 1, 0}, 0.0}, {-15, -15, -15}, {15, 15, 15}, values, fine, refined);
-  const double range = 30.0 * (1 - r * r / (2 * 15.0 * 15.0));  // wall 40, box corner 10 + 30 r^2 / 450
-  INFO("refined " << stats.refined << " in " << stats.rounds << " rounds; unrefined error " << worst_error(unrefined)
-                  << ", refined " << worst_error(refined));
+  const double range =
+      30.0 * (1 - r * r / (2 * 15.0 * 15.0));  // wall 40, box corner 10 + 30 r^2 / 450
+  INFO("refined " << stats.refined << " in " << stats.rounds << " rounds; unrefined error "
+                  << worst_error(unrefined) << ", refined " << worst_error(refined));
   CHECK(stats.refined > 0);
   CHECK(stats.largest_change <= fine.tolerance * range * 1.001);
   // Centroid errors are of the order of the midpoint changes the refinement bounds.
@@ -156,10 +169,11 @@ TEST_CASE("exact plane: a wall that is not closed is refused by name, a missed b
   TriangleSurface open = test::cylinder_surface(3, 16, 20, 1, {}, "open tube");
   open.triangles.resize(open.triangles.size() - 4);  // a facet and its caps' fans lose triangles
   Section s;
-  CHECK_THROWS_WITH(cut_exact({open}, Plane{{0, 1, 0}, 0.0}, {-10, -10, -10}, {10, 10, 10}, linear_values, {}, s),
-                    Catch::Contains("open tube") && Catch::Contains("not a closed surface"));
-  cut_exact({test::cylinder_surface(3, 16, 20)}, Plane{{0, 1, 0}, 11.0}, {-10, -10, -10}, {10, 10, 10},
-            linear_values, {}, s);
+  CHECK_THROWS_WITH(
+      cut_exact({open}, Plane{{0, 1, 0}, 0.0}, {-10, -10, -10}, {10, 10, 10}, linear_values, {}, s),
+      Catch::Contains("open tube") && Catch::Contains("not a closed surface"));
+  cut_exact({test::cylinder_surface(3, 16, 20)}, Plane{{0, 1, 0}, 11.0}, {-10, -10, -10},
+            {10, 10, 10}, linear_values, {}, s);
   CHECK(s.triangles.empty());
 }
 
@@ -224,7 +238,8 @@ VisualInput tunnel_results(double r, int n) {
   TriangleSurface wall = test::cylinder_surface(r, n, 20);
   // The walls carry the same field at their vertices, as a solve's do.
   Field wall_stress{"stress", FieldKind::SymTensor, "MPa", {}};
-  for (const Vec3& p : wall.vertices) wall_stress.values.insert(wall_stress.values.end(), {30 + p.x, 5, 2, 0, 0, 0});
+  for (const Vec3& p : wall.vertices)
+    wall_stress.values.insert(wall_stress.values.end(), {30 + p.x, 5, 2, 0, 0, 0});
   wall.point_fields.set(wall_stress);
   input.surfaces.push_back(wall);
   // A surface without stresses (an imported fault, say) is not a wall.
@@ -247,7 +262,8 @@ ParamValues plane_params(const std::string& evaluation, const std::string& field
 
 }  // namespace
 
-TEST_CASE("cutting plane visualizer: direct with the solution, grid without", "[cutting_plane][exact]") {
+TEST_CASE("cutting plane visualizer: direct with the solution, grid without",
+          "[cutting_plane][exact]") {
   const double r = 3;
   const int n = 32;
   const VisualInput input = tunnel_results(r, n);
@@ -256,9 +272,11 @@ TEST_CASE("cutting plane visualizer: direct with the solution, grid without", "[
   const FieldVisualizer& field_visualizer = visualizer;
   SilentProgress progress;
 
-  const RenderGeometry direct = field_visualizer.build(input, solution, plane_params("auto"), progress);
+  const RenderGeometry direct =
+      field_visualizer.build(input, solution, plane_params("auto"), progress);
   REQUIRE(direct.triangle_meshes.size() == 1);
-  CHECK(mesh_area(direct.triangle_meshes[0]) == Approx(400 - test::regular_polygon_area(r, n)).epsilon(1e-9));
+  CHECK(mesh_area(direct.triangle_meshes[0]) ==
+        Approx(400 - test::regular_polygon_area(r, n)).epsilon(1e-9));
   CHECK(solution.calls > 0);
   // sigma1 = 30 + x at every vertex, the wall's included: the solution's own values.
   const RenderMesh& m = direct.triangle_meshes[0];
@@ -271,17 +289,22 @@ TEST_CASE("cutting plane visualizer: direct with the solution, grid without", "[
 
   // Without the solution (and with evaluation=grid) the plane is the grid's:
   // its hole follows the grid's cells, not the wall.
-  for (const RenderGeometry& grid : {visualizer.build(input, plane_params("auto"), progress),
-                                     field_visualizer.build(input, solution, plane_params("grid"), progress)}) {
+  for (const RenderGeometry& grid :
+       {visualizer.build(input, plane_params("auto"), progress),
+        field_visualizer.build(input, solution, plane_params("grid"), progress)}) {
     REQUIRE(grid.triangle_meshes.size() == 1);
-    CHECK(std::abs(mesh_area(grid.triangle_meshes[0]) - (400 - test::regular_polygon_area(r, n))) > 1.0);
+    CHECK(std::abs(mesh_area(grid.triangle_meshes[0]) - (400 - test::regular_polygon_area(r, n))) >
+          1.0);
   }
   // A field the solution cannot give: auto uses the grid, direct says why not.
   const int calls = solution.calls;
-  CHECK_FALSE(field_visualizer.build(input, solution, plane_params("auto", "strength_factor"), progress)
-                  .triangle_meshes.empty());
+  CHECK_FALSE(
+      field_visualizer.build(input, solution, plane_params("auto", "strength_factor"), progress)
+          .triangle_meshes.empty());
   CHECK(solution.calls == calls);
-  CHECK_THROWS_WITH(field_visualizer.build(input, solution, plane_params("direct", "strength_factor"), progress),
-                    Catch::Contains("strength_factor") && Catch::Contains("evaluation=grid"));
-  CHECK_THROWS_WITH(visualizer.build(input, plane_params("direct"), progress), Catch::Contains("needs the solution"));
+  CHECK_THROWS_WITH(
+      field_visualizer.build(input, solution, plane_params("direct", "strength_factor"), progress),
+      Catch::Contains("strength_factor") && Catch::Contains("evaluation=grid"));
+  CHECK_THROWS_WITH(visualizer.build(input, plane_params("direct"), progress),
+                    Catch::Contains("needs the solution"));
 }

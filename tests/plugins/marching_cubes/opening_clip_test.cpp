@@ -1,8 +1,8 @@
 // Isosurfaces clipped at the walls: nothing inside an opening (classified
 // here with CGAL's Side_of_triangle_mesh on the wall itself, not through
 // the plugin), while the surface still reaches the wall.
-#include "isosurface_visualizer.h"
 #include "opening_clip.h"
+#include "isosurface_visualizer.h"
 
 #include "cylinder_surface.h"
 
@@ -36,8 +36,12 @@ struct WallReference {
     tree.emplace(faces(mesh).first, faces(mesh).second, mesh);
     side.emplace(mesh);
   }
-  bool strictly_inside(const Vec3& p) const { return (*side)({p.x, p.y, p.z}) == CGAL::ON_BOUNDED_SIDE; }
-  double distance(const Vec3& p) const { return std::sqrt(tree->squared_distance({p.x, p.y, p.z})); }
+  bool strictly_inside(const Vec3& p) const {
+    return (*side)({p.x, p.y, p.z}) == CGAL::ON_BOUNDED_SIDE;
+  }
+  double distance(const Vec3& p) const {
+    return std::sqrt(tree->squared_distance({p.x, p.y, p.z}));
+  }
   Mesh mesh;
   std::optional<Tree> tree;
   std::optional<CGAL::Side_of_triangle_mesh<Mesh, K>> side;
@@ -64,7 +68,8 @@ VisualInput tunnel_input(const TriangleSurface& wall, double r) {
   g.fields.set(f);
   input.grids.push_back(g);
   TriangleSurface with_stress = wall;
-  with_stress.point_fields.set({"stress", FieldKind::SymTensor, "MPa", std::vector<double>(6 * wall.vertices.size(), 1.0)});
+  with_stress.point_fields.set(
+      {"stress", FieldKind::SymTensor, "MPa", std::vector<double>(6 * wall.vertices.size(), 1.0)});
   input.surfaces.push_back(with_stress);
   return input;
 }
@@ -86,7 +91,8 @@ RenderMesh isosurface(const VisualInput& input, bool clip) {
 
 }  // namespace
 
-TEST_CASE("isosurface clipped at a tunnel wall: nothing inside, the wall still met", "[marching_cubes][clip]") {
+TEST_CASE("isosurface clipped at a tunnel wall: nothing inside, the wall still met",
+          "[marching_cubes][clip]") {
   const double r = 3.2;
   const TriangleSurface wall = test::cylinder_surface(r, 40, 30);
   const VisualInput input = tunnel_input(wall, r);
@@ -97,7 +103,8 @@ TEST_CASE("isosurface clipped at a tunnel wall: nothing inside, the wall still m
   auto area_inside = [&](const RenderMesh& m) {
     double inside = 0;
     for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
-      const Vec3 c = (1.0 / 3) * (m.positions[m.indices[t]] + m.positions[m.indices[t + 1]] + m.positions[m.indices[t + 2]]);
+      const Vec3 c = (1.0 / 3) * (m.positions[m.indices[t]] + m.positions[m.indices[t + 1]] +
+                                  m.positions[m.indices[t + 2]]);
       if (reference.strictly_inside(c)) inside += triangle_area(m, t);
     }
     return inside;
@@ -126,7 +133,8 @@ TEST_CASE("isosurface clipped at a tunnel wall: nothing inside, the wall still m
   REQUIRE(clipped.scalars.size() == clipped.positions.size());
   for (std::size_t v = 0; v < clipped.positions.size(); ++v) {
     REQUIRE(clipped.scalars[v] == Approx(0.3f));
-    REQUIRE(std::abs(dot(clipped.normals[v], normalized(Vec3{1, 0, 0.5}))) == Approx(1.0).margin(0.05));
+    REQUIRE(std::abs(dot(clipped.normals[v], normalized(Vec3{1, 0, 0.5}))) ==
+            Approx(1.0).margin(0.05));
   }
 }
 
@@ -136,5 +144,6 @@ TEST_CASE("isosurface clipping refuses an open wall by name", "[marching_cubes][
   RenderMesh mesh;
   mesh.positions = {{-5, 0, -5}, {5, 0, -5}, {0, 0, 5}};
   mesh.indices = {0, 1, 2};
-  CHECK_THROWS_WITH(marching_cubes::clip_to_rock(mesh, {open}), Catch::Contains("open tube") && Catch::Contains("clip=false"));
+  CHECK_THROWS_WITH(marching_cubes::clip_to_rock(mesh, {open}),
+                    Catch::Contains("open tube") && Catch::Contains("clip=false"));
 }
