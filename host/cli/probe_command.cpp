@@ -7,9 +7,9 @@
 #include "command.h"
 #include "model_solve.h"
 
+#include <adit/viz/principal_stress.h>
 #include "core/model/atomic_write.h"
 #include "core/model/model.h"
-#include <adit/viz/principal_stress.h>
 
 #include <adit/error.h>
 #include <adit/solver.h>
@@ -66,10 +66,12 @@ std::vector<Vec3> read_points(const std::string& path) {
       for (int k = 0; k < 3; ++k)
         for (std::size_t c = 0; c < cells.size(); ++c) {
           std::string name = cells[c];
-          for (char& ch : name) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+          for (char& ch : name)
+            ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
           if (name == std::string(1, "xyz"[k])) column[k] = static_cast<int>(c), ++found;
         }
-      if (found != 3) throw Error(path + ":" + std::to_string(line_no) + ": header needs x, y and z columns");
+      if (found != 3)
+        throw Error(path + ":" + std::to_string(line_no) + ": header needs x, y and z columns");
       continue;
     }
     first = false;
@@ -87,12 +89,16 @@ std::vector<Vec3> read_points(const std::string& path) {
 std::vector<Vec3> line_points(const std::string& line, const std::string& samples_text) {
   std::vector<std::string> cells = split_csv(line);
   double v[6];
-  if (cells.size() != 6) throw UsageError("--line needs six numbers X0,Y0,Z0,X1,Y1,Z1, got '" + line + "'");
+  if (cells.size() != 6)
+    throw UsageError("--line needs six numbers X0,Y0,Z0,X1,Y1,Z1, got '" + line + "'");
   for (int k = 0; k < 6; ++k)
-    if (!parse_number(cells[k], v[k])) throw UsageError("--line: '" + cells[k] + "' is not a finite number");
+    if (!parse_number(cells[k], v[k]))
+      throw UsageError("--line: '" + cells[k] + "' is not a finite number");
   double samples = 0;
-  if (!parse_number(samples_text, samples) || samples != std::floor(samples) || samples < 2 || samples > 1e6)
-    throw UsageError("--samples must be a whole number from 2 to 1000000, got '" + samples_text + "'");
+  if (!parse_number(samples_text, samples) || samples != std::floor(samples) || samples < 2 ||
+      samples > 1e6)
+    throw UsageError("--samples must be a whole number from 2 to 1000000, got '" + samples_text +
+                     "'");
   const Vec3 a{v[0], v[1], v[2]}, b{v[3], v[4], v[5]};
   if (distance(a, b) == 0) throw UsageError("--line: the start and end points are the same");
   std::vector<Vec3> points;
@@ -108,19 +114,23 @@ std::vector<Vec3> line_points(const std::string& line, const std::string& sample
 FieldSet stress_fields(const std::vector<PointResult>& results) {
   Field stress{"stress", FieldKind::SymTensor, "MPa", std::vector<double>(6 * results.size(), 0.0)};
   for (std::size_t i = 0; i < results.size(); ++i)
-    if (!results[i].inside) std::copy(results[i].stress.begin(), results[i].stress.end(), stress.values.begin() + 6 * i);
+    if (!results[i].inside)
+      std::copy(results[i].stress.begin(), results[i].stress.end(), stress.values.begin() + 6 * i);
   FieldSet fields;
   fields.set(std::move(stress));
   return fields;
 }
 
 int run_probe(const std::vector<std::string>& args) {
-  Arguments arguments(args, {"--force"}, {"--points", "--line", "--samples", "--out", "-o", "--plugin", "--threads"},
+  Arguments arguments(args, {"--force"},
+                      {"--points", "--line", "--samples", "--out", "-o", "--plugin", "--threads"},
                       {"--set"});
   SolveRequest request;
   request.model_path = arguments.required_positional(0, "MODEL");
-  if (arguments.positional().size() > 1) throw UsageError("unexpected argument '" + arguments.positional()[1] + "'");
-  const std::optional<std::string> points_path = arguments.option("--points"), line = arguments.option("--line");
+  if (arguments.positional().size() > 1)
+    throw UsageError("unexpected argument '" + arguments.positional()[1] + "'");
+  const std::optional<std::string> points_path = arguments.option("--points"),
+                                   line = arguments.option("--line");
   if (!points_path && !line) throw UsageError("missing --points P.csv or --line X0,Y0,Z0,X1,Y1,Z1");
   if (points_path && line) throw UsageError("give --points or --line, not both");
   if (!line && arguments.option("--samples")) throw UsageError("--samples goes with --line");
@@ -134,43 +144,47 @@ int run_probe(const std::vector<std::string>& args) {
   request.evaluate_grids = false;
   request.work = "probing";
   const std::vector<Vec3> points =
-      line ? line_points(*line, arguments.option("--samples").value_or("101")) : read_points(*points_path);
+      line ? line_points(*line, arguments.option("--samples").value_or("101"))
+           : read_points(*points_path);
   const std::string source = line ? "--line" : *points_path;  // what a strength factor error names
 
   return exit_code_of("probe", [&] {
-  with_solved_model(request, [&](const SolvedModel& solved, Progress& progress) {
-    const std::vector<PointResult> results = solved.solution.evaluate(points, progress);
-    std::vector<double> factors;
-    if (solved.strength) factors = solved.strength->factors(stress_fields(results), source);
-    std::ostringstream out;
-    out << std::setprecision(std::numeric_limits<double>::max_digits10);
-    out << (line ? "distance," : "") << "x,y,z,sxx,syy,szz,sxy,syz,szx,s1,s2,s3,ux,uy,uz,inside"
-        << (solved.strength ? ",strength_factor" : "") << "\n";
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const PointResult& r = results[i];
-      if (line) out << distance(points.front(), points[i]) << ',';
-      out << points[i].x << ',' << points[i].y << ',' << points[i].z;
-      if (r.inside) {
-        out << ",,,,,,,,,,,,,1" << (solved.strength ? "," : "") << "\n";  // no values inside an opening
-        continue;
+    with_solved_model(request, [&](const SolvedModel& solved, Progress& progress) {
+      const std::vector<PointResult> results = solved.solution.evaluate(points, progress);
+      std::vector<double> factors;
+      if (solved.strength) factors = solved.strength->factors(stress_fields(results), source);
+      std::ostringstream out;
+      out << std::setprecision(std::numeric_limits<double>::max_digits10);
+      out << (line ? "distance," : "") << "x,y,z,sxx,syy,szz,sxy,syz,szx,s1,s2,s3,ux,uy,uz,inside"
+          << (solved.strength ? ",strength_factor" : "") << "\n";
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const PointResult& r = results[i];
+        if (line) out << distance(points.front(), points[i]) << ',';
+        out << points[i].x << ',' << points[i].y << ',' << points[i].z;
+        if (r.inside) {
+          out << ",,,,,,,,,,,,,1" << (solved.strength ? "," : "")
+              << "\n";  // no values inside an opening
+          continue;
+        }
+        const viz::PrincipalStresses p = viz::principal_stresses(r.stress);
+        for (double s : r.stress) out << ',' << s;
+        for (double s : p.values) out << ',' << s;
+        out << ',' << r.displacement.x << ',' << r.displacement.y << ',' << r.displacement.z
+            << ",0";
+        if (solved.strength) out << ',' << factors[i];
+        out << "\n";
       }
-      const viz::PrincipalStresses p = viz::principal_stresses(r.stress);
-      for (double s : r.stress) out << ',' << s;
-      for (double s : p.values) out << ',' << s;
-      out << ',' << r.displacement.x << ',' << r.displacement.y << ',' << r.displacement.z << ",0";
-      if (solved.strength) out << ',' << factors[i];
-      out << "\n";
-    }
-    core::atomic_write(*out_path, out.str());
-    std::cout << "probed " << points.size() << " points; wrote " << *out_path << "\n";
-  });
-  return kExitOk;
+      core::atomic_write(*out_path, out.str());
+      std::cout << "probed " << points.size() << " points; wrote " << *out_path << "\n";
+    });
+    return kExitOk;
   });
 }
 
 CommandRegistration registration(
     {"probe", "stresses and displacements at points listed in a CSV file",
-     "usage: adit probe MODEL --points P.csv -o OUT.csv [--set key=value]... [--plugin ID] [--threads N]\n"
+     "usage: adit probe MODEL --points P.csv -o OUT.csv [--set key=value]... [--plugin ID] "
+     "[--threads N]\n"
      "                  [--force]\n"
      "       adit probe MODEL --line X0,Y0,Z0,X1,Y1,Z1 [--samples N] -o OUT.csv [...]\n\n"
      "The model's meshes are checked first; defects are refused (exit code 1).\n"

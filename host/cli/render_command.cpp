@@ -9,6 +9,7 @@
 #include "core/analysis/analysis_pipeline.h"
 #include "core/analysis/document_analysis.h"
 #include "core/io/vtk_reader.h"
+#include "core/model/field_stress.h"
 #include "core/model/model_file.h"
 #include "core/plugins/plugin_registry.h"
 #include "render/document_loading.h"
@@ -17,9 +18,12 @@
 #include "render/visual_layers.h"
 
 #include <adit/error.h>
+#include <adit/viz/principal_stress.h>
 
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 namespace adit::cli {
 namespace {
@@ -78,9 +82,26 @@ std::shared_ptr<const Solution> solve_into(const core::PluginRegistry& registry,
   return std::shared_ptr<const Solution>(std::move(run.solved.solution));
 }
 
+// --title auto: what the picture shows, from the input's name, the fields of
+// its colour bars and the far field's principal stresses.
+std::string auto_title(const std::string& input, const core::Document& document, const render::Scene& scene) {
+  std::ostringstream title;
+  title << std::filesystem::path(input).filename().string();
+  for (const render::ColourBar& bar : scene.colour_bars)
+    title << "  |  " << bar.title << (bar.unit.empty() ? "" : " (" + bar.unit + ")");
+  if (render::is_model_file(input)) {
+    const core::DocumentSettings& settings = document.settings();
+    const FieldStress field = core::to_field_stress(settings.field_stress, settings.axes);
+    const viz::PrincipalStresses p = viz::principal_stresses(field.stress);
+    title << std::fixed << std::setprecision(1) << "  |  far field " << p.values[0] << " / " << p.values[1] << " / "
+          << p.values[2] << " MPa" << (field.gravitational ? " at the reference elevation" : "");
+  }
+  return title.str();
+}
+
 int run_render(const std::vector<std::string>& args) {
-  Arguments arguments(args, {"--wireframe", "--force"}, {"-o", "--out", "--view", "--width", "--height", "--colour-map"},
-                      {"--layer"});
+  Arguments arguments(args, {"--wireframe", "--force", "--scale-bar"},
+                      {"-o", "--out", "--view", "--width", "--height", "--colour-map", "--title"}, {"--layer"});
   const std::string& input = arguments.required_positional(0, "MODEL, RESULT or SURFACE_FILE");
   if (arguments.positional().size() > 1)
     throw UsageError("unexpected argument '" + arguments.positional()[1] + "'");
@@ -96,6 +117,7 @@ int run_render(const std::vector<std::string>& args) {
     if (!preset) throw UsageError("unknown view '" + *view + "'; use plan, north, east, south, west or iso");
     picture.view = *preset;
   }
+  picture.scale_bar = arguments.flag("--scale-bar");
   render::SceneOptions scene_options;
   scene_options.wireframe = arguments.flag("--wireframe");
   if (auto map = arguments.option("--colour-map")) {
@@ -182,6 +204,7 @@ int run_render(const std::vector<std::string>& args) {
     std::cerr << "adit render: " << input << " holds nothing to draw\n";
     return kExitInvalidInput;
   }
+  if (auto title = arguments.option("--title")) picture.title = *title == "auto" ? auto_title(input, document, scene) : *title;
   render::write_png(render::render_picture(scene, picture), *out);
   std::cout << "wrote " << *out << " (" << picture.width << "x" << picture.height << ", "
             << render::view_name(picture.view) << " view)\n";
@@ -192,7 +215,7 @@ CommandRegistration registration(
     {"render", "draw a model, its results or a surface file into a PNG, without a display",
      "usage: adit render MODEL|RESULT|SURFACE_FILE -o PIC.png [--view NAME] [--width W --height H]\n"
      "                   [--layer PLUGIN[:name=value,...]]... [--wireframe] [--colour-map NAME]\n"
-     "                   [--force]\n\n"
+     "                   [--title TEXT|auto] [--scale-bar] [--force]\n\n"
      "Draws the excavations, polylines and datasets of a model (.adit), a result file\n"
      "of `adit solve` (walls.vtu, GRID.vti), or what an importer reads from a file\n"
      "(OBJ, STL, OFF, ...), with visual layers and their colour bar, and writes a\n"
@@ -209,11 +232,16 @@ CommandRegistration registration(
      "                      sigma1 for a result file.\n"
 
      "  --view NAME         plan (looking down, north up), north, east, south, west\n"
-     "                      (looking towards that direction) or iso (default)\n"
+     "                      (looking towards that direction), all orthographic, or\n"
+     "                      iso (default, perspective)\n"
      "  --width W           picture size in pixels (default 1280 x 800)\n"
      "  --height H\n"
      "  --wireframe         draw triangle edges over the surfaces\n"
      "  --colour-map NAME   viridis (default), plasma, inferno, coolwarm, jet\n"
+     "  --title TEXT        a title at the top left; 'auto': the file, the fields shown\n"
+     "                      and the far field's principal stresses\n"
+     "  --scale-bar         a scale bar in metres (plan and the horizontal views, which\n"
+     "                      are orthographic; iso is perspective and gets none)\n"
      "  --force             solve even when the mesh check finds defects (wrong results;\n"
      "                      without it such a model is refused, exit code 1)\n\n"
      "Ctrl+C stops a solve cleanly. Exit code 0 on success, 1 when there is nothing\n"

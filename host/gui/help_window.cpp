@@ -44,6 +44,7 @@ constexpr HelpRow kScriptActions[] = {
     {"layer-set NAME param=value ...", "change a layer's parameters"},
     {"layer-show | layer-hide | layer-remove NAME", "show, hide or remove a layer"},
     {"picture FILE.png [WIDTH HEIGHT]", "save the view as a picture"},
+    {"title TEXT | title off, scale-bar on|off", "a title on pictures; a scale bar (ortho views)"},
     {"save [FILE.adit]", "save the model"},
     {"quit", "end the script and the program"},
     {"plane, draw, polyline, extrude, skin, face ...", "modelling (docs/scripting.md)"},
@@ -66,7 +67,8 @@ bool shortcuts_open = false, scripting_open = false;
 void draw_help_window(HelpTopic topic, bool* open) {
   // Side by side when both are open, clear of the axis triad (bottom left).
   const bool shortcuts = topic == HelpTopic::Shortcuts;
-  ImGui::SetNextWindowPos(ImVec2(shortcuts ? 340.0f : 560.0f, shortcuts ? 60.0f : 300.0f), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(shortcuts ? 340.0f : 560.0f, shortcuts ? 60.0f : 300.0f),
+                          ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(shortcuts ? 560.0f : 700.0f, 0), ImGuiCond_FirstUseEver);
   const char* title = shortcuts ? "Keyboard shortcuts" : "Scripting";
   if (!ImGui::Begin(title, open)) {
@@ -76,8 +78,9 @@ void draw_help_window(HelpTopic topic, bool* open) {
   if (shortcuts) {
     rows("shortcuts", std::begin(kShortcuts), std::end(kShortcuts));
   } else {
-    ImGui::TextWrapped("adit-gui MODEL --script FILE runs these actions a line at a time, each after the work "
-                       "the one before started. docs/scripting.md describes each with examples.");
+    ImGui::TextWrapped(
+        "adit-gui MODEL --script FILE runs these actions a line at a time, each after the work "
+        "the one before started. docs/scripting.md describes each with examples.");
     rows("script_actions", std::begin(kScriptActions), std::end(kScriptActions));
   }
   ImGui::End();
@@ -85,7 +88,9 @@ void draw_help_window(HelpTopic topic, bool* open) {
 
 }  // namespace
 
-void open_help(HelpTopic topic) { (topic == HelpTopic::Shortcuts ? shortcuts_open : scripting_open) = true; }
+void open_help(HelpTopic topic) {
+  (topic == HelpTopic::Shortcuts ? shortcuts_open : scripting_open) = true;
+}
 
 void draw_help_windows() {
   if (shortcuts_open) draw_help_window(HelpTopic::Shortcuts, &shortcuts_open);

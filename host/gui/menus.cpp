@@ -68,6 +68,8 @@ void view_menu(App& app) {
   bool orthographic = app.viewport.camera().orthographic();
   if (ImGui::MenuItem("Orthographic", "O", &orthographic))
     app.viewport.set_projection(orthographic ? render::Projection::Orthographic : render::Projection::Perspective);
+  bool scale_bar = app.viewport.scale_bar();
+  if (ImGui::MenuItem("Scale bar (orthographic views)", nullptr, &scale_bar)) app.viewport.set_scale_bar(scale_bar);
   if (ImGui::MenuItem("Fit", "F")) app.viewport.request_fit();
   if (ImGui::MenuItem("Save picture...")) {
     app.dialog = Dialog::SavePicture;

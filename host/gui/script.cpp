@@ -1,5 +1,6 @@
 #include "gui/script.h"
 
+#include "core/document/commands.h"
 #include "core/mesh/excavation_builder.h"
 #include "core/modelling/polyline_commands.h"
 #include "core/plugins/parameter_parsing.h"
@@ -7,7 +8,6 @@
 #include "gui/panels.h"
 #include "gui/script_settings.h"
 #include "gui/view_along.h"
-#include "core/document/commands.h"
 
 #include <adit/error.h>
 
@@ -66,10 +66,13 @@ Vec3 point(const std::vector<std::string>& t, std::size_t first) {
   return {number(t[first]), number(t[first + 1]), number(t[first + 2])};
 }
 
-core::EntityId named(const App& app, const std::string& name, std::optional<core::EntityKind> kind = {}) {
+core::EntityId named(const App& app, const std::string& name,
+                     std::optional<core::EntityKind> kind = {}) {
   for (core::EntityId id : app.document.ids())
-    if (app.document.at(id).name == name && (!kind || app.document.at(id).kind() == *kind)) return id;
-  throw Error("no " + std::string(kind ? core::entity_kind_name(*kind) : "entity") + " named '" + name + "'");
+    if (app.document.at(id).name == name && (!kind || app.document.at(id).kind() == *kind))
+      return id;
+  throw Error("no " + std::string(kind ? core::entity_kind_name(*kind) : "entity") + " named '" +
+              name + "'");
 }
 
 std::string rest(const std::vector<std::string>& t, std::size_t first) {
@@ -87,14 +90,17 @@ void part(App& app, const std::string& plugin, const std::vector<std::string>& t
   app.modelling.open_recipe_form(plugin, core::kNoEntity);
   RecipeForm& form = app.modelling.form;
   std::stringstream sets(t[1]);
-  for (std::string name; std::getline(sets, name, ',');) form.inputs.push_back(named(app, name, core::EntityKind::PolylineSet));
+  for (std::string name; std::getline(sets, name, ',');)
+    form.inputs.push_back(named(app, name, core::EntityKind::PolylineSet));
   std::vector<std::string> assignments;
   for (std::size_t i = 2; i < t.size(); ++i) {
     if (t[i] == "open-ends") {
       form.close_ends = false;
     } else if ((t[i] == "into" || t[i] == "new") && i + 1 < t.size()) {
-      if (t[i] == "into") form.excavation = named(app, t[i + 1], core::EntityKind::Excavation);
-      else form.new_excavation = t[i + 1];
+      if (t[i] == "into")
+        form.excavation = named(app, t[i + 1], core::EntityKind::Excavation);
+      else
+        form.new_excavation = t[i + 1];
       ++i;
     } else {
       assignments.push_back(t[i]);
@@ -102,7 +108,8 @@ void part(App& app, const std::string& plugin, const std::vector<std::string>& t
   }
   const core::ComponentEntry* entry = app.registry.find(plugin);
   if (!entry) throw Error("the mesher '" + plugin + "' is not loaded");
-  for (const std::string& a : assignments) core::apply_assignment(entry->parameters, form.values, a);
+  for (const std::string& a : assignments)
+    core::apply_assignment(entry->parameters, form.values, a);
   const core::CreatedPart created = app.modelling.create_part();
   form.open = false;
   if (created.part == core::kNoEntity) throw Error(form.error);
@@ -142,7 +149,9 @@ void draw(App& app, const std::vector<std::string>& t) {
 // one undo step each, as the visuals panel does.
 void layer_action(App& app, const std::vector<std::string>& t) {
   const std::string& verb = t[0];
-  need(t, verb == "layer-set" ? 3 : 2, verb == "layer-set" ? "layer-set NAME param=value [...]" : "layer-show|layer-hide|layer-remove NAME");
+  need(t, verb == "layer-set" ? 3 : 2,
+       verb == "layer-set" ? "layer-set NAME param=value [...]"
+                           : "layer-show|layer-hide|layer-remove NAME");
   const core::EntityId layer = named(app, t[1], core::EntityKind::VisualLayer);
   if (verb == "layer-show" || verb == "layer-hide") {
     app.undo_stack.push(core::SetVisualLayerCommand::visible(layer, verb == "layer-show"));
@@ -152,14 +161,16 @@ void layer_action(App& app, const std::vector<std::string>& t) {
   } else {
     const auto& data = std::get<core::VisualLayerData>(app.document.at(layer).data);
     const core::ComponentEntry* entry = app.registry.find(data.plugin);
-    if (!entry) throw Error("the visualizer '" + data.plugin + "' of layer '" + t[1] + "' is not loaded");
+    if (!entry)
+      throw Error("the visualizer '" + data.plugin + "' of layer '" + t[1] + "' is not loaded");
     app.undo_stack.begin_macro("Set layer parameters");
     try {
       for (std::size_t i = 2; i < t.size(); ++i) {
         ParamValues values = data.parameters;
         core::apply_assignment(entry->parameters, values, t[i]);
         const std::string name = t[i].substr(0, t[i].find('='));
-        app.undo_stack.push(std::make_unique<core::SetParameterCommand>(layer, name, values.all().at(name)));
+        app.undo_stack.push(
+            std::make_unique<core::SetParameterCommand>(layer, name, values.all().at(name)));
       }
     } catch (...) {
       app.undo_stack.end_macro();
@@ -182,9 +193,12 @@ ScriptEffect run_script_line(App& app, const std::string& line) {
   if (t.empty()) return ScriptEffect::Done;
   const std::string& verb = t[0];
   if (verb == "plane") {
-    need(t, 3, "plane plan|north-south|east-west OFFSET [SPACING] | plane point-normal X Y Z NX NY NZ [SPACING]");
+    need(t, 3,
+         "plane plan|north-south|east-west OFFSET [SPACING] | plane point-normal X Y Z NX NY NZ "
+         "[SPACING]");
     const auto kind = parse_plane_kind(t[1]);
-    if (!kind) throw Error("no work plane '" + t[1] + "' (plan, north-south, east-west, point-normal)");
+    if (!kind)
+      throw Error("no work plane '" + t[1] + "' (plan, north-south, east-west, point-normal)");
     WorkPlaneSettings& s = app.modelling.tool.settings;
     s.kind = *kind;
     std::size_t next = 3;
@@ -219,16 +233,16 @@ ScriptEffect run_script_line(App& app, const std::string& line) {
     app.selected = named(app, t[1]);
   } else if (verb == "move-vertex") {
     need(t, 7, "move-vertex SET POLYLINE VERTEX X Y Z");
-    core::move_vertex(app.undo_stack, app.document, named(app, t[1], core::EntityKind::PolylineSet), index(t[2]),
-                      index(t[3]), point(t, 4));
+    core::move_vertex(app.undo_stack, app.document, named(app, t[1], core::EntityKind::PolylineSet),
+                      index(t[2]), index(t[3]), point(t, 4));
   } else if (verb == "insert-vertex") {
     need(t, 4, "insert-vertex SET POLYLINE AFTER");
-    core::insert_vertex(app.undo_stack, app.document, named(app, t[1], core::EntityKind::PolylineSet), index(t[2]),
-                        index(t[3]));
+    core::insert_vertex(app.undo_stack, app.document,
+                        named(app, t[1], core::EntityKind::PolylineSet), index(t[2]), index(t[3]));
   } else if (verb == "delete-vertex") {
     need(t, 4, "delete-vertex SET POLYLINE VERTEX");
-    core::delete_vertex(app.undo_stack, app.document, named(app, t[1], core::EntityKind::PolylineSet), index(t[2]),
-                        index(t[3]));
+    core::delete_vertex(app.undo_stack, app.document,
+                        named(app, t[1], core::EntityKind::PolylineSet), index(t[2]), index(t[3]));
   } else if (verb == "extrude") {
     part(app, "adit.mesher.extrusion", t);
   } else if (verb == "skin") {
@@ -237,15 +251,24 @@ ScriptEffect run_script_line(App& app, const std::string& line) {
     part(app, core::kFacerId, t);
   } else if (verb == "show") {
     need(t, 2, "show new-polyline|draw|extrude|skin|face [SET] | show shortcuts|scripting");
-    const core::EntityId set = t.size() > 2 ? named(app, t[2], core::EntityKind::PolylineSet) : app.selected;
-    if (t[1] == "new-polyline") app.modelling.typed.open = true;
-    else if (t[1] == "draw") app.modelling.draw_window_open = true;
-    else if (t[1] == "extrude") app.modelling.open_recipe_form("adit.mesher.extrusion", set);
-    else if (t[1] == "skin") app.modelling.open_recipe_form("adit.mesher.skin", set);
-    else if (t[1] == "face") app.modelling.open_recipe_form(core::kFacerId, set);
-    else if (t[1] == "shortcuts") open_help(HelpTopic::Shortcuts);
-    else if (t[1] == "scripting") open_help(HelpTopic::Scripting);
-    else throw Error("nothing to show called '" + t[1] + "'");
+    const core::EntityId set =
+        t.size() > 2 ? named(app, t[2], core::EntityKind::PolylineSet) : app.selected;
+    if (t[1] == "new-polyline")
+      app.modelling.typed.open = true;
+    else if (t[1] == "draw")
+      app.modelling.draw_window_open = true;
+    else if (t[1] == "extrude")
+      app.modelling.open_recipe_form("adit.mesher.extrusion", set);
+    else if (t[1] == "skin")
+      app.modelling.open_recipe_form("adit.mesher.skin", set);
+    else if (t[1] == "face")
+      app.modelling.open_recipe_form(core::kFacerId, set);
+    else if (t[1] == "shortcuts")
+      open_help(HelpTopic::Shortcuts);
+    else if (t[1] == "scripting")
+      open_help(HelpTopic::Scripting);
+    else
+      throw Error("nothing to show called '" + t[1] + "'");
   } else if (verb == "undo") {
     app.undo();
   } else if (verb == "redo") {
@@ -257,10 +280,18 @@ ScriptEffect run_script_line(App& app, const std::string& line) {
     app.viewport.request_fit();
   } else if (verb == "view" && t.size() == 3 && t[1] == "along") {
     view_along_cutting_plane(app, t[2]);
+  } else if (verb == "scale-bar") {
+    if (t.size() != 2 || (t[1] != "on" && t[1] != "off")) throw Error("usage: scale-bar on|off");
+    app.viewport.set_scale_bar(t[1] == "on");
+  } else if (verb == "title") {
+    need(t, 2, "title TEXT... | title off");
+    app.viewport.set_picture_title(t.size() == 2 && t[1] == "off" ? "" : rest(t, 1));
   } else if (verb == "projection") {
     need(t, 2, "projection ortho|perspective");
-    if (t[1] != "ortho" && t[1] != "perspective") throw Error("usage: projection ortho|perspective");
-    app.viewport.set_projection(t[1] == "ortho" ? render::Projection::Orthographic : render::Projection::Perspective);
+    if (t[1] != "ortho" && t[1] != "perspective")
+      throw Error("usage: projection ortho|perspective");
+    app.viewport.set_projection(t[1] == "ortho" ? render::Projection::Orthographic
+                                                : render::Projection::Perspective);
   } else if (verb == "view") {
     need(t, 2, "view plan|north|east|south|west|iso | view along LAYER");
     const auto preset = render::parse_view(t[1]);
@@ -278,7 +309,8 @@ ScriptEffect run_script_line(App& app, const std::string& line) {
   } else if (verb == "layer") {
     need(t, 2, "layer PLUGIN[:name=value,...]");
     app.add_visual_layer(render::parse_layer_spec(t[1]));
-  } else if (verb == "layer-set" || verb == "layer-show" || verb == "layer-hide" || verb == "layer-remove") {
+  } else if (verb == "layer-set" || verb == "layer-show" || verb == "layer-hide" ||
+             verb == "layer-remove") {
     layer_action(app, t);
     return ScriptEffect::Yield;
   } else if (verb == "analyse") {

@@ -22,6 +22,8 @@
 //   orbit YAW PITCH      degrees (yaw about the up axis, pitch about the screen's right)
 //   zoom FACTOR          > 1 moves closer
 //   picture FILE.png [WIDTH HEIGHT]              View > Save picture (at the next frame)
+//   title TEXT... | title off                    a title on the pictures that follow
+//   scale-bar on|off                             View > Scale bar (orthographic views)
 //   layer PLUGIN[:name=value,...]                Visuals > Add layer, with parameters
 //   layer-set NAME param=value [...] | layer-show NAME | layer-hide NAME | layer-remove NAME
 //   show new-polyline|draw|extrude|skin|face [SET]   open that window (as the menu does)

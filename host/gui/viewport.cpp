@@ -135,6 +135,8 @@ void Viewport::write_picture(Log& log) {
   frame.width = request.width > 0 ? request.width : int(last_width_);
   frame.height = request.height > 0 ? request.height : int(last_height_);
   frame.camera = camera_;
+  frame.scale_bar = scale_bar_;
+  frame.title = picture_title_;
   try {
     if (frame.width < 16 || frame.height < 16 || frame.width > 16384 || frame.height > 16384)
       throw Error("picture size " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
@@ -188,6 +190,7 @@ void Viewport::draw(const core::Document& document, render::VisualLayerBuilder& 
   frame.width = width;
   frame.height = height;
   frame.camera = camera_;
+  frame.scale_bar = scale_bar_;
   const FramePlan plan = motion_.plan(camera_.view_matrix(), width, height, scene_changed);
   if (plan.redraw) {
     engine_->set_samples(plan.samples);

@@ -41,6 +41,14 @@ class Viewport {
   // Orthographic, straight along `direction` (scene = model directions), then fits.
   void look_along(glm::vec3 direction);
   void set_projection(render::Projection projection) { camera_.set_projection(projection); }
+  // A scale bar in metres, drawn in orthographic views (live and in pictures).
+  void set_scale_bar(bool on) {
+    scale_bar_ = on;
+    motion_.invalidate();
+  }
+  bool scale_bar() const { return scale_bar_; }
+  // A title at the top left of saved pictures ("" for none).
+  void set_picture_title(std::string title) { picture_title_ = std::move(title); }
   // Turns the camera about its target (radians), as a left drag does.
   void orbit(float yaw, float pitch) { camera_.orbit(yaw, pitch); }
   // factor > 1 moves closer, as the wheel does.
@@ -133,6 +141,8 @@ class Viewport {
   float image_x_ = 0.0f, image_y_ = 0.0f;
   MotionQuality motion_{4, 1};
   std::optional<PictureRequest> picture_;
+  bool scale_bar_ = false;
+  std::string picture_title_;
 };
 
 }  // namespace adit::gui

@@ -50,7 +50,8 @@ class Projector {
   // pick ray's start.
   double pixel_angle() const {
     const double pixels = std::max(double(rect_[3]), 1.0);
-    if (orthographic_) return 2.0 * half_height_ / pixels / (ray_back_ + viewport_.camera().distance());
+    if (orthographic_)
+      return 2.0 * half_height_ / pixels / (ray_back_ + viewport_.camera().distance());
     return 2.0 * tan_half_ / pixels;
   }
 
@@ -62,7 +63,8 @@ class Projector {
     const double aspect = rect_[2] / std::max(rect_[3], 1.0f);
     const double scale = orthographic_ ? half_height_ : c.z * tan_half_;
     const double x = c.x / (scale * aspect), y = c.y / scale;
-    return ImVec2(rect_[0] + float(0.5 * (x + 1.0) * rect_[2]), rect_[1] + float(0.5 * (1.0 - y) * rect_[3]));
+    return ImVec2(rect_[0] + float(0.5 * (x + 1.0) * rect_[2]),
+                  rect_[1] + float(0.5 * (1.0 - y) * rect_[3]));
   }
   std::optional<ImVec2> point(Vec3 p) const {
     const Vec3 c = camera_space(p);
@@ -106,13 +108,16 @@ void draw_grid(App& app, const Projector& project, const Viewport& viewport, ImD
   const core::WorkPlane plane = work_plane(tool.settings, app.document.settings().axes);
   // About the view centre on the plane (or the camera target's projection).
   const std::array<float, 4> rect = viewport.image_rect();
-  const render::Ray centre_ray = project.ray(ImVec2(rect[0] + 0.5f * rect[2], rect[1] + 0.5f * rect[3]));
-  const Vec3 centre = core::intersect(plane, centre_ray.origin, centre_ray.direction).value_or(viewport.target());
+  const render::Ray centre_ray =
+      project.ray(ImVec2(rect[0] + 0.5f * rect[2], rect[1] + 0.5f * rect[3]));
+  const Vec3 centre =
+      core::intersect(plane, centre_ray.origin, centre_ray.direction).value_or(viewport.target());
   const double half = 1.5 * viewport.camera_distance();
   for (const core::GridLine& line : core::grid_lines(plane, centre, half, tool.settings.spacing)) {
     ImVec2 a, b;
     if (!project.segment(line.a, line.b, a, b)) continue;
-    draw->AddLine(a, b, line.major ? IM_COL32(150, 200, 255, 120) : IM_COL32(150, 200, 255, 45), 1.0f);
+    draw->AddLine(a, b, line.major ? IM_COL32(150, 200, 255, 120) : IM_COL32(150, 200, 255, 45),
+                  1.0f);
   }
 }
 
@@ -127,7 +132,8 @@ void draw_drawing(App& app, const Projector& project, std::optional<Vec3> cursor
   for (std::size_t i = 0; i + 1 < points.size(); ++i)
     if (project.segment(points[i], points[i + 1], a, b)) draw->AddLine(a, b, colour, 2.5f);
   if (cursor && !points.empty()) {
-    if (project.segment(points.back(), *cursor, a, b)) draw->AddLine(a, b, IM_COL32(255, 140, 60, 150), 1.5f);
+    if (project.segment(points.back(), *cursor, a, b))
+      draw->AddLine(a, b, IM_COL32(255, 140, 60, 150), 1.5f);
     if (tool.closed && points.size() >= 2 && project.segment(*cursor, points.front(), a, b))
       draw->AddLine(a, b, IM_COL32(255, 140, 60, 80), 1.0f);
   }
@@ -136,8 +142,8 @@ void draw_drawing(App& app, const Projector& project, std::optional<Vec3> cursor
   if (cursor) {
     if (auto s = project.point(*cursor)) {
       if (on_vertex)
-        draw->AddRect(ImVec2(s->x - 6.0f, s->y - 6.0f), ImVec2(s->x + 6.0f, s->y + 6.0f), IM_COL32(120, 230, 255, 240),
-                      0.0f, 0, 2.0f);
+        draw->AddRect(ImVec2(s->x - 6.0f, s->y - 6.0f), ImVec2(s->x + 6.0f, s->y + 6.0f),
+                      IM_COL32(120, 230, 255, 240), 0.0f, 0, 2.0f);
       else
         draw->AddCircle(*s, 6.0f, IM_COL32(255, 255, 255, 220), 0, 1.5f);
       char text[96];
@@ -149,8 +155,9 @@ void draw_drawing(App& app, const Projector& project, std::optional<Vec3> cursor
 
 // The handle under the mouse among the selected set's vertices. Handles a
 // surface hides are drawn hollow and faint (they can still be grabbed).
-std::optional<WorkPlaneTool::Handle> handle_under(App& app, const Viewport& viewport, const Projector& project,
-                                                  ImVec2 mouse, ImDrawList* draw) {
+std::optional<WorkPlaneTool::Handle> handle_under(App& app, const Viewport& viewport,
+                                                  const Projector& project, ImVec2 mouse,
+                                                  ImDrawList* draw) {
   const core::Entity* entity = app.document.find(app.selected);
   const auto* set = entity ? std::get_if<core::PolylineSetData>(&entity->data) : nullptr;
   if (!set) return std::nullopt;
@@ -162,7 +169,8 @@ std::optional<WorkPlaneTool::Handle> handle_under(App& app, const Viewport& view
   // visible rather than stall the frame (2e6 tests: about 10 ms).
   std::size_t handles = 0;
   for (const Polyline& line : set->polylines) handles += line.points.size();
-  const bool test_occlusion = double(handles) * double(render::opaque_triangle_count(viewport.scene())) <= 2e6;
+  const bool test_occlusion =
+      double(handles) * double(render::opaque_triangle_count(viewport.scene())) <= 2e6;
   for (std::size_t i = 0; i < set->polylines.size(); ++i) {
     for (std::size_t v = 0; v < set->polylines[i].points.size(); ++v) {
       const auto s = project.point(set->polylines[i].points[v]);
@@ -176,7 +184,8 @@ std::optional<WorkPlaneTool::Handle> handle_under(App& app, const Viewport& view
       if (hidden)
         draw->AddRect(lo, hi, IM_COL32(255, 220, 90, 110));
       else
-        draw->AddRectFilled(lo, hi, active ? IM_COL32(255, 140, 60, 255) : IM_COL32(255, 220, 90, 230));
+        draw->AddRectFilled(lo, hi,
+                            active ? IM_COL32(255, 140, 60, 255) : IM_COL32(255, 220, 90, 230));
       const float d = std::hypot(s->x - mouse.x, s->y - mouse.y);
       if (d < best_distance) {
         best_distance = d;
@@ -186,7 +195,8 @@ std::optional<WorkPlaneTool::Handle> handle_under(App& app, const Viewport& view
   }
   if (best) {
     const auto s = project.point(set->polylines[best->polyline].points[best->vertex]);
-    draw->AddRect(ImVec2(s->x - 6.0f, s->y - 6.0f), ImVec2(s->x + 6.0f, s->y + 6.0f), IM_COL32(255, 255, 255, 255));
+    draw->AddRect(ImVec2(s->x - 6.0f, s->y - 6.0f), ImVec2(s->x + 6.0f, s->y + 6.0f),
+                  IM_COL32(255, 255, 255, 255));
   }
   return best;
 }
@@ -221,15 +231,17 @@ void draw_modelling_overlay(App& app, Viewport& viewport) {
     const std::optional<Vec3> snapped =
         hovered ? tool.vertex_snap(&app.document, ray.origin, ray.direction) : std::nullopt;
     const bool on_vertex = snapped.has_value();
-    const std::optional<Vec3> cursor =
-        snapped ? snapped : hovered ? tool.vertex_for(axes, ray.origin, ray.direction) : std::nullopt;
+    const std::optional<Vec3> cursor = snapped   ? snapped
+                                       : hovered ? tool.vertex_for(axes, ray.origin, ray.direction)
+                                                 : std::nullopt;
     if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
       finish_drawing(app);
     } else if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
       tool.click(axes, ray.origin, ray.direction, &app.document);
     }
     if (!io.WantTextInput) {
-      if (ImGui::IsKeyPressed(GLFW_KEY_ENTER, false) || ImGui::IsKeyPressed(GLFW_KEY_KP_ENTER, false))
+      if (ImGui::IsKeyPressed(GLFW_KEY_ENTER, false) ||
+          ImGui::IsKeyPressed(GLFW_KEY_KP_ENTER, false))
         finish_drawing(app);
       else if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false))
         tool.cancel();

@@ -13,9 +13,9 @@ struct ViewName {
   ViewPreset preset;
   const char* name;
 };
-constexpr ViewName kViewNames[] = {{ViewPreset::Plan, "plan"},   {ViewPreset::North, "north"},
-                                   {ViewPreset::East, "east"},   {ViewPreset::South, "south"},
-                                   {ViewPreset::West, "west"},   {ViewPreset::Iso, "iso"}};
+constexpr ViewName kViewNames[] = {{ViewPreset::Plan, "plan"}, {ViewPreset::North, "north"},
+                                   {ViewPreset::East, "east"}, {ViewPreset::South, "south"},
+                                   {ViewPreset::West, "west"}, {ViewPreset::Iso, "iso"}};
 
 // The rotation whose -z is `forward` and whose +y is as close to `up` as
 // possible (up must not be parallel to forward).
@@ -45,24 +45,36 @@ std::optional<ViewPreset> parse_view(const std::string& name) {
 }
 
 const std::vector<ViewPreset>& all_views() {
-  static const std::vector<ViewPreset> views = {ViewPreset::Plan,  ViewPreset::North,
-                                                ViewPreset::East,  ViewPreset::South,
-                                                ViewPreset::West,  ViewPreset::Iso};
+  static const std::vector<ViewPreset> views = {ViewPreset::Plan, ViewPreset::North,
+                                                ViewPreset::East, ViewPreset::South,
+                                                ViewPreset::West, ViewPreset::Iso};
   return views;
 }
 
-Camera::Camera() : fov_y_(glm::radians(30.0f)) { set_view(ViewPreset::Iso); }
+Camera::Camera() : fov_y_(glm::radians(30.0f)) {
+  set_view(ViewPreset::Iso);
+}
 
 void Camera::set_axes(const AxisFrame& axes) {
   axes_ = axes;
   set_view(ViewPreset::Iso);
 }
 
-glm::vec3 Camera::forward() const { return glm::normalize(orientation_ * glm::vec3(0, 0, -1)); }
-glm::vec3 Camera::up() const { return glm::normalize(orientation_ * glm::vec3(0, 1, 0)); }
-glm::vec3 Camera::right() const { return glm::normalize(orientation_ * glm::vec3(1, 0, 0)); }
-glm::vec3 Camera::eye() const { return target_ - forward() * distance_; }
-glm::mat3 Camera::rotation() const { return glm::mat3_cast(orientation_); }
+glm::vec3 Camera::forward() const {
+  return glm::normalize(orientation_ * glm::vec3(0, 0, -1));
+}
+glm::vec3 Camera::up() const {
+  return glm::normalize(orientation_ * glm::vec3(0, 1, 0));
+}
+glm::vec3 Camera::right() const {
+  return glm::normalize(orientation_ * glm::vec3(1, 0, 0));
+}
+glm::vec3 Camera::eye() const {
+  return target_ - forward() * distance_;
+}
+glm::mat3 Camera::rotation() const {
+  return glm::mat3_cast(orientation_);
+}
 
 void Camera::orbit(float yaw, float pitch) {
   // Pitch first about the camera's own right axis, then yaw about world up:
@@ -75,7 +87,9 @@ void Camera::orbit(float yaw, float pitch) {
   orientation_ = glm::normalize(glm::angleAxis(-yaw, axes_.up) * orientation_);
 }
 
-float Camera::half_height() const { return distance_ * std::tan(0.5f * fov_y_); }
+float Camera::half_height() const {
+  return distance_ * std::tan(0.5f * fov_y_);
+}
 
 void Camera::pan(float dx, float dy) {
   const float view_height = 2.0f * half_height();
@@ -103,7 +117,8 @@ void Camera::fit(const Bounds& bounds, float aspect) {
     const glm::vec3 o = corner - target_;
     // Orthographic: the half-height must hold the corner at any depth.
     const float depth = orthographic() ? 0.0f : glm::dot(o, f);
-    needed = std::max({needed, std::abs(glm::dot(o, r)) / tan_x - depth, std::abs(glm::dot(o, u)) / tan_y - depth});
+    needed = std::max({needed, std::abs(glm::dot(o, r)) / tan_x - depth,
+                       std::abs(glm::dot(o, u)) / tan_y - depth});
   }
   distance_ = std::max(needed, 1e-6f + bounds.radius() * 0.05f);
 }
@@ -112,16 +127,27 @@ void Camera::set_view(ViewPreset preset) {
   const AxisFrame& a = axes_;
   projection_ = preset == ViewPreset::Iso ? Projection::Perspective : Projection::Orthographic;
   switch (preset) {
-    case ViewPreset::Plan: orientation_ = look_rotation(-a.up, a.north); break;
-    case ViewPreset::North: orientation_ = look_rotation(a.north, a.up); break;
-    case ViewPreset::East: orientation_ = look_rotation(a.east, a.up); break;
-    case ViewPreset::South: orientation_ = look_rotation(-a.north, a.up); break;
-    case ViewPreset::West: orientation_ = look_rotation(-a.east, a.up); break;
+    case ViewPreset::Plan:
+      orientation_ = look_rotation(-a.up, a.north);
+      break;
+    case ViewPreset::North:
+      orientation_ = look_rotation(a.north, a.up);
+      break;
+    case ViewPreset::East:
+      orientation_ = look_rotation(a.east, a.up);
+      break;
+    case ViewPreset::South:
+      orientation_ = look_rotation(-a.north, a.up);
+      break;
+    case ViewPreset::West:
+      orientation_ = look_rotation(-a.east, a.up);
+      break;
     case ViewPreset::Iso:
       // From the south-west, 35 degrees above the horizon.
-      orientation_ = look_rotation(glm::normalize(a.east + a.north) * std::cos(glm::radians(35.0f)) -
-                                       a.up * std::sin(glm::radians(35.0f)),
-                                   a.up);
+      orientation_ =
+          look_rotation(glm::normalize(a.east + a.north) * std::cos(glm::radians(35.0f)) -
+                            a.up * std::sin(glm::radians(35.0f)),
+                        a.up);
       break;
   }
 }
@@ -136,7 +162,9 @@ void Camera::look_along(glm::vec3 direction) {
   projection_ = Projection::Orthographic;
 }
 
-glm::mat4 Camera::view_matrix() const { return glm::lookAt(eye(), target_, up()); }
+glm::mat4 Camera::view_matrix() const {
+  return glm::lookAt(eye(), target_, up());
+}
 
 glm::mat4 Camera::projection_matrix(float aspect, const Bounds& bounds) const {
   float near_plane = distance_ * 0.01f, far_plane = distance_ * 100.0f;

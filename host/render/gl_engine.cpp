@@ -629,6 +629,9 @@ void GlEngine::end_frame() {
   if (m.triad) m.draw_triad(*m.triad, overlay);
   float bars_right = 0;
   for (const ColourBar& bar : m.bars) bars_right = add_colour_bar(overlay, bar, m.frame.width, m.frame.height, bars_right);
+  add_title(overlay, m.frame.title, m.frame.width);
+  if (m.frame.scale_bar && m.frame.camera.orthographic())
+    add_scale_bar(overlay, 2.0 * m.frame.camera.half_height() / m.frame.height, m.frame.width, m.frame.height);
   m.draw_overlay(overlay);
 
   m.targets.resolve();

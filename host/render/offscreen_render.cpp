@@ -20,6 +20,8 @@ Image render_picture(const Scene& scene, const PictureOptions& options) {
     frame.height = options.height;
     frame.camera.set_axes(scene.axes);
     frame.camera.set_view(options.view);
+    frame.title = options.title;
+    frame.scale_bar = options.scale_bar;
     frame.camera.fit(renderer.bounds(scene), float(options.width) / float(options.height));
     renderer.draw(scene, frame);
     image = engine.read_pixels();

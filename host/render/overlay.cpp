@@ -121,4 +121,43 @@ float add_colour_bar(Overlay& overlay, const ColourBar& bar, int width, int heig
   return right + margin + panel_w;
 }
 
+void add_title(Overlay& overlay, const std::string& title, int width) {
+  if (title.empty()) return;
+  const float pad = 8, margin = 10, line = overlay.font().line_height();
+  const float text_width =
+      std::min(overlay.font().text_size(title).x, float(width) - 2 * (margin + pad));
+  overlay.rect({margin, margin}, {margin + text_width + 2 * pad, margin + line + 2 * pad},
+               {0.06f, 0.07f, 0.09f, 0.62f});
+  overlay.text({margin + pad, margin + pad}, title, {0.96f, 0.96f, 0.98f, 1.0f});
+}
+
+double scale_bar_length(double units_per_pixel, int width) {
+  const double wanted = 0.2 * width * units_per_pixel;
+  if (!(wanted > 0) || !std::isfinite(wanted)) return 0;
+  const double decade = std::pow(10.0, std::floor(std::log10(wanted)));
+  double best = decade;
+  for (double step : {1.0, 2.0, 5.0, 10.0})
+    if (std::abs(std::log(step * decade / wanted)) < std::abs(std::log(best / wanted)))
+      best = step * decade;
+  return best;
+}
+
+void add_scale_bar(Overlay& overlay, double units_per_pixel, int width, int height) {
+  const double length = scale_bar_length(units_per_pixel, width);
+  if (length <= 0) return;
+  const float pixels = float(length / units_per_pixel), thick = 6,
+              line = overlay.font().line_height();
+  // Right of the axis triad (bottom left, up to 150 px square).
+  const float x0 = float(std::clamp(std::min(width, height) / 4, 90, 150)) + 30,
+              y1 = float(height) - 18;
+  const float y0 = y1 - thick;
+  const glm::vec4 dark(0.05f, 0.05f, 0.06f, 1.0f), light(0.95f, 0.95f, 0.95f, 1.0f);
+  overlay.rect({x0 - 1, y0 - 1}, {x0 + pixels + 1, y1 + 1}, dark);
+  for (int q = 0; q < 4; ++q)
+    overlay.rect({x0 + q * pixels / 4, y0}, {x0 + (q + 1) * pixels / 4, y1}, q % 2 ? dark : light);
+  char text[32];
+  std::snprintf(text, sizeof text, length >= 1 ? "%.0f m" : "%.3g m", length);
+  overlay.outlined_text({x0 + pixels / 2, y0 - line - 3}, text, light, Align::Centre);
+}
+
 }  // namespace adit::render

@@ -28,8 +28,7 @@ class Overlay {
 
   void rect(glm::vec2 top_left, glm::vec2 bottom_right, glm::vec4 colour);
   // `top_left` is the top of the text line; the x anchor follows `align`.
-  void text(glm::vec2 anchor, const std::string& text, glm::vec4 colour,
-            Align align = Align::Left);
+  void text(glm::vec2 anchor, const std::string& text, glm::vec4 colour, Align align = Align::Left);
   // Text with a dark halo, readable on any background.
   void outlined_text(glm::vec2 anchor, const std::string& text, glm::vec4 colour,
                      Align align = Align::Left);
@@ -52,6 +51,18 @@ std::vector<std::string> tick_labels(float min, float max, int intervals);
 // Lays out the colour bar against the right edge of a width x height
 // picture, `right` pixels further left (bars of several fields side by
 // side); returns how far left of `right` it reaches, gap included.
-float add_colour_bar(Overlay& overlay, const ColourBar& bar, int width, int height, float right = 0);
+float add_colour_bar(Overlay& overlay, const ColourBar& bar, int width, int height,
+                     float right = 0);
+
+// A title across the top left of the picture, on a dark panel.
+void add_title(Overlay& overlay, const std::string& title, int width);
+
+// The scale bar's length: the round length (1, 2 or 5 times a power of ten,
+// in scene units) closest to a fifth of the picture's width.
+double scale_bar_length(double units_per_pixel, int width);
+// A scale bar (alternating black and white quarters) with its length in
+// metres, at the bottom of the picture right of the axis triad. Only
+// meaningful where a length reads the same at every depth: orthographic views.
+void add_scale_bar(Overlay& overlay, double units_per_pixel, int width, int height);
 
 }  // namespace adit::render

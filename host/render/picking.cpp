@@ -6,8 +6,12 @@
 namespace adit::render {
 namespace {
 
-Vec3 to_vec3(glm::vec3 v) { return {v.x, v.y, v.z}; }
-Vec3 cross3(Vec3 a, Vec3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+Vec3 to_vec3(glm::vec3 v) {
+  return {v.x, v.y, v.z};
+}
+Vec3 cross3(Vec3 a, Vec3 b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
 
 // Möller-Trumbore in double precision: distance t and barycentric (u, v).
 bool intersect(const Ray& ray, Vec3 a, Vec3 b, Vec3 c, double& t, double& u, double& v) {
@@ -36,11 +40,13 @@ Ray pick_ray(const Camera& camera, Vec3 scene_origin, float ndc_x, float ndc_y, 
     // the view shows what lies behind the eye too.
     const float h = camera.half_height();
     const glm::vec3 offset = camera.right() * (ndc_x * h * aspect) + camera.up() * (ndc_y * h);
-    const Vec3 start = to_vec3(camera.eye() + offset - camera.forward() * (100.0f * camera.distance()));
+    const Vec3 start =
+        to_vec3(camera.eye() + offset - camera.forward() * (100.0f * camera.distance()));
     return {scene_origin + start, to_vec3(camera.forward())};
   }
   const float h = std::tan(0.5f * camera.vertical_fov());
-  const glm::vec3 d = camera.forward() + camera.right() * (ndc_x * h * aspect) + camera.up() * (ndc_y * h);
+  const glm::vec3 d =
+      camera.forward() + camera.right() * (ndc_x * h * aspect) + camera.up() * (ndc_y * h);
   Vec3 direction = to_vec3(d);
   direction = (1.0 / norm(direction)) * direction;
   return {scene_origin + to_vec3(camera.eye()), direction};
@@ -60,11 +66,13 @@ bool point_hidden(const Scene& scene, Vec3 eye, Vec3 point, double tolerance) {
   if (!(length > tolerance)) return false;
   const Ray ray{eye, (1.0 / length) * to};
   for (const SceneLayer& layer : scene.layers) {
-    if (!layer.visible || layer.kind != LayerKind::Triangles || layer.style.opacity < 1.0f) continue;
+    if (!layer.visible || layer.kind != LayerKind::Triangles || layer.style.opacity < 1.0f)
+      continue;
     const RenderMesh& mesh = layer.mesh;
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
       const std::uint32_t ia = mesh.indices[i], ib = mesh.indices[i + 1], ic = mesh.indices[i + 2];
-      if (ia >= mesh.positions.size() || ib >= mesh.positions.size() || ic >= mesh.positions.size()) continue;
+      if (ia >= mesh.positions.size() || ib >= mesh.positions.size() || ic >= mesh.positions.size())
+        continue;
       double t = 0, u = 0, v = 0;
       if (intersect(ray, mesh.positions[ia], mesh.positions[ib], mesh.positions[ic], t, u, v) &&
           t < length - tolerance)
@@ -82,16 +90,19 @@ std::optional<PickHit> pick(const Scene& scene, const Ray& ray) {
     const RenderMesh& mesh = layer.mesh;
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
       const std::uint32_t ia = mesh.indices[i], ib = mesh.indices[i + 1], ic = mesh.indices[i + 2];
-      if (ia >= mesh.positions.size() || ib >= mesh.positions.size() || ic >= mesh.positions.size()) continue;
+      if (ia >= mesh.positions.size() || ib >= mesh.positions.size() || ic >= mesh.positions.size())
+        continue;
       double t = 0, u = 0, v = 0;
-      if (!intersect(ray, mesh.positions[ia], mesh.positions[ib], mesh.positions[ic], t, u, v)) continue;
+      if (!intersect(ray, mesh.positions[ia], mesh.positions[ib], mesh.positions[ic], t, u, v))
+        continue;
       if (best && t >= best->distance) continue;
       PickHit hit;
       hit.position = ray.origin + t * ray.direction;
       hit.layer = l;
       hit.distance = t;
       if (layer.style.use_scalars && mesh.scalars.size() == mesh.positions.size()) {
-        hit.scalar = float((1.0 - u - v) * mesh.scalars[ia] + u * mesh.scalars[ib] + v * mesh.scalars[ic]);
+        hit.scalar =
+            float((1.0 - u - v) * mesh.scalars[ia] + u * mesh.scalars[ib] + v * mesh.scalars[ic]);
         hit.scalar_name = layer.field;
       }
       best = hit;
@@ -128,9 +139,11 @@ std::optional<PointValues> values_near(const core::Document& document, Vec3 posi
     const std::size_t n = f.values.size() / nearest->vertices.size();
     if (n == 1) values.values.emplace_back(f.name, f.values[vertex]);
     if (n == 3)
-      for (int c = 0; c < 3; ++c) values.values.emplace_back(f.name + "." + kVectorParts[c], f.values[3 * vertex + c]);
+      for (int c = 0; c < 3; ++c)
+        values.values.emplace_back(f.name + "." + kVectorParts[c], f.values[3 * vertex + c]);
     if (n == 6)
-      for (int c = 0; c < 6; ++c) values.values.emplace_back(f.name + "." + kTensorParts[c], f.values[6 * vertex + c]);
+      for (int c = 0; c < 6; ++c)
+        values.values.emplace_back(f.name + "." + kTensorParts[c], f.values[6 * vertex + c]);
   }
   return values;
 }

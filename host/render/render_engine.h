@@ -71,6 +71,8 @@ struct FrameSettings {
   Bounds scene_bounds;  // for near and far planes
   glm::vec3 background_top{0.33f, 0.37f, 0.44f};
   glm::vec3 background_bottom{0.08f, 0.09f, 0.11f};
+  std::string title;       // drawn at the top left when not empty
+  bool scale_bar = false;  // drawn in orthographic views only (a length reads the same at every depth)
 };
 
 class RenderEngine {

@@ -40,14 +40,17 @@ void remove_stale_staging(const fs::path& folder) {
 
 }  // namespace
 
-ResultSet::ResultSet(fs::path folder, const Progress& progress) : folder_(std::move(folder)), progress_(progress) {
+ResultSet::ResultSet(fs::path folder, const Progress& progress)
+    : folder_(std::move(folder)), progress_(progress) {
   std::error_code error;
   created_folder_ = !fs::exists(folder_, error);
   fs::create_directories(folder_, error);
-  if (!fs::is_directory(folder_)) throw Error(folder_.string() + ": cannot create the results folder (" + error.message() + ")");
+  if (!fs::is_directory(folder_))
+    throw Error(folder_.string() + ": cannot create the results folder (" + error.message() + ")");
   remove_stale_staging(folder_);
   std::random_device random;
-  staging_ = folder_ / (std::string(kStagingPrefix) + std::to_string(getpid()) + "-" + std::to_string(random()));
+  staging_ = folder_ / (std::string(kStagingPrefix) + std::to_string(getpid()) + "-" +
+                        std::to_string(random()));
   if (!fs::create_directory(staging_, error))
     throw Error(staging_.string() + ": cannot create a staging folder (" + error.message() + ")");
 }
@@ -71,7 +74,9 @@ void ResultSet::commit(const std::string& summary_leaf, const std::string& summa
   fs::remove(folder_ / summary_leaf, error);
   for (const std::string& leaf : leaves_) {
     fs::rename(staging_ / leaf, folder_ / leaf, error);
-    if (error) throw Error((folder_ / leaf).string() + ": cannot replace it with the new result (" + error.message() + ")");
+    if (error)
+      throw Error((folder_ / leaf).string() + ": cannot replace it with the new result (" +
+                  error.message() + ")");
   }
   committed_ = true;  // files have moved in: the folder is no longer ours to remove
   atomic_write((folder_ / summary_leaf).string(), summary_bytes);

@@ -3,10 +3,10 @@
 // far field as one undo step through the model file's own checks, layers are
 // shown, hidden, changed and removed by name, `save` writes the model, and
 // the first failing line stops the script naming FILE:LINE.
+#include "app_test_home.h"
 #include "gui/app.h"
 #include "gui/script.h"
 #include "gui/script_runner.h"
-#include "app_test_home.h"
 
 #include "core/model/model_file.h"
 
@@ -50,7 +50,8 @@ core::EntityId layer_named(const App& app, const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("a script analyses, sets model values, drives layers and saves, waiting for each step", "[gui][script]") {
+TEST_CASE("a script analyses, sets model values, drives layers and saves, waiting for each step",
+          "[gui][script]") {
   const fs::path home = test::fresh_app_home("gui_script_home");
   App app(test::quiet_options());
   app.open(std::string(ADIT_SOURCE_DIR) + "/assets/examples/sphere.adit");
@@ -62,15 +63,18 @@ TEST_CASE("a script analyses, sets model values, drives layers and saves, waitin
   const double E_before = app.document.settings().material.E;
 
   ScriptRunner script;
-  script.load(write_script(home, "set material.E=60000\n"
-                                 "analyse\n"
-                                 "layer adit.visualizer.cutting_plane:orientation=plan\n"
-                                 "layer-set adit.visualizer.cutting_plane positions=0.5 orientation=east-west\n"
-                                 "view iso\n"
-                                 "view along adit.visualizer.cutting_plane\n"
-                                 "layer-hide adit.visualizer.cutting_plane\n"
-                                 "save " + (home / "saved.adit").string() + "\n")
-                  .string());
+  script.load(
+      write_script(home,
+                   "set material.E=60000\n"
+                   "analyse\n"
+                   "layer adit.visualizer.cutting_plane:orientation=plan\n"
+                   "layer-set adit.visualizer.cutting_plane positions=0.5 orientation=east-west\n"
+                   "view iso\n"
+                   "view along adit.visualizer.cutting_plane\n"
+                   "layer-hide adit.visualizer.cutting_plane\n"
+                   "save " +
+                       (home / "saved.adit").string() + "\n")
+          .string());
   run_to_end(app, script);
   CHECK_FALSE(script.failed());
   CHECK(script.finished());
@@ -103,7 +107,8 @@ TEST_CASE("a failing script line stops the script and names the file and line", 
     const char* error;
   } cases[] = {
       {"fit\nset material.nu=0.7\nsave x.adit\n", "test.script:2: set material.nu=0.7"},
-      {"set grids.box=1\n", "test.script:1: set grids.box: a script sets material.* and field_stress.*"},
+      {"set grids.box=1\n",
+       "test.script:1: set grids.box: a script sets material.* and field_stress.*"},
       {"view plan\nlayer-hide nothing\n", "test.script:2: no visual layer named 'nothing'"},
       {"zoom -1\n", "test.script:1: the zoom factor must be above 0"},
       {"view along nothing\n", "test.script:1: no visual layer named 'nothing'"},

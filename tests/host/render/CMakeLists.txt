@@ -20,6 +20,19 @@ add_test(NAME adit_render_without_display
   COMMAND sh -c "rm -f '${render_out}' && env -u DISPLAY '$<TARGET_FILE:adit>' render '${PROJECT_SOURCE_DIR}/assets/examples/surfaces/cylinder.obj' -o '${render_out}' --view north --width 640 --height 400 && '$<TARGET_FILE:gui_screenshot_check>' '${render_out}' 25 75 10 70")
 set_tests_properties(adit_render_without_display PROPERTIES TIMEOUT 60)
 
+# --scale-bar draws in orthographic views (north) and nothing in the
+# perspective iso view; --title auto names the file.
+set(annot_dir ${PROJECT_BINARY_DIR}/tests/adit_render_annotations)
+set(cylinder ${PROJECT_SOURCE_DIR}/assets/examples/surfaces/cylinder.obj)
+add_test(NAME adit_render_scale_bar_and_title
+  COMMAND sh -c "rm -rf '${annot_dir}' && mkdir -p '${annot_dir}' && cd '${annot_dir}' && A='$<TARGET_FILE:adit>' && \
+$A render '${cylinder}' -o iso_bar.png --view iso --scale-bar --width 320 --height 200 && \
+$A render '${cylinder}' -o iso.png --view iso --width 320 --height 200 && cmp iso.png iso_bar.png && \
+$A render '${cylinder}' -o north_bar.png --view north --scale-bar --width 320 --height 200 && \
+$A render '${cylinder}' -o north.png --view north --width 320 --height 200 && ! cmp -s north.png north_bar.png && \
+$A render '${cylinder}' -o titled.png --view north --title auto --width 320 --height 200 && ! cmp -s north.png titled.png")
+set_tests_properties(adit_render_scale_bar_and_title PROPERTIES TIMEOUT 60)
+
 # A model whose excavation is built from its recipe by the mesher plugins,
 # seen in plan.
 set(model_out ${PROJECT_BINARY_DIR}/tests/adit_render_stope_plan.png)

@@ -1,6 +1,6 @@
 #include "render/overlay.h"
-#include "render/surface_mesh.h"
 #include "render/shapes.h"
+#include "render/surface_mesh.h"
 
 #include <adit/error.h>
 
@@ -42,6 +42,33 @@ TEST_CASE("the colour bar lays out one band per interval inside the picture", "[
   CHECK(band_quads == 1);  // band 0 is drawn once, in the colour of its centre
 }
 
+// The scale bar: a round length near a fifth of the picture, drawn exactly
+// that many pixels long, left of the colour bars and clear of the triad.
+TEST_CASE("the scale bar is a round length drawn to scale", "[overlay]") {
+  CHECK(scale_bar_length(0.01, 1000) == Approx(2.0));  // 2 m of 10 m across
+  CHECK(scale_bar_length(0.5, 800) == Approx(100.0));  // 80 m wanted: 100 is nearer than 50
+  CHECK(scale_bar_length(0.03, 1000) == Approx(5.0));  // 6 m wanted
+  CHECK(scale_bar_length(2e-4, 640) == Approx(0.02));  // small models too
+  CHECK(scale_bar_length(0.0, 640) == 0.0);
+  for (double units_per_pixel : {0.013, 0.21, 7.7}) {
+    Font font;
+    Overlay overlay(font);
+    add_scale_bar(overlay, units_per_pixel, 1000, 600);
+    REQUIRE_FALSE(overlay.vertices().empty());
+    // The bar's quarters: the white ones' extent in x is the length in pixels.
+    float x0 = 1e9f, x1 = -1e9f;
+    for (const OverlayVertex& v : overlay.vertices())
+      if (v.colour.r > 0.9f && v.uv == font.white_uv() && v.position.y > 560) {
+        x0 = std::min(x0, v.position.x);
+        x1 = std::max(x1, v.position.x);
+      }
+    const double pixels = scale_bar_length(units_per_pixel, 1000) / units_per_pixel;
+    // White quarters are the 1st and 3rd: from the start to 3/4 of the length.
+    CHECK(x1 - x0 == Approx(0.75 * pixels).margin(0.5));
+    CHECK(x0 > 150.0f);  // right of the axis triad
+  }
+}
+
 TEST_CASE("box normals are the face normals, sphere normals are radial", "[surface_mesh]") {
   const RenderMesh box = surface_render_mesh(box_surface({0, 0, 0}, {1, 2, 3}));
   REQUIRE(box.positions.size() == 36);
@@ -68,8 +95,10 @@ TEST_CASE("surface fields become vertex scalars, bad surfaces are named", "[surf
   s.point_fields.set(z);
   const RenderMesh m = surface_render_mesh(s, "z");
   REQUIRE(m.scalars.size() == m.positions.size());
-  for (std::size_t i = 0; i < m.positions.size(); ++i) CHECK(m.scalars[i] == float(m.positions[i].z));
-  CHECK_THROWS_WITH(surface_render_mesh(s, "sigma1"), Catch::Contains("stope") && Catch::Contains("sigma1"));
+  for (std::size_t i = 0; i < m.positions.size(); ++i)
+    CHECK(m.scalars[i] == float(m.positions[i].z));
+  CHECK_THROWS_WITH(surface_render_mesh(s, "sigma1"),
+                    Catch::Contains("stope") && Catch::Contains("sigma1"));
   s.triangles.push_back({0, 1, 99});
   CHECK_THROWS_WITH(surface_render_mesh(s), Catch::Contains("vertex 99"));
 }

@@ -19,7 +19,8 @@ adit::Grid3D lattice(const std::string& name, int points_per_axis) {
 
 TEST_CASE("grid memory is the points of every grid times the measured bytes per point") {
   const std::vector<adit::Grid3D> grids = {lattice("a", 10), lattice("b", 20)};
-  CHECK(adit::core::grid_memory_bytes(grids) == Approx((1000.0 + 8000.0) * adit::core::kGridBytesPerPoint));
+  CHECK(adit::core::grid_memory_bytes(grids) ==
+        Approx((1000.0 + 8000.0) * adit::core::kGridBytesPerPoint));
   CHECK(adit::core::grid_memory_bytes({}) == 0.0);
 }
 
@@ -33,8 +34,10 @@ TEST_CASE("grids that fit pass and grids that do not are refused naming the larg
     FAIL("not refused");
   } catch (const adit::NotEnoughMemory& e) {
     const std::string message = e.what();
-    CHECK_THAT(message, Catch::Contains("373.3 GB") && Catch::Contains("grid 'box' with 900 x 900 x 900 points") &&
-                            Catch::Contains("24.0 GB available") && Catch::Contains("3x fewer cells"));
+    CHECK_THAT(message, Catch::Contains("373.3 GB") &&
+                            Catch::Contains("grid 'box' with 900 x 900 x 900 points") &&
+                            Catch::Contains("24.0 GB available") &&
+                            Catch::Contains("3x fewer cells"));
   }
   // The same grids fit a machine with 500 GB, and unknown memory refuses nothing.
   CHECK_NOTHROW(check_grid_memory(grids, 500 * gigabyte));

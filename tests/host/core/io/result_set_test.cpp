@@ -29,7 +29,8 @@ class CancelAfter final : public adit::Progress {
 };
 
 fs::path fresh_folder(const std::string& leaf) {
-  const fs::path dir = fs::temp_directory_path() / ("adit_result_set_" + leaf + "_" + std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("adit_result_set_" + leaf + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -42,7 +43,9 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+void write(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
 
 std::size_t entries(const fs::path& dir) {
   return std::size_t(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
@@ -96,7 +99,8 @@ TEST_CASE("a result set whose commit fails leaves no summary that would call it 
   adit::SilentProgress progress;
   adit::core::ResultSet set(dir, progress);
   write(set.stage("box.vti"), "new box");
-  CHECK_THROWS_WITH(set.commit("summary.json", "new"), Catch::Contains("box.vti") && Catch::Contains("cannot replace"));
+  CHECK_THROWS_WITH(set.commit("summary.json", "new"),
+                    Catch::Contains("box.vti") && Catch::Contains("cannot replace"));
   CHECK_FALSE(fs::exists(dir / "summary.json"));
 }
 
@@ -106,8 +110,10 @@ TEST_CASE("staging folders of killed runs are removed by the next run, live ones
   const pid_t dead = fork();
   if (dead == 0) _exit(0);
   waitpid(dead, nullptr, 0);
-  const fs::path stale = dir / (std::string(adit::core::ResultSet::kStagingPrefix) + std::to_string(dead) + "-1");
-  const fs::path live = dir / (std::string(adit::core::ResultSet::kStagingPrefix) + std::to_string(getppid()) + "-1");
+  const fs::path stale =
+      dir / (std::string(adit::core::ResultSet::kStagingPrefix) + std::to_string(dead) + "-1");
+  const fs::path live =
+      dir / (std::string(adit::core::ResultSet::kStagingPrefix) + std::to_string(getppid()) + "-1");
   fs::create_directories(stale);
   write((stale / "walls.vtu").string(), "half written");
   fs::create_directories(live);
