@@ -18,7 +18,6 @@ add_library(adit_bem STATIC
   hmatrix.cpp
   linear_solvers.cpp
   low_rank.cpp
-  memory_budget.cpp
   parallel.cpp
   triangle_quadrature.cpp
   wall_stress.cpp)

@@ -4,7 +4,7 @@
 #include "bem_system.h"
 #include "compressed_system.h"
 #include "linear_solvers.h"
-#include "memory_budget.h"
+#include <adit/machine_memory.h>
 #include "parallel.h"
 
 #include <adit/error.h>

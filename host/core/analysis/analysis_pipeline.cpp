@@ -5,6 +5,7 @@
 #include "meshcheck/solve_gate.h"
 
 #include <adit/error.h>
+#include <adit/machine_memory.h>
 
 #include <chrono>
 
@@ -20,7 +21,7 @@ std::vector<std::string> validate_problem(const AnalysisRequest& request, Progre
   for (const TriangleSurface& excavation : problem.excavations)
     if (excavation.triangles.empty())
       throw Error("excavation '" + excavation.name + "' has no triangles to analyse");
-  check_grid_memory(request.grids, available_memory_bytes());
+  check_grid_memory(request.grids, adit::available_memory_bytes());
   progress.report(0.0, "checking the mesh");
   try {
     return refuse_defective_meshes(problem.excavations, progress);

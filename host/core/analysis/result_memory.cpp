@@ -1,33 +1,13 @@
 #include "core/analysis/result_memory.h"
 
 #include <adit/error.h>
+#include <adit/machine_memory.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <sstream>
 
 namespace adit::core {
-
-std::size_t available_memory_bytes() {
-  std::ifstream meminfo("/proc/meminfo");
-  std::string key;
-  std::size_t kilobytes = 0;
-  std::string unit;
-  while (meminfo >> key >> kilobytes >> unit)
-    if (key == "MemAvailable:") return kilobytes * 1024;
-  return 0;
-}
-
-std::string format_memory(double bytes) {
-  char text[32];
-  if (bytes >= 1e9)
-    std::snprintf(text, sizeof text, "%.1f GB", bytes / 1e9);
-  else
-    std::snprintf(text, sizeof text, "%.0f MB", std::max(1.0, bytes / 1e6));
-  return text;
-}
 
 double grid_memory_bytes(const std::vector<Grid3D>& grids) {
   double bytes = 0;
@@ -45,9 +25,9 @@ void check_grid_memory(const std::vector<Grid3D>& grids, std::size_t available_b
   // Coarsening every axis by f divides the points by about f^3.
   const double factor = std::cbrt(need / allowed);
   std::ostringstream message;
-  message << "the grids need about " << format_memory(need) << " (" << kGridBytesPerPoint
-          << " bytes per point), more than the " << format_memory(allowed)
-          << " that can be used (90% of the " << format_memory(double(available_bytes))
+  message << "the grids need about " << format_bytes(need) << " (" << kGridBytesPerPoint
+          << " bytes per point), more than the " << format_bytes(allowed)
+          << " that can be used (90% of the " << format_bytes(double(available_bytes))
           << " available): the largest is grid '" << largest.name << "' with " << largest.dims[0]
           << " x " << largest.dims[1] << " x " << largest.dims[2] << " points; use about "
           << std::max(1, int(std::ceil(factor)))

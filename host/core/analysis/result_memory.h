@@ -2,7 +2,7 @@
 // a grid too large for the machine would otherwise be found out only after
 // minutes of solving, as a bare std::bad_alloc.
 //
-//   check_grid_memory(request.grids, available_memory_bytes());  // throws NotEnoughMemory
+//   check_grid_memory(request.grids, adit::available_memory_bytes());  // throws NotEnoughMemory
 #pragma once
 
 #include <adit/grid.h>
@@ -19,12 +19,6 @@ namespace adit::core {
 // `adit solve` on the sphere example (393 B at 80^3, 489 B at 140^3 points,
 // maximum resident size less the run without grids), rounded up.
 constexpr std::size_t kGridBytesPerPoint = 512;
-
-// MemAvailable of /proc/meminfo; 0 when it cannot be read (then nothing is refused).
-std::size_t available_memory_bytes();
-
-// "1.7 GB", "350 MB".
-std::string format_memory(double bytes);
 
 // Estimated peak bytes of evaluating and keeping these grids.
 double grid_memory_bytes(const std::vector<Grid3D>& grids);

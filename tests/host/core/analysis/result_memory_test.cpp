@@ -3,6 +3,7 @@
 #include "core/analysis/result_memory.h"
 
 #include <adit/error.h>
+#include <adit/machine_memory.h>
 
 #include <catch2/catch.hpp>
 
@@ -50,5 +51,5 @@ TEST_CASE("grids that fit pass and grids that do not are refused naming the larg
 }
 
 TEST_CASE("the available memory of this machine is read") {
-  CHECK(adit::core::available_memory_bytes() > 100u * 1000u * 1000u);
+  CHECK(adit::available_memory_bytes() > 100u * 1000u * 1000u);
 }
