@@ -199,7 +199,11 @@ void draw_envelope_window(App& app) {
   const std::optional<Vec3> pick = hit ? std::optional<Vec3>(hit->position) : std::nullopt;
   const bool opening = pick && !(app.envelope_pick && *app.envelope_pick == *pick);
   app.envelope_pick = pick;
-  ImGui::SetNextWindowPos(ImVec2(screen->WorkPos.x + left + 0.5f * em,
+  // Right of the axis triad, which the engine draws in the viewport's
+  // bottom-left corner (clamp(min(w, h) / 4, 90, 150) px square, 8 px in).
+  const auto rect = app.viewport.image_rect();
+  const float triad = float(std::clamp(int(std::min(rect[2], rect[3])) / 4, 90, 150)) + 16.0f;
+  ImGui::SetNextWindowPos(ImVec2(screen->WorkPos.x + left + triad,
                                  screen->WorkPos.y + screen->WorkSize.y - bottom - 0.5f * em),
                           opening ? ImGuiCond_Always : ImGuiCond_FirstUseEver, ImVec2(0.0f, 1.0f));
   ImGui::SetNextWindowSize(ImVec2(20.0f * em, std::min(31.0f * em, screen->WorkSize.y - bottom - em)),
