@@ -9,7 +9,7 @@ packages=(cmake ninja-build g++ pkg-config
   libimgui-dev libstb-dev libglfw3-dev libglm-dev libeigen3-dev libboost-dev catch2
   libtet1.5-dev tetgen libnanoflann-dev libdxflib-dev nlohmann-json3-dev libcgal-dev libgmp-dev libmpfr-dev
   xvfb xauth fonts-dejavu-core libgl1-mesa-dri libegl-dev libegl-mesa0 libgles-dev
-  clang libclang-rt-14-dev zlib1g-dev python3-vtk9)
+  clang libclang-rt-14-dev zlib1g-dev python3-vtk9 python3-numpy)
 
 missing=()
 for p in "${packages[@]}"; do
