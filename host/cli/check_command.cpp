@@ -5,6 +5,7 @@
 // files imported and recipes meshed by their mesher plugins.
 #include "arguments.h"
 #include "command.h"
+#include "importer_choice.h"
 #include "terminal_progress.h"
 
 #include "core/io/report_text.h"
@@ -48,9 +49,7 @@ std::vector<TriangleSurface> import_surfaces(core::PluginRegistry& registry, con
                                              const std::string& importer_id,
                                              const std::vector<std::string>& assignments,
                                              std::vector<std::string>& warnings) {
-  const core::ComponentEntry* entry =
-      importer_id.empty() ? &registry.importer_for_file(file) : registry.find(importer_id);
-  if (!entry || entry->kind != Kind::Importer) registry.create<Importer>(importer_id);  // throws, listing importers
+  const core::ComponentEntry* entry = &choose_importer(registry, importer_id, file);
   const ParamValues params = core::values_from_assignments(entry->parameters, assignments);
   std::shared_ptr<Importer> importer = registry.create<Importer>(entry->id);
   ImportedData data;

@@ -4,6 +4,7 @@
 // grid, written as VTK image data (core/seismic/event_density.h).
 #include "arguments.h"
 #include "command.h"
+#include "importer_choice.h"
 #include "terminal_progress.h"
 
 #include "core/io/vtk_writer.h"
@@ -112,14 +113,7 @@ int run_density(const std::vector<std::string>& args) {
   }
   core::PluginRegistry registry(core::PluginRegistry::standard_folders());
   registry.rescan();
-  const std::optional<std::string> chosen = arguments.option("--plugin");
-  const core::ComponentEntry& entry = chosen ? [&]() -> const core::ComponentEntry& {
-    const core::ComponentEntry* found = registry.find(*chosen);
-    if (!found || found->kind != Kind::Importer)
-      registry.create<Importer>(*chosen);  // throws, listing importers
-    return *found;
-  }()
-      : registry.importer_for_file(input);
+  const core::ComponentEntry& entry = choose_importer(registry, arguments.option("--plugin").value_or(""), input);
   const ParamValues params =
       core::values_from_assignments(entry.parameters, arguments.repeated("--param"));
   const std::shared_ptr<Importer> importer = registry.create<Importer>(entry.id);

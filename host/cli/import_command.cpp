@@ -2,6 +2,7 @@
 // file with an importer plugin and says what it read, by layer.
 #include "arguments.h"
 #include "command.h"
+#include "importer_choice.h"
 #include "terminal_progress.h"
 
 #include "core/io/report_text.h"
@@ -207,12 +208,7 @@ int run_import(const std::vector<std::string>& args) {
   }
   core::PluginRegistry registry(core::PluginRegistry::standard_folders());
   registry.rescan();
-  const std::optional<std::string> chosen = arguments.option("--plugin");
-  const core::ComponentEntry& entry = chosen ? [&]() -> const core::ComponentEntry& {
-    const core::ComponentEntry* found = registry.find(*chosen);
-    if (!found || found->kind != Kind::Importer) registry.create<Importer>(*chosen);  // throws, listing importers
-    return *found;
-  }() : registry.importer_for_file(file);
+  const core::ComponentEntry& entry = choose_importer(registry, arguments.option("--plugin").value_or(""), file);
   const ParamValues params = core::values_from_assignments(entry.parameters, arguments.repeated("--param"));
 
   std::shared_ptr<Importer> importer = registry.create<Importer>(entry.id);
