@@ -4,6 +4,7 @@
 // grid, written as VTK image data (core/seismic/event_density.h).
 #include "arguments.h"
 #include "command.h"
+#include "grid_argument.h"
 #include "importer_choice.h"
 #include "terminal_progress.h"
 
@@ -37,29 +38,6 @@ std::vector<double> numbers(const std::string& text, std::size_t count, const st
   }
   if (values.size() != count) throw UsageError(usage);
   return values;
-}
-
-// "ox,oy,oz,sx,sy,sz,nx,ny,nz", as `adit interpolate` takes it; every axis
-// needs a size and cells here (a density needs a cell volume).
-core::GridSpec parse_box(const std::string& text) {
-  const std::vector<double> n = numbers(
-      text, 9,
-      "--grid needs ORIGIN,SIZE,CELLS as 9 numbers ox,oy,oz,sx,sy,sz,nx,ny,nz, got '" + text + "'");
-  core::GridSpec spec;
-  spec.name = "density";
-  spec.origin = {n[0], n[1], n[2]};
-  spec.size = {n[3], n[4], n[5]};
-  double points = 1;
-  for (int a = 0; a < 3; ++a) {
-    if (!(n[3 + a] > 0) || n[6 + a] < 1 || std::floor(n[6 + a]) != n[6 + a] || n[6 + a] > 1e5)
-      throw UsageError(
-          "--grid: each size must be > 0 and each cell count a whole number from 1, got '" + text +
-          "'");
-    spec.cells[a] = static_cast<int>(n[6 + a]);
-    points *= n[6 + a] + 1;
-  }
-  if (points > 2e8) throw UsageError("--grid: more than 2e8 points");
-  return spec;
 }
 
 double time_option(const std::string& name, const std::string& text) {
@@ -105,7 +83,7 @@ int run_density(const std::vector<std::string>& args) {
     options.filter.min_magnitude = m[0];
     options.filter.max_magnitude = m[1];
   }
-  const core::GridSpec box = parse_box(*grid_text);
+  const core::GridSpec box = parse_grid_argument(*grid_text, "density", false);
 
   if (const std::optional<std::string> problem = not_a_data_file(input)) {
     std::cerr << "adit density: " << input << ": " << *problem << "\n";

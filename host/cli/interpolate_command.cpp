@@ -5,6 +5,7 @@
 // columns; x, y, z and the field are read, other columns ignored.
 #include "arguments.h"
 #include "command.h"
+#include "grid_argument.h"
 #include "terminal_progress.h"
 
 #include "core/io/vtk_writer.h"
@@ -28,7 +29,6 @@ namespace adit::cli {
 namespace {
 
 constexpr const char* kDefaultInterpolator = "adit.interpolator.hardy_multiquadric";
-constexpr std::size_t kMaxGridPoints = 200'000'000;
 
 // ---------------------------------------------------------------- the CSV
 
@@ -108,36 +108,6 @@ Samples read_samples(const std::string& path, const std::string& field) {
 
 // -------------------------------------------------------------- the grid
 
-// "ox,oy,oz,sx,sy,sz,nx,ny,nz": origin and size in m, cells per axis (a flat
-// axis has size 0 and 0 cells), as a model file's grid.
-core::GridSpec parse_grid(const std::string& text) {
-  const std::vector<std::string> parts = cells_of(text);
-  const std::string usage = "--grid needs ORIGIN,SIZE,CELLS as 9 numbers ox,oy,oz,sx,sy,sz,nx,ny,nz, got '" + text + "'";
-  if (parts.size() != 9) throw UsageError(usage);
-  double n[9];
-  for (int i = 0; i < 9; ++i) {
-    char* end = nullptr;
-    n[i] = std::strtod(parts[i].c_str(), &end);
-    if (parts[i].empty() || *end != '\0' || !std::isfinite(n[i])) throw UsageError(usage);
-  }
-  core::GridSpec spec;
-  spec.name = "interpolated";
-  spec.origin = {n[0], n[1], n[2]};
-  spec.size = {n[3], n[4], n[5]};
-  double points = 1;
-  for (int a = 0; a < 3; ++a) {
-    const double size = n[3 + a], cells = n[6 + a];
-    if (!(size >= 0) || !(cells >= 0) || std::floor(cells) != cells || cells > 1e6)
-      throw UsageError("--grid: each size must be >= 0 and each cell count a whole number >= 0, got '" + text + "'");
-    if ((size == 0) != (cells == 0))
-      throw UsageError("--grid: an axis with size 0 needs 0 cells and the other way round, got '" + text + "'");
-    spec.cells[a] = static_cast<int>(cells);
-    points *= cells + 1;
-  }
-  if (points > kMaxGridPoints) throw UsageError("--grid: " + std::to_string(points) + " points is more than 2e8");
-  return spec;
-}
-
 // ------------------------------------------------------------ the command
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -155,7 +125,7 @@ int run_interpolate(const std::vector<std::string>& args) {
   std::optional<std::string> out = arguments.option("--out");
   if (!out) out = arguments.option("-o");
   if (!out) throw UsageError("-o OUT.vti is required");
-  const core::GridSpec spec = parse_grid(*grid_text);
+  const core::GridSpec spec = parse_grid_argument(*grid_text, "interpolated", true);
   const std::string id = arguments.option("--plugin").value_or(kDefaultInterpolator);
 
   if (const std::optional<std::string> problem = not_a_data_file(input)) {
