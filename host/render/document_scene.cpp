@@ -5,6 +5,7 @@
 #include "render/surface_mesh.h"
 
 #include "core/geometry/point_box.h"
+#include "core/seismic/event_selection.h"
 
 #include <algorithm>
 #include <cmath>
@@ -107,6 +108,10 @@ Scene scene_from_document(const core::Document& document, const SceneOptions& op
       }
       for (const PointSet& points : dataset->point_sets) {
         if (points.positions.empty()) continue;
+        if (core::seismic::is_event_catalogue(points)) {
+          scene.layers.push_back(event_glyphs(points, options.events.of(entity.name), entity.name).layer);
+          continue;
+        }
         SceneLayer layer;
         layer.name = entity.name;
         layer.kind = LayerKind::Glyphs;

@@ -1,12 +1,14 @@
 // What the viewport and `adit render` show of a document: excavation meshes
 // (or their parts while unassembled) lit in a rock-like colour, polyline
 // sets as lines, dataset surfaces coloured by their first scalar field,
-// point sets as small cubes; the triad follows the model's axes. Once an
-// analysis has results (a dataset without a source file, with surfaces), the
+// event catalogues as spheres (event_layer.h), other point sets as small
+// cubes; the triad follows the model's axes. Once an analysis has results
+// (a dataset without a source file, with surfaces), the
 // plain excavation meshes are left out: the result walls lie on them.
 #pragma once
 
 #include "core/document/document.h"
+#include "render/event_layer.h"
 #include "render/quality_colouring.h"
 #include "render/scene.h"
 
@@ -25,6 +27,8 @@ struct SceneOptions {
   // exist (the results' walls are left out then).
   std::optional<QualityMeasure> quality;
   double aspect_ratio_limit = 3.0;
+  // Event catalogues: spheres by size and colour attribute, filtered (event_layer.h).
+  EventDisplayOptions events;
 };
 
 Scene scene_from_document(const core::Document& document, const SceneOptions& options = {});

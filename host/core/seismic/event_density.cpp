@@ -1,5 +1,7 @@
 #include "core/seismic/event_density.h"
 
+#include "core/seismic/event_selection.h"
+
 #include <adit/error.h>
 
 #include <algorithm>
@@ -21,21 +23,6 @@ const Field& attribute(const PointSet& events, const std::string& name, const st
   if (!f || f->kind != FieldKind::Scalar || f->values.size() != events.positions.size())
     throw Error("the events have no '" + name + "' attribute, needed " + why);
   return *f;
-}
-
-bool passes(const EventFilter& filter, const Field* time, const Field* magnitude, std::size_t i) {
-  if (time) {
-    const double t = time->values[i];
-    if (std::isnan(t) || (filter.from && t < *filter.from) || (filter.to && t > *filter.to))
-      return false;
-  }
-  if (magnitude) {
-    const double m = magnitude->values[i];
-    if (std::isnan(m) || (filter.min_magnitude && m < *filter.min_magnitude) ||
-        (filter.max_magnitude && m > *filter.max_magnitude))
-      return false;
-  }
-  return true;
 }
 
 }  // namespace
@@ -79,7 +66,7 @@ DensityResult event_density(const PointSet& events, const GridSpec& box,
       progress.report(static_cast<double>(i) / static_cast<double>(events.positions.size()),
                       "binning events");
     }
-    if (!passes(options.filter, time, magnitude, i)) {
+    if (!passes_filter(options.filter, time, magnitude, i)) {
       ++result.filtered;
       continue;
     }
