@@ -37,6 +37,8 @@ App::App(const AppOptions& options)
   viewport.set_overlay([this](Viewport& v) { draw_modelling_overlay(*this, v); });
   mesh_check_token_ = document.subscribe([this](const core::DocumentChange& change) { on_mesh_check_change(change); });
   recovery_token_ = document.subscribe([this](const core::DocumentChange&) { ++document_edits_; });
+  model_errors_token_ = document.subscribe(
+      [this](const core::DocumentChange& change) { model_errors.on_change(change, document); });
   // A job that ignores Cancel is reported with the plugin call it is stuck in.
   worker.set_blame([] {
     char running[1024];
@@ -66,6 +68,7 @@ App::~App() {
   document.unsubscribe(document_token_);
   document.unsubscribe(mesh_check_token_);
   document.unsubscribe(recovery_token_);
+  document.unsubscribe(model_errors_token_);
 }
 
 void App::rescan_plugins() {
@@ -98,6 +101,7 @@ void App::unless_unsaved(std::function<void()> action) {
 void App::new_document() {
   forget_solution();
   document.clear();
+  model_errors.clear();
   undo_stack.clear();
   path.clear();
   selected = core::kNoEntity;
@@ -113,7 +117,7 @@ void App::open(const std::string& model_path) {
   const bool started = worker.start(
       "Open " + file_name(model_path),
       [this, model_path, contents](Progress& progress) {
-        *contents = render::read_model(model_path, registry, progress);
+        *contents = render::read_model(model_path, registry, progress, render::ModelErrors::List);
       },
       [this, model_path, contents, restoring] {
         forget_solution();
@@ -123,6 +127,8 @@ void App::open(const std::string& model_path) {
         selected = core::kNoEntity;
         viewport.request_fit();
         for (const std::string& w : contents->warnings) log.warning(file_name(model_path) + ": " + w);
+        model_errors.reset(contents->errors, document);
+        report_model_errors(file_name(model_path));
         if (restoring) {
           path = restoring->source;
           restored_unsaved_ = true;
@@ -139,6 +145,15 @@ void App::open(const std::string& model_path) {
         }
       });
   if (!started) log.warning("busy: wait for '" + worker.label() + "' or cancel it");
+}
+
+void App::report_model_errors(const std::string& file) {
+  show_model_errors = !model_errors.empty();
+  if (model_errors.empty()) return;
+  for (const ModelErrorList::Entry& entry : model_errors.entries()) log.error(file + ": " + entry.text);
+  log.warning(file + " opened with " + std::to_string(model_errors.entries().size()) +
+              " errors: their values show defaults; fix them or accept the values shown "
+              "(Model errors window) before the analysis");
 }
 
 void App::save() {

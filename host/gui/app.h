@@ -11,6 +11,7 @@
 #include "gui/log.h"
 #include "gui/modelling.h"
 #include "gui/mesh_check_state.h"
+#include "gui/model_errors.h"
 #include "gui/recent_files.h"
 #include "gui/recovery.h"
 #include "gui/viewport.h"
@@ -67,6 +68,10 @@ class App {
   // anyway" runs again with accept_defective_meshes.
   void run_analysis(bool accept_defective_meshes = false);
   std::vector<std::string> refused_mesh_defects;
+  // Errors the model opened with (model_errors.h); the analysis waits until
+  // each is fixed or its shown value accepted (the Model errors window).
+  ModelErrorList model_errors;
+  bool show_model_errors = false;
   void clear_results();
   bool has_solution() const { return analysis_ != nullptr; }
   // Adds a visual layer of that visualizer with its default parameters (one
@@ -135,6 +140,7 @@ class App {
   void on_document_change(const core::DocumentChange& change);
   void follow_field_stress();  // per frame: superpose a changed far field
   void forget_solution();
+  void report_model_errors(const std::string& file);  // to the log, and opens the window
   // The material's criterion configured, or nullptr when it has none or it
   // cannot be configured (the reason goes to the log: stresses still show).
   std::shared_ptr<const core::MaterialStrength> configured_strength();
@@ -152,6 +158,7 @@ class App {
   void on_mesh_check_change(const core::DocumentChange& change);
   void show_mesh_check_highlights();
   int mesh_check_token_ = 0;
+  int model_errors_token_ = 0;
   int mesh_check_edits_ = 0, mesh_check_resets_ = 0;
   bool quit_ = false;
   bool restored_unsaved_ = false;

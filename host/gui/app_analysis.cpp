@@ -92,6 +92,13 @@ void App::run_analysis(bool accept_defective_meshes) {
     log.warning("busy: wait for '" + worker.label() + "' or cancel it");
     return;
   }
+  if (!model_errors.empty()) {
+    log.error("analysis not run: the model opened with " + std::to_string(model_errors.entries().size()) +
+              " errors, whose values show defaults; fix them or accept the values shown (Model errors window)");
+    for (const ModelErrorList::Entry& entry : model_errors.entries()) log.error("  " + entry.text);
+    show_model_errors = true;
+    return;
+  }
   core::AnalysisRequest request;
   try {
     request = core::document_analysis_request(document);

@@ -56,6 +56,7 @@ void draw_layout(App& app) {
 
   draw_pick_panel(app);
   draw_check_panel(app);
+  draw_model_errors_window(app);
   draw_modelling_windows(app);
   draw_envelope_window(app);
   draw_dialogs(app);

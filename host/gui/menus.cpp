@@ -108,6 +108,7 @@ void analysis_menu(App& app) {
   if (ImGui::MenuItem("Run", "F5", false, !busy)) app.run_analysis();
   if (ImGui::MenuItem("Cancel", nullptr, false, busy)) app.worker.cancel();
   if (ImGui::MenuItem("Clear results", nullptr, false, !busy && app.has_solution())) app.clear_results();
+  if (ImGui::MenuItem("Model errors", nullptr, false, !app.model_errors.empty())) app.show_model_errors = true;
   ImGui::EndMenu();
 }
 

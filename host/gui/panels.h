@@ -27,6 +27,7 @@ void draw_pick_panel(App& app);      // visuals_panel.cpp: values at the picked 
 void draw_criterion_settings(App& app);  // criterion_panel.cpp: the material's failure criterion
 void draw_envelope_window(App& app);     // criterion_panel.cpp: its envelope and the picked Mohr circle
 void draw_check_panel(App& app);         // check_panel.cpp: the last mesh check and its defects
+void draw_model_errors_window(App& app);  // model_errors_window.cpp: errors the model opened with
 void draw_check_menu_items(App& app);    // check_panel.cpp: Geometry > Check meshes, Reorient normals
 void draw_quality_menu(App& app);        // check_panel.cpp: View > Colour by quality
 void draw_modelling_menu_items(App& app);  // modelling_panel.cpp: Geometry > New polyline, Draw, Extrude...

@@ -54,9 +54,17 @@ bool is_model_file(const std::string& path) {
   return ext == ".adit";
 }
 
-ModelContents read_model(const std::string& path, const core::PluginRegistry& registry, Progress& progress) {
+ModelContents read_model(const std::string& path, const core::PluginRegistry& registry, Progress& progress,
+                         ModelErrors errors) {
   ModelContents contents;
-  contents.model = core::load_model(path, {}, &contents.warnings);
+  if (errors == ModelErrors::Refuse) {
+    contents.model = core::load_model(path, {}, &contents.warnings);
+  } else {
+    core::ModelDiagnostics diagnostics;
+    contents.model = core::load_model_listing_errors(path, {}, diagnostics);
+    contents.warnings = std::move(diagnostics.warnings);
+    contents.errors = std::move(diagnostics.errors);
+  }
   const auto& excavations = contents.model.excavations;
   const core::MesherFactory meshers = [&registry](const std::string& id) -> std::shared_ptr<const Mesher> {
     return registry.create<Mesher>(id);
@@ -66,10 +74,18 @@ ModelContents read_model(const std::string& path, const core::PluginRegistry& re
     progress.report(double(i) / double(excavations.size()), "excavation " + excavation.name);
     progress.check();
     if (!excavation.surface.empty()) {
-      const ImportedData data = import_file(registry, excavation.surface, excavation.importer, progress);
-      if (data.surfaces.empty())
-        throw Error("excavation '" + excavation.name + "': " + excavation.surface + " holds no surface");
-      contents.excavation_surfaces.push_back(merge_surfaces(data.surfaces, excavation.name));
+      try {
+        const ImportedData data = import_file(registry, excavation.surface, excavation.importer, progress);
+        if (data.surfaces.empty()) throw Error(excavation.surface + " holds no surface");
+        contents.excavation_surfaces.push_back(merge_surfaces(data.surfaces, excavation.name));
+      } catch (const Cancelled&) {
+        throw;
+      } catch (const std::exception& e) {
+        const std::string message = "excavation '" + excavation.name + "': " + e.what();
+        if (errors == ModelErrors::Refuse) throw Error(message);
+        contents.errors.push_back(message);  // opens without its surface
+        contents.excavation_surfaces.emplace_back();
+      }
       continue;
     }
     try {

@@ -35,13 +35,23 @@ struct ModelContents {
   std::vector<TriangleSurface> excavation_surfaces;  // parallel to model.excavations
   std::vector<ImportedData> dataset_contents;        // parallel to model.datasets; empty if unreadable
   std::vector<std::string> warnings;
+  // With ModelErrors::List: the model's errors (key path first) and surface
+  // files that could not be read; the model holds defaults in their place.
+  std::vector<std::string> errors;
 };
+
+// Refuse: a model with errors throws core::InvalidModel (the command line).
+// List: it opens, its errors listed in ModelContents::errors (the desktop
+// program, so they can be fixed there).
+enum class ModelErrors { Refuse, List };
 
 // Touches no document, so it may run on a worker thread. Throws
 // core::UnreadableModel / core::InvalidModel, or adit::Error when a surface
-// file cannot be read; a recipe that fails to build and a dataset file that
-// cannot be read are only warnings.
-ModelContents read_model(const std::string& path, const core::PluginRegistry& registry, Progress& progress);
+// file cannot be read (with ModelErrors::List, only UnreadableModel); a
+// recipe that fails to build and a dataset file that cannot be read are only
+// warnings.
+ModelContents read_model(const std::string& path, const core::PluginRegistry& registry, Progress& progress,
+                         ModelErrors errors = ModelErrors::Refuse);
 // Replaces the document's content by the model's.
 void fill_document(const ModelContents& contents, core::Document& document);
 

@@ -60,10 +60,9 @@ ModelJson read_model_json(const std::string& path) {
   }
 }
 
-Model load_model(const std::string& path, const LoadOptions& options,
-                 std::vector<std::string>* warnings) {
+Model load_model_listing_errors(const std::string& path, const LoadOptions& options,
+                                ModelDiagnostics& diagnostics) {
   ModelJson document = read_model_json(path);
-  ModelDiagnostics diagnostics;
   try {
     migrate_model_json(document, diagnostics);
   } catch (const UnreadableModel& e) {
@@ -72,10 +71,17 @@ Model load_model(const std::string& path, const LoadOptions& options,
   try {
     apply_overrides(document, options.overrides);
   } catch (const Error& e) {
-    throw InvalidModel({e.what()});
+    diagnostics.errors.push_back(e.what());
   }
   Model model = model_from_json(document, folder_of(path), options.require_files, diagnostics);
   if (options.plugins) check_model_plugins(document, *options.plugins, diagnostics);
+  return model;
+}
+
+Model load_model(const std::string& path, const LoadOptions& options,
+                 std::vector<std::string>* warnings) {
+  ModelDiagnostics diagnostics;
+  Model model = load_model_listing_errors(path, options, diagnostics);
   if (warnings)
     warnings->insert(warnings->end(), diagnostics.warnings.begin(), diagnostics.warnings.end());
   if (!diagnostics.errors.empty()) throw InvalidModel(diagnostics.errors);

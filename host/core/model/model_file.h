@@ -65,6 +65,13 @@ struct LoadOptions {
 Model load_model(const std::string& path, const LoadOptions& options = {},
                  std::vector<std::string>* warnings = nullptr);
 
+// load_model without refusing on errors: every error goes to
+// diagnostics.errors and the model holds defaults where a value was invalid
+// (the desktop program opens it with the errors listed). Throws only
+// UnreadableModel.
+Model load_model_listing_errors(const std::string& path, const LoadOptions& options,
+                                ModelDiagnostics& diagnostics);
+
 // Steps of load_model, for callers that need them separately (validate, GUI):
 // read + parse JSON (throws UnreadableModel)...
 ModelJson read_model_json(const std::string& path);

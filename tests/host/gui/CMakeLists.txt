@@ -77,6 +77,7 @@ adit_add_test(gui_app_test
           app_modelling_test.cpp ${gui_dir}/modelling.cpp ${gui_dir}/work_plane_tool.cpp ${gui_dir}/script.cpp
           app_script_test.cpp ${gui_dir}/script_runner.cpp ${gui_dir}/script_settings.cpp ${gui_dir}/help_window.cpp
           ${gui_dir}/view_along.cpp
+          app_model_errors_test.cpp ${gui_dir}/model_errors.cpp
           ${gui_dir}/viewport_overlay.cpp ${gui_dir}/motion_quality.cpp ${gui_dir}/opaque_image.cpp
   LIBRARIES adit_render adit_core ImGui::ImGui Threads::Threads)
 target_include_directories(gui_app_test PRIVATE ${PROJECT_SOURCE_DIR}/host)
