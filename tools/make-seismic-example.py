@@ -23,6 +23,23 @@ Depth is positive down: Depth = -z of the model (metres below the model's
 z = 0, the cavern floor), so the importer's z = -Depth puts the events back
 in the model's frame. Fixed seed: the same file on every run.
 
+Beside it, for the array importer (adit.importer.array_csv):
+- powerhouse_sensors.csv: 12 geophones in boreholes round the complex
+  (name, easting, northing, depth positive down);
+- powerhouse_rays.csv: the ray paths of every tenth event to its four
+  nearest sensors, straight, with the travel time at 5600 m/s;
+- powerhouse_velocity.csv: a synthetic P-wave tomography on a 5 m lattice
+  (x, y, z, velocity, confidence): 5800 m/s in sound rock, slower where the
+  events cluster (up to 900 m/s less where they are densest, counted within
+  8 m) and next to the walls (300 m/s less, falling off over 5 m), empty
+  (NaN) inside the openings; confidence falls off with the distance to the
+  nearest sensor (a Gaussian of 45 m) and is a third lower where events
+  cluster, where the rays are scattered. The events above are unchanged;
+- powerhouse_level_10.dxf: the plan of the level at z = 10 m (mid-height
+  of the busbar tunnels) as a mine drawing: the outlines of the cavern,
+  the gallery and the busbar tunnels on layer OPENINGS, and an access
+  drift running east on layer DRIFTS, 2D (z = 0) as such plans are drawn.
+
 usage: python3 tools/make-seismic-example.py [EVENTS] [MODEL] [OUT.csv]
 """
 import calendar
@@ -94,6 +111,91 @@ def wall_event(rng, lo, hi, pillar_side):
     return [x, y, z]
 
 
+def distance_to_box(p, lo, hi):
+    return math.sqrt(sum(max(lo[a] - p[a], 0, p[a] - hi[a]) ** 2 for a in range(3)))
+
+
+def sensors_around(boxes):
+    """12 sensors: the 8 corners of the complex's box grown by 20 m and 4 mid-sides at mid-height."""
+    lo = [min(b[0][a] for b in boxes) - 20 for a in range(3)]
+    hi = [max(b[1][a] for b in boxes) + 20 for a in range(3)]
+    mid = [(lo[a] + hi[a]) / 2 for a in range(3)]
+    points = [[x, y, z] for z in (lo[2], hi[2]) for y in (lo[1], hi[1]) for x in (lo[0], hi[0])]
+    points += [[mid[0], lo[1], mid[2]], [mid[0], hi[1], mid[2]], [lo[0], mid[1], mid[2]], [hi[0], mid[1], mid[2]]]
+    return [(f"G{i + 1:02d}", p) for i, p in enumerate(points)]
+
+
+def write_array(rows, boxes, folder):
+    sensors = sensors_around(boxes)
+    with open(os.path.join(folder, "powerhouse_sensors.csv"), "w", newline="\n") as f:
+        f.write("name,easting (m),northing (m),depth (m)\n")
+        for name, p in sensors:
+            f.write(f"{name},{p[0]:.3f},{p[1]:.3f},{-p[2]:.3f}\n")
+    with open(os.path.join(folder, "powerhouse_rays.csv"), "w", newline="\n") as f:
+        f.write("event_id,source_x,source_y,source_z,receiver_x,receiver_y,receiver_z,sensor,travel_time (s)\n")
+        for i in range(0, len(rows), 10):
+            p = rows[i][1]
+            nearest = sorted(sensors, key=lambda s: math.dist(p, s[1]))[:4]
+            for name, q in nearest:
+                f.write(f"{i + 1},{p[0]:.3f},{p[1]:.3f},{p[2]:.3f},{q[0]:.3f},{q[1]:.3f},{q[2]:.3f},{name},"
+                        f"{math.dist(p, q) / 5600.0:.6f}\n")
+    # Events counted within 8 m of each lattice point, through 8 m buckets.
+    cell = 8.0
+    buckets = {}
+    for _, p, _, _ in rows:
+        buckets.setdefault(tuple(math.floor(p[a] / cell) for a in range(3)), []).append(p)
+
+    def events_near(q):
+        key = [math.floor(q[a] / cell) for a in range(3)]
+        n = 0
+        for dx in (-1, 0, 1):
+            for dy in (-1, 0, 1):
+                for dz in (-1, 0, 1):
+                    for p in buckets.get((key[0] + dx, key[1] + dy, key[2] + dz), ()):
+                        n += math.dist(p, q) <= cell
+        return n
+
+    lo = [-15.0, -25.0, -15.0]
+    counts = [19, 17, 13]  # 5 m apart: the powerhouse's volume grid and more
+    lattice = [[lo[0] + 5 * i, lo[1] + 5 * j, lo[2] + 5 * k]
+               for k in range(counts[2]) for j in range(counts[1]) for i in range(counts[0])]
+    near = [events_near(q) for q in lattice]
+    densest = max(near)
+    with open(os.path.join(folder, "powerhouse_velocity.csv"), "w", newline="\n") as f:
+        f.write("x,y,z,velocity (m/s),confidence\n")
+        for q, n in zip(lattice, near):
+            cluster = n / densest
+            if inside_any(q, boxes):
+                velocity = confidence = "NaN"
+            else:
+                wall = min(distance_to_box(q, b[0], b[1]) for b in boxes)
+                velocity = f"{5800 - 900 * cluster - 300 * math.exp(-wall / 5):.1f}"
+                sensor = min(math.dist(q, s[1]) for s in sensors)
+                confidence = f"{math.exp(-(sensor / 45) ** 2) * (1 - cluster / 3):.4f}"
+            f.write(f"{q[0]:.1f},{q[1]:.1f},{q[2]:.1f},{velocity},{confidence}\n")
+    print(f"{folder}: {len(sensors)} sensors, {4 * len(range(0, len(rows), 10))} rays, "
+          f"{len(lattice)} velocity grid points (events within 8 m: up to {densest})")
+
+
+def write_level_plan(boxes, path):
+    """An R12 DXF: one closed POLYLINE per opening's outline, an open one for the drift."""
+    def polyline(layer, points, closed):
+        text = f"0\nPOLYLINE\n8\n{layer}\n66\n1\n70\n{1 if closed else 0}\n10\n0.0\n20\n0.0\n30\n0.0\n"
+        for x, y in points:
+            text += f"0\nVERTEX\n8\n{layer}\n10\n{x:.3f}\n20\n{y:.3f}\n30\n0.0\n"
+        return text + f"0\nSEQEND\n8\n{layer}\n"
+
+    text = "0\nSECTION\n2\nENTITIES\n"
+    for lo, hi, _ in boxes:
+        text += polyline("OPENINGS", [(lo[0], lo[1]), (hi[0], lo[1]), (hi[0], hi[1]), (lo[0], hi[1])], True)
+    gallery = next(b for b in boxes if b[2] == "gallery")
+    middle = (gallery[0][1] + gallery[1][1]) / 2
+    text += polyline("DRIFTS", [(gallery[1][0], middle - 2), (gallery[1][0] + 20, middle - 2)], False)
+    text += polyline("DRIFTS", [(gallery[1][0], middle + 2), (gallery[1][0] + 20, middle + 2)], False)
+    with open(path, "w", newline="\n") as f:
+        f.write(text + "0\nENDSEC\n0\nEOF\n")
+
+
 def main():
     rng = random.Random(SEED)
     with open(MODEL) as f:
@@ -127,6 +229,8 @@ def main():
             g = time.gmtime(whole)
             f.write(f"{i + 1},{g.tm_year},{g.tm_mon},{g.tm_mday},{g.tm_hour},{g.tm_min},{g.tm_sec + t - whole:.3f},"
                     f"{p[0]:.3f},{p[1]:.3f},{-p[2]:.3f},{magnitude:.2f},{energy:.4g}\n")
+    write_array(rows, boxes, os.path.dirname(OUT))
+    write_level_plan(boxes, os.path.join(os.path.dirname(OUT), "powerhouse_level_10.dxf"))
     print(f"{OUT}: {len(rows)} events from {time.strftime('%Y-%m-%d', time.gmtime(rows[0][0]))} "
           f"to {time.strftime('%Y-%m-%d', time.gmtime(rows[-1][0]))}, openings {[b[2] for b in boxes]}")
 

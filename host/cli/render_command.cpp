@@ -14,6 +14,7 @@
 #include "core/plugins/plugin_registry.h"
 #include "render/document_loading.h"
 #include "render/document_scene.h"
+#include "render/level_plans.h"
 #include "render/offscreen_render.h"
 #include "render/visual_layers.h"
 
@@ -99,9 +100,25 @@ std::string auto_title(const std::string& input, const core::Document& document,
   return title.str();
 }
 
+// --level-plan NAME: the model must have opened that plan (its layer and
+// its drawing); a usage error lists the plans it has.
+void require_level_plan(const core::Document& document, const std::string& plan) {
+  const bool layer = document.find_by_name(core::EntityKind::VisualLayer, plan) != core::kNoEntity;
+  const bool drawing = document.find_by_name(core::EntityKind::PolylineSet, render::drawing_name(plan)) != core::kNoEntity;
+  if (layer && drawing) return;
+  std::string plans;
+  for (core::EntityId id : document.ids(core::EntityKind::VisualLayer)) {
+    const std::string& name = document.at(id).name;
+    if (document.find_by_name(core::EntityKind::PolylineSet, render::drawing_name(name)) != core::kNoEntity)
+      plans += (plans.empty() ? "" : ", ") + ("'" + name + "'");
+  }
+  throw UsageError("no level plan '" + plan + "' in the model (level plans: " + (plans.empty() ? "none" : plans) + ")");
+}
+
 int run_render(const std::vector<std::string>& args) {
   Arguments arguments(args, {"--wireframe", "--force", "--scale-bar"},
-                      {"-o", "--out", "--view", "--width", "--height", "--colour-map", "--title"}, {"--layer"});
+                      {"-o", "--out", "--view", "--width", "--height", "--colour-map", "--title", "--level-plan"},
+                      {"--layer"});
   const std::string& input = arguments.required_positional(0, "MODEL, RESULT or SURFACE_FILE");
   if (arguments.positional().size() > 1)
     throw UsageError("unexpected argument '" + arguments.positional()[1] + "'");
@@ -155,6 +172,7 @@ int run_render(const std::vector<std::string>& args) {
         progress.finish();
         for (const std::string& w : warnings) std::cerr << "adit render: warning: " << w << "\n";
       }
+      if (auto plan = arguments.option("--level-plan")) require_level_plan(document, *plan);
       const bool wants_layers = !layer_specs.empty() || !document.ids(core::EntityKind::VisualLayer).empty();
       if (wants_layers && !has_results(document)) solution = solve_into(registry, document, arguments.flag("--force"));
     } else if (is_result_file(input)) {
@@ -197,7 +215,12 @@ int run_render(const std::vector<std::string>& args) {
   render::VisualLayerBuilder builder(registry);
   builder.set_solution(solution);
   std::vector<std::string> layer_errors;
-  const render::Scene scene = render::scene_with_layers(document, builder, scene_options, layer_errors);
+  render::Scene scene = render::scene_with_layers(document, builder, scene_options, layer_errors);
+  if (auto plan = arguments.option("--level-plan")) {
+    // The plan alone, seen from above unless another view was asked for.
+    render::keep_level_plan(scene, *plan);
+    if (!arguments.option("--view")) picture.view = *render::parse_view("plan");
+  }
   for (const std::string& e : layer_errors) std::cerr << "adit render: " << e << "\n";
   if (!layer_errors.empty()) return kExitInvalidInput;
   if (scene.empty()) {
@@ -215,7 +238,7 @@ CommandRegistration registration(
     {"render", "draw a model, its results or a surface file into a PNG, without a display",
      "usage: adit render MODEL|RESULT|SURFACE_FILE -o PIC.png [--view NAME] [--width W --height H]\n"
      "                   [--layer PLUGIN[:name=value,...]]... [--wireframe] [--colour-map NAME]\n"
-     "                   [--title TEXT|auto] [--scale-bar] [--force]\n\n"
+     "                   [--title TEXT|auto] [--scale-bar] [--force] [--level-plan NAME]\n\n"
      "Draws the excavations, polylines and datasets of a model (.adit), a result file\n"
      "of `adit solve` (walls.vtu, GRID.vti), or what an importer reads from a file\n"
      "(OBJ, STL, OFF, ...), with visual layers and their colour bar, and writes a\n"
@@ -243,7 +266,10 @@ CommandRegistration registration(
      "  --scale-bar         a scale bar in metres (plan and the horizontal views, which\n"
      "                      are orthographic; iso is perspective and gets none)\n"
      "  --force             solve even when the mesh check finds defects (wrong results;\n"
-     "                      without it such a model is refused, exit code 1)\n\n"
+     "                      without it such a model is refused, exit code 1)\n"
+     "  --level-plan NAME   only the model's level plan NAME (its drawing at its\n"
+     "                      elevation over its field contoured on a horizontal plane\n"
+     "                      there), in the plan view unless --view says otherwise\n\n"
      "Ctrl+C stops a solve cleanly. Exit code 0 on success, 1 when there is nothing\n"
      "to draw, the model is invalid or a layer fails, 2 on bad usage or unreadable input.\n",
      run_render});

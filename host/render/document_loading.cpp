@@ -5,6 +5,8 @@
 #include "core/model/model_file.h"
 #include "core/plugins/parameter_parsing.h"
 #include "core/plugins/plugin_boundary.h"
+#include "render/dataset_import.h"
+#include "render/level_plans.h"
 
 #include <adit/error.h>
 #include <adit/mesher.h>
@@ -103,13 +105,33 @@ ModelContents read_model(const std::string& path, const core::PluginRegistry& re
   for (const core::DatasetSpec& dataset : contents.model.datasets) {
     progress.check();
     try {
-      contents.dataset_contents.push_back(import_file(registry, dataset.file, dataset.importer, progress, &dataset.parameters));
+      std::vector<std::string> notes;
+      contents.dataset_contents.push_back(
+          import_dataset(registry, dataset.file, dataset.importer, progress, &dataset.parameters, notes));
+      for (const std::string& note : notes) contents.warnings.push_back("dataset '" + dataset.name + "': " + note);
     } catch (const Cancelled&) {
       throw;
     } catch (const std::exception& e) {
       // The model still opens; the dataset shows empty.
       contents.warnings.push_back("dataset '" + dataset.name + "': " + e.what());
       contents.dataset_contents.emplace_back();
+    }
+  }
+  for (const core::LevelPlanSpec& plan : contents.model.level_plans) {
+    progress.check();
+    try {
+      const ImportedData drawing = import_file(registry, plan.drawing, plan.importer, progress);
+      if (drawing.polylines.empty()) throw Error(plan.drawing + " holds no polylines");
+      core::VisualLayerData layer = level_plan_layer(registry, plan);
+      contents.level_plan_drawings.push_back(drawing.polylines);
+      contents.level_plan_layers.push_back(std::move(layer));
+    } catch (const Cancelled&) {
+      throw;
+    } catch (const std::exception& e) {
+      // The model still opens, without that plan.
+      contents.warnings.push_back("level plan '" + plan.name + "': " + e.what());
+      contents.level_plan_drawings.emplace_back();
+      contents.level_plan_layers.emplace_back();
     }
   }
   return contents;
@@ -129,14 +151,21 @@ void fill_document(const ModelContents& contents, core::Document& document) {
   loaders.dataset = [&](const core::DatasetSpec&) {
     core::DatasetData data;
     if (next_dataset < contents.dataset_contents.size()) {
-      const ImportedData& imported = contents.dataset_contents[next_dataset];
-      data.surfaces = imported.surfaces;
-      data.point_sets = imported.point_sets;
+      data = contents.dataset_contents[next_dataset];
     }
     ++next_dataset;
     return data;
   };
   core::load_into_document(contents.model, document, loaders);
+  // Level plans: the drawing at its elevation and the plane beneath it.
+  for (std::size_t i = 0; i < contents.level_plan_drawings.size(); ++i) {
+    const std::vector<Polyline>& drawing = contents.level_plan_drawings[i];
+    if (drawing.empty()) continue;
+    const core::LevelPlanSpec& plan = contents.model.level_plans[i];
+    document.add(drawing_name(plan.name),
+                 core::PolylineSetData{at_elevation(drawing, plan.elevation, drawing_lift(drawing))});
+    document.add(plan.name, contents.level_plan_layers[i]);
+  }
   // Recipe excavations: the mesh built from their parts.
   for (std::size_t i = 0; i < contents.model.excavations.size(); ++i) {
     const core::ExcavationSpec& spec = contents.model.excavations[i];

@@ -33,7 +33,11 @@ bool is_model_file(const std::string& path);
 struct ModelContents {
   core::Model model;
   std::vector<TriangleSurface> excavation_surfaces;  // parallel to model.excavations
-  std::vector<ImportedData> dataset_contents;        // parallel to model.datasets; empty if unreadable
+  std::vector<core::DatasetData> dataset_contents;   // parallel to model.datasets; empty if unreadable
+  // Parallel to model.level_plans: each plan's drawing (empty if unreadable)
+  // and its cutting plane layer (render/level_plans.h).
+  std::vector<std::vector<Polyline>> level_plan_drawings;
+  std::vector<core::VisualLayerData> level_plan_layers;
   std::vector<std::string> warnings;
   // With ModelErrors::List: the model's errors (key path first) and surface
   // files that could not be read; the model holds defaults in their place.

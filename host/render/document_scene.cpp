@@ -1,5 +1,6 @@
 #include "render/document_scene.h"
 
+#include "render/array_layers.h"
 #include "render/colour_bars.h"
 #include "render/shapes.h"
 #include "render/surface_mesh.h"
@@ -127,6 +128,10 @@ Scene scene_from_document(const core::Document& document, const SceneOptions& op
         layer.style.colour = {0.95f, 0.45f, 0.25f};
         scene.layers.push_back(std::move(layer));
       }
+      for (const LabelledPoints& sensors : dataset->labelled_points)
+        if (!sensors.positions.empty()) scene.layers.push_back(sensor_markers(sensors, entity.name));
+      for (const SegmentSet& rays : dataset->segment_sets)
+        if (!rays.starts.empty()) scene.layers.push_back(ray_lines(rays, entity.name));
     }
   }
   if (quality_shown) scene.colour_bars.push_back(quality_colour_bar(*options.quality, options.aspect_ratio_limit));

@@ -1,5 +1,7 @@
 #include "render/visual_layers.h"
 
+#include "render/confidence_layers.h"
+
 #include "render/colour_bars.h"
 
 #include "core/plugins/parameter_parsing.h"
@@ -315,6 +317,7 @@ Scene scene_with_layers(const core::Document& document, VisualLayerBuilder& buil
   base.hide_result_walls = layers_draw_walls(document);
   Scene scene = scene_from_document(document, base);
   builder.add_layers(scene, document, errors);
+  colour_by_confidence(scene, document);
   return scene;
 }
 

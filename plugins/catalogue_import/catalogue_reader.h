@@ -5,14 +5,19 @@
 #pragma once
 
 #include "column_mapping.h"
-#include "delimited_text.h"
 
 #include <adit/importer.h>
+#include <adit/viz/delimited_text.h>
 
 #include <optional>
 #include <string>
 
 namespace adit::catalogue {
+
+using viz::Delimiter;
+using viz::delimiter_name;
+using viz::detect_delimiter;
+using viz::split_cells;
 
 struct CatalogueOptions {
   std::optional<Delimiter> delimiter;  // empty: detected from the header line

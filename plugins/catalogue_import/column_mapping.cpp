@@ -83,31 +83,6 @@ void apply_preset(const std::string& preset, ColumnRequest& request) {
   throw Error("unknown catalogue preset '" + preset + "'");
 }
 
-std::string normalised(const std::string& cell) {
-  std::string out;
-  int depth = 0;
-  for (unsigned char c : cell) {
-    if (c == '(' || c == '[')
-      ++depth;
-    else if ((c == ')' || c == ']') && depth > 0)
-      --depth;
-    else if (depth == 0 && !std::isspace(c) && c != '_' && c != '-' && c != '.')
-      out += static_cast<char>(std::tolower(c));
-  }
-  return out;
-}
-
-std::string unit_of(const std::string& cell) {
-  const std::size_t open = cell.find_first_of("([");
-  if (open == std::string::npos) return {};
-  const std::size_t close = cell.find_first_of(")]", open);
-  if (close == std::string::npos) return {};
-  std::string unit = cell.substr(open + 1, close - open - 1);
-  while (!unit.empty() && unit.front() == ' ') unit.erase(unit.begin());
-  while (!unit.empty() && unit.back() == ' ') unit.pop_back();
-  return unit;
-}
-
 ColumnMap map_columns(const std::vector<std::string>& header, const ColumnRequest& request,
                       const std::string& where) {
   std::vector<std::string> keys;

@@ -3,6 +3,8 @@
 // (case-insensitive, units in parentheses or brackets ignored).
 #pragma once
 
+#include <adit/viz/delimited_text.h>
+
 #include <array>
 #include <optional>
 #include <string>
@@ -30,11 +32,9 @@ struct ColumnRequest {
 void apply_preset(const std::string& preset, ColumnRequest& request);
 std::vector<std::string> preset_names();
 
-// The header name compared: lower case, without "(...)" / "[...]" units,
-// spaces, '_', '-' and '.'; "Easting (m)" -> "easting".
-std::string normalised(const std::string& header_cell);
-// The unit in parentheses or brackets, "Easting (m)" -> "m"; "" if none.
-std::string unit_of(const std::string& header_cell);
+// Header names without case and units (<adit/viz/delimited_text.h>).
+using viz::normalised;
+using viz::unit_of;
 
 struct ColumnMap {
   std::array<std::optional<std::size_t>, kRoleCount> column;  // header index per role

@@ -126,6 +126,12 @@ std::vector<ParamDesc> CuttingPlaneVisualizer::parameters() const {
                  "Direct evaluation: triangles within two steps of a wall are split until splitting changes a "
                  "value by less than this fraction of the plane's range.", 1e-6, 1),
       text_param("grid", "", "Name of the grid result; empty: the first grid."),
+      choice_param("colouring", "map", {"map", "hsv_confidence"},
+                   "map: the colour map of the field's bar; hsv_confidence: velocity with confidence, each "
+                   "contour interval one of six hues (red, yellow, green, cyan, blue, magenta, cycling) at the "
+                   "saturation of the cell's mean corner confidence (1 the pure hue, 0 white, no lines)."),
+      text_param("confidence_field", "confidence",
+                 "colouring = hsv_confidence: the grid field of confidences, 0 to 1."),
       real_param("opacity", 1.0, "", "Opacity of the planes (1 = opaque).", 0, 1)};
 }
 
@@ -155,6 +161,15 @@ RenderGeometry CuttingPlaneVisualizer::build_planes(const VisualInput& input, co
   double step = param.real("step");
   if (!(step > 0)) step = std::min({grid.spacing.x, grid.spacing.y, grid.spacing.z});
   const viz::ContourDisplay display = viz::contour_display(param);
+  if (param.choice("colouring") == "hsv_confidence") {
+    // The host colours the bands (render/confidence_layers.h); here only
+    // what it needs is checked: bands, and the confidences in this grid.
+    if (display.mode != viz::ContourMode::Bands)
+      throw Error("colouring=hsv_confidence needs mode=bands: each interval takes one hue");
+    const std::string confidence = param.text("confidence_field");
+    if (!grid.fields.find(confidence))
+      throw Error("parameter 'confidence_field': grid '" + grid.name + "' has no field '" + confidence + "'");
+  }
 
   const std::string field = param.text("field");
   const std::string evaluation = param.choice("evaluation");
@@ -229,6 +244,6 @@ RenderGeometry CuttingPlaneVisualizer::build_planes(const VisualInput& input, co
 
 }  // namespace adit::cutting_plane
 
-ADIT_PLUGIN("adit.cutting_plane", "Cutting planes through grid results", "1.1.0", "visualizer") {
+ADIT_PLUGIN("adit.cutting_plane", "Cutting planes through grid results", "1.2.0", "visualizer") {
   registrar.add<adit::cutting_plane::CuttingPlaneVisualizer>();
 }

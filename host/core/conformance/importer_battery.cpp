@@ -1,14 +1,17 @@
 // The importer contract: bad files (missing, empty, garbage, truncated) give
 // a clean adit::Error naming the file, never a crash, a hang or another
 // exception type; valid files read the same twice, with valid indices and
-// finite coordinates. Every read runs in a child process (run_isolated), so
+// finite coordinates. A DatasetImporter (SDK 2.2) is read both ways, on
+// the dataset samples (sensors, rays, grid points). Every read runs in a child process (run_isolated), so
 // a crashing importer fails its check instead of ending the run.
 #include "core/conformance/battery.h"
+#include "core/conformance/dataset_checks.h"
 #include "core/conformance/imported_data_checks.h"
 #include "core/conformance/importer_samples.h"
 #include "core/conformance/isolated_call.h"
 #include "core/plugins/parameter_parsing.h"
 
+#include <adit/dataset_importer.h>
 #include <adit/importer.h>
 
 #include <algorithm>
@@ -79,6 +82,16 @@ ReadOutcome read_once(const Importer& importer, const std::string& path, const P
     ImportedData data = importer.read(path, params, progress);
     outcome.message = find_problem(data);
     outcome.entities = entity_count(data);
+    if (const auto* full = dynamic_cast<const DatasetImporter*>(&importer)) {
+      // Both ways must agree on whether the file is valid; then read_dataset's
+      // data must be valid too.
+      ImportedDataset dataset = full->read_dataset(path, params, progress);
+      if (outcome.message.empty()) outcome.message = find_problem(dataset);
+      if (outcome.message.empty() && entity_count(dataset) == 0 && outcome.entities > 0)
+        outcome.message = "read_dataset returned nothing where read returned " + std::to_string(outcome.entities) +
+                          " entities";
+      outcome.entities = std::max(outcome.entities, entity_count(dataset));
+    }
   } catch (const Error& e) {
     outcome.verdict = Verdict::AditError;
     outcome.message = e.what();
@@ -186,7 +199,8 @@ class ImporterBattery {
 
     std::vector<Input> inputs;
     int n = 0;
-    for (const SampleFile& sample : builtin_samples(extension)) {
+    const bool dataset = dynamic_cast<const DatasetImporter*>(importer_.get()) != nullptr;
+    for (const SampleFile& sample : dataset ? builtin_dataset_samples(extension) : builtin_samples(extension)) {
       const std::string path = work_path("sample-" + std::to_string(++n), extension);
       write_file(path, sample.contents);
       inputs.push_back({sample.label, path});
@@ -230,7 +244,11 @@ class ImporterBattery {
           SilentProgress progress;
           ImportedData first = importer_->read(input.path, params_, progress);
           ImportedData second = importer_->read(input.path, params_, progress);
-          return find_difference(first, second);
+          std::string difference = find_difference(first, second);
+          if (const auto* full = dynamic_cast<const DatasetImporter*>(importer_.get()); full && difference.empty())
+            difference = find_difference(full->read_dataset(input.path, params_, progress),
+                                         full->read_dataset(input.path, params_, progress));
+          return difference;
         },
         kReadTimeoutSeconds);
     if (isolated.status != IsolatedOutcome::Status::Finished)

@@ -110,7 +110,36 @@ std::string event_catalogue(char delimiter) {
   return text;
 }
 
+std::string with_delimiter(std::string text, char delimiter) {
+  for (char& c : text)
+    if (c == ',') c = delimiter;
+  return text;
+}
+
+const char* const kSensors = "name,easting (m),northing (m),depth (m),gain\nG01,484535.5,6023072.25,3613,1\n"
+                             "G02,484685,6023172,3917,NaN\nG03,484535,6023122,3822,2\n";
+const char* const kRays = "source_x,source_y,source_z,receiver_x,receiver_y,receiver_z,travel_time\n"
+                          "10,20,-300,0,0,-250,0.0125\n11,21,-301,5,0,-250,0.02\n";
+
+// A 2 x 2 x 2 lattice of velocity and confidence, rows in reverse order.
+std::string grid_points() {
+  std::string text = "x,y,z,velocity,confidence\n";
+  for (int n = 7; n >= 0; --n)
+    text += std::to_string(100 + 10 * (n & 1)) + "," + std::to_string(-50 + 10 * ((n >> 1) & 1)) + "," +
+            std::to_string(-400 + 10 * (n >> 2)) + "," + std::to_string(5000 + 50 * n) + "," +
+            std::to_string(0.125 * n) + "\n";
+  return text;
+}
+
 }  // namespace
+
+std::vector<SampleFile> builtin_dataset_samples(const std::string& extension) {
+  const char delimiter = extension == ".tsv" ? '\t' : extension == ".csv" ? ',' : '\0';
+  if (!delimiter) return {};
+  return {{"sensors", with_delimiter(kSensors, delimiter)},
+          {"ray paths", with_delimiter(kRays, delimiter)},
+          {"grid points", with_delimiter(grid_points(), delimiter)}};
+}
 
 std::vector<SampleFile> builtin_samples(const std::string& extension) {
   if (extension == ".obj") return {{"OBJ tetrahedron", obj()}};

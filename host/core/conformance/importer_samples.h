@@ -18,4 +18,9 @@ struct SampleFile {
 // ".stl", ".off", ".dxf", ".csv", ".tsv"); none for other extensions.
 std::vector<SampleFile> builtin_samples(const std::string& extension);
 
+// The samples for a DatasetImporter (SDK 2.2) of ".csv" or ".tsv": a
+// microseismic array's sensors, ray paths and grid points of velocity and
+// confidence, as adit.importer.array_csv reads them; none for others.
+std::vector<SampleFile> builtin_dataset_samples(const std::string& extension);
+
 }  // namespace adit::core::conformance

@@ -26,6 +26,16 @@ std::size_t bytes(const PointSet& p) {
   return sizeof(PointSet) + p.positions.size() * sizeof(Vec3) + bytes(p.attributes);
 }
 
+std::size_t bytes(const LabelledPoints& p) {
+  std::size_t n = sizeof(LabelledPoints) + p.positions.size() * sizeof(Vec3) + bytes(p.attributes);
+  for (const std::string& label : p.labels) n += sizeof(std::string) + bytes(label);
+  return n;
+}
+
+std::size_t bytes(const SegmentSet& s) {
+  return sizeof(SegmentSet) + (s.starts.size() + s.ends.size()) * sizeof(Vec3) + bytes(s.attributes);
+}
+
 std::size_t bytes(const ParamValues& values) {
   std::size_t n = 0;
   for (const auto& [name, value] : values.all()) {
@@ -54,7 +64,8 @@ struct DataBytes {
   }
   std::size_t operator()(const GridData& d) const { return bytes(d.grid); }
   std::size_t operator()(const DatasetData& d) const {
-    return bytes(d.parameters) + sum(d.surfaces) + sum(d.grids) + sum(d.point_sets);
+    return bytes(d.parameters) + sum(d.surfaces) + sum(d.grids) + sum(d.point_sets) +
+           sum(d.labelled_points) + sum(d.segment_sets);
   }
   std::size_t operator()(const VisualLayerData& d) const { return bytes(d.parameters); }
 };

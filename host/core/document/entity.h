@@ -4,6 +4,7 @@
 
 #include "core/model/model.h"
 
+#include <adit/dataset_importer.h>
 #include <adit/geometry.h>
 #include <adit/grid.h>
 #include <adit/parameters.h>
@@ -68,6 +69,8 @@ struct DatasetData {
   std::vector<TriangleSurface> surfaces;
   std::vector<Grid3D> grids;
   std::vector<PointSet> point_sets;
+  std::vector<LabelledPoints> labelled_points;  // sensors
+  std::vector<SegmentSet> segment_sets;         // ray paths
 };
 
 // A visualizer and its parameters, drawn when visible.

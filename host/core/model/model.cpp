@@ -97,6 +97,11 @@ bool operator==(const DatasetSpec& a, const DatasetSpec& b) {
          same_params(a.parameters, b.parameters);
 }
 
+bool operator==(const LevelPlanSpec& a, const LevelPlanSpec& b) {
+  return a.name == b.name && a.drawing == b.drawing && a.importer == b.importer && a.elevation == b.elevation &&
+         a.field == b.field && a.grid == b.grid && same_params(a.parameters, b.parameters);
+}
+
 bool operator==(const VisualSpec& a, const VisualSpec& b) {
   return a.name == b.name && a.plugin == b.plugin && same_params(a.parameters, b.parameters) &&
          a.visible == b.visible;
@@ -115,7 +120,7 @@ bool operator==(const Model& a, const Model& b) {
          a.field_stress == b.field_stress &&
          same_list(a.polyline_sets, b.polyline_sets, same_set) &&
          same_list(a.excavations, b.excavations, same_excavation) && a.grids == b.grids &&
-         a.datasets == b.datasets && a.visuals == b.visuals && a.analysis == b.analysis &&
+         a.datasets == b.datasets && a.level_plans == b.level_plans && a.visuals == b.visuals && a.analysis == b.analysis &&
          a.plugins == b.plugins;
 }
 

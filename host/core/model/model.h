@@ -136,6 +136,19 @@ struct DatasetSpec {
   ParamValues parameters;
 };
 
+// "level_plans": a mine level's drawing (DXF of drifts and stopes) shown at
+// its elevation over a plan cutting plane of `field` at that elevation
+// (render/level_plans.h, docs/model-format.md).
+struct LevelPlanSpec {
+  std::string name;
+  std::string drawing;   // absolute in memory, relative in the file
+  std::string importer;  // importer plugin id ("" = chosen by extension)
+  double elevation = 0;  // m, z of the level
+  std::string field;     // the scalar contoured beneath it
+  std::string grid;      // the grid it is sampled from ("" = the first)
+  ParamValues parameters;  // the cutting plane's, over its defaults
+};
+
 // "visuals": a visualizer with its parameters (the desktop program's layers).
 struct VisualSpec {
   std::string name;
@@ -164,6 +177,7 @@ struct Model {
   std::vector<ExcavationSpec> excavations;
   std::vector<GridSpec> grids;
   std::vector<DatasetSpec> datasets;
+  std::vector<LevelPlanSpec> level_plans;
   std::vector<VisualSpec> visuals;
   AnalysisSpec analysis;
   // "plugins": interface kind name ("importer", "mesher", "interpolator",
@@ -183,6 +197,7 @@ bool operator==(const RecipePart& a, const RecipePart& b);
 bool operator==(const GridSpec& a, const GridSpec& b);
 bool operator==(const DatasetSpec& a, const DatasetSpec& b);
 bool operator==(const VisualSpec& a, const VisualSpec& b);
+bool operator==(const LevelPlanSpec& a, const LevelPlanSpec& b);
 bool same_polyline(const Polyline& a, const Polyline& b);
 
 }  // namespace adit::core

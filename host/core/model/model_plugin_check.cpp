@@ -14,6 +14,14 @@
 namespace adit::core {
 namespace {
 
+// A dataset file the host reads itself, with no importer: VTK image data
+// (render/dataset_import.h).
+bool host_reads(const std::string& file) {
+  std::string extension = std::filesystem::path(file).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension == ".vti";
+}
+
 std::string key(const std::string& parent, const std::string& name) {
   return parent.empty() ? name : parent + "." + name;
 }
@@ -159,9 +167,19 @@ void check_model_plugins(const ModelJson& document, const std::vector<ComponentE
     const ComponentEntry* entry = nullptr;
     if (!importer.empty())
       entry = check.component(Kind::Importer, importer, key(path, "importer"));
-    else if (!file.empty())
+    else if (!file.empty() && !host_reads(file))
       entry = check.importer_for(file, key(path, "file"));
     check.parameters(entry, datasets[i], path);
+  }
+
+  const ModelJson& plans = list_at(document, "level_plans");
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    const std::string path = item("level_plans", i);
+    const std::string importer = text_at(plans[i], "importer"), file = text_at(plans[i], "drawing");
+    if (!importer.empty())
+      check.component(Kind::Importer, importer, key(path, "importer"));
+    else if (!file.empty())
+      check.importer_for(file, key(path, "drawing"));
   }
 
   const ModelJson& visuals = list_at(document, "visuals");

@@ -413,6 +413,25 @@ void read_datasets(const ModelJson& list, const std::string& path, Model& model,
   }
 }
 
+void read_level_plans(const ModelJson& list, const std::string& path, Model& model, const ReadContext& ctx) {
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    ObjectReader r(list[i], index_path(path, i), ctx.diagnostics);
+    if (!r.ok()) continue;
+    LevelPlanSpec plan;
+    plan.name = r.text("name", true).value_or("");
+    if (r.has("name")) check_unique(r, plan.name, names);
+    if (auto file = r.text("drawing", true)) plan.drawing = resolve_file(r, "drawing", *file, ctx);
+    plan.importer = r.text("importer", false).value_or("");
+    plan.elevation = r.number_in("elevation", true, -1e9, 1e9, "m").value_or(0.0);
+    plan.field = r.text("field", true).value_or("");
+    if (r.has("field") && plan.field.empty()) r.error("field", "must name the scalar contoured beneath the plan");
+    plan.grid = r.text("grid", false).value_or("");
+    plan.parameters = r.params("parameters").value_or(ParamValues{});
+    model.level_plans.push_back(std::move(plan));
+  }
+}
+
 void read_visuals(const ModelJson& list, const std::string& path, Model& model,
                   ModelDiagnostics& diagnostics) {
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -510,6 +529,8 @@ Model model_from_json(const ModelJson& document, const std::string& base_dir,
     read_grids(*list, "grids", model, diagnostics);
   if (const ModelJson* list = root.list("datasets", false))
     read_datasets(*list, "datasets", model, ctx);
+  if (const ModelJson* list = root.list("level_plans", false))
+    read_level_plans(*list, "level_plans", model, ctx);
   if (const ModelJson* list = root.list("visuals", false))
     read_visuals(*list, "visuals", model, diagnostics);
   with_object(root, "analysis", false, [&](ObjectReader& r) { read_analysis(r, model.analysis); });

@@ -157,6 +157,19 @@ ModelJson model_to_json(const Model& model, const std::string& base_dir) {
     }
     out["datasets"] = std::move(list);
   }
+  if (!model.level_plans.empty()) {
+    ModelJson list = ModelJson::array();
+    for (const LevelPlanSpec& plan : model.level_plans) {
+      ModelJson entry = {{"name", plan.name}, {"drawing", relative_path(plan.drawing, base_dir)}};
+      if (!plan.importer.empty()) entry["importer"] = plan.importer;
+      entry["elevation"] = plan.elevation;
+      entry["field"] = plan.field;
+      if (!plan.grid.empty()) entry["grid"] = plan.grid;
+      if (!plan.parameters.all().empty()) entry["parameters"] = params_to_json(plan.parameters);
+      list.push_back(std::move(entry));
+    }
+    out["level_plans"] = std::move(list);
+  }
   if (!model.visuals.empty()) {
     ModelJson list = ModelJson::array();
     for (const VisualSpec& v : model.visuals) {

@@ -16,6 +16,21 @@ ImportedData GuardedImporter::read(const std::string& path, const ParamValues& p
   return object_.call("read", [&](const Importer& i) { return i.read(path, params, progress); });
 }
 
+std::vector<std::string> GuardedDatasetImporter::extensions() const {
+  return object_.call("extensions", [](const DatasetImporter& i) { return i.extensions(); });
+}
+
+ImportedData GuardedDatasetImporter::read(const std::string& path, const ParamValues& params,
+                                          Progress& progress) const {
+  return object_.call("read", [&](const DatasetImporter& i) { return i.read(path, params, progress); });
+}
+
+ImportedDataset GuardedDatasetImporter::read_dataset(const std::string& path, const ParamValues& params,
+                                                     Progress& progress) const {
+  return object_.call("read_dataset",
+                      [&](const DatasetImporter& i) { return i.read_dataset(path, params, progress); });
+}
+
 TriangleSurface GuardedMesher::mesh(const std::vector<Polyline>& inputs, const ParamValues& params,
                                     Progress& progress) const {
   return object_.call("mesh", [&](const Mesher& m) { return m.mesh(inputs, params, progress); });
@@ -81,7 +96,10 @@ std::shared_ptr<Component> guard_component(Kind kind, std::unique_ptr<Component>
   const std::string id = link.component_id;
   std::shared_ptr<Component> proxy;
   switch (kind) {
-    case Kind::Importer: proxy = make_proxy<GuardedImporter, Importer>(object, link); break;
+    case Kind::Importer:
+      proxy = make_proxy<GuardedDatasetImporter, DatasetImporter>(object, link);
+      if (!proxy) proxy = make_proxy<GuardedImporter, Importer>(object, link);
+      break;
     case Kind::Mesher: proxy = make_proxy<GuardedMesher, Mesher>(object, link); break;
     case Kind::Solver: proxy = make_proxy<GuardedSolver, Solver>(object, link); break;
     case Kind::Interpolator: proxy = make_proxy<GuardedInterpolator, Interpolator>(object, link); break;

@@ -8,6 +8,7 @@
 #include "core/plugins/guarded_object.h"
 
 #include <adit/component.h>
+#include <adit/dataset_importer.h>
 #include <adit/failure_criterion.h>
 #include <adit/importer.h>
 #include <adit/interpolator.h>
@@ -45,6 +46,17 @@ class GuardedImporter final : public GuardedComponent<Importer> {
   using GuardedComponent::GuardedComponent;
   std::vector<std::string> extensions() const override;
   ImportedData read(const std::string& path, const ParamValues& params, Progress& progress) const override;
+};
+
+// A DatasetImporter's proxy (SDK 2.2), findable by dynamic_cast like the
+// plugin's own object.
+class GuardedDatasetImporter final : public GuardedComponent<DatasetImporter> {
+ public:
+  using GuardedComponent::GuardedComponent;
+  std::vector<std::string> extensions() const override;
+  ImportedData read(const std::string& path, const ParamValues& params, Progress& progress) const override;
+  ImportedDataset read_dataset(const std::string& path, const ParamValues& params,
+                               Progress& progress) const override;
 };
 
 class GuardedMesher final : public GuardedComponent<Mesher> {

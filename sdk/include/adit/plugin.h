@@ -9,6 +9,7 @@
 #pragma once
 
 #include <adit/component.h>
+#include <adit/dataset_importer.h>
 #include <adit/export.h>
 #include <adit/failure_criterion.h>
 #include <adit/importer.h>

@@ -5,6 +5,7 @@
 // running.
 #pragma once
 
+#include <adit/dataset_importer.h>
 #include <adit/failure_criterion.h>
 #include <adit/fields.h>
 #include <adit/geometry.h>
@@ -31,14 +32,16 @@ constexpr char kPluginMagic[8] = {'A', 'D', 'I', 'T', 'P', 'L', 'G', '1'};
 // appended, so a plugin of an older minor version fills a prefix of them and
 // the host compares that prefix (docs/plugins.md, "Versioning").
 constexpr int kLayoutCapacity = 48;
-constexpr int kLayoutSlots = 25;
+constexpr int kLayoutSlots = 28;  // 25 in SDK 2.0 and 2.1
 constexpr const char* kLayoutSlotNames[kLayoutSlots] = {
     "std::string",      "std::vector<double>", "Vec3",          "Polyline",       "TriangleSurface",
     "Grid3D",           "ParamValue",          "ParamDesc",     "RenderGeometry", "SolveProblem",
     "ParamValues",      "Field",               "FieldSet",      "PointSet",       "ImportedData",
     "VisualInput",      "SolveStats",          "PointResult",   "Material",       "FieldStress",
     "RenderMesh",       "GlyphInstance",       "GlyphSet",      "std::optional<double>",
-    "std::vector<std::string>"};
+    "std::vector<std::string>",
+    // SDK 2.2
+    "LabelledPoints",   "SegmentSet",          "ImportedDataset"};
 
 struct LayoutSignature {
   std::uint32_t count;  // slots filled, kLayoutSlots of the SDK that built it
@@ -58,7 +61,7 @@ constexpr LayoutSignature current_layout() {
                    ParamValues, Field, FieldSet, PointSet, ImportedData,
                    VisualInput, SolveStats, PointResult, Material, FieldStress,
                    RenderMesh, GlyphInstance, GlyphSet, std::optional<double>,
-                   std::vector<std::string>>();
+                   std::vector<std::string>, LabelledPoints, SegmentSet, ImportedDataset>();
 }
 static_assert(current_layout().count == kLayoutSlots, "one name per layout slot");
 static_assert(kLayoutSlots <= kLayoutCapacity, "the record has room for every slot");

@@ -10,7 +10,7 @@
 #pragma once
 
 #define ADIT_SDK_VERSION_MAJOR 2
-#define ADIT_SDK_VERSION_MINOR 1
+#define ADIT_SDK_VERSION_MINOR 2
 #define ADIT_SDK_VERSION_PATCH 0
 
 #define ADIT_STRINGIFY_IMPL(x) #x

@@ -92,3 +92,24 @@ add_dependencies(render_exact_planes_test cutting_plane marching_cubes bem_solve
 
 # Seismic events as spheres: filters, size laws, colouring and picking.
 adit_add_test(render_events_test SOURCES event_layer_test.cpp LIBRARIES adit_render)
+
+# Sensors, rays and grid points through the array importer plugin, and
+# .vti grids by the host's reader, as a model's datasets; velocity with
+# confidence (HSV mapping, recoloured bands).
+adit_add_test(render_array_datasets_test SOURCES array_datasets_test.cpp confidence_colours_test.cpp
+  LIBRARIES adit_render)
+add_dependencies(render_array_datasets_test array_import)
+
+# Seismic events as spheres: filters, size laws, colouring and picking.
+adit_add_test(render_events_test SOURCES event_layer_test.cpp LIBRARIES adit_render)
+
+# Level plans: the drawing at its elevation over a plan cutting plane.
+adit_add_test(render_level_plans_test SOURCES level_plans_test.cpp LIBRARIES adit_render)
+add_dependencies(render_level_plans_test array_import dxf_import cutting_plane)
+
+# `adit render --level-plan` on the seismic example: the plan alone, drawn
+# and not blank in the middle of the picture.
+set(level_plan_out ${PROJECT_BINARY_DIR}/tests/adit_render_level_plan.png)
+add_test(NAME adit_render_level_plan
+  COMMAND sh -c "rm -f '${level_plan_out}' && env -u DISPLAY '$<TARGET_FILE:adit>' render '${PROJECT_SOURCE_DIR}/assets/examples/powerhouse_seismic.adit' --level-plan 'level 10' -o '${level_plan_out}' --width 640 --height 400 && '$<TARGET_FILE:gui_screenshot_check>' '${level_plan_out}' 25 75 10 70")
+set_tests_properties(adit_render_level_plan PROPERTIES TIMEOUT 300)

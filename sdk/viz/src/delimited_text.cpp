@@ -1,8 +1,9 @@
-#include "delimited_text.h"
+#include <adit/viz/delimited_text.h>
 
 #include <algorithm>
+#include <cctype>
 
-namespace adit::catalogue {
+namespace adit::viz {
 
 const char* delimiter_name(Delimiter d) {
   switch (d) {
@@ -77,4 +78,29 @@ std::vector<std::string> split_cells(const std::string& line, Delimiter d) {
   return cells;
 }
 
-}  // namespace adit::catalogue
+std::string normalised(const std::string& cell) {
+  std::string out;
+  int depth = 0;
+  for (unsigned char c : cell) {
+    if (c == '(' || c == '[')
+      ++depth;
+    else if ((c == ')' || c == ']') && depth > 0)
+      --depth;
+    else if (depth == 0 && !std::isspace(c) && c != '_' && c != '-' && c != '.')
+      out += static_cast<char>(std::tolower(c));
+  }
+  return out;
+}
+
+std::string unit_of(const std::string& cell) {
+  const std::size_t open = cell.find_first_of("([");
+  if (open == std::string::npos) return {};
+  const std::size_t close = cell.find_first_of(")]", open);
+  if (close == std::string::npos) return {};
+  std::string unit = cell.substr(open + 1, close - open - 1);
+  while (!unit.empty() && unit.front() == ' ') unit.erase(unit.begin());
+  while (!unit.empty() && unit.back() == ' ') unit.pop_back();
+  return unit;
+}
+
+}  // namespace adit::viz

@@ -1,10 +1,12 @@
-// Splitting delimited text (CSV, semicolon, tab, whitespace) into cells.
+// Splitting delimited text (CSV, semicolon, tab, whitespace) into cells,
+// and the header names of such tables compared without case and units:
+// what the importers of seismic catalogues and array files share.
 #pragma once
 
 #include <string>
 #include <vector>
 
-namespace adit::catalogue {
+namespace adit::viz {
 
 enum class Delimiter { Comma, Semicolon, Tab, Whitespace };
 
@@ -20,4 +22,10 @@ Delimiter detect_delimiter(const std::string& header);
 // are one delimiter for Whitespace.
 std::vector<std::string> split_cells(const std::string& line, Delimiter d);
 
-}  // namespace adit::catalogue
+// The header name compared: lower case, without "(...)" / "[...]" units,
+// spaces, '_', '-' and '.'; "Easting (m)" -> "easting".
+std::string normalised(const std::string& header_cell);
+// The unit in parentheses or brackets, "Easting (m)" -> "m"; "" if none.
+std::string unit_of(const std::string& header_cell);
+
+}  // namespace adit::viz

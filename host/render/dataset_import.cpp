@@ -1,0 +1,63 @@
+#include "render/dataset_import.h"
+
+#include "core/io/vtk_reader.h"
+#include "core/plugins/parameter_parsing.h"
+#include "core/plugins/plugin_boundary.h"
+#include "render/document_loading.h"
+
+#include <adit/dataset_importer.h>
+#include <adit/error.h>
+
+#include <cctype>
+#include <filesystem>
+#include <memory>
+
+namespace adit::render {
+namespace {
+
+bool is_vti_file(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".vti";
+}
+
+}  // namespace
+
+core::DatasetData import_dataset(const core::PluginRegistry& registry, const std::string& path,
+                                 const std::string& importer_id, Progress& progress,
+                                 const ParamValues* params, std::vector<std::string>& warnings) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) throw Error("cannot read '" + path + "'");
+  core::DatasetData dataset;
+  if (importer_id.empty() && is_vti_file(path)) {
+    // VTK image data, as adit solve and adit density write it: the host's
+    // own reader (ASCII, raw or zlib-compressed appended data).
+    dataset.grids.push_back(core::read_vti(path));
+    return dataset;
+  }
+  const core::ComponentEntry* entry =
+      importer_id.empty() ? &registry.importer_for_file(path) : registry.find(importer_id);
+  if (entry && entry->kind == Kind::Importer) {
+    std::shared_ptr<Importer> importer = registry.create<Importer>(entry->id);
+    if (const auto* full = dynamic_cast<const DatasetImporter*>(importer.get())) {
+      ParamValues values = core::default_values(entry->parameters);
+      if (params)
+        for (const auto& [name, value] : params->all()) values.set(name, value);
+      ImportedDataset read =
+          core::call_plugin(entry->id, [&] { return full->read_dataset(path, values, progress); });
+      dataset.grids = std::move(read.grids);
+      dataset.labelled_points = std::move(read.labelled_points);
+      dataset.segment_sets = std::move(read.segment_sets);
+      warnings.insert(warnings.end(), read.warnings.begin(), read.warnings.end());
+      return dataset;
+    }
+  }
+  // A plain importer, or an id that is no importer (import_file says why).
+  ImportedData read = import_file(registry, path, importer_id, progress, params);
+  dataset.surfaces = std::move(read.surfaces);
+  dataset.point_sets = std::move(read.point_sets);
+  warnings.insert(warnings.end(), read.warnings.begin(), read.warnings.end());
+  return dataset;
+}
+
+}  // namespace adit::render
