@@ -143,6 +143,24 @@ TEST_CASE("the layout signature covers every type that crosses the plugin bounda
   CHECK(layout.slot[slot_of("FieldStress")] == sizeof(adit::FieldStress));
   // The order of the first slots never changes within a major.
   CHECK(layout.slot[3] == sizeof(adit::Polyline));
+  // SDK 2.2 appended the dataset importer's types after the 25 of 2.1.
+  CHECK(slot_of("LabelledPoints") == 25);
+  CHECK(layout.slot[slot_of("LabelledPoints")] == sizeof(adit::LabelledPoints));
+  CHECK(layout.slot[slot_of("SegmentSet")] == sizeof(adit::SegmentSet));
+  CHECK(layout.slot[slot_of("ImportedDataset")] == sizeof(adit::ImportedDataset));
+}
+
+TEST_CASE("a plugin built for SDK 2.1 (25 boundary types) loads on this SDK") {
+  using adit::core::handshake_problem;
+  REQUIRE(ADIT_SDK_VERSION_MAJOR == 2);
+  REQUIRE(ADIT_SDK_VERSION_MINOR >= 2);
+  const adit::LayoutSignature host = adit::current_layout();
+  CHECK(handshake_problem(record(2, 1, 25), ADIT_SDK_VERSION_MAJOR, ADIT_SDK_VERSION_MINOR, host).empty());
+  CHECK(handshake_problem(record(2, 0, 25), ADIT_SDK_VERSION_MAJOR, ADIT_SDK_VERSION_MINOR, host).empty());
+  // Claiming 2.1 with the 2.2 types is a record no 2.1 SDK writes, but its
+  // prefix matches, so it is accepted too; more slots than the host has are not.
+  CHECK_FALSE(handshake_problem(record(2, 1, host.count + 1), ADIT_SDK_VERSION_MAJOR, ADIT_SDK_VERSION_MINOR, host)
+                  .empty());
 }
 
 TEST_CASE("the CMake package version is the SDK version of version.h") {
