@@ -1,4 +1,4 @@
-# DXF drawings on dxflib: polylines (with bulges), LINE/ARC chains, circles,
+# DXF drawings on dxflib (binary DXF converted to its ASCII pairs first): polylines (with bulges), LINE/ARC chains, circles,
 # ellipses and splines (B-spline / NURBS),
 # polyface and polygon meshes and 3DFACEs, blocks and inserts, entity
 # coordinate systems and $INSUNITS. The reader is a static library for the
@@ -7,6 +7,7 @@ find_package(Dxflib REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 
 add_library(adit_dxf_formats STATIC
+  binary_dxf.cpp
   dxf_collector.cpp
   dxf_units.cpp
   transform.cpp

@@ -1,5 +1,7 @@
 #include "dxf_collector.h"
 
+#include "binary_dxf.h"
+
 #include <adit/error.h>
 
 #include <dl_creationadapter.h>
@@ -349,12 +351,11 @@ void refuse_impossible_counts(const std::string& label, const std::string& text)
 }  // namespace
 
 DxfDrawing collect_drawing(const std::string& label, std::string_view bytes) {
-  if (bytes.substr(0, 18) == "AutoCAD Binary DXF")
-    throw Error(label + ": binary DXF is not supported; save the drawing as ASCII DXF");
   Collector collector(label);
   // dxflib's FILE* reader (unlike its istream one) reports the raw pairs we
-  // need; fmemopen gives it the bytes without a temporary file.
-  std::string text(bytes);
+  // need; fmemopen gives it the bytes without a temporary file. A binary
+  // drawing becomes the same pairs in ASCII first (binary_dxf.h).
+  std::string text = is_binary_dxf(bytes) ? ascii_from_binary_dxf(label, bytes) : std::string(bytes);
   if (text.empty()) throw Error(label + ": empty file");
   refuse_impossible_counts(label, text);
   FILE* file = fmemopen(text.data(), text.size(), "r");

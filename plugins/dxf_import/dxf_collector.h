@@ -12,7 +12,8 @@
 namespace adit::dxf {
 
 // Throws adit::Error naming `label` for input that is not a DXF drawing
-// (binary DXF, no SECTION) or holds non-finite numbers.
+// (no SECTION) or holds non-finite numbers; binary DXF is read as its ASCII
+// pairs (binary_dxf.h), a damaged one refused naming the byte offset.
 DxfDrawing collect_drawing(const std::string& label, std::string_view bytes);
 
 }  // namespace adit::dxf

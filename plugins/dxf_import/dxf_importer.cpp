@@ -13,7 +13,7 @@ class DxfImporter final : public Importer {
   std::string id() const override { return "adit.importer.dxf"; }
   std::string name() const override { return "DXF drawings"; }
   std::string description() const override {
-    return "Reads ASCII DXF with dxflib: LWPOLYLINE and 2-D / 3-D POLYLINE (bulges sampled at the "
+    return "Reads ASCII and binary DXF with dxflib: LWPOLYLINE and 2-D / 3-D POLYLINE (bulges sampled at the "
            "chord tolerance), LINE and ARC chains joined into polylines, CIRCLE, ELLIPSE, SPLINE "
            "(B-spline / NURBS from control points and knots), block INSERTs "
            "(nested, scaled, rotated, arrays), entity coordinate systems; 3DFACE, polyface and "

@@ -18,8 +18,7 @@ std::string entities(const std::function<void(DxfText&)>& body) {
 }
 }  // namespace
 
-TEST_CASE("binary DXF, files that are not DXF, empty and truncated drawings") {
-  CHECK_THROWS_WITH(read("ezdxf__bin_dxf_r2000.dxf"), Catch::Contains("binary DXF is not supported"));
+TEST_CASE("files that are not DXF, empty and truncated drawings") {
   CHECK_THROWS_WITH(read_text("hello world\n"), "t.dxf: not a DXF drawing (no SECTION record)");
   CHECK_THROWS_WITH(read_text(""), "t.dxf: empty file");
   CHECK(read("ezdxf__Minimal_DXF_AC1009.dxf").polylines.empty());
