@@ -26,7 +26,7 @@ in the model's frame. Fixed seed: the same file on every run.
 Beside it, for the array importer (adit.importer.array_csv):
 - powerhouse_sensors.csv: 12 geophones in boreholes round the complex
   (name, easting, northing, depth positive down);
-- powerhouse_rays.csv: the ray paths of every tenth event to its four
+- powerhouse_rays.csv: the ray paths of every 25th event to its three
   nearest sensors, straight, with the travel time at 5600 m/s;
 - powerhouse_velocity.csv: a synthetic P-wave tomography on a 5 m lattice
   (x, y, z, velocity, confidence): 5800 m/s in sound rock, slower where the
@@ -133,9 +133,9 @@ def write_array(rows, boxes, folder):
             f.write(f"{name},{p[0]:.3f},{p[1]:.3f},{-p[2]:.3f}\n")
     with open(os.path.join(folder, "powerhouse_rays.csv"), "w", newline="\n") as f:
         f.write("event_id,source_x,source_y,source_z,receiver_x,receiver_y,receiver_z,sensor,travel_time (s)\n")
-        for i in range(0, len(rows), 10):
+        for i in range(0, len(rows), 25):
             p = rows[i][1]
-            nearest = sorted(sensors, key=lambda s: math.dist(p, s[1]))[:4]
+            nearest = sorted(sensors, key=lambda s: math.dist(p, s[1]))[:3]
             for name, q in nearest:
                 f.write(f"{i + 1},{p[0]:.3f},{p[1]:.3f},{p[2]:.3f},{q[0]:.3f},{q[1]:.3f},{q[2]:.3f},{name},"
                         f"{math.dist(p, q) / 5600.0:.6f}\n")
@@ -173,7 +173,7 @@ def write_array(rows, boxes, folder):
                 sensor = min(math.dist(q, s[1]) for s in sensors)
                 confidence = f"{math.exp(-(sensor / 45) ** 2) * (1 - cluster / 3):.4f}"
             f.write(f"{q[0]:.1f},{q[1]:.1f},{q[2]:.1f},{velocity},{confidence}\n")
-    print(f"{folder}: {len(sensors)} sensors, {4 * len(range(0, len(rows), 10))} rays, "
+    print(f"{folder}: {len(sensors)} sensors, {3 * len(range(0, len(rows), 25))} rays, "
           f"{len(lattice)} velocity grid points (events within 8 m: up to {densest})")
 
 

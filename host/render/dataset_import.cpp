@@ -56,7 +56,9 @@ core::DatasetData import_dataset(const core::PluginRegistry& registry, const std
   ImportedData read = import_file(registry, path, importer_id, progress, params);
   dataset.surfaces = std::move(read.surfaces);
   dataset.point_sets = std::move(read.point_sets);
-  warnings.insert(warnings.end(), read.warnings.begin(), read.warnings.end());
+  // A plain importer's notes stay where they were: ImportedData::warnings
+  // also carries notes such as the catalogue's column mapping, which `adit
+  // import` prints and opening a model does not.
   return dataset;
 }
 

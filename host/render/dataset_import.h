@@ -15,10 +15,10 @@
 namespace adit::render {
 
 // Reads `path` with importer `importer_id` ("" = by extension) and its
-// default parameters, or `params` over them; the importer's warnings are
-// appended to `warnings`. Only the content members of the result are set
-// (not source_file, importer, parameters). Plugin exceptions come back as
-// adit::Error.
+// default parameters, or `params` over them; a DatasetImporter's warnings
+// (skipped rows, NaN cells per column) are appended to `warnings`. Only the
+// content members of the result are set (not source_file, importer,
+// parameters). Plugin exceptions come back as adit::Error.
 core::DatasetData import_dataset(const core::PluginRegistry& registry, const std::string& path,
                                  const std::string& importer_id, Progress& progress,
                                  const ParamValues* params, std::vector<std::string>& warnings);

@@ -98,7 +98,7 @@ adit_add_test(render_events_test SOURCES event_layer_test.cpp LIBRARIES adit_ren
 # confidence (HSV mapping, recoloured bands).
 adit_add_test(render_array_datasets_test SOURCES array_datasets_test.cpp confidence_colours_test.cpp
   LIBRARIES adit_render)
-add_dependencies(render_array_datasets_test array_import)
+add_dependencies(render_array_datasets_test array_import catalogue_import dxf_import cutting_plane)
 
 # Seismic events as spheres: filters, size laws, colouring and picking.
 adit_add_test(render_events_test SOURCES event_layer_test.cpp LIBRARIES adit_render)

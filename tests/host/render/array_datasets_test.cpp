@@ -142,3 +142,28 @@ TEST_CASE("irregular grid points in a model are a warning naming the file and li
   CHECK_THAT(contents.warnings.back(), Catch::Contains("dataset 'velocity'") && Catch::Contains("points.csv:3: point (10, 0, 0)") &&
                                            Catch::Contains("off the regular lattice"));
 }
+
+TEST_CASE("the seismic example opens with its catalogue, sensors, rays, velocity grid and level plan") {
+  core::PluginRegistry registry({ADIT_BUILD_PLUGIN_DIR});
+  registry.rescan();
+  SilentProgress progress;
+  const render::ModelContents contents =
+      render::read_model(ADIT_SOURCE_DIR "/assets/examples/powerhouse_seismic.adit", registry, progress);
+  // The only notes: the velocity grid's empty points inside the openings.
+  for (const std::string& w : contents.warnings) {
+    INFO(w);
+    CHECK_THAT(w, Catch::Contains("NaN cells: velocity (m/s)"));
+  }
+  core::Document document;
+  render::fill_document(contents, document);
+  CHECK(dataset(document, "events").point_sets.at(0).positions.size() == 3000);
+  CHECK(dataset(document, "sensors").labelled_points.at(0).labels.size() == 12);
+  CHECK(dataset(document, "rays").segment_sets.at(0).starts.size() == 360);
+  const Grid3D& velocity = dataset(document, "velocity").grids.at(0);
+  CHECK(velocity.name == "powerhouse_velocity");
+  CHECK(velocity.dims == std::array<int, 3>{19, 17, 13});
+  CHECK(velocity.fields.find("velocity"));
+  CHECK(velocity.fields.find("confidence"));
+  CHECK(document.find_by_name(core::EntityKind::PolylineSet, "level 10 drawing") != core::kNoEntity);
+  CHECK(document.find_by_name(core::EntityKind::VisualLayer, "level 10") != core::kNoEntity);
+}
