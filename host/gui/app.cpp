@@ -234,6 +234,7 @@ void App::tick() {
   modelling.rebuild_meshes(worker);
   follow_field_stress();
   follow_criterion();
+  seismic.frame(*this);
   autosave();
   if (pending_picture_ && !worker.busy() && !modelling.rebuild_pending()) {
     viewport.request_picture(pending_picture_->path, pending_picture_->width, pending_picture_->height);

@@ -14,6 +14,7 @@
 #include "gui/model_errors.h"
 #include "gui/recent_files.h"
 #include "gui/recovery.h"
+#include "gui/seismic_state.h"
 #include "gui/viewport.h"
 #include "gui/worker.h"
 #include "render/visual_layers.h"
@@ -112,6 +113,8 @@ class App {
   Recovery recovery;
   render::VisualLayerBuilder layers{registry};
   Viewport viewport;
+  // Event catalogues: time window, playback, density layers (seismic_state.h).
+  SeismicState seismic;
   // Geometry menu tools and the recipe follower (modelling.h).
   Modelling modelling{document, undo_stack, registry, log};
   std::string path;  // "" for a new, unsaved document

@@ -24,6 +24,7 @@ void open_help(HelpTopic topic);  // help_window.cpp: Help > Keyboard shortcuts 
 void draw_help_windows();          // the ones open
 void draw_visuals_panel(App& app);   // visuals_panel.cpp
 void draw_pick_panel(App& app);      // visuals_panel.cpp: values at the picked point
+void draw_seismic_panel(App& app);   // seismic_panel.cpp: event catalogues, the picked event
 void draw_criterion_settings(App& app);  // criterion_panel.cpp: the material's failure criterion
 void draw_envelope_window(App& app);     // criterion_panel.cpp: its envelope and the picked Mohr circle
 void draw_check_panel(App& app);         // check_panel.cpp: the last mesh check and its defects

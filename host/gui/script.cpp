@@ -6,6 +6,7 @@
 #include "core/plugins/parameter_parsing.h"
 #include "gui/app.h"
 #include "gui/panels.h"
+#include "gui/script_events.h"
 #include "gui/script_settings.h"
 #include "gui/view_along.h"
 
@@ -312,6 +313,9 @@ ScriptEffect run_script_line(App& app, const std::string& line) {
   } else if (verb == "layer-set" || verb == "layer-show" || verb == "layer-hide" ||
              verb == "layer-remove") {
     layer_action(app, t);
+    return ScriptEffect::Yield;
+  } else if (verb == "events") {
+    run_events_line(app, t);
     return ScriptEffect::Yield;
   } else if (verb == "analyse") {
     if (t.size() > 2 || (t.size() == 2 && t[1] != "force")) throw Error("usage: analyse [force]");

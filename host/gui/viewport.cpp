@@ -121,6 +121,9 @@ void Viewport::pick_at(const core::Document& document, float x, float y, float w
   const render::Ray ray = render::pick_ray(camera_, engine_->origin(), ndc_x, ndc_y, width / height);
   picked_ = render::pick(scene_, ray);
   picked_values_.reset();
+  picked_event_ = render::pick_event(document, options_.events, ray);
+  if (picked_event_ && picked_ && picked_->distance < picked_event_->distance) picked_event_.reset();
+  if (picked_event_) picked_.reset();  // the event is in front of the surface
   if (picked_) picked_values_ = render::values_near(document, picked_->position);
 }
 

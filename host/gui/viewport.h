@@ -96,6 +96,8 @@ class Viewport {
   // The last picked point and the values there (nullopt: none or missed).
   const std::optional<render::PickHit>& picked() const { return picked_; }
   const std::optional<render::PointValues>& picked_values() const { return picked_values_; }
+  // The event sphere last picked when nearer than any surface there.
+  const std::optional<render::EventPick>& picked_event() const { return picked_event_; }
   // View > Save picture: at the next draw, the view is drawn once more at
   // width x height (0: the viewport's size) with full multisampling, colour
   // bar and triad, and written to `path` as PNG (atomically); the result
@@ -107,6 +109,7 @@ class Viewport {
   void clear_pick() {
     picked_.reset();
     picked_values_.reset();
+    picked_event_.reset();
   }
   // Releases GL objects while the context is still current.
   void release_gl();
@@ -128,6 +131,7 @@ class Viewport {
   float last_width_ = 0.0f, last_height_ = 0.0f;  // mouse travel since the left button went down
   std::optional<render::PickHit> picked_;
   std::optional<render::PointValues> picked_values_;
+  std::optional<render::EventPick> picked_event_;
   std::vector<render::SceneLayer> extra_layers_;
   bool xray_ = true;
   struct Focus {

@@ -126,3 +126,9 @@ set(picture_script ${PROJECT_BINARY_DIR}/tests/gui_picture.script)
 file(WRITE ${picture_script} "view iso\npicture ${picture_out} 800 500\n")
 gui_test(gui_save_picture 60
   "rm -f '${picture_out}' && @GUI@ --screenshot '${PROJECT_BINARY_DIR}/tests/gui_picture_window.png' --frames 3 --script '${picture_script}' '${examples}/sphere.adit' && '$<TARGET_FILE:gui_screenshot_check>' '${picture_out}' 20 80 10 90 | tee /dev/stderr | grep -q '800x500, object'")
+
+# The Seismic controls (time window, playback, density layers, picking
+# events) through the App and its script, on the seismic example.
+target_sources(gui_app_test PRIVATE app_seismic_test.cpp ${gui_dir}/seismic_state.cpp ${gui_dir}/density_job.cpp
+               ${gui_dir}/script_events.cpp)
+add_dependencies(gui_app_test catalogue_import)
