@@ -60,4 +60,33 @@ SceneLayer ray_lines(const SegmentSet& rays, const std::string& name) {
   return layer;
 }
 
+std::optional<SensorPick> pick_sensor(const core::Document& document, const Ray& ray) {
+  std::optional<SensorPick> best;
+  for (core::EntityId id : document.ids(core::EntityKind::Dataset)) {
+    const core::Entity& entity = document.at(id);
+    for (const LabelledPoints& sensors : std::get<core::DatasetData>(entity.data).labelled_points) {
+      const double radius = 0.5 * sensor_marker_size(sensors);
+      for (std::size_t i = 0; i < sensors.positions.size(); ++i) {
+        // Ray against the marker's sphere: the nearer crossing in front.
+        const Vec3 to = sensors.positions[i] - ray.origin;
+        const double along = dot(to, ray.direction);
+        const double miss2 = dot(to, to) - along * along;
+        if (miss2 > radius * radius) continue;
+        const double t = along - std::sqrt(radius * radius - miss2);
+        if (t < 0 || (best && best->distance <= t)) continue;
+        SensorPick pick;
+        pick.dataset = entity.name;
+        pick.name = i < sensors.labels.size() ? sensors.labels[i] : std::to_string(i + 1);
+        pick.sensor = i;
+        pick.position = sensors.positions[i];
+        pick.distance = t;
+        for (const Field& f : sensors.attributes.fields)
+          if (f.kind == FieldKind::Scalar && i < f.values.size()) pick.attributes.emplace_back(f.name, f.values[i]);
+        best = std::move(pick);
+      }
+    }
+  }
+  return best;
+}
+
 }  // namespace adit::render

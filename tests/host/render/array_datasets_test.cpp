@@ -6,12 +6,14 @@
 #include "core/document/document.h"
 #include "core/io/vtk_writer.h"
 #include "render/document_loading.h"
+#include "render/array_layers.h"
 #include "render/document_scene.h"
 
 #include <adit/dataset_importer.h>
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -166,4 +168,35 @@ TEST_CASE("the seismic example opens with its catalogue, sensors, rays, velocity
   CHECK(velocity.fields.find("confidence"));
   CHECK(document.find_by_name(core::EntityKind::PolylineSet, "level 10 drawing") != core::kNoEntity);
   CHECK(document.find_by_name(core::EntityKind::VisualLayer, "level 10") != core::kNoEntity);
+}
+
+TEST_CASE("picking a sensor gives its name and attributes, the nearest marker along the ray") {
+  core::Document document;
+  core::DatasetData data;
+  LabelledPoints sensors;
+  sensors.positions = {{1000000, 6000000, -300}, {1000040, 6000000, -300}, {1000000, 6000000, -340}};
+  sensors.labels = {"G01", "G02", "G03"};
+  sensors.attributes.fields.push_back({"gain", FieldKind::Scalar, "", {1.5, 2.5, 3.5}});
+  data.labelled_points.push_back(sensors);
+  document.add("array", std::move(data));
+  // Markers are 1/40 of the 56.6 m extent across: radius 0.707 m.
+  const double radius = 0.5 * render::sensor_marker_size(sensors);
+  CHECK(radius == Approx(std::hypot(40.0, 40.0) / 80));
+
+  // Looking down on G01 from 100 m above: G01 first, G03 behind it.
+  const render::Ray down{{1000000.3, 6000000, -200}, {0, 0, -1}};
+  const auto top = render::pick_sensor(document, down);
+  REQUIRE(top);
+  CHECK(top->dataset == "array");
+  CHECK(top->name == "G01");
+  CHECK(top->distance == Approx(100 - std::sqrt(radius * radius - 0.09)));
+  REQUIRE(top->attributes.size() == 1);
+  CHECK(top->attributes[0] == std::pair<std::string, double>{"gain", 1.5});
+  // From below, G03 is the nearer.
+  const auto bottom = render::pick_sensor(document, {{1000000, 6000000, -400}, {0, 0, 1}});
+  REQUIRE(bottom);
+  CHECK(bottom->name == "G03");
+  // Past the markers' radius, and behind the eye: nothing.
+  CHECK_FALSE(render::pick_sensor(document, {{1000000 + radius * 1.01, 6000000, -200}, {0, 0, -1}}));
+  CHECK_FALSE(render::pick_sensor(document, {{1000000, 6000000, -200}, {0, 0, 1}}));
 }
