@@ -45,9 +45,9 @@ struct Row {
 };
 
 void print_header() {
-  std::printf("%-10s %-10s %7s %8s %9s %8s %8s %6s %9s %9s %9s %7s %9s %9s %9s\n", "model", "method", "nodes",
-              "elements", "assembly_s", "solve_s", "cpu_s", "iters", "matrix_MB", "estim_MB", "peak_MB", "ratio%",
-              "wall_max", "wall_rms", "int_1.2a");
+  std::printf("%-10s %-10s %7s %8s %9s %8s %8s %6s %9s %9s %9s %7s %9s %9s %9s %7s %7s %7s\n", "model", "method",
+              "nodes", "elements", "assembly_s", "solve_s", "cpu_s", "iters", "matrix_MB", "estim_MB", "peak_MB",
+              "ratio%", "wall_max", "wall_rms", "int_1.2a", "near_s", "far_s", "loads_s");
 }
 
 std::unique_ptr<Solution> run_case(const Row& row, const std::vector<TriangleSurface>& surfaces,
@@ -71,10 +71,11 @@ std::unique_ptr<Solution> run_case(const Row& row, const std::vector<TriangleSur
     const ErrorSummary inner = interior_error(*solution, shell_points(1.2 * kRadius, 60), exact, 10.0);
     std::snprintf(errors, sizeof errors, "%9.4f %9.4f %9.4f", wall.max_stress, wall.rms_stress, inner.max_stress);
   }
-  std::printf("%-10s %-10s %7zu %8zu %9.2f %8.2f %8.2f %6d %9.0f %9.0f %9.0f %7.2f %s\n", row.model.c_str(),
-              compressed ? "compressed" : method.c_str(), st.nodes, st.elements, st.assembly_seconds,
-              st.solve_seconds, cpu, st.iterations, matrix_mb, estimate_mb, peak_memory_mb(),
-              100.0 * matrix_mb / (8 * n_dof * n_dof / 1e6), errors);
+  std::printf("%-10s %-10s %7zu %8zu %9.2f %8.2f %8.2f %6d %9.0f %9.0f %9.0f %7.2f %s %7.2f %7.2f %7.2f\n",
+              row.model.c_str(), compressed ? "compressed" : method.c_str(), st.nodes, st.elements,
+              st.assembly_seconds, st.solve_seconds, cpu, st.iterations, matrix_mb, estimate_mb, peak_memory_mb(),
+              100.0 * matrix_mb / (8 * n_dof * n_dof / 1e6), errors, figures.near_seconds, figures.far_seconds,
+              figures.loads_seconds);
   std::fflush(stdout);
   return solution;
 }

@@ -50,6 +50,65 @@ void integrate_from_node(const CollocationContext& c, std::uint32_t i, const Ele
   }
 }
 
+// int N_a T over element e from node i alone: what a strip of H needs.
+void traction_from_node(const CollocationContext& c, std::uint32_t i, const Element& e, Mat3 (&h)[3]) {
+  h[0] = h[1] = h[2] = Mat3{};
+  const Vec3 x = c.mesh.nodes[i];
+  const Vec3 rc = e.centroid - x;
+  const double far = c.quadrature.far_ratio;
+  if (dot(rc, rc) >= far * far * e.size * e.size) {
+    Mat3 T;
+    kelvin_t(c.elastic, rc, e.normal, T);
+    for (int a = 0; a < 3; ++a) add_scaled(h[a], T, e.area / 3.0);
+    return;
+  }
+  const Vec3 p[3] = {c.mesh.nodes[e.nodes[0]], c.mesh.nodes[e.nodes[1]], c.mesh.nodes[e.nodes[2]]};
+  auto accumulate = [&](const Bary& N, Vec3 y, double w) {
+    Mat3 T;
+    kelvin_t(c.elastic, y - x, e.normal, T);
+    for (int a = 0; a < 3; ++a) add_scaled(h[a], T, N[a] * w);
+  };
+  int singular = -1;
+  for (int a = 0; a < 3; ++a)
+    if (e.nodes[a] == i) singular = a;
+  if (singular >= 0)
+    integrate_element_singular(c.quadrature, singular, p, e.area, accumulate);
+  else
+    integrate_element(c.quadrature, x, p, e.area, e.size, accumulate);
+}
+
+// int U and int U (z - z_centroid) over element e from node i alone: what
+// a strip of the load operator needs (out.h stays zero).
+void loads_from_node(const CollocationContext& c, std::uint32_t i, const Element& e, ElementIntegrals& out) {
+  const Vec3 x = c.mesh.nodes[i];
+  const Vec3 rc = e.centroid - x;
+  const double far = c.quadrature.far_ratio;
+  if (dot(rc, rc) >= far * far * e.size * e.size) {
+    Mat3 U;
+    kelvin_u(c.elastic, rc, U);
+    add_scaled(out.g, U, e.area);
+    return;
+  }
+  const Vec3 p[3] = {c.mesh.nodes[e.nodes[0]], c.mesh.nodes[e.nodes[1]], c.mesh.nodes[e.nodes[2]]};
+  Mat3 g[3] = {};
+  auto accumulate = [&](const Bary& N, Vec3 y, double w) {
+    Mat3 U;
+    kelvin_u(c.elastic, y - x, U);
+    for (int a = 0; a < 3; ++a) add_scaled(g[a], U, N[a] * w);
+  };
+  int singular = -1;
+  for (int a = 0; a < 3; ++a)
+    if (e.nodes[a] == i) singular = a;
+  if (singular >= 0)
+    integrate_element_singular(c.quadrature, singular, p, e.area, accumulate);
+  else
+    integrate_element(c.quadrature, x, p, e.area, e.size, accumulate);
+  for (int a = 0; a < 3; ++a) {
+    add_scaled(out.g, g[a], 1.0);
+    add_scaled(out.g_moment, g[a], p[a].z - e.centroid.z);
+  }
+}
+
 void put(const Mat3& m, Eigen::Ref<Eigen::MatrixXd> out, Eigen::Index row, Eigen::Index col, bool add) {
   for (int r = 0; r < 3; ++r)
     for (int q = 0; q < 3; ++q) {
@@ -125,12 +184,12 @@ void TractionKernel::row_strip(std::uint32_t row_position, const Cluster& cols, 
     for (std::uint32_t ei : c_.mesh.node_elements[nodes_.order[q]]) {
       if (!stamps.first_visit(ei)) continue;
       const Element& e = c_.mesh.elements[ei];
-      ElementIntegrals in;
-      integrate_from_node(c_, i, e, in);
+      Mat3 h[3];
+      traction_from_node(c_, i, e, h);
       for (int a = 0; a < 3; ++a) {
         const std::uint32_t j = e.nodes[a], pos = nodes_.position[j];
         if (j == i || pos < cols.begin || pos >= cols.end) continue;
-        put(in.h[a], out, 0, 3 * (pos - cols.begin), true);
+        put(h[a], out, 0, 3 * (pos - cols.begin), true);
       }
     }
 }
@@ -143,10 +202,10 @@ void TractionKernel::col_strip(std::uint32_t col_position, const Cluster& rows, 
     if (i == j) continue;
     for (std::uint32_t ei : c_.mesh.node_elements[j]) {
       const Element& e = c_.mesh.elements[ei];
-      ElementIntegrals in;
-      integrate_from_node(c_, i, e, in);
+      Mat3 h[3];
+      traction_from_node(c_, i, e, h);
       for (int a = 0; a < 3; ++a)
-        if (e.nodes[a] == j) put(in.h[a], out, 3 * (q - rows.begin), 0, true);
+        if (e.nodes[a] == j) put(h[a], out, 3 * (q - rows.begin), 0, true);
     }
   }
 }
@@ -162,7 +221,7 @@ void LoadKernel::row_strip(std::uint32_t row_position, const Cluster& cols, Eige
   for (std::uint32_t q = cols.begin; q < cols.end; ++q)
     for (std::uint32_t e : owned_[nodes_.order[q]]) {
       ElementIntegrals in;
-      integrate_from_node(c_, i, c_.mesh.elements[e], in);
+      loads_from_node(c_, i, c_.mesh.elements[e], in);
       add_loads(in, densities_, e, out, 0, 12 * (q - cols.begin));
     }
 }
@@ -173,7 +232,7 @@ void LoadKernel::col_strip(std::uint32_t col_position, const Cluster& rows, Eige
   for (std::uint32_t p = rows.begin; p < rows.end; ++p)
     for (std::uint32_t e : owned_[j]) {
       ElementIntegrals in;
-      integrate_from_node(c_, nodes_.order[p], c_.mesh.elements[e], in);
+      loads_from_node(c_, nodes_.order[p], c_.mesh.elements[e], in);
       add_loads(in, densities_, e, out, 3 * (p - rows.begin), 0);
     }
 }

@@ -144,6 +144,8 @@ Eigen::MatrixXd solve_compressed(const CompressedPlan& plan, const BoundaryMesh&
                       ++counter.done;
                     }
                   });
+  figures.near_seconds = seconds_since(t0);
+  auto t_phase = std::chrono::steady_clock::now();
   parallel_chunks(admissible.size(), o.threads, progress, "compressing the far field",
                   [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
                     for (std::size_t a = begin; a < end && !counter.stop; ++a) {
@@ -153,6 +155,8 @@ Eigen::MatrixXd solve_compressed(const CompressedPlan& plan, const BoundaryMesh&
                     }
                   });
   set_diagonal_from_row_sums(H, o.threads);
+  figures.far_seconds = seconds_since(t_phase);
+  t_phase = std::chrono::steady_clock::now();
   // Far-field loads: the load operator times ones, block by block.
   const LoadKernel load_kernel(context, nodes, densities);
   Eigen::MatrixXd sum_columns = Eigen::MatrixXd::Zero(kBasisCount * Eigen::Index(nodes.order.size()), kBasisCount);
@@ -160,6 +164,7 @@ Eigen::MatrixXd solve_compressed(const CompressedPlan& plan, const BoundaryMesh&
   const Eigen::MatrixXd B = from_tree_order(near_loads, nodes, 3) +
                             apply_without_storing(load_kernel, nodes, nodes, far_leaves, block_eps, sum_columns,
                                                   o.threads, progress, "integrating the far-field loads");
+  figures.loads_seconds = seconds_since(t_phase);
   const HMatrixFigures hf = H.figures();
   figures.matrix_bytes = hf.bytes;
   figures.dense_bytes = hf.dense_equivalent_bytes;

@@ -36,6 +36,9 @@ struct CompressedFigures {
   int max_rank = 0;
   std::size_t low_rank_blocks = 0, dense_blocks = 0;
   double assembly_seconds = 0, solve_seconds = 0;
+  // Parts of the assembly: dense near-field leaves, ACA of the far leaves of
+  // H, and the far-field loads of the right-hand side.
+  double near_seconds = 0, far_seconds = 0, loads_seconds = 0;
   double estimated_bytes = 0;  // the plan's estimate, for comparison
 };
 

@@ -45,6 +45,39 @@ inline void kelvin_ut(const ElasticConstants& c, Vec3 r_vec, Vec3 n, Mat3& U, Ma
     }
 }
 
+// The traction kernel alone (the entries of H need no U): the same
+// expressions as kelvin_ut(), so both give the same T to the last bit.
+inline void kelvin_t(const ElasticConstants& c, Vec3 r_vec, Vec3 n, Mat3& T) {
+  const double r2 = dot(r_vec, r_vec);
+  const double r = std::sqrt(r2);
+  const double inv_r = 1.0 / r;
+  const double d[3] = {r_vec.x * inv_r, r_vec.y * inv_r, r_vec.z * inv_r};
+  const double nn[3] = {n.x, n.y, n.z};
+  const double drdn = d[0] * nn[0] + d[1] * nn[1] + d[2] * nn[2];
+  const double b = 1.0 - 2.0 * c.nu;
+  const double ft = c.ct * inv_r * inv_r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double delta = i == j ? 1.0 : 0.0;
+      T[3 * i + j] = ft * (drdn * (b * delta + 3.0 * d[i] * d[j]) - b * (d[i] * nn[j] - d[j] * nn[i]));
+    }
+}
+
+// The displacement kernel alone (the loads need no T), as in kelvin_ut().
+inline void kelvin_u(const ElasticConstants& c, Vec3 r_vec, Mat3& U) {
+  const double r2 = dot(r_vec, r_vec);
+  const double r = std::sqrt(r2);
+  const double inv_r = 1.0 / r;
+  const double d[3] = {r_vec.x * inv_r, r_vec.y * inv_r, r_vec.z * inv_r};
+  const double a = 3.0 - 4.0 * c.nu;
+  const double fu = c.cu * inv_r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double delta = i == j ? 1.0 : 0.0;
+      U[3 * i + j] = fu * (a * delta + d[i] * d[j]);
+    }
+}
+
 // Stress at the source x (6 components, tension positive) from a traction t
 // and a displacement u at y, both per unit area: sigma += w (D.t - S.u).
 inline void somigliana_stress(const ElasticConstants& c, Vec3 r_vec, Vec3 n, Vec3 t, Vec3 u, double w,
