@@ -7,6 +7,7 @@ add_library(adit_bem STATIC
   bem_solution.cpp
   bem_solver.cpp
   boundary_mesh.cpp
+  chebyshev_box.cpp
   cluster_tree.cpp
   collocation_kernels.cpp
   compressed_system.cpp

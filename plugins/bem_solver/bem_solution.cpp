@@ -163,12 +163,11 @@ std::vector<PointResult> BemSolution::evaluate(const std::vector<Vec3>& points, 
       r.displacement = ev.displacement;
     }
   };
-  // The clustered far field is not yet faster at 1.3e9 point-element pairs
-  // (bench/bem: 104 s against ~35 s direct for 50^3 points around 10,240
-  // elements): auto uses it only far beyond that, where direct sums take hours.
+  // The clustered far field pays once the direct sums take more than a
+  // fraction of a second (bench/bem: break-even near 1e7 point-element pairs).
   const FieldMethod method = data_.evaluation.method;
   if (method == FieldMethod::Fast ||
-      (method == FieldMethod::Automatic && double(points.size()) * mesh.elements.size() >= 1e10)) {
+      (method == FieldMethod::Automatic && double(points.size()) * mesh.elements.size() >= 1e7)) {
     std::vector<Vec3> local(points.size());
     for (std::size_t p = 0; p < points.size(); ++p) local[p] = points[p] - mesh.origin;
     FastFieldSettings settings;

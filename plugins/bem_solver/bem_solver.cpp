@@ -79,8 +79,8 @@ std::vector<ParamDesc> BemSolver::parameters() const {
                  "Points nearer the wall than this fraction of the element size blend wall and interior values.", 0.0,
                  5.0),
       choice_param("field_evaluation", "auto", {"auto", "direct", "fast"},
-                   "Stresses at points: direct sums over all elements, or fast (clustered far field with low-rank "
-                   "blocks at the tolerance, direct near the walls); auto: fast above 1e10 point-element pairs."),
+                   "Stresses at points: direct sums over all elements, or fast (clustered far field by Chebyshev "
+                   "interpolation at the tolerance, direct near the walls); auto: fast from 1e7 point-element pairs."),
       real_param("feature_angle", 30.0, "deg", "Wall stresses are averaged to nodes across edges sharper than this.",
                  0.0, 180.0),
   };
