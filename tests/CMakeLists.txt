@@ -17,7 +17,11 @@ function(adit_add_test name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   # --warn NoTests: a case CTest names but Catch does not find (a name that
   # discovery split, at ';' for one) fails instead of passing having run nothing.
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests)
+  # Kept results (docs/kept-results.md) off: tests must not write beside the
+  # bundled examples nor race each other over them; the tests of kept
+  # results switch them on for themselves.
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests
+    PROPERTIES ENVIRONMENT "ADIT_KEPT_RESULTS=off")
 endfunction()
 
 file(GLOB_RECURSE test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)

@@ -4,6 +4,7 @@
 #include "terminal_progress.h"
 
 #include "core/analysis/analysis_pipeline.h"
+#include "core/analysis/kept_analysis.h"
 #include "core/analysis/model_analysis.h"
 #include "core/model/model_file.h"
 #include "core/plugins/parameter_parsing.h"
@@ -42,7 +43,14 @@ void with_solved_model(const SolveRequest& request, const SolvedModelUse& use) {
     if (!request.evaluate_grids) analysis.grids.clear();
     analysis.accept_defective_meshes = request.force;
     const std::unique_ptr<MaterialStrength> strength = core::request_strength(registry, analysis);
-    core::AnalysisRun run = core::run_analysis(registry, analysis, strength.get(), progress, std::move(timing));
+    core::KeptRunOptions kept{core::kept_results_folder(request.model_path), request.reuse_kept,
+                              request.keep && request.overrides.empty() && request.evaluate_grids};
+    const core::KeptLog log = [&](const std::string& line) {
+      progress.finish();  // a line of its own, not into the progress bar
+      std::cerr << "adit: " << line << "\n";
+    };
+    core::AnalysisRun run =
+        core::run_or_reuse_analysis(registry, analysis, strength.get(), progress, kept, log, std::move(timing)).run;
     for (const std::string& warning : run.solved.warnings) std::cerr << "adit: warning: " << warning << "\n";
     const SolvedModel solved{model, *run.solved.solution, strength.get(), run.results, run.results_seconds, run.timing};
     if (request.work.empty()) use(solved, progress);

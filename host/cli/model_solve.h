@@ -39,6 +39,12 @@ struct SolveRequest {
   std::optional<std::string> threads;  // --threads N
   bool evaluate_grids = true;          // false: walls only (probe evaluates its own points)
   bool force = false;                  // --force: solve a mesh the mesh check refuses
+  // Kept results (core/analysis/kept_results.h, MODEL.results/ beside the
+  // model): used when current unless reuse_kept is false (--no-cache), and
+  // what is solved is kept, when there are no --set overrides and the
+  // model's grids were evaluated (so the kept set is the model's whole).
+  bool reuse_kept = true;
+  bool keep = true;
   // The part of the wait the command's own work is reported as ("probing");
   // empty: "other", or the parts the command times itself.
   std::string work;
@@ -63,7 +69,8 @@ struct SolvedModel {
 
 using SolvedModelUse = std::function<void(const SolvedModel&, Progress&)>;
 
-// Loads, configures, meshes and solves the model, then calls `use` with the
+// Loads, configures, meshes and solves the model (or reads its kept
+// results, saying so on stderr: "adit: using results from ..."), then calls `use` with the
 // results, then prints the whole wait with its parts ("time: 4.52 s in all:
 // loading 0.31 s, mesh check 0.02 s, solve 2.10 s, ...") unless `use`
 // reported it. Model, criterion and solver errors are thrown as adit::Error

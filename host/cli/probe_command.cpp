@@ -122,7 +122,7 @@ FieldSet stress_fields(const std::vector<PointResult>& results) {
 }
 
 int run_probe(const std::vector<std::string>& args) {
-  Arguments arguments(args, {"--force"},
+  Arguments arguments(args, {"--force", "--no-cache", "--resolve"},
                       {"--points", "--line", "--samples", "--out", "-o", "--plugin", "--threads"},
                       {"--set"});
   SolveRequest request;
@@ -142,6 +142,7 @@ int run_probe(const std::vector<std::string>& args) {
   request.threads = arguments.option("--threads");
   request.force = arguments.flag("--force");
   request.evaluate_grids = false;
+  request.reuse_kept = !arguments.flag("--no-cache") && !arguments.flag("--resolve");
   request.work = "probing";
   const std::vector<Vec3> points =
       line ? line_points(*line, arguments.option("--samples").value_or("101"))
@@ -185,7 +186,7 @@ CommandRegistration registration(
     {"probe", "stresses and displacements at points listed in a CSV file",
      "usage: adit probe MODEL --points P.csv -o OUT.csv [--set key=value]... [--plugin ID] "
      "[--threads N]\n"
-     "                  [--force]\n"
+     "                  [--force] [--no-cache]\n"
      "       adit probe MODEL --line X0,Y0,Z0,X1,Y1,Z1 [--samples N] -o OUT.csv [...]\n\n"
      "The model's meshes are checked first; defects are refused (exit code 1).\n"
      "P.csv has x,y,z columns (model coordinates; a header line names them, other\n"
@@ -200,7 +201,11 @@ CommandRegistration registration(
      "  --set key=value   override a model value (repeatable)\n"
      "  --plugin ID       the solver component\n"
      "  --threads N       worker threads\n"
-     "  --force           solve even when the mesh check finds defects (wrong results)\n",
+     "  --force           solve even when the mesh check finds defects (wrong results)\n"
+     "  --no-cache        solve again even when the model's kept results are current\n"
+     "                    (alias --resolve)\n\n"
+     "The model's kept results (MODEL.results/, see adit solve) are used when current\n"
+     "(\"adit: using results from ...\" on stderr); stale ones are solved again.\n",
      run_probe});
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "core/analysis/analysis_pipeline.h"
 #include "core/analysis/document_analysis.h"
+#include "core/analysis/kept_analysis.h"
 #include "core/io/vtk_reader.h"
 #include "core/model/field_stress.h"
 #include "core/model/model_file.h"
@@ -66,23 +67,33 @@ void add_default_layer(const core::PluginRegistry& registry, core::Document& doc
 
 // The document's analysis, with strength factors when its material has a
 // criterion, stored as its results; returns its solution for the layers.
-std::shared_ptr<const Solution> solve_into(const core::PluginRegistry& registry, core::Document& document, bool force) {
+// The model's kept results are used when current (unless `reuse` is
+// false), and a solve is kept (core/analysis/kept_analysis.h).
+std::shared_ptr<const Solution> solve_into(const core::PluginRegistry& registry, core::Document& document,
+                                           const std::string& model_path, bool force, bool reuse) {
   TerminalProgress progress;
   core::AnalysisRequest request = core::document_analysis_request(document);
   request.accept_defective_meshes = force;
   const std::unique_ptr<core::MaterialStrength> strength = core::request_strength(registry, request);
-  core::AnalysisRun run;
+  const core::KeptRunOptions kept{core::kept_results_folder(model_path), reuse, true};
+  const core::KeptLog log = [&](const std::string& line) {
+    progress.finish();
+    std::cerr << "adit render: " << line << "\n";
+  };
+  core::KeptAnalysisRun kept_run;
   try {
-    run = core::run_analysis(registry, request, strength.get(), progress);
+    kept_run = core::run_or_reuse_analysis(registry, request, strength.get(), progress, kept, log);
   } catch (...) {
     progress.finish();
     throw;
   }
+  core::AnalysisRun& run = kept_run.run;
   core::store_results(document, std::move(run.results));
   progress.finish();
   for (const std::string& warning : run.solved.warnings) std::cerr << "adit render: warning: " << warning << "\n";
   const SolveStats stats = run.solved.solution->stats();
-  std::cout << "solved " << stats.nodes << " nodes (" << stats.method << ", " << stats.iterations << " iterations)\n"
+  std::cout << (kept_run.reused ? "kept results of " : "solved ") << stats.nodes << " nodes (" << stats.method
+            << ", " << stats.iterations << " iterations)\n"
             << "time: " << run.timing.summary().text() << "\n";
   return std::shared_ptr<const Solution>(std::move(run.solved.solution));
 }
@@ -171,7 +182,7 @@ void require_level_plan(const core::Document& document, const std::string& plan)
 }
 
 int run_render(const std::vector<std::string>& args) {
-  Arguments arguments(args, {"--wireframe", "--force", "--scale-bar"},
+  Arguments arguments(args, {"--wireframe", "--force", "--scale-bar", "--no-cache", "--resolve"},
                       {"-o", "--out", "--view", "--width", "--height", "--colour-map", "--title", "--colour-by",
                        "--size-by", "--from", "--to", "--magnitude", "--level-plan"},
                       {"--layer"});
@@ -232,7 +243,8 @@ int run_render(const std::vector<std::string>& args) {
       }
       if (auto plan = arguments.option("--level-plan")) require_level_plan(document, *plan);
       const bool wants_layers = !layer_specs.empty() || !document.ids(core::EntityKind::VisualLayer).empty();
-      if (wants_layers && !has_results(document)) solution = solve_into(registry, document, arguments.flag("--force"));
+      if (wants_layers && !has_results(document)) solution = solve_into(registry, document, input, arguments.flag("--force"),
+                            !arguments.flag("--no-cache") && !arguments.flag("--resolve"));
     } else if (is_result_file(input)) {
       const VisualInput result = core::read_vtk_result(input);
       core::DatasetData dataset;
@@ -297,7 +309,7 @@ CommandRegistration registration(
     {"render", "draw a model, its results or a surface file into a PNG, without a display",
      "usage: adit render MODEL|RESULT|SURFACE_FILE -o PIC.png [--view NAME] [--width W --height H]\n"
      "                   [--layer PLUGIN[:name=value,...]]... [--wireframe] [--colour-map NAME]\n"
-     "                   [--title TEXT|auto] [--scale-bar] [--force] [--level-plan NAME]\n"
+     "                   [--title TEXT|auto] [--scale-bar] [--force] [--no-cache] [--level-plan NAME]\n"
      "                   [--colour-by ATTR] [--size-by magnitude|energy|none]\n"
      "                   [--from T0] [--to T1] [--magnitude MIN,MAX]\n\n"
      "Draws the excavations, polylines and datasets of a model (.adit), a result file\n"
@@ -311,7 +323,9 @@ CommandRegistration registration(
      "                        --layer adit.visualizer.isosurface:field=sigma1,values=20\n"
      "                      A model is solved first (by the model's solver, or\n"
      "                      adit.solver.bem) when layers are drawn, with strength\n"
-     "                      factors when its material has a criterion. Without\n"
+     "                      factors when its material has a criterion, or its\n"
+     "                      results kept by an earlier solve are used when current\n"
+     "                      (MODEL.results/, see adit solve). Without\n"
      "                      --layer: the model's own layers, or wall contours of\n"
      "                      sigma1 for a result file.\n"
 
@@ -328,6 +342,8 @@ CommandRegistration registration(
      "                      are orthographic; iso is perspective and gets none)\n"
      "  --force             solve even when the mesh check finds defects (wrong results;\n"
      "                      without it such a model is refused, exit code 1)\n"
+     "  --no-cache          solve again even when the model's kept results are\n"
+     "                      current, and keep the new ones (alias --resolve)\n"
      "  --level-plan NAME   only the model's level plan NAME (its drawing at its\n"
      "                      elevation over its field contoured on a horizontal plane\n"
      "                      there), in the plan view unless --view says otherwise\n\n"

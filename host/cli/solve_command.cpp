@@ -93,6 +93,7 @@ int run_solve(const std::vector<std::string>& args) {
   request.plugin = arguments.option("--plugin");
   request.threads = arguments.option("--threads");
   request.force = arguments.flag("--force");
+  request.reuse_kept = false;  // the one command that always solves; it keeps what it solved
 
   return exit_code_of("solve", [&] {
   with_solved_model(request, [&](const SolvedModel& solved, Progress& progress) {
@@ -185,6 +186,15 @@ CommandRegistration registration(
      "  --threads N       worker threads (0: all cores)\n"
      "  --force           solve even when the mesh check finds defects (the results\n"
      "                    are then wrong; for studying a defect, never for design)\n\n"
+     "The solution (enough to evaluate any point again) and the grids are also kept\n"
+     "beside the model, in MODEL.results/ (the model file's name with .results),\n"
+     "with a fingerprint of what they depend on: the meshes, the material, the\n"
+     "solver, its parameters and the plugin's version. adit render, viz and probe\n"
+     "use them while they are current (\"adit: using results from ... (solved\n"
+     "DATE)\" on stderr) and solve again, saying why, when any of those changed or\n"
+     "the folder is damaged. A new far field needs no solve (superposition): the\n"
+     "kept solution follows it and the grids are evaluated again. Runs with --set\n"
+     "are not kept. adit solve itself always solves.\n\n"
      "Grids are checked against the memory available before the solve (512 bytes\n"
      "per point); too large, they are refused with exit code 3, as is a model whose\n"
      "solve would not fit. Ctrl+C stops cleanly, while writing too, and leaves DIR\n"

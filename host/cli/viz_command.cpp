@@ -46,7 +46,8 @@ bool is_result_path(const std::string& path) {
   return std::filesystem::is_directory(p, error) || has_extension(p, ".vti") || has_extension(p, ".vtu");
 }
 
-VisualInput read_input(const std::string& path, const std::vector<std::string>& overrides, bool force) {
+VisualInput read_input(const std::string& path, const std::vector<std::string>& overrides, bool force,
+                       bool reuse_kept) {
   std::error_code error;
   const std::filesystem::path p(path);
   if (std::filesystem::is_directory(p, error)) {
@@ -68,6 +69,7 @@ VisualInput read_input(const std::string& path, const std::vector<std::string>& 
   request.model_path = path;
   request.overrides = overrides;
   request.force = force;
+  request.reuse_kept = reuse_kept;
   // The same walls and grids, with strength factors, that `adit solve` writes.
   with_solved_model(request, [&](const SolvedModel& solved, Progress&) {
     input.surfaces = solved.results.surfaces;
@@ -112,7 +114,8 @@ int contour_bands(const ParamValues& params) {
 const bool kBatteryLinked = (core::conformance::link_visualizer_battery(), true);
 
 int run_viz(const std::vector<std::string>& args) {
-  Arguments arguments(args, {"--force"}, {"--out", "-o"}, {"--input", "--param", "--set"});
+  Arguments arguments(args, {"--force", "--no-cache", "--resolve"}, {"--out", "-o"}, {"--input", "--param", "--set"});
+  const bool reuse_kept = !arguments.flag("--no-cache") && !arguments.flag("--resolve");
   const std::string& plugin = arguments.required_positional(0, "PLUGIN");
   if (arguments.positional().size() > 1) throw UsageError("unexpected argument '" + arguments.positional()[1] + "'");
   const std::vector<std::string> inputs = arguments.repeated("--input");
@@ -136,6 +139,7 @@ int run_viz(const std::vector<std::string>& args) {
     request.model_path = inputs[0];
     request.overrides = arguments.repeated("--set");
     request.force = arguments.flag("--force");
+    request.reuse_kept = reuse_kept;
     with_solved_model(request, [&](const SolvedModel& solved, Progress&) {
       VisualInput input;
       input.surfaces = solved.results.surfaces;
@@ -146,7 +150,7 @@ int run_viz(const std::vector<std::string>& args) {
     });
   } else {
     VisualInput input;
-    for (const std::string& path : inputs) append(input, read_input(path, arguments.repeated("--set"), arguments.flag("--force")));
+    for (const std::string& path : inputs) append(input, read_input(path, arguments.repeated("--set"), arguments.flag("--force"), reuse_kept));
     TerminalProgress progress;
     geometry = visualizer->build(input, params, progress);
     progress.finish();
@@ -165,7 +169,7 @@ int run_viz(const std::vector<std::string>& args) {
 CommandRegistration registration(
     {"viz", "run a visualizer on results and write VTK polydata (.vtp)",
      "usage: adit viz PLUGIN --input RESULT [--input RESULT]... [--param name=value]...\n"
-     "                -o OUT.vtp [--set key=value]...\n\n"
+     "                -o OUT.vtp [--set key=value]... [--force] [--no-cache]\n\n"
      "Runs the visualizer PLUGIN (a component id such as adit.visualizer.isosurface,\n"
      "adit.visualizer.cutting_plane, adit.visualizer.wall_contours,\n"
      "adit.visualizer.stress_ribbons, adit.visualizer.tensor_glyphs, or the id of a\n"
@@ -181,7 +185,9 @@ CommandRegistration registration(
      "  --param name=value  a visualizer parameter (repeatable), e.g. field=sigma1\n"
      "  -o, --out OUT.vtp   the file to write\n"
      "  --set key=value     a model override when RESULT is a model (repeatable)\n"
-     "  --force             solve a model RESULT even when the mesh check finds defects\n\n"
+     "  --force             solve a model RESULT even when the mesh check finds defects\n"
+     "  --no-cache          solve a model RESULT again even when its kept results\n"
+     "                      (MODEL.results/, see adit solve) are current (alias --resolve)\n\n"
      "Exit code 0 on success, 2 on bad usage, unreadable input or invalid parameters.\n",
      run_viz});
 

@@ -1,5 +1,6 @@
 #include "bem_solution.h"
 
+#include "bem_solution_file.h"
 #include "far_field_basis.h"
 #include "fast_field.h"
 #include "parallel.h"
@@ -115,6 +116,11 @@ void BemSolution::set_field_stress(const FieldStress& field) {
       state_.traction[ei][a] = t;
     }
   prepare_far_field(mesh, state_);
+}
+
+void BemSolution::save(const std::string& path, Progress& progress) const {
+  progress.check();
+  write_solution_file(path, data_);
 }
 
 std::vector<TriangleSurface> BemSolution::wall_results() const {

@@ -7,7 +7,7 @@
 #include "field_evaluator.h"
 #include "wall_stress.h"
 
-#include <adit/solver.h>
+#include <adit/solution_store.h>
 
 #include <vector>
 
@@ -25,7 +25,7 @@ struct SolutionData {
   int threads = 1;
 };
 
-class BemSolution final : public Solution {
+class BemSolution final : public StorableSolution {
  public:
   BemSolution(SolutionData data, const FieldStress& field);
 
@@ -33,6 +33,8 @@ class BemSolution final : public Solution {
   std::vector<TriangleSurface> wall_results() const override;
   std::vector<PointResult> evaluate(const std::vector<Vec3>& points, Progress& progress) const override;
   SolveStats stats() const override { return data_.stats; }
+  // bem_solution_file.h
+  void save(const std::string& path, Progress& progress) const override;
   // For benchmarks and tests of this plugin.
   const SolutionData& data() const { return data_; }
 

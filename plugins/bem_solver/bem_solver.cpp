@@ -1,6 +1,7 @@
 #include "bem_solver.h"
 
 #include "bem_solution.h"
+#include "bem_solution_file.h"
 #include "bem_system.h"
 #include "compressed_system.h"
 #include "linear_solvers.h"
@@ -11,6 +12,7 @@
 #include <adit/parameter_reading.h>
 
 #include <chrono>
+#include <cstdlib>  // EXPERIMENT
 
 namespace adit::bem {
 
@@ -133,6 +135,8 @@ std::unique_ptr<Solution> BemSolver::solve(const SolveProblem& problem, const Pa
     CompressedOptions co;
     co.tolerance = options.tolerance;
     co.threads = data.threads;
+    if (const char* e = std::getenv("ADIT_ETA")) co.eta = std::atof(e);  // EXPERIMENT
+    if (const char* e = std::getenv("ADIT_LEAF")) co.leaf_size = std::atoi(e);  // EXPERIMENT
     co.max_iterations = options.max_iterations;
     const CompressedPlan plan = plan_compressed(data.mesh, co);
     if (memory_limit > 0 && plan.estimated_bytes > memory_limit)
@@ -167,6 +171,16 @@ std::unique_ptr<Solution> BemSolver::solve(const SolveProblem& problem, const Pa
   data.stats.residual = report.residual;
   data.stats.method = report.method;
   return std::make_unique<BemSolution>(std::move(data), problem.field_stress);
+}
+
+std::unique_ptr<Solution> BemSolver::restore(const std::string& path, const FieldStress& field,
+                                             const ParamValues& params, Progress& progress) const {
+  const ParameterReader p(*this, params);
+  progress.report(0.0, "reading the kept solution");
+  SolutionData data = read_solution_file(path);
+  data.threads = resolve_thread_count(p.integer("threads"));
+  progress.report(1.0, "reading the kept solution");
+  return std::make_unique<BemSolution>(std::move(data), field);
 }
 
 }  // namespace adit::bem

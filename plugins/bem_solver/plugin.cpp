@@ -2,6 +2,6 @@
 
 #include <adit/plugin.h>
 
-ADIT_PLUGIN("adit.bem_solver", "Boundary-element stress solver", "1.0.0", "solver") {
+ADIT_PLUGIN("adit.bem_solver", "Boundary-element stress solver", "1.1.0", "solver") {
   registrar.add<adit::bem::BemSolver>();
 }

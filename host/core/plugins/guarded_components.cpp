@@ -1,6 +1,7 @@
 #include "core/plugins/guarded_components.h"
 
 #include "core/plugins/guarded_results.h"
+#include "core/plugins/guarded_storable_solver.h"
 
 #include <adit/error.h>
 
@@ -41,7 +42,7 @@ std::unique_ptr<Solution> GuardedSolver::solve(const SolveProblem& problem, cons
   std::unique_ptr<Solution> solution =
       object_.call("solve", [&](const Solver& s) { return s.solve(problem, params, progress); });
   if (!solution) throw Error("solver '" + object_.component_id() + "' returned no solution");
-  return std::make_unique<GuardedSolution>(std::move(solution), object_.link());
+  return guard_solution(std::move(solution), object_.link());
 }
 
 bool GuardedInterpolator::exact() const {
@@ -101,7 +102,10 @@ std::shared_ptr<Component> guard_component(Kind kind, std::unique_ptr<Component>
       if (!proxy) proxy = make_proxy<GuardedImporter, Importer>(object, link);
       break;
     case Kind::Mesher: proxy = make_proxy<GuardedMesher, Mesher>(object, link); break;
-    case Kind::Solver: proxy = make_proxy<GuardedSolver, Solver>(object, link); break;
+    case Kind::Solver:
+      proxy = make_proxy<GuardedStorableSolver, StorableSolver>(object, link);
+      if (!proxy) proxy = make_proxy<GuardedSolver, Solver>(object, link);
+      break;
     case Kind::Interpolator: proxy = make_proxy<GuardedInterpolator, Interpolator>(object, link); break;
     case Kind::Visualizer:
       proxy = make_proxy<GuardedFieldVisualizer, FieldVisualizer>(object, link);

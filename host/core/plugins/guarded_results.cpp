@@ -6,28 +6,45 @@
 
 namespace adit::core {
 
-GuardedSolution::GuardedSolution(std::unique_ptr<Solution> solution, PluginLink link)
-    : solution_(std::move(solution), std::move(link)) {}
-
-void GuardedSolution::set_field_stress(const FieldStress& field) {
-  solution_.call("set_field_stress", [&](Solution& s) { s.set_field_stress(field); });
+template <class Interface>
+void SolutionProxy<Interface>::set_field_stress(const FieldStress& field) {
+  solution_.call("set_field_stress", [&](Interface& s) { s.set_field_stress(field); });
 }
 
-std::vector<TriangleSurface> GuardedSolution::wall_results() const {
-  return solution_.call("wall_results", [](const Solution& s) { return s.wall_results(); });
+template <class Interface>
+std::vector<TriangleSurface> SolutionProxy<Interface>::wall_results() const {
+  return solution_.call("wall_results", [](const Interface& s) { return s.wall_results(); });
 }
 
-std::vector<PointResult> GuardedSolution::evaluate(const std::vector<Vec3>& points, Progress& progress) const {
+template <class Interface>
+std::vector<PointResult> SolutionProxy<Interface>::evaluate(const std::vector<Vec3>& points,
+                                                            Progress& progress) const {
   std::vector<PointResult> results =
-      solution_.call("evaluate", [&](const Solution& s) { return s.evaluate(points, progress); });
+      solution_.call("evaluate", [&](const Interface& s) { return s.evaluate(points, progress); });
   if (results.size() != points.size())
     throw Error("'" + solution_.component_id() + "' returned " + std::to_string(results.size()) +
                 " results for " + std::to_string(points.size()) + " points");
   return results;
 }
 
-SolveStats GuardedSolution::stats() const {
-  return solution_.call("stats", [](const Solution& s) { return s.stats(); });
+template <class Interface>
+SolveStats SolutionProxy<Interface>::stats() const {
+  return solution_.call("stats", [](const Interface& s) { return s.stats(); });
+}
+
+template class SolutionProxy<Solution>;
+template class SolutionProxy<StorableSolution>;
+
+void GuardedStorableSolution::save(const std::string& path, Progress& progress) const {
+  solution_.call("save", [&](const StorableSolution& s) { s.save(path, progress); });
+}
+
+std::unique_ptr<Solution> guard_solution(std::unique_ptr<Solution> solution, PluginLink link) {
+  if (auto* storable = dynamic_cast<StorableSolution*>(solution.get())) {
+    solution.release();
+    return std::make_unique<GuardedStorableSolution>(std::unique_ptr<StorableSolution>(storable), std::move(link));
+  }
+  return std::make_unique<GuardedSolution>(std::move(solution), std::move(link));
 }
 
 GuardedInterpolant::GuardedInterpolant(std::unique_ptr<Interpolant> interpolant, PluginLink link)

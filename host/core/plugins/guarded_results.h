@@ -9,26 +9,51 @@
 
 #include <adit/failure_criterion.h>
 #include <adit/interpolator.h>
+#include <adit/solution_store.h>
 #include <adit/solver.h>
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
 namespace adit::core {
 
-class GuardedSolution final : public Solution {
+// Forwards every Solution method; Interface is Solution or StorableSolution.
+template <class Interface>
+class SolutionProxy : public Interface {
  public:
-  GuardedSolution(std::unique_ptr<Solution> solution, PluginLink link);
+  SolutionProxy(std::unique_ptr<Interface> solution, PluginLink link)
+      : solution_(std::move(solution), std::move(link)) {}
   void set_field_stress(const FieldStress& field) override;
   std::vector<TriangleSurface> wall_results() const override;
   std::vector<PointResult> evaluate(const std::vector<Vec3>& points, Progress& progress) const override;
   SolveStats stats() const override;
 
- private:
-  Guarded<Solution> solution_;
+ protected:
+  Guarded<Interface> solution_;
 };
+
+extern template class SolutionProxy<Solution>;
+extern template class SolutionProxy<StorableSolution>;
+
+class GuardedSolution final : public SolutionProxy<Solution> {
+ public:
+  using SolutionProxy::SolutionProxy;
+};
+
+// A StorableSolution's proxy (SDK 2.2), findable by dynamic_cast like the
+// plugin's own object, so the host can keep it (core/analysis/kept_results.h).
+class GuardedStorableSolution final : public SolutionProxy<StorableSolution> {
+ public:
+  using SolutionProxy::SolutionProxy;
+  void save(const std::string& path, Progress& progress) const override;
+};
+
+// The proxy of the solution's own form: GuardedStorableSolution for a
+// StorableSolution, else GuardedSolution.
+std::unique_ptr<Solution> guard_solution(std::unique_ptr<Solution> solution, PluginLink link);
 
 class GuardedInterpolant final : public Interpolant {
  public:

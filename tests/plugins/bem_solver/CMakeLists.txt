@@ -15,3 +15,4 @@ adit_add_test(test_bem_fast_field SOURCES fast_field_test.cpp LIBRARIES adit_bem
 # The conformance battery registers itself from inside adit_core: link it whole.
 adit_add_test(test_bem_conformance SOURCES solver_battery_test.cpp
   LIBRARIES adit_bem "$<LINK_LIBRARY:WHOLE_ARCHIVE,adit_core>")
+adit_add_test(test_bem_solution_file SOURCES solution_file_test.cpp LIBRARIES adit_bem_testing)
