@@ -1,11 +1,15 @@
-// `adit import FILE [--json] [--plugin ID] [--param name=value]...`: reads a
-// file with an importer plugin and says what it read, by layer.
+// `adit import FILE [--json [--summary]] [--polylines-to FRAGMENT.json]
+// [--plugin ID] [--param name=value]...`: reads a file with an importer
+// plugin and says what it read, by layer; as JSON with the geometry itself,
+// and the polylines as a model's polyline_sets (one set per layer).
 #include "arguments.h"
 #include "command.h"
 #include "importer_choice.h"
 #include "terminal_progress.h"
 
 #include "core/io/report_text.h"
+#include "core/model/atomic_write.h"
+#include "core/model/model_file.h"
 #include "core/conformance/imported_data_checks.h"
 #include "core/plugins/parameter_parsing.h"
 #include "core/plugins/plugin_boundary.h"
@@ -171,6 +175,59 @@ nlohmann::json to_json(const std::string& file, const core::ComponentEntry& impo
           {"warnings", data.warnings}};
 }
 
+// --------------------------------------------------------------- geometry
+
+nlohmann::json point_json(const Vec3& p) { return nlohmann::json::array({p.x, p.y, p.z}); }
+
+nlohmann::json fields_json(const FieldSet& set) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const Field& f : set.fields) out[f.name] = f.values;
+  return out;
+}
+
+// Everything read, coordinates in the importer's length unit: polylines
+// with their points, surfaces with vertices and triangles (0-based vertex
+// indices), point sets with positions and attribute values.
+nlohmann::json geometry_json(const ImportedData& data) {
+  nlohmann::json polylines = nlohmann::json::array();
+  for (const Polyline& p : data.polylines) {
+    nlohmann::json points = nlohmann::json::array();
+    for (const Vec3& v : p.points) points.push_back(point_json(v));
+    polylines.push_back({{"name", p.name}, {"layer", p.layer}, {"closed", p.closed}, {"points", std::move(points)}});
+  }
+  nlohmann::json surfaces = nlohmann::json::array();
+  for (const TriangleSurface& s : data.surfaces) {
+    nlohmann::json vertices = nlohmann::json::array();
+    for (const Vec3& v : s.vertices) vertices.push_back(point_json(v));
+    surfaces.push_back({{"name", s.name}, {"layer", s.layer}, {"vertices", std::move(vertices)}, {"triangles", s.triangles}});
+  }
+  nlohmann::json point_sets = nlohmann::json::array();
+  for (const PointSet& set : data.point_sets) {
+    nlohmann::json positions = nlohmann::json::array();
+    for (const Vec3& v : set.positions) positions.push_back(point_json(v));
+    point_sets.push_back({{"name", set.name}, {"positions", std::move(positions)}, {"attributes", fields_json(set.attributes)}});
+  }
+  return {{"polylines", std::move(polylines)}, {"surfaces", std::move(surfaces)}, {"point_sets", std::move(point_sets)}};
+}
+
+// The drawing's polylines as a model's "polyline_sets", one set per layer
+// (named after it; "polylines" for those without a layer), in the model
+// format's own writer, so the fragment pastes into a model as it is.
+core::ModelJson polyline_sets_fragment(const ImportedData& data) {
+  core::Model model;
+  std::map<std::string, std::size_t> set_of_layer;
+  for (const Polyline& p : data.polylines) {
+    const std::string name = p.layer.empty() ? "polylines" : p.layer;
+    auto [it, added] = set_of_layer.emplace(name, model.polyline_sets.size());
+    if (added) model.polyline_sets.push_back({name, {}});
+    model.polyline_sets[it->second].polylines.push_back(p);
+  }
+  core::ModelJson fragment = core::ModelJson::object();
+  fragment["polyline_sets"] =
+      model.polyline_sets.empty() ? core::ModelJson::array() : core::model_to_json(model, ".")["polyline_sets"];
+  return fragment;
+}
+
 void print_text(const std::string& file, const core::ComponentEntry& importer, const ImportedData& data) {
   std::cout << file << " (read by " << importer.id << ", lengths in " << data.length_unit << ")\n";
   const auto layers = count_by_layer(data);
@@ -199,7 +256,7 @@ void print_text(const std::string& file, const core::ComponentEntry& importer, c
 }
 
 int run_import(const std::vector<std::string>& args) {
-  Arguments arguments(args, {"--json"}, {"--plugin"}, {"--param"});
+  Arguments arguments(args, {"--json", "--summary"}, {"--plugin", "--polylines-to"}, {"--param"});
   const std::string& file = arguments.required_positional(0, "FILE");
   if (arguments.positional().size() > 1) throw UsageError("unexpected argument '" + arguments.positional()[1] + "'");
   if (const std::optional<std::string> problem = not_a_data_file(file)) {
@@ -218,28 +275,49 @@ int run_import(const std::vector<std::string>& args) {
     data = core::call_plugin(entry.id, [&] { return importer->read(file, params, progress); });
     progress.finish();
   }
-  if (arguments.flag("--json"))
-    std::cout << core::report_text(to_json(file, entry, data)) << "\n";
-  else
-    print_text(file, entry, data);
   const std::string problem = core::conformance::find_problem(data);
+  if (arguments.flag("--json")) {
+    nlohmann::json report = to_json(file, entry, data);
+    if (!arguments.flag("--summary")) report["geometry"] = geometry_json(data);
+    std::cout << core::report_text(report) << "\n";
+  } else {
+    print_text(file, entry, data);
+  }
   if (!problem.empty()) {
     std::cerr << "adit import: " << file << ": the importer returned invalid data: " << problem << "\n";
     return kExitInvalidInput;
+  }
+  if (const std::optional<std::string> fragment = arguments.option("--polylines-to")) {
+    if (data.length_unit != "m")
+      std::cerr << "adit import: warning: " << file << " is in " << data.length_unit
+                << ", models are in metres: check the importer's unit parameter\n";
+    core::atomic_write(*fragment, polyline_sets_fragment(data).dump(1) + "\n");
+    if (!arguments.flag("--json"))
+      std::cout << "wrote " << data.polylines.size() << " polylines to " << *fragment << " as polyline_sets\n";
   }
   return kExitOk;
 }
 
 CommandRegistration registration(
     {"import", "read a file with an importer plugin and list what it holds",
-     "usage: adit import FILE [--json] [--plugin ID] [--param name=value]...\n\n"
+     "usage: adit import FILE [--json [--summary]] [--polylines-to FRAGMENT.json]\n"
+     "                   [--plugin ID] [--param name=value]...\n\n"
      "Reads FILE with the importer for its extension (or the one named by --plugin;\n"
      "`adit plugins` lists them) and prints what it read: polylines, vertices,\n"
      "surfaces and triangles by layer, point sets, and the importer's warnings. For\n"
      "point sets (event catalogues): the number of events, the first and last origin\n"
      "time (UTC), the magnitude and energy ranges, NaN values per attribute, how the\n"
      "columns were mapped and how many rows were skipped.\n\n"
-     "  --json               machine-readable output\n"
+     "  --json               machine-readable output, with the geometry itself under\n"
+     "                       \"geometry\": polylines (name, layer, closed, points),\n"
+     "                       surfaces (vertices, triangles as 0-based indices) and\n"
+     "                       point sets (positions, attribute values)\n"
+     "  --summary            with --json: the counts only, no geometry\n"
+     "  --polylines-to FILE  write the polylines as a model fragment\n"
+     "                       {\"polyline_sets\": [...]}, one set per layer named after\n"
+     "                       it, in the model format: paste it into a model and name\n"
+     "                       the sets in an excavation's recipe (a DXF mine plan\n"
+     "                       becomes an extrusion recipe)\n"
      "  --plugin ID          the importer to use\n"
      "  --param name=value   an importer parameter (repeatable)\n\n"
      "Exit code 0 on success, 1 when the importer returned invalid data, 2 on bad\n"
