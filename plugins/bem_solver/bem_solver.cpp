@@ -12,7 +12,6 @@
 #include <adit/parameter_reading.h>
 
 #include <chrono>
-#include <cstdlib>  // EXPERIMENT
 
 namespace adit::bem {
 
@@ -135,8 +134,6 @@ std::unique_ptr<Solution> BemSolver::solve(const SolveProblem& problem, const Pa
     CompressedOptions co;
     co.tolerance = options.tolerance;
     co.threads = data.threads;
-    if (const char* e = std::getenv("ADIT_ETA")) co.eta = std::atof(e);  // EXPERIMENT
-    if (const char* e = std::getenv("ADIT_LEAF")) co.leaf_size = std::atoi(e);  // EXPERIMENT
     co.max_iterations = options.max_iterations;
     const CompressedPlan plan = plan_compressed(data.mesh, co);
     if (memory_limit > 0 && plan.estimated_bytes > memory_limit)
