@@ -1,5 +1,6 @@
 #include "gui/app.h"
 
+#include "core/analysis/kept_results.h"
 #include "core/document/commands.h"
 #include "core/document/document_model.h"
 #include "core/model/model_file.h"
@@ -112,14 +113,16 @@ void App::new_document() {
 
 void App::open(const std::string& model_path) {
   auto contents = std::make_shared<render::ModelContents>();
+  auto kept = std::make_shared<core::KeptResults>();
   std::optional<RecoveredWork> restoring;
   if (offered_recovery && model_path == offered_recovery->model_path) restoring = offered_recovery;
   const bool started = worker.start(
       "Open " + file_name(model_path),
-      [this, model_path, contents](Progress& progress) {
+      [this, model_path, contents, kept](Progress& progress) {
         *contents = render::read_model(model_path, registry, progress, render::ModelErrors::List);
+        *kept = read_kept_results(model_path, *contents, progress);
       },
-      [this, model_path, contents, restoring] {
+      [this, model_path, contents, kept, restoring] {
         forget_solution();
         render::fill_document(*contents, document);
         modelling.forget_pending();  // its meshes were built by read_model
@@ -129,6 +132,7 @@ void App::open(const std::string& model_path) {
         for (const std::string& w : contents->warnings) log.warning(file_name(model_path) + ": " + w);
         model_errors.reset(contents->errors, document);
         report_model_errors(file_name(model_path));
+        if (model_errors.empty()) adopt_kept_results(std::move(*kept));
         if (restoring) {
           path = restoring->source;
           restored_unsaved_ = true;

@@ -25,6 +25,13 @@
 #include <optional>
 #include <string>
 
+namespace adit::core {
+struct KeptResults;
+}
+namespace adit::render {
+struct ModelContents;
+}
+
 namespace adit::gui {
 
 struct AppOptions {
@@ -143,6 +150,12 @@ class App {
   void on_document_change(const core::DocumentChange& change);
   void follow_field_stress();  // per frame: superpose a changed far field
   void forget_solution();
+  // Kept results (core/analysis/kept_results.h, app_analysis.cpp): read
+  // with the model on the worker, shown once it is open when current,
+  // reported when stale or damaged; an analysis keeps its results.
+  core::KeptResults read_kept_results(const std::string& model_path, const render::ModelContents& contents,
+                                      Progress& progress) const;
+  void adopt_kept_results(core::KeptResults kept);
   void report_model_errors(const std::string& file);  // to the log, and opens the window
   // The material's criterion configured, or nullptr when it has none or it
   // cannot be configured (the reason goes to the log: stresses still show).

@@ -1,15 +1,19 @@
 // The App's analysis actions: solving on the worker, storing results as
-// the "results" dataset, the first display, and far-field superposition.
+// the "results" dataset, the first display, far-field superposition, and
+// the results kept beside the model (opened with it, kept after a solve).
 #include "gui/app.h"
 
 #include "core/analysis/analysis_pipeline.h"
 #include "core/analysis/document_analysis.h"
+#include "core/analysis/kept_results.h"
 #include "core/document/commands.h"
 #include "meshcheck/solve_gate.h"
+#include "render/document_loading.h"
 
 #include <adit/error.h>
 
 #include <algorithm>
+#include <filesystem>
 
 namespace adit::gui {
 namespace {
@@ -17,6 +21,20 @@ namespace {
 void drop_field(FieldSet& set, const std::string& name) {
   auto& f = set.fields;
   f.erase(std::remove_if(f.begin(), f.end(), [&](const Field& x) { return x.name == name; }), f.end());
+}
+
+// Keeps a finished analysis beside the model; what happened, for the log.
+std::string keep_analysis(const std::filesystem::path& folder, const core::PluginRegistry& registry,
+                          const core::AnalysisRequest& request, const core::AnalysisRun& run, Progress& progress) {
+  if (request.accept_defective_meshes) return "results not kept: the meshes were solved despite the mesh check";
+  try {
+    const std::string why_not = core::keep_results(folder, registry, request, run.solved, run.results, progress);
+    return why_not.empty() ? "results kept in " + folder.string() : "results not kept: " + why_not;
+  } catch (const Cancelled&) {
+    throw;
+  } catch (const std::exception& e) {
+    return std::string("results not kept: ") + e.what();
+  }
 }
 
 bool same_field(const FieldStress& a, const FieldStress& b) {
@@ -109,19 +127,23 @@ void App::run_analysis(bool accept_defective_meshes) {
   request.accept_defective_meshes = accept_defective_meshes;
   auto run = std::make_shared<core::AnalysisRun>();
   auto refused = std::make_shared<std::vector<std::string>>();
+  auto kept_note = std::make_shared<std::string>();
+  const std::filesystem::path kept_folder =
+      path.empty() || !core::kept_results_enabled() ? std::filesystem::path() : core::kept_results_folder(path);
   const int generation = analysis_generation_;
   // Configured before the solve, so a bad parameter shows at once.
   std::shared_ptr<const core::MaterialStrength> strength = configured_strength();
   worker.start(
       "Analysis",
-      [this, run, refused, strength, request = std::move(request)](Progress& progress) {
+      [this, run, refused, kept_note, kept_folder, strength, request = std::move(request)](Progress& progress) {
         try {
           *run = core::run_analysis(registry, request, strength.get(), progress);
+          if (!kept_folder.empty()) *kept_note = keep_analysis(kept_folder, registry, request, *run, progress);
         } catch (const core::DefectiveMesh& e) {
           *refused = e.lines();
         }
       },
-      [this, run, refused, generation] {
+      [this, run, refused, kept_note, generation] {
         if (generation != analysis_generation_) return;  // the document was replaced meanwhile
         if (!refused->empty()) {
           refused_mesh_defects = *refused;
@@ -139,11 +161,51 @@ void App::run_analysis(bool accept_defective_meshes) {
         // The whole wait, then its parts.
         log.info("analysis: " + std::to_string(stats.nodes) + " nodes, " + stats.method + ", " +
                  std::to_string(stats.iterations) + " iterations, " + run->timing.summary().text());
+        if (!kept_note->empty()) log.info(*kept_note);
         if (document.ids(core::EntityKind::VisualLayer).empty() && registry.find("adit.visualizer.wall_contours"))
           add_visual_layer("adit.visualizer.wall_contours");
         // A far-field edit made while solving.
         field_stress_pending_ = true;
       });
+}
+
+core::KeptResults App::read_kept_results(const std::string& model_path, const render::ModelContents& contents,
+                                         Progress& progress) const {
+  core::KeptResults kept;
+  if (!core::kept_results_enabled()) return kept;
+  try {
+    // The request as the analysis would make it, from a document of its own
+    // (the job must not touch the App's).
+    core::Document scratch;
+    render::fill_document(contents, scratch);
+    const core::AnalysisRequest request = core::document_analysis_request(scratch);
+    const std::unique_ptr<core::MaterialStrength> strength = core::document_strength(registry, scratch.settings());
+    return core::open_kept_results(core::kept_results_folder(model_path), registry, request, strength.get(),
+                                   progress);
+  } catch (const Cancelled&) {
+    throw;
+  } catch (const std::exception& e) {
+    // No kept results can match a model that cannot be analysed as it is.
+    kept.message = e.what();
+  }
+  return kept;
+}
+
+void App::adopt_kept_results(core::KeptResults kept) {
+  using State = core::KeptResults::State;
+  if (kept.state == State::Missing || kept.state == State::NotKept) return;
+  if (kept.state != State::Current) {
+    log.warning(kept.message + " (not shown; Analysis > Run solves again)");
+    return;
+  }
+  // As configured_strength() records for an analysis, without configuring again.
+  results_criterion_ = document.settings().material.criterion;
+  results_method_ = document.settings().analysis.strength_factor;
+  analysis_ = std::make_shared<core::SolvedAnalysis>(std::move(kept.solved));
+  core::store_results(document, std::move(kept.results));
+  layers.set_solution(std::shared_ptr<const Solution>(analysis_, analysis_->solution.get()));
+  log.info(kept.message);
+  for (const std::string& note : kept.notes) log.info(note);
 }
 
 void App::clear_results() {

@@ -42,7 +42,7 @@ function(gui_test name timeout command)
   string(REPLACE "@GUI@" "xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>'" command "${command}")
   add_test(NAME ${name} COMMAND sh -c "${command}")
   set_tests_properties(${name} PROPERTIES
-    ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home" TIMEOUT ${timeout})
+    ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home;ADIT_KEPT_RESULTS=off" TIMEOUT ${timeout})
 endfunction()
 function(gui_screenshot_test name timeout shot args)
   gui_test(${name} ${timeout}
@@ -68,6 +68,18 @@ file(WRITE ${report_script} "analyse\nview iso\npicture ${report_dir}/walls.png 
 gui_test(gui_script_report 120
   "rm -rf '${report_dir}' && mkdir -p '${report_dir}' && @GUI@ --screenshot '${report_dir}/window.png' --frames 3 --script '${report_script}' '${examples}/sphere.adit' && for p in walls plan walls_60; do '$<TARGET_FILE:gui_screenshot_check>' \"${report_dir}/$p.png\" 20 80 10 90 || exit 1; done && ! cmp -s '${report_dir}/walls.png' '${report_dir}/plan.png' && ! cmp -s '${report_dir}/walls.png' '${report_dir}/walls_60.png'")
 
+# Kept results in the desktop program (docs/kept-results.md): a first run
+# analyses a copy of the sphere example and keeps its results; a second run
+# opens it with them and, without `analyse`, draws the same picture to the
+# byte; after a material edit on disk they are stale and the picture shows
+# no results (it differs).
+set(kept_dir ${PROJECT_BINARY_DIR}/tests/gui_kept_results)
+file(WRITE ${PROJECT_BINARY_DIR}/tests/gui_kept_analyse.script "analyse\nview iso\npicture ${kept_dir}/solved.png 640 400\n")
+file(WRITE ${PROJECT_BINARY_DIR}/tests/gui_kept_open.script
+  "layer adit.visualizer.wall_contours\nview iso\npicture ${kept_dir}/kept.png 640 400\n")
+gui_test(gui_kept_results 180
+  "rm -rf '${kept_dir}' && mkdir -p '${kept_dir}/surfaces' && cp '${examples}/sphere.adit' '${kept_dir}/' && cp '${examples}/surfaces/sphere.obj' '${kept_dir}/surfaces/' && export ADIT_KEPT_RESULTS=on && @GUI@ --screenshot '${kept_dir}/w1.png' --frames 3 --script '${PROJECT_BINARY_DIR}/tests/gui_kept_analyse.script' '${kept_dir}/sphere.adit' && test -f '${kept_dir}/sphere.adit.results/kept.json' && @GUI@ --screenshot '${kept_dir}/w2.png' --frames 3 --script '${PROJECT_BINARY_DIR}/tests/gui_kept_open.script' '${kept_dir}/sphere.adit' && cmp '${kept_dir}/solved.png' '${kept_dir}/kept.png' && sed -i 's/\"E\": *[0-9.e+]*/\"E\": 31000/' '${kept_dir}/sphere.adit' && @GUI@ --screenshot '${kept_dir}/w3.png' --frames 3 --script '${PROJECT_BINARY_DIR}/tests/gui_kept_open.script' '${kept_dir}/sphere.adit' && ! cmp -s '${kept_dir}/solved.png' '${kept_dir}/kept.png'")
+
 # The App's actions (no window: the viewport is never drawn).
 adit_add_test(gui_app_test
   SOURCES app_test.cpp app_recovery_test.cpp app_analysis_test.cpp app_strength_test.cpp ${gui_dir}/app.cpp ${gui_dir}/app_analysis.cpp ${gui_dir}/viewport.cpp ${gui_dir}/log.cpp
@@ -77,7 +89,7 @@ adit_add_test(gui_app_test
           app_modelling_test.cpp ${gui_dir}/modelling.cpp ${gui_dir}/work_plane_tool.cpp ${gui_dir}/script.cpp
           app_script_test.cpp ${gui_dir}/script_runner.cpp ${gui_dir}/script_settings.cpp ${gui_dir}/help_window.cpp
           ${gui_dir}/view_along.cpp
-          app_model_errors_test.cpp ${gui_dir}/model_errors.cpp
+          app_model_errors_test.cpp ${gui_dir}/model_errors.cpp app_kept_results_test.cpp
           ${gui_dir}/viewport_overlay.cpp ${gui_dir}/motion_quality.cpp ${gui_dir}/opaque_image.cpp
   LIBRARIES adit_render adit_core ImGui::ImGui Threads::Threads)
 target_include_directories(gui_app_test PRIVATE ${PROJECT_SOURCE_DIR}/host)
