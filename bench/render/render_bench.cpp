@@ -9,6 +9,13 @@
 // four-sample rows are the still frame's cost.
 //
 //   bench_render [MODEL] [--width W --height H] [--picture FILE.png] [--spacing S]
+//   bench_render --events N [--width W --height H] [--picture FILE.png]
+//
+// --events N: instead of the model, N seismic events (a synthetic
+// catalogue: 200 m cube, Gutenberg-Richter magnitudes with b = 1, 30 days)
+// drawn as spheres sized and coloured by magnitude, one instanced draw;
+// prints the time to build the event layer (what a time-window slider
+// costs per move, half the window shown) and the orbit's frame times.
 //
 // Besides wall-clock frame times it prints the process CPU time per frame
 // (all threads, llvmpipe's rasteriser threads included): on a machine
@@ -21,6 +28,7 @@
 #include "core/analysis/analysis_pipeline.h"
 #include "core/analysis/document_analysis.h"
 #include "render/document_loading.h"
+#include "render/document_scene.h"
 #include "render/gl_engine.h"
 #include "render/offscreen_context.h"
 #include "render/visual_layers.h"
@@ -35,6 +43,7 @@
 #include <ctime>
 #include <iostream>
 #include <numeric>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -70,6 +79,108 @@ core::GridSpec grid_around(const core::Document& document, double spacing) {
   return spec;
 }
 
+struct Run {
+  int width, height, samples;
+  double mean = 0, median = 0, worst = 0, cpu = 0;
+};
+
+// 36 frames orbiting the scene, each timed.
+void orbit(render::GlEngine& engine, render::SceneRenderer& renderer, const render::Scene& scene, Run& run,
+           const std::string& picture) {
+  engine.set_samples(run.samples);
+  run.samples = engine.samples();
+  render::FrameSettings frame;
+  frame.width = run.width;
+  frame.height = run.height;
+  frame.camera.set_axes(scene.axes);
+  frame.camera.set_view(render::ViewPreset::Iso);
+  frame.camera.fit(renderer.bounds(scene), float(run.width) / float(run.height));
+  renderer.draw(scene, frame);  // warm-up: framebuffer, shaders
+  engine.finish();
+  const int steps = 36;
+  std::vector<double> frame_ms;
+  double cpu_ms = 0;
+  for (int s = 0; s < steps; ++s) {
+    frame.camera.orbit(2.0f * 3.14159265f / steps, 0.0f);
+    const auto tf = Clock::now();
+    const double cf = process_cpu_ms();
+    renderer.draw(scene, frame);
+    engine.finish();
+    frame_ms.push_back(ms_since(tf));
+    cpu_ms += process_cpu_ms() - cf;
+    if (s == steps / 8 && !picture.empty()) render::write_png(engine.read_pixels(), picture);
+  }
+  std::sort(frame_ms.begin(), frame_ms.end());
+  run.mean = std::accumulate(frame_ms.begin(), frame_ms.end(), 0.0) / frame_ms.size();
+  run.median = frame_ms[frame_ms.size() / 2];
+  run.worst = frame_ms.back();
+  run.cpu = cpu_ms / steps;
+}
+
+void print_run(const Run& run) {
+  std::printf("%s %4dx%-4d %d sample%s: mean %6.1f ms, median %6.1f ms, worst %6.1f ms, CPU %6.1f ms (36 frames%s)\n",
+              run.samples == 1 ? "orbit frame (moving)" : "still frame         ", run.width, run.height, run.samples,
+              run.samples == 1 ? " " : "s", run.mean, run.median, run.worst, run.cpu,
+              run.samples == 1 ? "; target < 33 ms" : "");
+}
+
+int events_bench(std::size_t count, int width, int height, const std::string& picture) {
+  std::mt19937_64 random(13);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::exponential_distribution<double> above(std::log(10.0));  // b = 1
+  PointSet events;
+  Field time{"time", FieldKind::Scalar, "s", {}}, magnitude{"magnitude", FieldKind::Scalar, "", {}};
+  for (std::size_t i = 0; i < count; ++i) {
+    // Clustered in a few blobs so some spheres overlap, as real seismicity does.
+    const double blob = double(i % 5) * 40.0 - 80.0;
+    events.positions.push_back({500000.0 + blob + 60.0 * (unit(random) - 0.5), 6000000.0 + 200.0 * (unit(random) - 0.5),
+                                -800.0 + 200.0 * (unit(random) - 0.5)});
+    time.values.push_back(1.77e9 + 30.0 * 86400.0 * unit(random));
+    magnitude.values.push_back(-2.0 + above(random));
+  }
+  events.attributes.set(time);
+  events.attributes.set(magnitude);
+  core::Document document;
+  core::DatasetData data;
+  data.source_file = "synthetic";
+  data.point_sets.push_back(events);
+  document.add("events", std::move(data));
+
+  render::SceneOptions options;
+  options.events.defaults.filter.from = 1.77e9;
+  options.events.defaults.filter.to = 1.77e9 + 15.0 * 86400.0;
+  auto t0 = Clock::now();
+  const int builds = 5;
+  for (int b = 0; b < builds; ++b) render::scene_from_document(document, options);
+  const double window_ms = ms_since(t0) / builds;
+  options.events.defaults.filter = {};
+  t0 = Clock::now();
+  const render::Scene scene = render::scene_from_document(document, options);
+  const double build_ms = ms_since(t0);
+  const std::size_t facets = scene.layers.at(0).glyphs.shape.indices.size() / 3;
+
+  auto context = render::create_egl_surfaceless_context();
+  render::GlEngine engine;
+  std::vector<Run> runs = {{width, height, 4}, {width, height, 1}, {970, 620, 4}, {970, 620, 1}};
+  t0 = Clock::now();
+  double upload_ms = 0;
+  {
+    render::SceneRenderer renderer(engine);
+    renderer.upload(scene);
+    engine.finish();
+    upload_ms = ms_since(t0);
+    for (Run& run : runs) orbit(engine, renderer, scene, run, &run == &runs.front() ? picture : "");
+  }
+  for (const std::string& e : engine.take_errors()) std::cerr << "bench_render: " << e << "\n";
+  std::printf("events             %zu spheres of %zu triangles, one instanced draw\n", count, facets);
+  std::printf("renderer           %s\n", render::GlEngine::driver_description().c_str());
+  std::printf("event layer built  %.1f ms (all events), %.1f ms (a 15-day window, half of them)\n", build_ms,
+              window_ms);
+  std::printf("uploaded           %.1f ms\n", upload_ms);
+  for (const Run& run : runs) print_run(run);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -77,8 +188,13 @@ int main(int argc, char** argv) {
   std::string picture;
   int width = 1280, height = 800;
   double spacing = 3.0;
+  std::size_t events = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
+    if (arg == "--events" && i + 1 < argc) {
+      events = std::stoul(argv[++i]);
+      continue;
+    }
     if (arg == "--width" && i + 1 < argc) width = std::stoi(argv[++i]);
     else if (arg == "--height" && i + 1 < argc) height = std::stoi(argv[++i]);
     else if (arg == "--picture" && i + 1 < argc) picture = argv[++i];
@@ -86,6 +202,7 @@ int main(int argc, char** argv) {
     else model = arg;
   }
   try {
+    if (events > 0) return events_bench(events, width, height, picture);
     core::PluginRegistry registry(core::PluginRegistry::standard_folders());
     registry.rescan();
     core::Document document;
@@ -126,10 +243,6 @@ int main(int argc, char** argv) {
 
     auto context = render::create_egl_surfaceless_context();
     render::GlEngine engine;
-    struct Run {
-      int width, height, samples;
-      double mean = 0, median = 0, worst = 0, cpu = 0;
-    };
     // The full picture size, and the desktop program's viewport in its
     // default 1280 x 800 window; with and without 4x multisampling.
     // (samples() reports what the engine draws with; 1 is really one.)
@@ -137,37 +250,7 @@ int main(int argc, char** argv) {
     {
       render::SceneRenderer renderer(engine);
       renderer.upload(scene);
-      for (Run& run : runs) {
-        engine.set_samples(run.samples);
-        run.samples = engine.samples();
-        render::FrameSettings frame;
-        frame.width = run.width;
-        frame.height = run.height;
-        frame.camera.set_axes(scene.axes);
-        frame.camera.set_view(render::ViewPreset::Iso);
-        frame.camera.fit(renderer.bounds(scene), float(run.width) / float(run.height));
-        renderer.draw(scene, frame);  // warm-up: framebuffer, shaders
-        engine.finish();
-        const int steps = 36;
-        std::vector<double> frame_ms;
-        double cpu_ms = 0;
-        for (int s = 0; s < steps; ++s) {
-          frame.camera.orbit(2.0f * 3.14159265f / steps, 0.0f);
-          const auto tf = Clock::now();
-          const double cf = process_cpu_ms();
-          renderer.draw(scene, frame);
-          engine.finish();
-          frame_ms.push_back(ms_since(tf));
-          cpu_ms += process_cpu_ms() - cf;
-          if (s == steps / 8 && &run == &runs.front() && !picture.empty())
-            render::write_png(engine.read_pixels(), picture);
-        }
-        std::sort(frame_ms.begin(), frame_ms.end());
-        run.mean = std::accumulate(frame_ms.begin(), frame_ms.end(), 0.0) / frame_ms.size();
-        run.median = frame_ms[frame_ms.size() / 2];
-        run.worst = frame_ms.back();
-        run.cpu = cpu_ms / steps;
-      }
+      for (Run& run : runs) orbit(engine, renderer, scene, run, &run == &runs.front() ? picture : "");
     }
     for (const std::string& e : engine.take_errors()) std::cerr << "bench_render: " << e << "\n";
     std::printf("model              %s\n", model.c_str());
@@ -177,11 +260,7 @@ int main(int argc, char** argv) {
                 spec.cells[1] + 1, spec.cells[2] + 1);
     std::printf("layers built       %.1f ms, %zu scene layers, %zu triangles\n", build_ms, scene.layers.size(),
                 triangles);
-    for (const Run& run : runs)
-      std::printf("%s %4dx%-4d %d sample%s: mean %6.1f ms, median %6.1f ms, worst %6.1f ms, CPU %6.1f ms (36 frames%s)\n",
-                  run.samples == 1 ? "orbit frame (moving)" : "still frame         ", run.width, run.height,
-                  run.samples, run.samples == 1 ? " " : "s", run.mean, run.median, run.worst, run.cpu,
-                  run.samples == 1 ? "; target < 33 ms" : "");
+    for (const Run& run : runs) print_run(run);
     return errors.empty() ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "bench_render: " << e.what() << "\n";

@@ -10,6 +10,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -208,10 +209,13 @@ void draw_seismic_panel(App& app) {
   picked_event_window(app);
   if (catalogues.empty()) return;
   const ImGuiViewport* screen = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(screen->WorkPos.x + screen->WorkSize.x - 12.0f * ImGui::GetFontSize(),
-                                 screen->WorkPos.y + 0.45f * screen->WorkSize.y),
-                          ImGuiCond_FirstUseEver, ImVec2(1.0f, 0.0f));
-  ImGui::SetNextWindowSize(ImVec2(25.0f * ImGui::GetFontSize(), 0.0f), ImGuiCond_FirstUseEver);
+  // Bottom right of the viewport, above the log, clear of the colour bars.
+  const float font = ImGui::GetFontSize();
+  const float log_height = std::clamp(screen->WorkSize.y * 0.2f, 110.0f, 220.0f);
+  ImGui::SetNextWindowPos(ImVec2(screen->WorkPos.x + screen->WorkSize.x - 0.5f * font,
+                                 screen->WorkPos.y + screen->WorkSize.y - log_height - 0.5f * font),
+                          ImGuiCond_FirstUseEver, ImVec2(1.0f, 1.0f));
+  ImGui::SetNextWindowSize(ImVec2(24.0f * font, 0.42f * screen->WorkSize.y), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.9f);
   if (ImGui::Begin("Seismic", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
     for (const auto& [name, events] : catalogues) {

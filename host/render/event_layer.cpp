@@ -135,6 +135,13 @@ std::vector<std::string> colourable_attributes(const PointSet& events) {
 }
 
 RenderMesh event_sphere(int subdivisions) {
+  if (subdivisions < 0) {  // an octahedron: 8 triangles
+    RenderMesh mesh;
+    mesh.positions = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    mesh.normals = mesh.positions;
+    mesh.indices = {0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5};
+    return mesh;
+  }
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
   std::vector<Vec3> v = {{-1, t, 0}, {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
                          {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
@@ -179,9 +186,13 @@ EventGlyphs event_glyphs(const PointSet& events, const EventDisplay& display,
   SceneLayer& layer = out.layer;
   layer.name = name;
   layer.kind = LayerKind::Glyphs;
-  // Fewer facets for big catalogues: 320 triangles look round, 20 keep
-  // 100,000 events quick on a software renderer.
-  layer.glyphs.shape = event_sphere(out.total <= 5000 ? 2 : out.total <= 30000 ? 1 : 0);
+  // Fewer facets for big catalogues: 320 triangles look round; on a
+  // software renderer the frame time follows the triangle count, so a
+  // catalogue past 50,000 events gets octahedra (a few pixels each there).
+  layer.glyphs.shape = event_sphere(out.total <= 5000    ? 2
+                                    : out.total <= 20000 ? 1
+                                    : out.total <= 50000 ? 0
+                                                         : -1);
   // The range of the whole catalogue, so colours do not shift with the window.
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (double v : colouring.values)

@@ -106,7 +106,8 @@ std::vector<std::pair<std::string, std::string>> event_attributes(const PointSet
                                                                   std::size_t i);
 
 // The low-poly sphere every event is drawn as (an icosahedron subdivided
-// `subdivisions` times: 20 * 4^n triangles, unit radius, smooth normals).
+// `subdivisions` times: 20 * 4^n triangles, unit radius, smooth normals;
+// below 0 an octahedron, 8 triangles).
 RenderMesh event_sphere(int subdivisions);
 
 }  // namespace adit::render

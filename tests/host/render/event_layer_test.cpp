@@ -174,9 +174,9 @@ TEST_CASE("picking an event returns its attributes, at mine coordinates too") {
 }
 
 TEST_CASE("the event sphere is a closed unit sphere") {
-  for (int n : {0, 1, 2}) {
+  for (int n : {-1, 0, 1, 2}) {
     const RenderMesh sphere = event_sphere(n);
-    CHECK(sphere.indices.size() == 3u * 20u * std::size_t(std::pow(4, n)));
+    CHECK(sphere.indices.size() == (n < 0 ? 24u : 3u * 20u * std::size_t(std::pow(4, n))));
     for (Vec3 p : sphere.positions) CHECK(norm(p) == Approx(1.0));
     // Outward: each triangle's normal points away from the centre.
     for (std::size_t i = 0; i < sphere.indices.size(); i += 3) {
