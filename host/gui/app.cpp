@@ -33,6 +33,10 @@ App::App(const AppOptions& options)
       recent((std::filesystem::path(config_folder()) / "recent-files.txt").string()),
       recovery(state_folder(), options.autosave_interval),
       offer_recovery_(options.offer_recovery) {
+  // Visual layers build off the GUI thread: a visualizer that hangs leaves
+  // the window responsive (render/layer_build_job.h).
+  layers.set_background(options.layers_in_background);
+  layers.set_patience(options.layer_patience);
   rescan_plugins();
   document_token_ = document.subscribe([this](const core::DocumentChange& change) { on_document_change(change); });
   viewport.set_overlay([this](Viewport& v) { draw_modelling_overlay(*this, v); });
@@ -73,7 +77,7 @@ App::~App() {
 }
 
 void App::rescan_plugins() {
-  if (worker.busy()) {
+  if (worker.busy() || layers.building()) {
     log.warning("plugins are rescanned when the current work has finished");
     return;
   }
@@ -232,6 +236,9 @@ void App::request_quit() {
 
 void App::tick() {
   worker.poll();
+  const render::VisualLayerBuilder::News layer_news = layers.poll();
+  if (layer_news.finished) viewport.scene_changed();
+  for (const std::string& message : layer_news.not_responding) log.warning(message);
   // Every change is followed by plugin work (meshes, visual layers), which
   // could crash: the change reaches the recovery file before it runs.
   protect_unsaved_work();
@@ -240,7 +247,7 @@ void App::tick() {
   follow_criterion();
   seismic.frame(*this);
   autosave();
-  if (pending_picture_ && !worker.busy() && !modelling.rebuild_pending()) {
+  if (pending_picture_ && !worker.busy() && !modelling.rebuild_pending() && !layers.building()) {
     viewport.request_picture(pending_picture_->path, pending_picture_->width, pending_picture_->height);
     pending_picture_.reset();
   }

@@ -41,6 +41,13 @@ struct AppOptions {
   // which also never remove it).
   bool offer_recovery = true;
   std::chrono::seconds autosave_interval = std::chrono::minutes(3);
+  // How long a picture waits for a visual layer whose build shows no
+  // progress before it is drawn without that layer.
+  std::chrono::seconds layer_patience = std::chrono::minutes(1);
+  // Visual layers build on threads of their own, so a visualizer that hangs
+  // leaves the window responsive; false builds them when the scene is
+  // (window-free tests that read the scene at once).
+  bool layers_in_background = true;
 };
 
 // Which modal popup is open (ImGui path-entry dialogs and questions).
@@ -88,6 +95,10 @@ class App {
   // With parameters ("adit.visualizer.cutting_plane:orientation=plan,positions=-20"); one
   // undo step; a bad spec or value goes to the log.
   void add_visual_layer(const render::LayerSpec& spec);
+  // Gives up on the layer's build that does not return: the layer shows as
+  // failed, the rest of the document is untouched (the Visuals panel's
+  // Abandon button).
+  void abandon_layer_build(core::EntityId layer);
   // Mesh checks (app_mesh_check.cpp): Geometry > Check meshes runs the
   // checks on the worker over every excavation mesh; the panel lists the
   // rows; selecting one frames and highlights it. Results go stale when an

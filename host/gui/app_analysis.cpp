@@ -225,12 +225,18 @@ void App::follow_field_stress() {
     return;
   }
   if (same_field(field, analysis_->field_stress)) return;
+  // The worker changes the solution's far field: no layer build may
+  // evaluate it meanwhile. New ones build without it; those running finish
+  // first (until then the update waits, retried every frame).
+  layers.set_solution(nullptr);
+  if (layers.solution_in_use(analysis_->solution.get())) {
+    field_stress_pending_ = true;
+    return;
+  }
   auto analysis = analysis_;
   auto results = std::make_shared<core::DatasetData>();
   std::vector<Grid3D> grids = core::document_grids(document);
   std::shared_ptr<const core::MaterialStrength> strength = configured_strength();
-  // The worker changes the solution's far field: no layer evaluates it meanwhile.
-  layers.set_solution(nullptr);
   worker.start(
       "Update results",
       [analysis, results, field, strength, grids = std::move(grids)](Progress& progress) mutable {
@@ -243,6 +249,13 @@ void App::follow_field_stress() {
         layers.set_solution(std::shared_ptr<const Solution>(analysis_, analysis_->solution.get()));
         field_stress_pending_ = true;  // edits made meanwhile
       });
+}
+
+void App::abandon_layer_build(core::EntityId layer) {
+  const std::string message = layers.abandon(layer);
+  if (message.empty()) return;
+  log.error(message);
+  viewport.scene_changed();
 }
 
 void App::add_visual_layer(const std::string& plugin_id) { add_visual_layer(render::LayerSpec{plugin_id, {}}); }

@@ -47,7 +47,9 @@ constexpr const char* kUsage =
     "  --quality             colour the meshes by aspect ratio (View menu)\n"
     "  --script FILE         run modelling actions from FILE once the model is open\n"
     "  --orbit-bench N       once all is built, orbit a full turn in N timed frames, print, exit\n"
-    "  --autosave SECONDS    how often unsaved work is kept for crash recovery (default 180)\n";
+    "  --autosave SECONDS    how often unsaved work is kept for crash recovery (default 180)\n"
+    "  --layer-patience SECONDS  how long a picture waits for a visual layer whose build shows\n"
+    "                        no progress before it is drawn without it (default 60)\n";
 
 bool parse(int argc, char** argv, CommandLine& line) {
   for (int i = 1; i < argc; ++i) {
@@ -82,6 +84,10 @@ bool parse(int argc, char** argv, CommandLine& line) {
       const int seconds = std::stoi(value("--autosave"));
       if (seconds < 1) throw adit::Error("--autosave needs a number of seconds, at least 1");
       line.app.autosave_interval = std::chrono::seconds(seconds);
+    } else if (arg == "--layer-patience") {
+      const int seconds = std::stoi(value("--layer-patience"));
+      if (seconds < 1) throw adit::Error("--layer-patience needs a number of seconds, at least 1");
+      line.app.layer_patience = std::chrono::seconds(seconds);
     } else if (arg == "--quality") {
       line.quality = true;
     } else if (arg == "--demo-mesh") {  // hidden: a built-in test surface
@@ -128,6 +134,7 @@ int run(const CommandLine& line) {
   while (!app.quit_requested()) {
     // Ready: opened, analysed when asked, scripted, meshes rebuilt.
     const bool ready = !app.worker.busy() && !app.modelling.rebuild_pending() &&
+                       !app.layers.building() &&
                        (line.script.empty() || script_done) && (!line.analyse || (analysis_started && app.has_solution()));
     bench.before_frame(app.viewport, ready);
     if (bench.active() && line.analyse && analysis_started && !app.worker.busy() && !app.has_solution()) {
@@ -141,7 +148,8 @@ int run(const CommandLine& line) {
     }
     // A screenshot shows the loaded model: wait for the worker first.
     if (screenshot) app.worker.wait();
-    window.begin_frame(!screenshot && !bench.active() && !app.worker.busy() && !app.viewport.refine_pending());
+    window.begin_frame(!screenshot && !bench.active() && !app.worker.busy() &&
+                       !app.layers.building() && !app.viewport.refine_pending());
     app.tick();
     // A line at a time, each after the work the previous one started (the
     // open job first, like --analyse): gui/script_runner.h.
@@ -174,11 +182,15 @@ int run(const CommandLine& line) {
     // within a generous number of frames) and for a still view drawn at the
     // full sample count (a few frames' grace for a layout still settling).
     ++frames;
+    // Layer builds take what time they take (not frames); one that does
+    // not return stops counting as building after the layers' patience.
+    if (app.layers.building()) frames = std::min(frames, line.frames);
     if (screenshot && app.picture_pending() && frames >= line.frames + 100) {
       app.log.error("a picture asked for was not written in " + std::to_string(frames) + " frames");
       failed = true;
     }
     if (screenshot && frames >= line.frames && (!app.picture_pending() || failed) &&
+        !app.layers.building() &&
         (line.script.empty() || script_done || failed) &&
         (!app.viewport.refine_pending() || frames >= line.frames + 10)) {
       try {

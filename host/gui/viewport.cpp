@@ -200,7 +200,12 @@ void Viewport::draw(const core::Document& document, render::VisualLayerBuilder& 
     renderer_->draw(scene_, frame);
   }
   for (const std::string& e : engine_->take_errors()) log.error(e);
-  if (picture_) {
+  // A picture waits for the layers' builds; one that shows no progress for
+  // the builder's patience is left out, and the picture says so.
+  if (picture_ && !layers.building()) {
+    for (const std::string& stuck : layers.stuck_layers())
+      log.error("picture " + picture_->path + " drawn without " + stuck +
+                ": its build does not return");
     write_picture(log);
     // The viewport shows its own frame again, drawn at once.
     const FramePlan again = motion_.plan(camera_.view_matrix(), width, height, true);

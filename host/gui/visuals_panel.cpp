@@ -2,7 +2,9 @@
 // each (a click selects: the properties panel edits the parameters), a
 // menu to add a layer of any loaded visualizer, and for a selected cutting
 // plane an offset slider that sweeps it through the grid as it is dragged
-// (one undo step per drag).
+// (one undo step per drag). A layer whose build runs says so; one that
+// shows no progress for a few seconds is "not responding" with an Abandon
+// button (its build runs on a thread of its own: the window stays usable).
 #include "gui/app.h"
 #include "gui/panels.h"
 
@@ -11,6 +13,7 @@
 #include <imgui.h>
 
 #include <cstdio>
+#include <string>
 
 namespace adit::gui {
 namespace {
@@ -38,6 +41,23 @@ double current_offset(const ParamValues& params, std::pair<double, double> range
       }
     }
   return 0.5 * (range.first + range.second);
+}
+
+// "building..." beside a layer whose build runs; "not responding" and an
+// Abandon button when it shows no progress.
+void build_status(App& app, core::EntityId id) {
+  const render::LayerBuildStatus status = app.layers.status(id);
+  if (status.state == render::LayerBuildState::Idle) return;
+  ImGui::SameLine();
+  if (status.state == render::LayerBuildState::Building) {
+    ImGui::TextDisabled("building...");
+    return;
+  }
+  const std::string text =
+      "not responding (" + std::to_string(status.silent.count() / 1000) + " s)";
+  ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.35f, 1.0f), "%s", text.c_str());
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Abandon")) app.abandon_layer_build(id);
 }
 
 // True while the slider is held.
@@ -81,7 +101,11 @@ void draw_visuals_panel(App& app) {
         app.undo_stack.push(core::SetVisualLayerCommand::visible(id, visible));
       ImGui::SameLine();
       const std::string label = entity.name + "  (" + layer.plugin + ")";
-      if (ImGui::Selectable(label.c_str(), app.selected == id)) app.selected = id;
+      // Narrow while a build's status shows beside it.
+      const bool idle = app.layers.status(id).state == render::LayerBuildState::Idle;
+      const ImVec2 size(idle ? 0.0f : ImGui::CalcTextSize(label.c_str()).x, 0.0f);
+      if (ImGui::Selectable(label.c_str(), app.selected == id, 0, size)) app.selected = id;
+      build_status(app, id);
       if (app.selected == id && layer.plugin == "adit.visualizer.cutting_plane")
         sweeping = plane_sweep(app, entity, layer) || sweeping;
       ImGui::PopID();

@@ -6,7 +6,9 @@ namespace adit::core {
 
 namespace {
 
-// One slot per thread that ever called a plugin, claimed on its first call.
+// One slot per living thread that called a plugin, claimed on its first
+// call and given back when the thread ends (the desktop program starts a
+// thread per job and per visual layer build, thousands in a long session).
 // Threads past the last slot go unmarked (their crashes are reported
 // without a name), which keeps the marker free of locks and allocation.
 constexpr int kSlots = 256;
@@ -18,10 +20,27 @@ struct Slot {
 };
 
 Slot slots[kSlots];
+
+// The calling thread's slot: a plain int, so the handlers read it without
+// the thread-local initialisation a destructor would bring.
 thread_local int own_slot = -1;
+
+// Frees the slot when the thread ends; touched only when claiming.
+struct SlotRelease {
+  bool armed = false;
+  ~SlotRelease() {
+    if (own_slot < 0 || own_slot >= kSlots) return;
+    slots[own_slot].link.store(nullptr, std::memory_order_release);
+    slots[own_slot].method.store(nullptr, std::memory_order_relaxed);
+    slots[own_slot].claimed.store(false, std::memory_order_release);
+    own_slot = -1;
+  }
+};
+thread_local SlotRelease slot_release;
 
 int claim_slot() {
   if (own_slot >= 0) return own_slot;
+  slot_release.armed = true;  // first used here, so it runs at this thread's exit
   for (int i = 0; i < kSlots; ++i) {
     bool expected = false;
     if (slots[i].claimed.compare_exchange_strong(expected, true)) return own_slot = i;

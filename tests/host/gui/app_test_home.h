@@ -21,9 +21,12 @@ inline std::filesystem::path fresh_app_home(const char* name) {
   return home;
 }
 
+// Layers are built when the scene is (not in the background), so a test
+// reads them at once.
 inline AppOptions quiet_options() {
   AppOptions options;
   options.offer_recovery = false;
+  options.layers_in_background = false;
   return options;
 }
 

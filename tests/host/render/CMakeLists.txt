@@ -79,6 +79,13 @@ adit_add_test(render_multisampling_test SOURCES multisampling_test.cpp LIBRARIES
 adit_add_test(render_layer_input_cache_test SOURCES layer_input_cache_test.cpp LIBRARIES adit_render)
 add_dependencies(render_layer_input_cache_test cutting_plane wall_contours)
 
+# Layers built in the background (the desktop program), with the hanging and
+# throwing visualizers of the faulty fixture plugin.
+adit_add_test(render_layer_background_test SOURCES layer_background_test.cpp LIBRARIES adit_render)
+add_dependencies(render_layer_background_test cutting_plane faulty_runtime_plugin adit-plugin-probe)
+target_compile_definitions(render_layer_background_test PRIVATE
+  ADIT_FAULTY_RUNTIME_PLUGIN="$<TARGET_FILE:faulty_runtime_plugin>")
+
 # A model's datasets read on opening, with their entries' importer parameters.
 adit_add_test(render_dataset_loading_test SOURCES dataset_loading_test.cpp LIBRARIES adit_render)
 add_dependencies(render_dataset_loading_test catalogue_import)

@@ -47,3 +47,41 @@ add_test(NAME faulty_plugin_gui_crash_is_named_and_the_edit_kept COMMAND sh -c
    grep -l '41250.5' '${faulty_gui_dir}/crash'/recovery-*.adit")
 set_tests_properties(faulty_plugin_gui_starts_and_draws faulty_plugin_gui_crash_is_named_and_the_edit_kept
   PROPERTIES TIMEOUT 120)
+
+# A visual layer whose visualizer never returns builds off the GUI thread:
+# while it hangs the model is saved (twice: while it builds and after a
+# picture went on without it) and the program quits, all within seconds of
+# the analysis; the picture names the layer it left out.
+set(hang_dir ${faulty_gui_dir}/hanging)
+file(WRITE ${faulty_gui_dir}/hanging.script
+  "analyse\nlayer test.visualizer.hanging\nlayer-show test.visualizer.hanging\nsave ${hang_dir}/while_building.adit\n"
+  "picture ${hang_dir}/picture.png 640 400\nsave ${hang_dir}/after_picture.adit\nquit\n")
+add_test(NAME faulty_plugin_gui_hanging_layer_leaves_save_and_quit COMMAND sh -c
+  "rm -rf '${hang_dir}' && mkdir -p '${hang_dir}' && start=$(date +%s) && \
+   ADIT_GUI_HOME='${hang_dir}' XDG_CACHE_HOME='${hang_dir}/cache' ${faulty_gui_env} \
+   ${faulty_gui} --layer-patience 3 --script '${faulty_gui_dir}/hanging.script' \
+   '${PROJECT_SOURCE_DIR}/assets/examples/sphere.adit' 2> '${hang_dir}/err.txt'; code=$?; \
+   seconds=$(( $(date +%s) - start )); cat '${hang_dir}/err.txt'; echo exit code $code after $seconds s; \
+   test $code -eq 0 && test $seconds -lt 60 && \
+   grep -q \"picture ${hang_dir}/picture.png drawn without layer 'test.visualizer.hanging' (test.visualizer.hanging): its build does not return\" '${hang_dir}/err.txt' && \
+   '$<TARGET_FILE:gui_screenshot_check>' '${hang_dir}/picture.png' 20 80 10 90 && \
+   for saved in while_building after_picture; do grep -q '\"plugin\": \"test.visualizer.hanging\"' \"${hang_dir}/$saved.adit\" && \
+     ADIT_PLUGIN_PATH='$<TARGET_FILE_DIR:faulty_runtime_plugin>' '$<TARGET_FILE:adit>' validate \"${hang_dir}/$saved.adit\" || exit 1; done")
+
+# A visualizer that throws fails its layer with the plugin named in the
+# log; the rest of the document is untouched and saved as it was.
+set(throw_dir ${faulty_gui_dir}/throwing)
+file(WRITE ${faulty_gui_dir}/throwing.script
+  "analyse\nlayer test.visualizer.throwing\npicture ${throw_dir}/picture.png 640 400\nsave ${throw_dir}/saved.adit\nquit\n")
+add_test(NAME faulty_plugin_gui_throwing_layer_is_named_and_the_document_kept COMMAND sh -c
+  "rm -rf '${throw_dir}' && mkdir -p '${throw_dir}' && \
+   ADIT_GUI_HOME='${throw_dir}' XDG_CACHE_HOME='${throw_dir}/cache' ${faulty_gui_env} \
+   ${faulty_gui} --script '${faulty_gui_dir}/throwing.script' \
+   '${PROJECT_SOURCE_DIR}/assets/examples/sphere.adit' 2> '${throw_dir}/err.txt'; code=$?; \
+   cat '${throw_dir}/err.txt'; echo exit code $code; test $code -eq 0 && \
+   grep -q \"adit-gui: layer 'test.visualizer.throwing' (test.visualizer.throwing): build failed on purpose\" '${throw_dir}/err.txt' && \
+   '$<TARGET_FILE:gui_screenshot_check>' '${throw_dir}/picture.png' 20 80 10 90 && \
+   grep -q '\"plugin\": \"test.visualizer.throwing\"' '${throw_dir}/saved.adit' && \
+   ADIT_PLUGIN_PATH='$<TARGET_FILE_DIR:faulty_runtime_plugin>' '$<TARGET_FILE:adit>' validate '${throw_dir}/saved.adit'")
+set_tests_properties(faulty_plugin_gui_hanging_layer_leaves_save_and_quit
+  faulty_plugin_gui_throwing_layer_is_named_and_the_document_kept PROPERTIES TIMEOUT 180)

@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -237,4 +238,74 @@ TEST_CASE("a second Ctrl+C ends adit solve at once when the criterion never retu
   CHECK(code == 130);
   CHECK(seconds < 0.5);
   CHECK_THAT(slurp(solve.err), Catch::Contains("did not return from sigma1_at_failure"));
+}
+
+namespace {
+
+// Processor seconds the process has used (/proc/PID/stat: utime + stime).
+double cpu_seconds(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  const std::size_t end_of_name = text.rfind(')');
+  if (end_of_name == std::string::npos) return 0.0;
+  std::istringstream fields(text.substr(end_of_name + 2));
+  std::string field;
+  unsigned long long utime = 0, stime = 0;
+  for (int n = 3; fields >> field; ++n) {
+    if (n == 14) utime = std::stoull(field);
+    if (n == 15) {
+      stime = std::stoull(field);
+      break;
+    }
+  }
+  return double(utime + stime) / double(::sysconf(_SC_CLK_TCK));
+}
+
+}  // namespace
+
+TEST_CASE("Ctrl+C ends adit viz with 130 within 2 s when the visualizer never returns") {
+  Workspace work;
+  const std::string results = (work.path / "results").string();
+  REQUIRE(run_adit("solve '" + work.model(kMohrCoulomb, kMohrCoulombParameters) + "' --out '" + results + "'", kFaulty,
+                   work.environment())
+              .exit_code == 0);
+  const fs::path err = work.path / "err.txt", picture = work.path / "layer.vtp";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const std::string command = work.environment() + " XDG_DATA_HOME=/nonexistent ADIT_PLUGIN_PATH='" + kFaulty +
+                                "' exec '" ADIT_BINARY_DIR "/bin/adit' viz test.visualizer.hanging --input '" +
+                                results + "' -o '" + picture.string() + "' >/dev/null 2>'" + err.string() +
+                                "' </dev/null";
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Reading the results takes a fraction of a second of processor time;
+  // past 1.5 s it spins in the visualizer's build.
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (cpu_seconds(pid) < 1.5 && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ::kill(pid, SIGINT);
+  const auto sent = std::chrono::steady_clock::now();
+  int status = 0;
+  bool ended = false;
+  while (std::chrono::steady_clock::now() - sent < std::chrono::seconds(5)) {
+    if (::waitpid(pid, &status, WNOHANG) == pid) {
+      ended = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  if (!ended) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+  }
+  INFO(slurp(err));
+  REQUIRE(ended);
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);
+  CHECK(seconds < 2.0);
+  CHECK_THAT(slurp(err), Catch::Contains("adit: stopped on Ctrl+C; plugin 'test.visualizer.hanging' (" +
+                                         kRuntimePlugin + ") did not return from build"));
+  CHECK_FALSE(fs::exists(picture));
 }

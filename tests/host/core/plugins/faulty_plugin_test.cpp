@@ -65,7 +65,9 @@ TEST_CASE("a library that crashes while loading is refused with the signal and n
   CHECK(runtime.loaded);
   CHECK(runtime.component_ids == std::vector<std::string>{"test.failure_criterion.crashing",
                                                           "test.failure_criterion.hanging",
-                                                          "test.visualizer.crashing"});
+                                                          "test.visualizer.crashing",
+                                                          "test.visualizer.hanging",
+                                                          "test.visualizer.throwing"});
   CHECK(registry.create<adit::FailureCriterion>("test.failure_criterion.crashing")->name() ==
         "Crashing criterion fixture");
   // Probed: what the handshake accepted, and only that.

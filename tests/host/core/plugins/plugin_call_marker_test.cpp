@@ -80,3 +80,17 @@ TEST_CASE("handler text is formatted without allocation and truncated safely") {
   CHECK(std::string(buffer) == "signal -11 ");
   CHECK(used == sizeof buffer - 1);
 }
+
+TEST_CASE("threads that ended give their slot back, so later threads are still named") {
+  // More threads than there are slots (256), one after another, as the
+  // desktop program starts one per job and per layer build.
+  Guarded<Probe> object(std::make_unique<Probe>(), PluginLink{"test.visualizer.many", nullptr});
+  std::string last;
+  for (int n = 0; n < 600; ++n) {
+    std::thread job(
+        [&] { last = object.call("build", [](const Probe& p) { return p.running(); }); });
+    job.join();
+    if (last != "plugin 'test.visualizer.many' in build") break;
+  }
+  CHECK(last == "plugin 'test.visualizer.many' in build");
+}
