@@ -49,8 +49,8 @@ void lagrange(int p, double xi, double* out) {
 
 ChebyshevBox::ChebyshevBox(const Box& box, int points_per_axis) : p_(points_per_axis) {
   if (p_ < 1 || p_ > kMaxPoints)
-    throw Error("Chebyshev interpolation: 1 to " + std::to_string(kMaxPoints) + " points per axis, got " +
-                std::to_string(p_));
+    throw Error("Chebyshev interpolation: 1 to " + std::to_string(kMaxPoints) +
+                " points per axis, got " + std::to_string(p_));
   centre_ = 0.5 * (box.lo + box.hi);
   half_ = 0.5 * (box.hi - box.lo);
   const double floor = 1e-3 * std::max({half_.x, half_.y, half_.z, 1e-300});

@@ -61,11 +61,10 @@ int chebyshev_points_for(double tolerance) {
   return static_cast<int>(std::clamp(p, 2.0, 10.0));
 }
 
-std::vector<PointEvaluation> evaluate_points_fast(const BoundaryMesh& mesh, const ElasticConstants& elastic,
-                                                  const CurrentBoundaryState& state,
-                                                  const EvaluationSettings& evaluation,
-                                                  const std::vector<Vec3>& points, const FastFieldSettings& settings,
-                                                  Progress& progress) {
+std::vector<PointEvaluation> evaluate_points_fast(
+    const BoundaryMesh& mesh, const ElasticConstants& elastic, const CurrentBoundaryState& state,
+    const EvaluationSettings& evaluation, const std::vector<Vec3>& points,
+    const FastFieldSettings& settings, Progress& progress) {
   const QuadratureSettings& quad = evaluation.quadrature;
   std::vector<Vec3> centroids(mesh.elements.size());
   std::vector<Box> element_boxes(mesh.elements.size()), point_boxes(points.size());
@@ -74,7 +73,8 @@ std::vector<PointEvaluation> evaluate_points_fast(const BoundaryMesh& mesh, cons
     for (std::uint32_t v : mesh.elements[e].nodes) element_boxes[e].add(mesh.nodes[v]);
   }
   for (std::size_t p = 0; p < points.size(); ++p) point_boxes[p].add(points[p]);
-  const ClusterTree elements = build_cluster_tree(centroids, element_boxes, settings.element_leaf_size);
+  const ClusterTree elements =
+      build_cluster_tree(centroids, element_boxes, settings.element_leaf_size);
   const ClusterTree targets = build_cluster_tree(points, point_boxes, settings.target_leaf_size);
   std::vector<double> largest(elements.clusters.size(), 0);  // element size
   for (std::size_t c = 0; c < elements.clusters.size(); ++c)
@@ -111,14 +111,15 @@ std::vector<PointEvaluation> evaluate_points_fast(const BoundaryMesh& mesh, cons
   const int n_nodes = p * p * p;
   std::vector<std::vector<int>> near_of(targets.clusters.size());
   std::vector<std::vector<FarPair>> far_of(targets.clusters.size());
-  std::vector<char> needs_sources(elements.clusters.size(), 0), has_local(targets.clusters.size(), 0);
+  std::vector<char> needs_sources(elements.clusters.size(), 0),
+      has_local(targets.clusters.size(), 0);
   for (const BlockLeaf& l : leaves) {
     if (!l.admissible) {
       near_of[l.row].push_back(l.col);
       continue;
     }
-    const FarMode mode = cheapest(double(targets.clusters[l.row].size()), double(elements.clusters[l.col].size()),
-                                  double(n_nodes));
+    const FarMode mode = cheapest(double(targets.clusters[l.row].size()),
+                                  double(elements.clusters[l.col].size()), double(n_nodes));
     far_of[l.row].push_back({l.col, mode});
     if (mode == FarMode::Sources || mode == FarMode::Both) needs_sources[l.col] = 1;
     if (mode == FarMode::Targets || mode == FarMode::Both) has_local[l.row] = 1;
@@ -126,7 +127,8 @@ std::vector<PointEvaluation> evaluate_points_fast(const BoundaryMesh& mesh, cons
 
   // Chebyshev sources of the element clusters that need them.
   std::vector<PointSource> element_source(mesh.elements.size());
-  for (std::size_t e = 0; e < mesh.elements.size(); ++e) element_source[e] = point_source(state.far[e]);
+  for (std::size_t e = 0; e < mesh.elements.size(); ++e)
+    element_source[e] = point_source(state.far[e]);
   std::vector<std::vector<PointSource>> cluster_sources(elements.clusters.size());
   std::vector<int> source_clusters;
   for (std::size_t c = 0; c < elements.clusters.size(); ++c)

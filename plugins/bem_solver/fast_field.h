@@ -32,10 +32,9 @@ struct FastFieldSettings {
 int chebyshev_points_for(double tolerance);
 
 // points in the mesh's local frame.
-std::vector<PointEvaluation> evaluate_points_fast(const BoundaryMesh& mesh, const ElasticConstants& elastic,
-                                                  const CurrentBoundaryState& state,
-                                                  const EvaluationSettings& evaluation,
-                                                  const std::vector<Vec3>& points, const FastFieldSettings& settings,
-                                                  Progress& progress);
+std::vector<PointEvaluation> evaluate_points_fast(
+    const BoundaryMesh& mesh, const ElasticConstants& elastic, const CurrentBoundaryState& state,
+    const EvaluationSettings& evaluation, const std::vector<Vec3>& points,
+    const FastFieldSettings& settings, Progress& progress);
 
 }  // namespace adit::bem

@@ -36,7 +36,8 @@ inline PointSource point_source(const FarElement& f) {
 
 // add_far() for a general source at position y: with M = u n^T,
 // q u = M d, q (d.u) = d^T M d, n.u = tr M, (d.u) n = M^T d.
-inline void add_point_source(const ElasticConstants& c, const double* s, Vec3 y, Vec3 x, RawEvaluation& out) {
+inline void add_point_source(const ElasticConstants& c, const double* s, Vec3 y, Vec3 x,
+                             RawEvaluation& out) {
   const Vec3 r = y - x;
   const double r2 = dot(r, r), inv_r = 1.0 / std::sqrt(r2);
   const double D[3] = {r.x * inv_r, r.y * inv_r, r.z * inv_r};
@@ -44,9 +45,11 @@ inline void add_point_source(const ElasticConstants& c, const double* s, Vec3 y,
   const double* M = s + 3;
   const double* A = s + 12;
   const double nu = c.nu, b = 1.0 - 2.0 * nu;
-  const double Md[3] = {M[0] * D[0] + M[1] * D[1] + M[2] * D[2], M[3] * D[0] + M[4] * D[1] + M[5] * D[2],
+  const double Md[3] = {M[0] * D[0] + M[1] * D[1] + M[2] * D[2],
+                        M[3] * D[0] + M[4] * D[1] + M[5] * D[2],
                         M[6] * D[0] + M[7] * D[1] + M[8] * D[2]};
-  const double Mtd[3] = {M[0] * D[0] + M[3] * D[1] + M[6] * D[2], M[1] * D[0] + M[4] * D[1] + M[7] * D[2],
+  const double Mtd[3] = {M[0] * D[0] + M[3] * D[1] + M[6] * D[2],
+                         M[1] * D[0] + M[4] * D[1] + M[7] * D[2],
                          M[2] * D[0] + M[5] * D[1] + M[8] * D[2]};
   const double dMd = D[0] * Md[0] + D[1] * Md[1] + D[2] * Md[2];
   const double trM = M[0] + M[4] + M[8];
@@ -63,12 +66,14 @@ inline void add_point_source(const ElasticConstants& c, const double* s, Vec3 y,
     const int i = I[q], j = J[q];
     const double delta = i == j ? 1.0 : 0.0, dd = D[i] * D[j];
     const double single = b * (T[i] * D[j] + T[j] * D[i] - delta * dt) + 3.0 * dd * dt;
-    const double dbl = 3.0 * (b * delta * dMd + nu * (Md[i] * D[j] + Md[j] * D[i]) - 5.0 * dd * dMd) +
-                       3.0 * nu * (Mtd[i] * D[j] + Mtd[j] * D[i]) + b * (3.0 * trM * dd + M[3 * i + j] + M[3 * j + i]) -
-                       (1.0 - 4.0 * nu) * trM * delta;
+    const double dbl =
+        3.0 * (b * delta * dMd + nu * (Md[i] * D[j] + Md[j] * D[i]) - 5.0 * dd * dMd) +
+        3.0 * nu * (Mtd[i] * D[j] + Mtd[j] * D[i]) +
+        b * (3.0 * trM * dd + M[3 * i + j] + M[3 * j + i]) - (1.0 - 4.0 * nu) * trM * delta;
     out.stress[q] += fd * single - fs * dbl;
   }
-  out.winding -= (D[0] * A[0] + D[1] * A[1] + D[2] * A[2]) * inv_r * inv_r / (4.0 * 3.14159265358979323846);
+  out.winding -=
+      (D[0] * A[0] + D[1] * A[1] + D[2] * A[2]) * inv_r * inv_r / (4.0 * 3.14159265358979323846);
 }
 
 }  // namespace adit::bem

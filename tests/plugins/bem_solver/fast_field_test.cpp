@@ -80,7 +80,8 @@ TEST_CASE("an element's point source gives its one-point far field, and sources 
     CHECK(by_source.stress[c] == Approx(by_element.stress[c]).epsilon(1e-12));
     CHECK(twice.stress[c] == Approx(2 * by_element.stress[c]).epsilon(1e-12));
   }
-  CHECK(norm(by_source.displacement - by_element.displacement) <= 1e-12 * norm(by_element.displacement));
+  CHECK(norm(by_source.displacement - by_element.displacement) <=
+        1e-12 * norm(by_element.displacement));
   CHECK(by_source.winding == Approx(by_element.winding).epsilon(1e-12));
 }
 
@@ -93,8 +94,8 @@ TEST_CASE("fast field evaluation agrees with the direct sums, near the wall too"
     p.set("field_evaluation", evaluation);
     p.set("tolerance", tolerance);
     if (threads > 0) p.set("threads", threads);
-    return run_solver({icosphere(kRadius, 3), icosphere(2.0, 2, {9.0, 0, 0})}, constant_field_from_tension(far),
-                      {kE, kNu}, p);
+    return run_solver({icosphere(kRadius, 3), icosphere(2.0, 2, {9.0, 0, 0})},
+                      constant_field_from_tension(far), {kE, kNu}, p);
   };
   const auto direct = solve_with("direct"), fast = solve_with("fast");
   const auto fast_one = solve_with("fast", 1), fast_two = solve_with("fast", 2);
@@ -103,17 +104,21 @@ TEST_CASE("fast field evaluation agrees with the direct sums, near the wall too"
   for (int k = 0; k < side; ++k)
     for (int j = 0; j < side; ++j)
       for (int i = 0; i < side; ++i)
-        points.push_back({-8.0 + 19.0 * i / (side - 1), -8.0 + 16.0 * j / (side - 1), -8.0 + 16.0 * k / (side - 1)});
-  for (const Vec3& p : shell_points(1.02 * kRadius, 200)) points.push_back(p);  // inside the blend zone
+        points.push_back({-8.0 + 19.0 * i / (side - 1), -8.0 + 16.0 * j / (side - 1),
+                          -8.0 + 16.0 * k / (side - 1)});
+  for (const Vec3& p : shell_points(1.02 * kRadius, 200))
+    points.push_back(p);  // inside the blend zone
   SilentProgress progress;
   auto t0 = std::chrono::steady_clock::now();
   const auto rd = direct->evaluate(points, progress);
-  const double direct_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double direct_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   t0 = std::chrono::steady_clock::now();
   const auto rf = fast->evaluate(points, progress);
-  const double fast_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("%zu points x %zu elements: direct %.2f s, fast %.2f s\n", points.size(), direct->stats().elements,
-              direct_s, fast_s);
+  const double fast_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("%zu points x %zu elements: direct %.2f s, fast %.2f s\n", points.size(),
+              direct->stats().elements, direct_s, fast_s);
   // Deterministic for a fixed thread count, and the same for one or two.
   const auto r1 = fast_one->evaluate(points, progress), r2 = fast_two->evaluate(points, progress);
   for (std::size_t p = 0; p < points.size(); ++p) {
@@ -128,17 +133,21 @@ TEST_CASE("fast field evaluation agrees with the direct sums, near the wall too"
       ++inside;
       continue;
     }
-    for (int c = 0; c < 6; ++c) worst = std::max(worst, std::fabs(rd[p].stress[c] - rf[p].stress[c]) / 10.0);
+    for (int c = 0; c < 6; ++c)
+      worst = std::max(worst, std::fabs(rd[p].stress[c] - rf[p].stress[c]) / 10.0);
     worst_u = std::max(worst_u, norm(rd[p].displacement - rf[p].displacement));
     u_scale = std::max(u_scale, norm(rd[p].displacement));
     if (norm(points[p]) > 1.2 * kRadius && norm(points[p] - Vec3{9.0, 0, 0}) > 12.0) {
       const ElasticField ref = sphere_general(kRadius, far, kE, kNu, points[p]);
-      for (int c = 0; c < 6; ++c) worst_exact = std::max(worst_exact, std::fabs(-rf[p].stress[c] - ref.stress[c]) / 10.0);
+      for (int c = 0; c < 6; ++c)
+        worst_exact = std::max(worst_exact, std::fabs(-rf[p].stress[c] - ref.stress[c]) / 10.0);
     }
   }
-  std::printf("fast vs direct field at %zu points (%zu inside): stress %.2e of the far field, displacement %.2e; "
-              "fast vs analytic away from both openings %.4f\n",
-              points.size(), inside, worst, worst_u / u_scale, worst_exact);
+  std::printf(
+      "fast vs direct field at %zu points (%zu inside): stress %.2e of the far field, displacement "
+      "%.2e; "
+      "fast vs analytic away from both openings %.4f\n",
+      points.size(), inside, worst, worst_u / u_scale, worst_exact);
   CHECK(inside > 100);
   // Far pairs use the direct sums' own one-point rule, so what differs is
   // the Chebyshev interpolation alone: within ten times the tolerance.
