@@ -10,7 +10,8 @@ DensityOutcome compute(const DensityRequest& request) {
   DensityOutcome outcome;
   try {
     SilentProgress progress;
-    outcome.result = core::seismic::event_density(*request.events, request.box, request.options, progress);
+    outcome.result =
+        core::seismic::event_density(*request.events, request.box, request.options, progress);
   } catch (const std::exception& e) {
     outcome.error = e.what();
   }

@@ -43,8 +43,8 @@ void need(const std::vector<std::string>& t, std::size_t count) {
 void log_counts(App& app, const std::string& name, const PointSet& events) {
   const render::EventDisplay& d = SeismicState::display(app, name);
   const std::size_t shown = core::seismic::selected_events(events, d.filter).size();
-  app.log.info(name + ": " + std::to_string(shown) + " of " + std::to_string(events.positions.size()) +
-               " events shown");
+  app.log.info(name + ": " + std::to_string(shown) + " of " +
+               std::to_string(events.positions.size()) + " events shown");
 }
 
 }  // namespace
@@ -64,7 +64,8 @@ void run_events_line(App& app, const std::vector<std::string>& line) {
     name = catalogues[0].first;
     events = catalogues[0].second;
   } else {
-    throw Error("events: name the catalogue first (the document has " + std::to_string(catalogues.size()) + ")");
+    throw Error("events: name the catalogue first (the document has " +
+                std::to_string(catalogues.size()) + ")");
   }
   need(t, 1);
   render::EventDisplay& d = SeismicState::display(app, name);
@@ -109,10 +110,12 @@ void run_events_line(App& app, const std::vector<std::string>& line) {
     if (t[1] == "off") {
       c.density.enabled = false;
     } else {
-      if (t[1] != "count" && t[1] != "distribute") throw Error("events density: count or distribute, not '" + t[1] + "'");
+      if (t[1] != "count" && t[1] != "distribute")
+        throw Error("events density: count or distribute, not '" + t[1] + "'");
       DensityLayerSettings s;
       s.enabled = true;
-      s.method = t[1] == "count" ? core::seismic::DensityMethod::Count : core::seismic::DensityMethod::Distribute;
+      s.method = t[1] == "count" ? core::seismic::DensityMethod::Count
+                                 : core::seismic::DensityMethod::Distribute;
       for (std::size_t i = 2; i < t.size(); ++i) {
         if (t[i] == "energy") {
           s.quantity = core::seismic::DensityQuantity::Energy;
@@ -120,7 +123,8 @@ void run_events_line(App& app, const std::vector<std::string>& line) {
           s.grid = t[++i];
         } else if (t[i] == "cells" && i + 1 < t.size()) {
           const double n = number(t[++i]);
-          if (n < 1 || n > 512 || n != std::floor(n)) throw Error("events density: cells from 1 to 512");
+          if (n < 1 || n > 512 || n != std::floor(n))
+            throw Error("events density: cells from 1 to 512");
           s.cells = int(n);
         } else {
           throw Error(std::string("usage: ") + kUsage);

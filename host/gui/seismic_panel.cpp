@@ -75,10 +75,12 @@ bool time_window(render::EventDisplay& d, CatalogueControls& c, std::pair<double
     changed = true;
   }
   ImGui::TextDisabled("  %s", core::seismic::format_time(d.filter.to.value_or(last)).c_str());
-  if (ImGui::Button(c.playback.playing ? "Pause" : "Play")) c.playback.playing = !c.playback.playing;
+  if (ImGui::Button(c.playback.playing ? "Pause" : "Play"))
+    c.playback.playing = !c.playback.playing;
   ImGui::SameLine();
   ImGui::SetNextItemWidth(6.0f * ImGui::GetFontSize());
-  ImGui::DragScalar("days/s", ImGuiDataType_Double, &c.playback.days_per_second, 0.05f, nullptr, nullptr, "%.2f");
+  ImGui::DragScalar("days/s", ImGuiDataType_Double, &c.playback.days_per_second, 0.05f, nullptr,
+                    nullptr, "%.2f");
   if (c.playback.days_per_second < 0.001) c.playback.days_per_second = 0.001;
   ImGui::SameLine();
   ImGui::Checkbox("loop", &c.playback.loop);
@@ -99,7 +101,8 @@ bool magnitude_range(render::EventDisplay& d, std::pair<double, double> span) {
     }
   }
   if (!ranged) return changed;
-  double lo = d.filter.min_magnitude.value_or(span.first), hi = d.filter.max_magnitude.value_or(span.second);
+  double lo = d.filter.min_magnitude.value_or(span.first),
+         hi = d.filter.max_magnitude.value_or(span.second);
   if (ImGui::SliderScalar("min M", ImGuiDataType_Double, &lo, &span.first, &span.second, "%.2f")) {
     d.filter.min_magnitude = lo;
     if (lo > hi) d.filter.max_magnitude = lo;
@@ -119,12 +122,15 @@ bool density_form(App& app, CatalogueControls& c, const PointSet& events) {
   if (!s.enabled) return changed;
   int method = s.method == core::seismic::DensityMethod::Count ? 0 : 1;
   if (ImGui::Combo("method", &method, "count\0distribute\0")) {
-    s.method = method == 0 ? core::seismic::DensityMethod::Count : core::seismic::DensityMethod::Distribute;
+    s.method = method == 0 ? core::seismic::DensityMethod::Count
+                           : core::seismic::DensityMethod::Distribute;
     changed = true;
   }
   int quantity = s.quantity == core::seismic::DensityQuantity::Events ? 0 : 1;
-  if (events.attributes.find("energy") && ImGui::Combo("of", &quantity, "events (1/m^3)\0energy (J/m^3)\0")) {
-    s.quantity = quantity == 0 ? core::seismic::DensityQuantity::Events : core::seismic::DensityQuantity::Energy;
+  if (events.attributes.find("energy") &&
+      ImGui::Combo("of", &quantity, "events (1/m^3)\0energy (J/m^3)\0")) {
+    s.quantity = quantity == 0 ? core::seismic::DensityQuantity::Events
+                               : core::seismic::DensityQuantity::Energy;
     changed = true;
   }
   if (ImGui::BeginCombo("grid", s.grid.empty() ? "around the events" : s.grid.c_str())) {
@@ -166,7 +172,8 @@ void catalogue_section(App& app, const std::string& name, const PointSet& events
     shown = core::seismic::selected_events(events, d.filter).size();
   } catch (const std::exception&) {
   }
-  ImGui::Text("%s of %s events", with_commas(shown).c_str(), with_commas(events.positions.size()).c_str());
+  ImGui::Text("%s of %s events", with_commas(shown).c_str(),
+              with_commas(events.positions.size()).c_str());
   const std::vector<std::string> attributes = render::colourable_attributes(events);
   std::string colour = render::colour_attribute(events, d);
   if (attribute_combo("colour by", colour, attributes)) {
@@ -194,9 +201,11 @@ void picked_event_window(App& app) {
   if (!pick) return;
   ImGui::SetNextWindowBgAlpha(0.85f);
   bool open = true;
-  if (ImGui::Begin("Picked event", &open, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+  if (ImGui::Begin("Picked event", &open,
+                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
     ImGui::TextDisabled("%s, event %zu", pick->dataset.c_str(), pick->event + 1);
-    for (const auto& [key, value] : pick->attributes) ImGui::Text("%-12s %s", key.c_str(), value.c_str());
+    for (const auto& [key, value] : pick->attributes)
+      ImGui::Text("%-12s %s", key.c_str(), value.c_str());
   }
   ImGui::End();
   if (!open) app.viewport.clear_pick();
@@ -215,12 +224,14 @@ void draw_seismic_panel(App& app) {
   ImGui::SetNextWindowPos(ImVec2(screen->WorkPos.x + screen->WorkSize.x - 0.5f * font,
                                  screen->WorkPos.y + screen->WorkSize.y - log_height - 0.5f * font),
                           ImGuiCond_FirstUseEver, ImVec2(1.0f, 1.0f));
-  ImGui::SetNextWindowSize(ImVec2(24.0f * font, 0.42f * screen->WorkSize.y), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(24.0f * font, 0.42f * screen->WorkSize.y),
+                           ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.9f);
   if (ImGui::Begin("Seismic", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
     for (const auto& [name, events] : catalogues) {
       ImGui::PushID(name.c_str());
-      if (ImGui::CollapsingHeader(name.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) catalogue_section(app, name, *events);
+      if (ImGui::CollapsingHeader(name.c_str(), ImGuiTreeNodeFlags_DefaultOpen))
+        catalogue_section(app, name, *events);
       ImGui::PopID();
     }
   }

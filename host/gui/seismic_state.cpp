@@ -30,8 +30,10 @@ CatalogueSpan catalogue_span(const PointSet& events) {
   return {span_of(events, "time"), span_of(events, "magnitude")};
 }
 
-std::string density_dataset_name(const std::string& dataset, core::seismic::DensityQuantity quantity) {
-  return dataset + (quantity == core::seismic::DensityQuantity::Energy ? " energy density" : " event density");
+std::string density_dataset_name(const std::string& dataset,
+                                 core::seismic::DensityQuantity quantity) {
+  return dataset + (quantity == core::seismic::DensityQuantity::Energy ? " energy density"
+                                                                       : " event density");
 }
 
 std::vector<std::pair<std::string, const PointSet*>> SeismicState::catalogues(const App& app) {
@@ -50,7 +52,8 @@ std::vector<std::pair<std::string, const PointSet*>> SeismicState::catalogues(co
 render::EventDisplay& SeismicState::display(App& app, const std::string& dataset) {
   render::EventDisplayOptions& events = app.viewport.options().events;
   auto it = events.per_dataset.find(dataset);
-  if (it == events.per_dataset.end()) it = events.per_dataset.emplace(dataset, events.defaults).first;
+  if (it == events.per_dataset.end())
+    it = events.per_dataset.emplace(dataset, events.defaults).first;
   return it->second;
 }
 
@@ -101,7 +104,8 @@ void SeismicState::request_density(App& app, const std::string& dataset) {
   const std::string target = density_dataset_name(dataset, c.density.quantity);
   // A dataset of the other quantity, or of a density turned off, goes.
   if (!c.density_dataset.empty() && (!wanted || c.density_dataset != target)) {
-    const core::EntityId old = app.document.find_by_name(core::EntityKind::Dataset, c.density_dataset);
+    const core::EntityId old =
+        app.document.find_by_name(core::EntityKind::Dataset, c.density_dataset);
     if (old != core::kNoEntity) app.document.remove(old);
     c.density_dataset.clear();
   }
@@ -120,7 +124,8 @@ void SeismicState::request_density(App& app, const std::string& dataset) {
   c.job->request(std::move(request));
 }
 
-void SeismicState::take(App& app, const std::string& dataset, CatalogueControls& c, DensityOutcome outcome) {
+void SeismicState::take(App& app, const std::string& dataset, CatalogueControls& c,
+                        DensityOutcome outcome) {
   c.density_error = outcome.error;
   c.density_milliseconds = outcome.milliseconds;
   if (!outcome.error.empty() || !c.density.enabled) return;
@@ -167,13 +172,15 @@ void SeismicState::tick(App& app, double seconds) {
         changed(app, name);
       }
     }
-    if (std::optional<DensityOutcome> outcome = c.job->poll()) take(app, name, c, std::move(*outcome));
+    if (std::optional<DensityOutcome> outcome = c.job->poll())
+      take(app, name, c, std::move(*outcome));
   }
 }
 
 void SeismicState::frame(App& app) {
   const auto now = std::chrono::steady_clock::now();
-  const double seconds = last_frame_ ? std::chrono::duration<double>(now - *last_frame_).count() : 0.0;
+  const double seconds =
+      last_frame_ ? std::chrono::duration<double>(now - *last_frame_).count() : 0.0;
   last_frame_ = now;
   tick(app, std::min(seconds, 0.25));  // a stalled frame does not jump the window
 }
@@ -181,7 +188,8 @@ void SeismicState::frame(App& app) {
 void SeismicState::finish(App& app) {
   for (auto& [name, c] : controls_) {
     c.job->wait();
-    if (std::optional<DensityOutcome> outcome = c.job->poll()) take(app, name, c, std::move(*outcome));
+    if (std::optional<DensityOutcome> outcome = c.job->poll())
+      take(app, name, c, std::move(*outcome));
   }
 }
 

@@ -44,7 +44,7 @@ struct CatalogueControls {
   EventPlayback playback;
   DensityLayerSettings density;
   std::unique_ptr<DensityJob> job = std::make_unique<DensityJob>();
-  std::string density_error;     // the last computation's error, or ""
+  std::string density_error;  // the last computation's error, or ""
   double density_milliseconds = 0;
   std::size_t density_inside = 0;  // events the last density counted
   double density_total = 0;        // their count or energy
@@ -87,7 +87,8 @@ class SeismicState {
 
  private:
   void request_density(App& app, const std::string& dataset);
-  void take(App& app, const std::string& dataset, CatalogueControls& controls, DensityOutcome outcome);
+  void take(App& app, const std::string& dataset, CatalogueControls& controls,
+            DensityOutcome outcome);
   std::map<std::string, CatalogueControls> controls_;
   std::optional<std::chrono::steady_clock::time_point> last_frame_;
 };

@@ -54,9 +54,12 @@ std::optional<EventSize> parse_event_size(const std::string& text) {
 
 const char* event_size_name(EventSize size) {
   switch (size) {
-    case EventSize::Magnitude: return "magnitude";
-    case EventSize::Energy: return "energy";
-    case EventSize::Uniform: return "none";
+    case EventSize::Magnitude:
+      return "magnitude";
+    case EventSize::Energy:
+      return "energy";
+    case EventSize::Uniform:
+      return "none";
   }
   return "none";
 }
@@ -101,7 +104,8 @@ EventColouring event_colouring(const PointSet& events, const std::string& colour
   const Field* f = scalar(events, colour_by);
   if (!f) {
     std::string known;
-    for (const std::string& a : colourable_attributes(events)) known += (known.empty() ? "" : ", ") + a;
+    for (const std::string& a : colourable_attributes(events))
+      known += (known.empty() ? "" : ", ") + a;
     throw Error("the events have no scalar attribute '" + colour_by + "' to colour by (they have " +
                 (known.empty() ? std::string("none") : known) + ")");
   }
@@ -111,7 +115,8 @@ EventColouring event_colouring(const PointSet& events, const std::string& colour
     double first = std::numeric_limits<double>::infinity();
     for (double t : f->values)
       if (std::isfinite(t)) first = std::min(first, t);
-    const std::string day = std::isfinite(first) ? core::seismic::format_time(first).substr(0, 10) : "";
+    const std::string day =
+        std::isfinite(first) ? core::seismic::format_time(first).substr(0, 10) : "";
     for (double& t : c.values) t = (t - first) / 86400.0;
     c.title = "days since " + day;
     c.unit = "d";
@@ -143,12 +148,12 @@ RenderMesh event_sphere(int subdivisions) {
     return mesh;
   }
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Vec3> v = {{-1, t, 0}, {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+  std::vector<Vec3> v = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
                          {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
-  std::vector<std::uint32_t> f = {0, 11, 5, 0, 5,  1,  0, 1, 7,  0, 7,  10, 0, 10, 11,
-                                  1, 5,  9, 5, 11, 4,  11, 10, 2, 10, 7, 6,  7, 1,  8,
-                                  3, 9,  4, 3, 4,  2,  3, 2, 6,  3, 6,  8,  3, 8,  9,
-                                  4, 9,  5, 2, 4,  11, 6, 2, 10, 8, 6,  7,  9, 8,  1};
+  std::vector<std::uint32_t> f = {0, 11, 5, 0, 5,  1,  0,  1,  7,  0,  7, 10, 0, 10, 11,
+                                  1, 5,  9, 5, 11, 4,  11, 10, 2,  10, 7, 6,  7, 1,  8,
+                                  3, 9,  4, 3, 4,  2,  3,  2,  6,  3,  6, 8,  3, 8,  9,
+                                  4, 9,  5, 2, 4,  11, 6,  2,  10, 8,  6, 7,  9, 8,  1};
   for (Vec3& p : v) p = (1.0 / norm(p)) * p;
   for (int s = 0; s < subdivisions; ++s) {
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> middle;

@@ -44,7 +44,7 @@ const char* event_size_name(EventSize size);
 struct EventDisplay {
   std::string colour_by;  // an attribute: magnitude, energy, time, ...
   std::optional<EventSize> size_by;
-  core::seismic::EventFilter filter;    // time window (s since 1970) and magnitude range
+  core::seismic::EventFilter filter;  // time window (s since 1970) and magnitude range
   ColourMapId colour_map = ColourMapId::Plasma;
 };
 

@@ -31,7 +31,9 @@ struct CsvEvent {
 std::vector<CsvEvent> read_example_csv() {
   std::ifstream in(std::string(ADIT_SOURCE_DIR) + "/assets/examples/powerhouse_events.csv");
   std::string line;
-  std::getline(in, line);  // EventID,Year,Month,Day,Hour,Minute,Second,Easting,Northing,Depth,Magnitude,Energy
+  std::getline(
+      in,
+      line);  // EventID,Year,Month,Day,Hour,Minute,Second,Easting,Northing,Depth,Magnitude,Energy
   std::vector<CsvEvent> events;
   while (std::getline(in, line)) {
     std::vector<double> v;
@@ -54,7 +56,8 @@ std::size_t count_in_volume(const std::vector<CsvEvent>& events, double from, do
   std::size_t n = 0;
   for (const CsvEvent& e : events)
     n += e.time >= from && e.time <= to && e.position.x >= lo.x && e.position.x <= hi.x &&
-                 e.position.y >= lo.y && e.position.y <= hi.y && e.position.z >= lo.z && e.position.z <= hi.z
+                 e.position.y >= lo.y && e.position.y <= hi.y && e.position.z >= lo.z &&
+                 e.position.z <= hi.z
              ? 1
              : 0;
   return n;
@@ -96,7 +99,8 @@ TEST_CASE("a script's time window changes the event density layer, whose total i
   const std::vector<CsvEvent> csv = read_example_csv();
   REQUIRE(csv.size() == 3000);
 
-  const double from = *core::seismic::parse_time("2026-03-10"), to = *core::seismic::parse_time("2026-03-24T12:00");
+  const double from = *core::seismic::parse_time("2026-03-10"),
+               to = *core::seismic::parse_time("2026-03-24T12:00");
   run_script_line(app, "events time 2026-03-10 2026-03-24T12:00");
   run_script_line(app, "events density count grid volume");
   const std::size_t first = count_in_volume(csv, from, to);
@@ -111,13 +115,18 @@ TEST_CASE("a script's time window changes the event density layer, whose total i
   CHECK(density_total(app, "events event density") == Approx(double(second)).epsilon(1e-9));
 
   // A cutting plane through it draws the density (a grid visualizer reads any dataset's grid).
-  run_script_line(app, "layer adit.visualizer.cutting_plane:orientation=plan,positions=10,field=event_density,grid=event_density");
+  run_script_line(app,
+                  "layer "
+                  "adit.visualizer.cutting_plane:orientation=plan,positions=10,field=event_density,"
+                  "grid=event_density");
   std::vector<std::string> errors;
-  const render::Scene scene = render::scene_with_layers(app.document, app.layers, app.viewport.options(), errors);
+  const render::Scene scene =
+      render::scene_with_layers(app.document, app.layers, app.viewport.options(), errors);
   // (The example's own layers of stresses fail here: it is not analysed.)
   for (const std::string& e : errors) CHECK(e.find("event_density") == std::string::npos);
   bool density_bar = false;
-  for (const render::ColourBar& bar : scene.colour_bars) density_bar |= bar.title == "event_density";
+  for (const render::ColourBar& bar : scene.colour_bars)
+    density_bar |= bar.title == "event_density";
   CHECK(density_bar);
 
   // Distribute spreads the same events over the vertices: same total.
@@ -132,13 +141,17 @@ TEST_CASE("a script's time window changes the event density layer, whose total i
   CHECK(logged(app, "events: " + std::to_string(in_range) + " of 3000 events shown"));
 
   run_script_line(app, "events density off");
-  CHECK(app.document.find_by_name(core::EntityKind::Dataset, "events event density") == core::kNoEntity);
-  CHECK_THROWS_WITH(run_script_line(app, "events density count grid section"), Catch::Contains("flat"));
+  CHECK(app.document.find_by_name(core::EntityKind::Dataset, "events event density") ==
+        core::kNoEntity);
+  CHECK_THROWS_WITH(run_script_line(app, "events density count grid section"),
+                    Catch::Contains("flat"));
   CHECK_THROWS_WITH(run_script_line(app, "events colour depth"), Catch::Contains("'depth'"));
-  CHECK_THROWS_WITH(run_script_line(app, "events time 2026-03-10 2026-03-01"), Catch::Contains("before"));
+  CHECK_THROWS_WITH(run_script_line(app, "events time 2026-03-10 2026-03-01"),
+                    Catch::Contains("before"));
 }
 
-TEST_CASE("playing moves the time window forward and picking names an event's columns", "[gui][seismic]") {
+TEST_CASE("playing moves the time window forward and picking names an event's columns",
+          "[gui][seismic]") {
   test::fresh_app_home("gui_seismic_play_home");
   App app(test::quiet_options());
   open_example(app);

@@ -2,8 +2,8 @@
 // the time window and magnitude range (counted independently here), sized
 // by the documented laws, coloured with their own bar, and picking a sphere
 // returns that event's attributes; at mine coordinates too.
-#include "render/document_scene.h"
 #include "render/event_layer.h"
+#include "render/document_scene.h"
 #include "render/mock_engine.h"
 
 #include "core/seismic/event_time.h"
@@ -28,7 +28,8 @@ PointSet catalogue(std::size_t n, Vec3 offset = {}) {
   PointSet events;
   events.name = "events";
   Field id{"EventID", FieldKind::Scalar, "", {}}, time{"time", FieldKind::Scalar, "s", {}},
-      magnitude{"magnitude", FieldKind::Scalar, "", {}}, energy{"energy", FieldKind::Scalar, "J", {}};
+      magnitude{"magnitude", FieldKind::Scalar, "", {}},
+      energy{"energy", FieldKind::Scalar, "J", {}};
   for (std::size_t i = 0; i < n; ++i) {
     events.positions.push_back(offset + Vec3{double(i), 0.0, 0.0});
     id.values.push_back(double(i + 100));
@@ -61,7 +62,8 @@ TEST_CASE("events outside the time window and magnitude range are not drawn") {
   std::size_t expected = 0;
   for (std::size_t i = 0; i < 300; ++i) {
     const double t = kStart + 3600.0 * double(i), m = -2.0 + 0.01 * double(i);
-    expected += t >= *display.filter.from && t <= *display.filter.to && m >= -1.5 && m <= 0.5 ? 1 : 0;
+    expected +=
+        t >= *display.filter.from && t <= *display.filter.to && m >= -1.5 && m <= 0.5 ? 1 : 0;
   }
   CHECK(expected == 71);
   CHECK(glyphs.events.size() == expected);
@@ -84,7 +86,8 @@ TEST_CASE("events outside the time window and magnitude range are not drawn") {
     renderer.draw(scene, {});
     std::size_t drawn = 0, bars = 0;
     for (const MockEngine::Call& call : engine.last_frame()) {
-      if (call.kind == MockEngine::CallKind::Mesh) drawn += engine.meshes().at(call.mesh.value).instances;
+      if (call.kind == MockEngine::CallKind::Mesh)
+        drawn += engine.meshes().at(call.mesh.value).instances;
       if (call.kind == MockEngine::CallKind::ColourBar) {
         ++bars;
         CHECK(call.bar.title == "magnitude");
@@ -104,13 +107,14 @@ TEST_CASE("event sizes follow 10^(M/2) and E^(1/3), clamped to the catalogue's e
   const PointSet events = catalogue(301);  // 300 m long, magnitudes -2 .. 1
   const double diagonal = 300.0;
   const std::vector<double> by_magnitude = event_radii(events, EventSize::Magnitude);
-  CHECK(by_magnitude[300] == Approx(diagonal / 40.0));                           // M = 1, the largest
-  CHECK(by_magnitude[200] == Approx(diagonal / 40.0 / std::sqrt(10.0)));         // one unit smaller
-  CHECK(by_magnitude[100] == Approx(diagonal / 400.0));                          // two units: 1/10, the floor
-  CHECK(by_magnitude[0] == Approx(diagonal / 400.0));                            // clamped
+  CHECK(by_magnitude[300] == Approx(diagonal / 40.0));                    // M = 1, the largest
+  CHECK(by_magnitude[200] == Approx(diagonal / 40.0 / std::sqrt(10.0)));  // one unit smaller
+  CHECK(by_magnitude[100] == Approx(diagonal / 400.0));  // two units: 1/10, the floor
+  CHECK(by_magnitude[0] == Approx(diagonal / 400.0));    // clamped
   const std::vector<double> by_energy = event_radii(events, EventSize::Energy);
   // E ~ 10^(1.5 M) makes E^(1/3) ~ 10^(M/2): the two laws agree.
-  for (std::size_t i : {300u, 250u, 200u, 150u, 100u, 0u}) CHECK(by_energy[i] == Approx(by_magnitude[i]));
+  for (std::size_t i : {300u, 250u, 200u, 150u, 100u, 0u})
+    CHECK(by_energy[i] == Approx(by_magnitude[i]));
   for (double r : event_radii(events, EventSize::Uniform)) CHECK(r == Approx(diagonal / 200.0));
 }
 
@@ -138,7 +142,8 @@ TEST_CASE("events coloured by time, energy or any column, with a bar naming it")
   CHECK(glyphs.layer.value_min == Approx(100.0));
 
   display.colour_by = "depth";
-  CHECK_THROWS_WITH(event_glyphs(events, display, "events"), Catch::Contains("'depth'") && Catch::Contains("EventID"));
+  CHECK_THROWS_WITH(event_glyphs(events, display, "events"),
+                    Catch::Contains("'depth'") && Catch::Contains("EventID"));
 }
 
 TEST_CASE("picking an event returns its attributes, at mine coordinates too") {
@@ -180,10 +185,12 @@ TEST_CASE("the event sphere is a closed unit sphere") {
     for (Vec3 p : sphere.positions) CHECK(norm(p) == Approx(1.0));
     // Outward: each triangle's normal points away from the centre.
     for (std::size_t i = 0; i < sphere.indices.size(); i += 3) {
-      const Vec3 a = sphere.positions[sphere.indices[i]], b = sphere.positions[sphere.indices[i + 1]],
+      const Vec3 a = sphere.positions[sphere.indices[i]],
+                 b = sphere.positions[sphere.indices[i + 1]],
                  c = sphere.positions[sphere.indices[i + 2]];
       const Vec3 e1 = b - a, e2 = c - a;
-      const Vec3 n3{e1.y * e2.z - e1.z * e2.y, e1.z * e2.x - e1.x * e2.z, e1.x * e2.y - e1.y * e2.x};
+      const Vec3 n3{e1.y * e2.z - e1.z * e2.y, e1.z * e2.x - e1.x * e2.z,
+                    e1.x * e2.y - e1.y * e2.x};
       CHECK(dot(n3, a + b + c) > 0);
     }
   }
