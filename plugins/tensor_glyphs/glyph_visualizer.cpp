@@ -68,12 +68,13 @@ std::vector<ParamDesc> GlyphVisualizer::parameters() const {
                                   "'stress' or 'displacement'."),
           integer_param("stride", 0, 0, 1000, "Use every n-th grid point along each axis; 0: about 10 per axis."),
           real_param("size", 0, "m", "Length of the largest glyph; 0: 90% of the glyph spacing.", 0),
-          text_param("grid", "", "Name of the grid result; empty: the first grid.")};
+          text_param("grid", "", "Name of the grid result; empty: the first grid with points along x, y and z "
+                                 "(the first grid when all are flat).")};
 }
 
 RenderGeometry GlyphVisualizer::build(const VisualInput& input, const ParamValues& params, Progress& progress) const {
   const ParameterReader param(*this, params);
-  const Grid3D& grid = viz::select_grid(input, param.text("grid"));
+  const Grid3D& grid = viz::select_volume_grid(input, param.text("grid"), "tensor glyphs", true);
   const std::string mode = param.choice("mode");
   const bool displacement = mode == "displacement";
   std::string name = param.text("field");
@@ -84,7 +85,7 @@ RenderGeometry GlyphVisualizer::build(const VisualInput& input, const ParamValue
   if (stride == 0) stride = std::max(1, *std::max_element(grid.dims.begin(), grid.dims.end()) / 10);
   double size = param.real("size");
   if (size < 0 || !std::isfinite(size)) throw Error("parameter 'size' must be positive");
-  if (size == 0) size = 0.9 * stride * std::min({grid.spacing.x, grid.spacing.y, grid.spacing.z});
+  if (size == 0) size = 0.9 * stride * viz::smallest_spacing(grid);
   const std::vector<Sample> samples = subsample(grid, static_cast<int>(stride));
 
   GlyphSet set;

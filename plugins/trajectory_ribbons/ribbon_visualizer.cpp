@@ -80,14 +80,15 @@ std::vector<ParamDesc> RibbonVisualizer::parameters() const {
           real_param("tolerance", 0, "m", "Position error allowed per step; 0: 1/1000 of the grid spacing.", 0),
           real_param("max_length", 0, "m", "Length traced each way from a seed; 0: twice the grid diagonal.", 0),
           real_param("hydrostatic", 0.01, "", "Stop where (sigma1 - sigma2) <= this times the largest |sigma|.", 0, 1),
-          text_param("grid", "", "Name of the grid result; empty: the first grid.")};
+          text_param("grid", "", "Name of the grid result (points along x, y and z); empty: the first such grid.")};
 }
 
 RenderGeometry RibbonVisualizer::build(const VisualInput& input, const ParamValues& params, Progress& progress) const {
   const ParameterReader param(*this, params);
-  const Grid3D& grid = viz::select_grid(input, param.text("grid"));
+  // Trajectories leave a flat section at once: only a volume will do.
+  const Grid3D& grid = viz::select_volume_grid(input, param.text("grid"), "stress ribbons", false);
   const TensorSampler field(grid, param.text("field"));
-  const double h = std::min({grid.spacing.x, grid.spacing.y, grid.spacing.z});
+  const double h = viz::smallest_spacing(grid);
   const Vec3 lo = grid.origin, hi = grid.point(grid.dims[0] - 1, grid.dims[1] - 1, grid.dims[2] - 1);
   const Vec3 mid = lo + 0.5 * (hi - lo);
   auto point = [&](const char* name, Vec3 fallback) {

@@ -147,3 +147,31 @@ TEST_CASE("glyphs report bad input as adit::Error", "[glyphs]") {
   CHECK_THROWS_WITH(tensor_glyphs::GlyphVisualizer().build(input, params, progress), Catch::Contains("stress"));
   CHECK_THROWS_AS(tensor_glyphs::GlyphVisualizer().build(VisualInput{}, ParamValues{}, progress), Error);
 }
+
+TEST_CASE("glyphs prefer a volume grid and size themselves by a flat grid's own spacing", "[glyphs]") {
+  Known known;
+  Grid3D flat = known.grid;
+  flat.name = "plan";
+  flat.dims = {3, 9, 1};  // 27 points, like the 3 x 3 x 3 grid's fields
+  flat.spacing = {0.25, 0.25, 1.0};  // the flat axis's spacing means nothing
+  flat.mask.assign(flat.point_count(), 0);
+  SilentProgress progress;
+  ParamValues params;
+  params.set("stride", 1LL);
+
+  VisualInput input;
+  input.grids = {flat, known.grid};
+  const RenderGeometry volume = tensor_glyphs::GlyphVisualizer().build(input, params, progress);
+  REQUIRE(volume.glyph_sets.size() == 1);
+  CHECK(volume.glyph_sets[0].instances.size() == known.grid.point_count() - 1);  // the volume, less its opening
+
+  input.grids = {flat};
+  const RenderGeometry section = tensor_glyphs::GlyphVisualizer().build(input, params, progress);
+  REQUIRE(section.glyph_sets.size() == 1);
+  REQUIRE(section.glyph_sets[0].instances.size() == flat.point_count());
+  // The largest glyph is 90% of the in-plane spacing, not of the flat axis's 1 m.
+  double largest = 0;
+  for (const auto& glyph : section.glyph_sets[0].instances)
+    for (const Vec3& axis : glyph.axes) largest = std::max(largest, length(axis));
+  CHECK(largest == Approx(0.9 * 0.25).epsilon(1e-9));
+}

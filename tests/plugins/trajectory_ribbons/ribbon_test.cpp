@@ -185,3 +185,38 @@ TEST_CASE("ribbons report bad input as adit::Error", "[ribbons]") {
   params.set("start", std::string("1, 2"));
   CHECK_THROWS_WITH(RibbonVisualizer().build(input, params, progress), Catch::Contains("start"));
 }
+
+TEST_CASE("ribbons take the first grid with a volume and say why when every grid is flat", "[ribbons]") {
+  SilentProgress progress;
+  const auto uniform = [](Vec3) { return viz::SymTensor{30, 20, 10, 0, 0, 0}; };  // sigma1 along x
+  Grid3D section = tensor_grid({9, 9, 1}, {0, 0, 0}, 1.0, uniform);
+  section.name = "plan";
+  section.spacing.z = 1.0;  // a flat axis's spacing, as the host gives it
+  Grid3D volume = tensor_grid({9, 9, 9}, {0, 0, 0}, 1.0, uniform);
+  volume.name = "box";
+
+  VisualInput input;
+  input.grids = {section, volume};
+  ParamValues params;
+  params.set("count", 3LL);
+  const RenderGeometry drawn = RibbonVisualizer().build(input, params, progress);
+  REQUIRE_FALSE(drawn.triangle_meshes.empty());
+  double x_min = 1e9, x_max = -1e9, z_min = 1e9, z_max = -1e9;
+  for (const RenderMesh& mesh : drawn.triangle_meshes)
+    for (const Vec3 p : mesh.positions) {
+      x_min = std::min(x_min, p.x), x_max = std::max(x_max, p.x);
+      z_min = std::min(z_min, p.z), z_max = std::max(z_max, p.z);
+    }
+  // Straight along x through the box's mid height (the rake's default).
+  CHECK(x_max - x_min > 7.0);
+  CHECK(z_min > 3.0);
+  CHECK(z_max < 5.0);
+
+  input.grids = {section};
+  CHECK_THROWS_WITH(RibbonVisualizer().build(input, params, progress),
+                    Catch::Contains("every grid is flat") && Catch::Contains("'plan' (9 x 9 x 1 points)"));
+  input.grids = {section, volume};
+  params.set("grid", std::string("plan"));
+  CHECK_THROWS_WITH(RibbonVisualizer().build(input, params, progress),
+                    Catch::Contains("grid 'plan' is flat") && Catch::Contains("stress ribbons"));
+}
