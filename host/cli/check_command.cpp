@@ -5,7 +5,6 @@
 // files imported and recipes meshed by their mesher plugins.
 #include "arguments.h"
 #include "command.h"
-#include "importer_choice.h"
 #include "terminal_progress.h"
 
 #include "core/io/report_text.h"
@@ -15,6 +14,7 @@
 #include "core/plugins/plugin_boundary.h"
 #include "core/plugins/plugin_registry.h"
 #include "core/surface_writers/surface_writers.h"
+#include "core/plugins/importer_candidates.h"
 #include "meshcheck/mesh_check.h"
 #include "meshcheck/report_json.h"
 #include "meshcheck/tetgen_opinion.h"
@@ -49,13 +49,19 @@ std::vector<TriangleSurface> import_surfaces(core::PluginRegistry& registry, con
                                              const std::string& importer_id,
                                              const std::vector<std::string>& assignments,
                                              std::vector<std::string>& warnings) {
-  const core::ComponentEntry* entry = &choose_importer(registry, importer_id, file);
-  const ParamValues params = core::values_from_assignments(entry->parameters, assignments);
-  std::shared_ptr<Importer> importer = registry.create<Importer>(entry->id);
+  const std::vector<core::ComponentEntry> candidates = core::importer_candidates(registry, importer_id, file);
+  // A bad parameter of the one importer is a usage error, not an unreadable file.
+  if (candidates.size() == 1) core::values_from_assignments(candidates.front().parameters, assignments);
   ImportedData data;
   try {
     TerminalProgress progress;
-    data = core::call_plugin(entry->id, [&] { return importer->read(file, params, progress); });
+    data = core::read_with_first_accepting(candidates, file, [&](const core::ComponentEntry& candidate) {
+      const ParamValues params = core::values_from_assignments(candidate.parameters, assignments);
+      std::shared_ptr<Importer> importer = registry.create<Importer>(candidate.id);
+      ImportedData read = core::call_plugin(candidate.id, [&] { return importer->read(file, params, progress); });
+      if (read.surfaces.empty() && candidates.size() > 1) throw Error("holds no triangle surfaces");
+      return read;
+    });
     progress.finish();
   } catch (const Cancelled&) {
     throw;

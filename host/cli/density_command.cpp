@@ -5,7 +5,6 @@
 #include "arguments.h"
 #include "command.h"
 #include "grid_argument.h"
-#include "importer_choice.h"
 #include "terminal_progress.h"
 
 #include "core/io/vtk_writer.h"
@@ -14,6 +13,7 @@
 #include "core/plugins/plugin_registry.h"
 #include "core/seismic/event_density.h"
 #include "core/seismic/event_time.h"
+#include "core/plugins/importer_candidates.h"
 
 #include <adit/file_checks.h>
 #include <adit/importer.h>
@@ -91,17 +91,25 @@ int run_density(const std::vector<std::string>& args) {
   }
   core::PluginRegistry registry(core::PluginRegistry::standard_folders());
   registry.rescan();
-  const core::ComponentEntry& entry = choose_importer(registry, arguments.option("--plugin").value_or(""), input);
-  const ParamValues params =
-      core::values_from_assignments(entry.parameters, arguments.repeated("--param"));
-  const std::shared_ptr<Importer> importer = registry.create<Importer>(entry.id);
+  const std::vector<core::ComponentEntry> candidates =
+      core::importer_candidates(registry, arguments.option("--plugin").value_or(""), input);
+  core::ComponentEntry entry;
 
   core::seismic::DensityResult result;
   std::size_t events = 0;
   {
     TerminalProgress progress;  // Ctrl+C: exits 130 with nothing written
     const ImportedData data =
-        core::call_plugin(entry.id, [&] { return importer->read(input, params, progress); });
+        core::read_with_first_accepting(candidates, input, [&](const core::ComponentEntry& candidate) {
+          const ParamValues params =
+              core::values_from_assignments(candidate.parameters, arguments.repeated("--param"));
+          const std::shared_ptr<Importer> importer = registry.create<Importer>(candidate.id);
+          ImportedData read = core::call_plugin(candidate.id, [&] { return importer->read(input, params, progress); });
+          // Another importer of the extension may read events from it.
+          if (read.point_sets.empty() && candidates.size() > 1) throw Error("read no events (no point set)");
+          entry = candidate;
+          return read;
+        });
     if (data.point_sets.empty()) {
       progress.finish();
       std::cerr << "adit density: " << input << ": " << entry.id

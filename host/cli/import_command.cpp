@@ -4,7 +4,6 @@
 // and the polylines as a model's polyline_sets (one set per layer).
 #include "arguments.h"
 #include "command.h"
-#include "importer_choice.h"
 #include "terminal_progress.h"
 
 #include "core/io/report_text.h"
@@ -15,6 +14,7 @@
 #include "core/plugins/plugin_boundary.h"
 #include "core/plugins/plugin_registry.h"
 #include "core/seismic/event_time.h"
+#include "core/plugins/importer_candidates.h"
 
 #include <adit/file_checks.h>
 #include <adit/importer.h>
@@ -265,14 +265,19 @@ int run_import(const std::vector<std::string>& args) {
   }
   core::PluginRegistry registry(core::PluginRegistry::standard_folders());
   registry.rescan();
-  const core::ComponentEntry& entry = choose_importer(registry, arguments.option("--plugin").value_or(""), file);
-  const ParamValues params = core::values_from_assignments(entry.parameters, arguments.repeated("--param"));
-
-  std::shared_ptr<Importer> importer = registry.create<Importer>(entry.id);
+  const std::vector<core::ComponentEntry> candidates =
+      core::importer_candidates(registry, arguments.option("--plugin").value_or(""), file);
+  core::ComponentEntry entry;
   ImportedData data;
   {
     TerminalProgress progress;
-    data = core::call_plugin(entry.id, [&] { return importer->read(file, params, progress); });
+    data = core::read_with_first_accepting(candidates, file, [&](const core::ComponentEntry& candidate) {
+      const ParamValues params = core::values_from_assignments(candidate.parameters, arguments.repeated("--param"));
+      std::shared_ptr<Importer> importer = registry.create<Importer>(candidate.id);
+      ImportedData read = core::call_plugin(candidate.id, [&] { return importer->read(file, params, progress); });
+      entry = candidate;
+      return read;
+    });
     progress.finish();
   }
   const std::string problem = core::conformance::find_problem(data);

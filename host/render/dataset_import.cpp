@@ -1,6 +1,7 @@
 #include "render/dataset_import.h"
 
 #include "core/io/vtk_reader.h"
+#include "core/plugins/importer_candidates.h"
 #include "core/plugins/parameter_parsing.h"
 #include "core/plugins/plugin_boundary.h"
 #include "render/document_loading.h"
@@ -35,31 +36,31 @@ core::DatasetData import_dataset(const core::PluginRegistry& registry, const std
     dataset.grids.push_back(core::read_vti(path));
     return dataset;
   }
-  const core::ComponentEntry* entry =
-      importer_id.empty() ? &registry.importer_for_file(path) : registry.find(importer_id);
-  if (entry && entry->kind == Kind::Importer) {
-    std::shared_ptr<Importer> importer = registry.create<Importer>(entry->id);
-    if (const auto* full = dynamic_cast<const DatasetImporter*>(importer.get())) {
-      ParamValues values = core::default_values(entry->parameters);
-      if (params)
-        for (const auto& [name, value] : params->all()) values.set(name, value);
-      ImportedDataset read =
-          core::call_plugin(entry->id, [&] { return full->read_dataset(path, values, progress); });
-      dataset.grids = std::move(read.grids);
-      dataset.labelled_points = std::move(read.labelled_points);
-      dataset.segment_sets = std::move(read.segment_sets);
-      warnings.insert(warnings.end(), read.warnings.begin(), read.warnings.end());
-      return dataset;
-    }
-  }
-  // A plain importer, or an id that is no importer (import_file says why).
-  ImportedData read = import_file(registry, path, importer_id, progress, params);
-  dataset.surfaces = std::move(read.surfaces);
-  dataset.point_sets = std::move(read.point_sets);
-  // A plain importer's notes stay where they were: ImportedData::warnings
-  // also carries notes such as the catalogue's column mapping, which `adit
-  // import` prints and opening a model does not.
-  return dataset;
+  // Several importers may read the extension (.csv): the first that accepts the file.
+  return core::read_with_first_accepting(
+      core::importer_candidates(registry, importer_id, path), path, [&](const core::ComponentEntry& entry) {
+        core::DatasetData read_data;
+        std::shared_ptr<Importer> importer = registry.create<Importer>(entry.id);
+        if (const auto* full = dynamic_cast<const DatasetImporter*>(importer.get())) {
+          ParamValues values = core::default_values(entry.parameters);
+          if (params)
+            for (const auto& [name, value] : params->all()) values.set(name, value);
+          ImportedDataset read =
+              core::call_plugin(entry.id, [&] { return full->read_dataset(path, values, progress); });
+          read_data.grids = std::move(read.grids);
+          read_data.labelled_points = std::move(read.labelled_points);
+          read_data.segment_sets = std::move(read.segment_sets);
+          warnings.insert(warnings.end(), read.warnings.begin(), read.warnings.end());
+          return read_data;
+        }
+        ImportedData read = import_file(registry, path, entry.id, progress, params);
+        read_data.surfaces = std::move(read.surfaces);
+        read_data.point_sets = std::move(read.point_sets);
+        // A plain importer's notes stay where they were: ImportedData::warnings
+        // also carries notes such as the catalogue's column mapping, which `adit
+        // import` prints and opening a model does not.
+        return read_data;
+      });
 }
 
 }  // namespace adit::render

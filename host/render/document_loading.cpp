@@ -3,6 +3,7 @@
 #include "core/document/document_model.h"
 #include "core/mesh/excavation_builder.h"
 #include "core/model/model_file.h"
+#include "core/plugins/importer_candidates.h"
 #include "core/plugins/parameter_parsing.h"
 #include "core/plugins/plugin_boundary.h"
 #include "render/dataset_import.h"
@@ -20,18 +21,14 @@ ImportedData import_file(const core::PluginRegistry& registry, const std::string
                          const std::string& importer_id, Progress& progress, const ParamValues* params) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) throw Error("cannot read '" + path + "'");
-  const core::ComponentEntry* entry = nullptr;
-  if (importer_id.empty()) {
-    entry = &registry.importer_for_file(path);
-  } else {
-    entry = registry.find(importer_id);
-    if (!entry || entry->kind != Kind::Importer) registry.create<Importer>(importer_id);  // throws
-  }
-  std::shared_ptr<Importer> importer = registry.create<Importer>(entry->id);
-  ParamValues values = core::default_values(entry->parameters);
-  if (params)
-    for (const auto& [name, value] : params->all()) values.set(name, value);
-  return core::call_plugin(entry->id, [&] { return importer->read(path, values, progress); });
+  return core::read_with_first_accepting(
+      core::importer_candidates(registry, importer_id, path), path, [&](const core::ComponentEntry& entry) {
+        std::shared_ptr<Importer> importer = registry.create<Importer>(entry.id);
+        ParamValues values = core::default_values(entry.parameters);
+        if (params)
+          for (const auto& [name, value] : params->all()) values.set(name, value);
+        return core::call_plugin(entry.id, [&] { return importer->read(path, values, progress); });
+      });
 }
 
 TriangleSurface merge_surfaces(const std::vector<TriangleSurface>& surfaces, const std::string& name) {

@@ -191,23 +191,29 @@ near_walls = ((np.abs(y + 10) < 5) | (np.abs(y - 10) < 5) | (np.abs(y - 30) < 5)
 check(near_walls.mean() > 0.55, f"example: {near_walls.mean():.2f} of the events within 5 m of a long wall")
 
 
-def orange_pixels(png):
+def picture_pixels(png):
     reader = vtk.vtkPNGReader()
     reader.SetFileName(png)
     reader.Update()
-    rgb = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).astype(int)
-    return int(((rgb[:, 0] > 150) & (rgb[:, 1] > 40) & (rgb[:, 1] < 140) & (rgb[:, 2] < 100) &
-                (rgb[:, 0] - rgb[:, 2] > 90)).sum())
+    return vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).astype(int)
 
 
-pictures = {}
-for model in ("powerhouse", "powerhouse_seismic"):
-    png = os.path.join(OUT, model + ".png")
-    run = adit("render", os.path.join(EXAMPLES, model + ".adit"), "-o", png, "--width", "640", "--height", "400")
-    check(run.returncode == 0, f"adit render {model}.adit")
-    pictures[model] = orange_pixels(png) if run.returncode == 0 else 0
-check(pictures["powerhouse_seismic"] > 1000 and pictures["powerhouse_seismic"] > 10 * pictures["powerhouse"],
-      f"the seismic example draws its events (orange pixels {pictures})")
+# The seismic example drawn with its events and with every event filtered
+# out (no magnitude reaches 90): the events are what differs, whatever
+# colours they take from their magnitudes.
+pictures, shown = {}, {}
+seismic = os.path.join(EXAMPLES, "powerhouse_seismic.adit")
+for name, extra in (("all", []), ("none", ["--magnitude", "90,99"])):
+    png = os.path.join(OUT, "seismic_events_" + name + ".png")
+    run = adit("render", seismic, "-o", png, "--width", "640", "--height", "400", *extra)
+    check(run.returncode == 0, f"adit render powerhouse_seismic.adit {' '.join(extra)}: {run.stderr[-400:]}")
+    pictures[name] = picture_pixels(png) if run.returncode == 0 else None
+    shown[name] = [line for line in (run.stdout + run.stderr).splitlines() if "events shown" in line]
+if pictures["all"] is not None and pictures["none"] is not None:
+    differing = int((np.abs(pictures["all"] - pictures["none"]).sum(axis=1) > 30).sum())
+    check(differing > 1000, f"the seismic example draws its events ({differing} pixels differ without them)")
+check(any("3000 of 3000" in line for line in shown["all"]), f"all 3000 events shown: {shown['all']}")
+check(any("0 of 3000" in line for line in shown["none"]), f"no event shown past magnitude 90: {shown['none']}")
 
 if failures:
     print(len(failures), "failures")

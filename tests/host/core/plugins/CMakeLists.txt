@@ -74,3 +74,7 @@ foreach(dir ${bundled_plugin_dirs})
     add_dependencies(bundled_plugin_ids_test ${plugin})
   endif()
 endforeach()
+
+# Importer choice when several list an extension, with the bundled CSV importers.
+adit_add_test(importer_candidates_test SOURCES importer_candidates_test.cpp LIBRARIES adit_core)
+add_dependencies(importer_candidates_test array_import catalogue_import)
