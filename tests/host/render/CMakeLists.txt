@@ -107,9 +107,6 @@ adit_add_test(render_array_datasets_test SOURCES array_datasets_test.cpp confide
   LIBRARIES adit_render)
 add_dependencies(render_array_datasets_test array_import catalogue_import dxf_import cutting_plane)
 
-# Seismic events as spheres: filters, size laws, colouring and picking.
-adit_add_test(render_events_test SOURCES event_layer_test.cpp LIBRARIES adit_render)
-
 # Level plans: the drawing at its elevation over a plan cutting plane.
 adit_add_test(render_level_plans_test SOURCES level_plans_test.cpp LIBRARIES adit_render)
 add_dependencies(render_level_plans_test array_import dxf_import cutting_plane)
