@@ -7,7 +7,7 @@
 #include "command.h"
 #include "model_solve.h"
 
-#include <adit/viz/principal_stress.h>
+#include "core/analysis/line_query.h"
 #include "core/model/atomic_write.h"
 #include "core/model/model.h"
 
@@ -101,24 +101,7 @@ std::vector<Vec3> line_points(const std::string& line, const std::string& sample
                      "'");
   const Vec3 a{v[0], v[1], v[2]}, b{v[3], v[4], v[5]};
   if (distance(a, b) == 0) throw UsageError("--line: the start and end points are the same");
-  std::vector<Vec3> points;
-  const int n = static_cast<int>(samples);
-  for (int i = 0; i < n; ++i) {
-    const double t = double(i) / double(n - 1);
-    points.push_back(a + t * (b - a));
-  }
-  return points;
-}
-
-// The points' stresses as a field set (zero inside openings, never read).
-FieldSet stress_fields(const std::vector<PointResult>& results) {
-  Field stress{"stress", FieldKind::SymTensor, "MPa", std::vector<double>(6 * results.size(), 0.0)};
-  for (std::size_t i = 0; i < results.size(); ++i)
-    if (!results[i].inside)
-      std::copy(results[i].stress.begin(), results[i].stress.end(), stress.values.begin() + 6 * i);
-  FieldSet fields;
-  fields.set(std::move(stress));
-  return fields;
+  return core::line_points(a, b, static_cast<int>(samples));
 }
 
 int run_probe(const std::vector<std::string>& args) {
@@ -151,31 +134,10 @@ int run_probe(const std::vector<std::string>& args) {
 
   return exit_code_of("probe", [&] {
     with_solved_model(request, [&](const SolvedModel& solved, Progress& progress) {
-      const std::vector<PointResult> results = solved.solution.evaluate(points, progress);
-      std::vector<double> factors;
-      if (solved.strength) factors = solved.strength->factors(stress_fields(results), source);
-      std::ostringstream out;
-      out << std::setprecision(std::numeric_limits<double>::max_digits10);
-      out << (line ? "distance," : "") << "x,y,z,sxx,syy,szz,sxy,syz,szx,s1,s2,s3,ux,uy,uz,inside"
-          << (solved.strength ? ",strength_factor" : "") << "\n";
-      for (std::size_t i = 0; i < points.size(); ++i) {
-        const PointResult& r = results[i];
-        if (line) out << distance(points.front(), points[i]) << ',';
-        out << points[i].x << ',' << points[i].y << ',' << points[i].z;
-        if (r.inside) {
-          out << ",,,,,,,,,,,,,1" << (solved.strength ? "," : "")
-              << "\n";  // no values inside an opening
-          continue;
-        }
-        const viz::PrincipalStresses p = viz::principal_stresses(r.stress);
-        for (double s : r.stress) out << ',' << s;
-        for (double s : p.values) out << ',' << s;
-        out << ',' << r.displacement.x << ',' << r.displacement.y << ',' << r.displacement.z
-            << ",0";
-        if (solved.strength) out << ',' << factors[i];
-        out << "\n";
-      }
-      core::atomic_write(*out_path, out.str());
+      core::PointQuery query =
+          core::query_points(solved.solution, points, solved.strength, source, progress);
+      query.along_line = line.has_value();
+      core::atomic_write(*out_path, core::query_csv(query));
       std::cout << "probed " << points.size() << " points; wrote " << *out_path << "\n";
     });
     return kExitOk;
