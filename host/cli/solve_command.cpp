@@ -7,6 +7,7 @@
 #include "model_solve.h"
 
 #include "core/analysis/analysis_pipeline.h"
+#include "core/io/result_file_name.h"
 #include "core/io/result_set.h"
 #include "core/io/vtk_writer.h"
 #include "core/model/atomic_write.h"
@@ -38,12 +39,6 @@ double peak_memory_mb() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss / 1024.0;
-}
-
-std::string safe_file_name(const std::string& name, std::size_t index) {
-  std::string out;
-  for (char c : name) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
-  return out.empty() ? "grid" + std::to_string(index + 1) : out;
 }
 
 // The smallest strength factor at a wall node (NaN when every value is NaN).
@@ -113,7 +108,7 @@ int run_solve(const std::vector<std::string>& args) {
       files.push_back("walls.vtu");
       for (std::size_t g = 0; g < grids.size(); ++g) {
         progress.report(double(g + 1) / double(grids.size() + 1), "writing results");
-        const std::string leaf = safe_file_name(grids[g].name, g) + ".vti";
+        const std::string leaf = core::result_file_name(grids[g].name, g) + ".vti";
         core::write_vti(result_set.stage(leaf), grids[g], metadata);
         files.push_back(leaf);
       }

@@ -8,6 +8,7 @@
 #include "core/document/document.h"
 #include "core/document/undo_stack.h"
 #include "core/plugins/plugin_registry.h"
+#include "gui/line_query.h"
 #include "gui/log.h"
 #include "gui/modelling.h"
 #include "gui/mesh_check_state.h"
@@ -52,7 +53,7 @@ struct AppOptions {
 
 // Which modal popup is open (ImGui path-entry dialogs and questions).
 enum class Dialog {
-  None, Open, SaveAs, Import, SavePicture, ConfirmDiscard, RestoreRecovery, ConfirmDefectiveSolve, About
+  None, Open, SaveAs, Import, SavePicture, ExportResults, ConfirmDiscard, RestoreRecovery, ConfirmDefectiveSolve, About
 };
 
 class App {
@@ -89,6 +90,21 @@ class App {
   bool show_model_errors = false;
   void clear_results();
   bool has_solution() const { return analysis_ != nullptr; }
+  // Analysis > Line query (app_line_query.cpp, line_query_window.cpp):
+  // evaluates the solution at line_query's points on the worker; the result
+  // lands in line_query.result, then `done` runs (on the GUI thread). Errors
+  // go to the log. False (nothing started) without a solution or while busy.
+  LineQueryState line_query;
+  bool run_line_query(std::function<void()> done = {});
+  // The last line query as CSV (every field) or as a PNG graph of one
+  // field; throw adit::Error naming the file.
+  void write_line_query_csv(const std::string& csv_path) const;
+  void write_line_query_png(const std::string& png_path, const std::string& field) const;
+  // File > Export results: the "results" dataset as walls.vtu and NAME.vti
+  // per grid (core::ResultSet, so a failure leaves the folder as it was),
+  // and picked.csv with the picked point's values when there is a pick.
+  // Throws adit::Error without results or when a file cannot be written.
+  void export_results(const std::string& folder);
   // Adds a visual layer of that visualizer with its default parameters (one
   // undo step) and selects it.
   void add_visual_layer(const std::string& plugin_id);

@@ -19,6 +19,7 @@ const char* popup_name(Dialog dialog) {
     case Dialog::SaveAs: return "Save model as";
     case Dialog::Import: return "Import file";
     case Dialog::SavePicture: return "Save picture";
+    case Dialog::ExportResults: return "Export results";
     case Dialog::ConfirmDiscard: return "Unsaved changes";
     case Dialog::RestoreRecovery: return "Restore unsaved work?";
     case Dialog::ConfirmDefectiveSolve: return "Solve a defective mesh?";
@@ -77,6 +78,13 @@ void path_dialog(App& app, const char* action) {
     if (dialog == Dialog::SaveAs) app.save_as(chosen);
     if (dialog == Dialog::Import) app.import(chosen);
     if (dialog == Dialog::SavePicture) app.save_picture(chosen, app.picture_width, app.picture_height);
+    if (dialog == Dialog::ExportResults) {
+      try {
+        app.export_results(chosen);
+      } catch (const std::exception& e) {
+        app.log.error(e.what());
+      }
+    }
   } else if (cancel) {
     app.dialog = Dialog::None;
     ImGui::CloseCurrentPopup();
@@ -170,6 +178,7 @@ void draw_dialogs(App& app) {
     case Dialog::SaveAs: path_dialog(app, "Save"); break;
     case Dialog::Import: path_dialog(app, "Import"); break;
     case Dialog::SavePicture: path_dialog(app, "Save"); break;
+    case Dialog::ExportResults: path_dialog(app, "Export"); break;
     case Dialog::ConfirmDiscard: confirm_discard(app); break;
     case Dialog::RestoreRecovery: restore_recovery(app); break;
     case Dialog::ConfirmDefectiveSolve: confirm_defective_solve(app); break;

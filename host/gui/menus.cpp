@@ -38,6 +38,10 @@ void file_menu(App& app) {
     app.dialog_path.clear();
   }
   ImGui::Separator();
+  if (ImGui::MenuItem("Export results...", nullptr, false, app.has_solution())) {
+    app.dialog = Dialog::ExportResults;
+    app.dialog_path = app.path.empty() ? "results" : std::filesystem::path(app.path).replace_extension(".export").string();
+  }
   if (ImGui::MenuItem("Quit", "Ctrl+Q")) app.request_quit();
   ImGui::EndMenu();
 }
@@ -108,6 +112,7 @@ void analysis_menu(App& app) {
   if (ImGui::MenuItem("Run", "F5", false, !busy)) app.run_analysis();
   if (ImGui::MenuItem("Cancel", nullptr, false, busy)) app.worker.cancel();
   if (ImGui::MenuItem("Clear results", nullptr, false, !busy && app.has_solution())) app.clear_results();
+  ImGui::MenuItem("Line query", nullptr, &app.line_query.open);
   if (ImGui::MenuItem("Model errors", nullptr, false, !app.model_errors.empty())) app.show_model_errors = true;
   ImGui::EndMenu();
 }

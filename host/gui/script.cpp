@@ -56,6 +56,15 @@ double number(const std::string& text) {
   return value;
 }
 
+// "X,Y,Z" (a line query's end).
+void point_of(const std::string& text, double (&point)[3]) {
+  std::vector<std::string> cells;
+  std::stringstream in(text);
+  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+  if (cells.size() != 3) throw Error("'" + text + "' is not a point X,Y,Z");
+  for (int k = 0; k < 3; ++k) point[k] = number(cells[k]);
+}
+
 std::size_t index(const std::string& text) {
   const double value = number(text);
   if (value < 1 || value != std::floor(value)) throw Error("'" + text + "' is not a number from 1");
@@ -185,6 +194,36 @@ std::size_t error_count(const App& app) {
   std::size_t n = 0;
   for (const LogLine& line : app.log.lines()) n += line.level == LogLevel::Error ? 1 : 0;
   return n;
+}
+
+// line-query X0,Y0,Z0 X1,Y1,Z1 SAMPLES FIELD CSV_FILE [PNG_FILE]: evaluated
+// on the worker (the runner waits for it); the files are written once it is
+// done, and a failure then goes to the log.
+void line_query_action(App& app, const std::vector<std::string>& t) {
+  if (t.size() != 6 && t.size() != 7)
+    throw Error("usage: line-query X0,Y0,Z0 X1,Y1,Z1 SAMPLES FIELD CSV_FILE [PNG_FILE]");
+  if (!app.has_solution()) throw Error("line-query: there are no results (analyse first)");
+  LineQueryState& state = app.line_query;
+  point_of(t[1], state.start);
+  point_of(t[2], state.end);
+  const double samples = number(t[3]);
+  if (samples != std::floor(samples) || samples < 2 || samples > 1e6)
+    throw Error("line-query: SAMPLES must be a whole number from 2 to 1000000, got '" + t[3] + "'");
+  state.samples = int(samples);
+  state.field = t[4];
+  const std::string csv = t[5], png = t.size() == 7 ? t[6] : "";
+  const std::size_t errors_before = error_count(app);
+  const bool started = app.run_line_query([&app, csv, png] {
+    try {
+      if (!graph_data(*app.line_query.result, app.line_query.field))
+        app.log.info("line query: every point is inside an opening");
+      app.write_line_query_csv(csv);
+      if (!png.empty()) app.write_line_query_png(png, app.line_query.field);
+    } catch (const std::exception& e) {
+      app.log.error(std::string("line query: ") + e.what());
+    }
+  });
+  if (!started || error_count(app) > errors_before) throw Error("line-query did not start (see the log)");
 }
 
 }  // namespace
@@ -336,6 +375,11 @@ ScriptEffect run_script_line(App& app, const std::string& line) {
   } else if (verb == "quit") {
     if (app.dirty()) throw Error("quit: the model has unsaved changes (save it first)");
     return ScriptEffect::Quit;
+  } else if (verb == "line-query") {
+    line_query_action(app, t);
+  } else if (verb == "export-results") {
+    need(t, 2, "export-results FOLDER");
+    app.export_results(rest(t, 1));
   } else if (verb == "picture") {
     need(t, 2, "picture FILE.png [WIDTH HEIGHT]");
     int width = 0, height = 0;

@@ -32,6 +32,9 @@
 //                        the Seismic window's controls (script_events.h)
 //   analyse [force]      Analysis > Run (force: solve a mesh the check refuses)
 //   set KEY=VALUE        a material.* or field_stress.* value, as `adit solve --set`
+//   line-query X0,Y0,Z0 X1,Y1,Z1 SAMPLES FIELD CSV_FILE [PNG_FILE]
+//                        Analysis > Line query: every field as CSV, FIELD's graph as PNG
+//   export-results FOLDER   File > Export results (walls.vtu, NAME.vti, picked.csv)
 //   save [FILE.adit]     File > Save (As)
 //   quit                 end the script and the program (refused with unsaved changes)
 //

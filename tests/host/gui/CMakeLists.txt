@@ -91,6 +91,7 @@ adit_add_test(gui_app_test
           ${gui_dir}/view_along.cpp
           app_model_errors_test.cpp ${gui_dir}/model_errors.cpp app_kept_results_test.cpp
           ${gui_dir}/viewport_overlay.cpp ${gui_dir}/motion_quality.cpp ${gui_dir}/opaque_image.cpp
+          app_line_query_test.cpp ${gui_dir}/app_line_query.cpp ${gui_dir}/line_query.cpp
   LIBRARIES adit_render adit_core ImGui::ImGui Threads::Threads)
 target_include_directories(gui_app_test PRIVATE ${PROJECT_SOURCE_DIR}/host)
 # The modelling tests import a DXF and mesh with the real plugins; the
