@@ -131,7 +131,6 @@ void draw_line_query_window(App& app) {
   if (!app.has_solution()) ImGui::TextDisabled("Run the analysis first (Analysis > Run).");
   if (state.result) {
     export_row(app, "csv", state.csv_path, "Export CSV", false);
-    ImGui::SameLine();
     export_row(app, "png", state.png_path, "Export PNG", true);
     std::optional<GraphData> data;
     try {

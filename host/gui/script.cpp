@@ -290,7 +290,7 @@ ScriptEffect run_script_line(App& app, const std::string& line) {
   } else if (verb == "face") {
     part(app, core::kFacerId, t);
   } else if (verb == "show") {
-    need(t, 2, "show new-polyline|draw|extrude|skin|face [SET] | show shortcuts|scripting");
+    need(t, 2, "show new-polyline|draw|extrude|skin|face [SET] | show shortcuts|scripting|line-query");
     const core::EntityId set =
         t.size() > 2 ? named(app, t[2], core::EntityKind::PolylineSet) : app.selected;
     if (t[1] == "new-polyline")
@@ -307,6 +307,8 @@ ScriptEffect run_script_line(App& app, const std::string& line) {
       open_help(HelpTopic::Shortcuts);
     else if (t[1] == "scripting")
       open_help(HelpTopic::Scripting);
+    else if (t[1] == "line-query")
+      app.line_query.open = true;
     else
       throw Error("nothing to show called '" + t[1] + "'");
   } else if (verb == "undo") {

@@ -28,6 +28,7 @@
 //   layer-set NAME param=value [...] | layer-show NAME | layer-hide NAME | layer-remove NAME
 //   show new-polyline|draw|extrude|skin|face [SET]   open that window (as the menu does)
 //   show shortcuts|scripting                     Help > Keyboard shortcuts / Scripting
+//   show line-query                              Analysis > Line query (its last evaluation)
 //   events [DATASET] time|magnitude|colour|size|density|play|pause|advance|pick ...
 //                        the Seismic window's controls (script_events.h)
 //   analyse [force]      Analysis > Run (force: solve a mesh the check refuses)

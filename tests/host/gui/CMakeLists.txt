@@ -80,6 +80,15 @@ file(WRITE ${PROJECT_BINARY_DIR}/tests/gui_kept_open.script
 gui_test(gui_kept_results 180
   "rm -rf '${kept_dir}' && mkdir -p '${kept_dir}/surfaces' && cp '${examples}/sphere.adit' '${kept_dir}/' && cp '${examples}/surfaces/sphere.obj' '${kept_dir}/surfaces/' && export ADIT_KEPT_RESULTS=on && @GUI@ --screenshot '${kept_dir}/w1.png' --frames 3 --script '${PROJECT_BINARY_DIR}/tests/gui_kept_analyse.script' '${kept_dir}/sphere.adit' && test -f '${kept_dir}/sphere.adit.results/kept.json' && @GUI@ --screenshot '${kept_dir}/w2.png' --frames 3 --script '${PROJECT_BINARY_DIR}/tests/gui_kept_open.script' '${kept_dir}/sphere.adit' && cmp '${kept_dir}/solved.png' '${kept_dir}/kept.png' && sed -i 's/\"E\": *[0-9.e+]*/\"E\": 31000/' '${kept_dir}/sphere.adit' && @GUI@ --screenshot '${kept_dir}/w3.png' --frames 3 --script '${PROJECT_BINARY_DIR}/tests/gui_kept_open.script' '${kept_dir}/sphere.adit' && ! cmp -s '${kept_dir}/solved.png' '${kept_dir}/kept.png'")
 
+# Analysis > Line query and File > Export results through the script
+# runner under xvfb-run: the CSV (a header and 31 rows), the graph and the
+# exported files appear.
+set(line_dir ${PROJECT_BINARY_DIR}/tests/gui_line_query)
+file(WRITE ${PROJECT_BINARY_DIR}/tests/gui_line_query.script
+  "analyse\nline-query 0,0,0 3,0,0 31 s1 ${line_dir}/line.csv ${line_dir}/line.png\nexport-results ${line_dir}/export\nshow line-query\n")
+gui_test(gui_line_query 120
+  "rm -rf '${line_dir}' && mkdir -p '${line_dir}' && @GUI@ --screenshot '${line_dir}/window.png' --frames 3 --script '${PROJECT_BINARY_DIR}/tests/gui_line_query.script' '${examples}/sphere.adit' && [ $(wc -l < '${line_dir}/line.csv') -eq 32 ] && test -s '${line_dir}/line.png' && test -s '${line_dir}/export/walls.vtu' && test -s '${line_dir}/export/plan.vti' && test -s '${line_dir}/export/box.vti'")
+
 # The App's actions (no window: the viewport is never drawn).
 adit_add_test(gui_app_test
   SOURCES app_test.cpp app_recovery_test.cpp app_analysis_test.cpp app_strength_test.cpp ${gui_dir}/app.cpp ${gui_dir}/app_analysis.cpp ${gui_dir}/viewport.cpp ${gui_dir}/log.cpp
