@@ -63,20 +63,20 @@ std::string query_field_unit(const std::string& field) {
 }
 
 double query_value(const PointQuery& query, std::size_t i, const std::string& field) {
+  const std::vector<std::string> fields = query_fields(query);
+  const auto known = std::find(fields.begin(), fields.end(), field);
+  if (known == fields.end()) {
+    std::string names;
+    for (const std::string& name : fields) names += (names.empty() ? "" : ", ") + name;
+    throw Error("no field '" + field + "' at the points (known: " + names + ")");
+  }
   const PointResult& r = query.results.at(i);
   if (r.inside) return std::numeric_limits<double>::quiet_NaN();
-  for (int k = 0; k < 6; ++k)
-    if (field == kStressFields[k]) return r.stress[k];
-  for (int k = 0; k < 3; ++k)
-    if (field == kStressFields[6 + k]) return viz::principal_stresses(r.stress).values[k];
-  if (field == "ux") return r.displacement.x;
-  if (field == "uy") return r.displacement.y;
-  if (field == "uz") return r.displacement.z;
-  if (field == "strength_factor" && !query.strength_factors.empty())
-    return query.strength_factors.at(i);
-  std::string known;
-  for (const std::string& name : query_fields(query)) known += (known.empty() ? "" : ", ") + name;
-  throw Error("no field '" + field + "' at the points (known: " + known + ")");
+  const std::size_t k = std::size_t(known - fields.begin());
+  if (k < 6) return r.stress[k];
+  if (k < 9) return viz::principal_stresses(r.stress).values[k - 6];
+  if (k < 12) return k == 9 ? r.displacement.x : k == 10 ? r.displacement.y : r.displacement.z;
+  return query.strength_factors.at(i);
 }
 
 double query_distance(const PointQuery& query, std::size_t i) {

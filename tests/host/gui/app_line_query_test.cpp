@@ -143,6 +143,7 @@ TEST_CASE("line-query samples the sphere along x and writes its CSV and graph",
                     Catch::Contains("SAMPLES"));
   CHECK_THROWS(run_script_line(app, "line-query 1,1,1 1,1,1 11 s1 x.csv"));
   CHECK_THROWS_AS(core::query_value(query, 40, "sigma9"), Error);
+  CHECK_THROWS_AS(core::query_value(query, 0, "sigma9"), Error);  // inside, still a bad name
 }
 
 TEST_CASE("export-results writes walls.vtu and the grids' .vti with the document's results",
