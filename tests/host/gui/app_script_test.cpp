@@ -96,6 +96,46 @@ TEST_CASE("a script analyses, sets model values, drives layers and saves, waitin
   CHECK(app.document.settings().material.E == E_before);
 }
 
+TEST_CASE("set changes a grid, a solver parameter and a layer, one undo step each", "[gui][script]") {
+  const fs::path home = test::fresh_app_home("gui_script_set_home");
+  App app(test::quiet_options());
+  app.open(std::string(ADIT_SOURCE_DIR) + "/assets/examples/sphere.adit");
+  app.worker.wait();
+  app.tick();
+  const core::EntityId box = app.document.find_by_name(core::EntityKind::Grid, "box");
+  if (box != core::kNoEntity) app.document.remove(box);
+  app.undo_stack.clear();
+  const std::vector<core::EntityId> grids = app.document.ids(core::EntityKind::Grid);
+  REQUIRE(grids.size() == 1);
+  const core::GridSpec grid_before = std::get<core::GridData>(app.document.at(grids[0]).data).spec;
+  const std::size_t layers_before = app.document.ids(core::EntityKind::VisualLayer).size();
+
+  ScriptRunner script;
+  script.load(write_script(home,
+                           "layer adit.visualizer.cutting_plane:orientation=plan\n"
+                           "set grids[0].cells=[10,12,0]\n"
+                           "set analysis.parameters.threads=1\n"
+                           "set visuals[" + std::to_string(layers_before) + "].parameters.positions=\"0.25\"\n")
+                  .string());
+  run_to_end(app, script);
+  CHECK_FALSE(script.failed());
+  const auto& grid = std::get<core::GridData>(app.document.at(grids[0]).data);
+  CHECK(grid.spec.cells == std::array<int, 3>{10, 12, 0});
+  CHECK(grid.grid.dims == std::array<int, 3>{11, 13, 1});  // the lattice follows its spec
+  CHECK(app.document.settings().analysis.parameters.integer("threads") == 1);
+  const core::EntityId plane = layer_named(app, "adit.visualizer.cutting_plane");
+  REQUIRE(plane != core::kNoEntity);
+  CHECK(std::get<core::VisualLayerData>(app.document.at(plane).data).parameters.text("positions") == "0.25");
+
+  app.undo();  // the layer's position
+  CHECK(std::get<core::VisualLayerData>(app.document.at(plane).data).parameters.text("positions") != "0.25");
+  app.undo();  // the solver parameter
+  const ParamValues& solver = app.document.settings().analysis.parameters;
+  CHECK_FALSE((solver.has("threads") && solver.integer("threads") == 1));
+  app.undo();  // the grid
+  CHECK(std::get<core::GridData>(app.document.at(grids[0]).data).spec == grid_before);
+}
+
 TEST_CASE("a failing script line stops the script and names the file and line", "[gui][script]") {
   const fs::path home = test::fresh_app_home("gui_script_errors_home");
   App app(test::quiet_options());
@@ -107,8 +147,10 @@ TEST_CASE("a failing script line stops the script and names the file and line", 
     const char* error;
   } cases[] = {
       {"fit\nset material.nu=0.7\nsave x.adit\n", "test.script:2: set material.nu=0.7"},
-      {"set grids.box=1\n",
-       "test.script:1: set grids.box: a script sets material.* and field_stress.*"},
+      {"set grids.box=1\n", "test.script:1: --set grids.box=1: grids is not an object"},
+      {"set excavations[0].name=cave\n",
+       "test.script:1: set excavations[0].name: a script sets material.*, field_stress.*, analysis.parameters.*"},
+      {"set grids[0].cells=[10,10,-1]\n", "test.script:1: set grids[0].cells=[10,10,-1]: grids[0].cells"},
       {"view plan\nlayer-hide nothing\n", "test.script:2: no visual layer named 'nothing'"},
       {"zoom -1\n", "test.script:1: the zoom factor must be above 0"},
       {"view along nothing\n", "test.script:1: no visual layer named 'nothing'"},
