@@ -14,13 +14,33 @@ struct ElementIntegrals {
   Mat3 g_moment = {};  // int U (z - z_centroid)
 };
 
+// Far enough from the element (centroid offset rc) for its one-point rule.
+bool is_far(const CollocationContext& c, Vec3 rc, const Element& e) {
+  const double far = c.quadrature.far_ratio;
+  return dot(rc, rc) >= far * far * e.size * e.size;
+}
+
+// Near rules over element e (corners p) seen from node i: the Duffy map when
+// i is a vertex, graded subdivision otherwise.
+template <class Accumulate>
+void integrate_near(const CollocationContext& c, std::uint32_t i, const Element& e,
+                    const Vec3 (&p)[3], Accumulate& accumulate) {
+  int singular = -1;
+  for (int a = 0; a < 3; ++a)
+    if (e.nodes[a] == i) singular = a;
+  if (singular >= 0)
+    integrate_element_singular(c.quadrature, singular, p, e.area, accumulate);
+  else
+    integrate_element(c.quadrature, c.mesh.nodes[i], p, e.area, e.size, accumulate);
+}
+
 // The rule choice of assemble_row(): one point far away, the Duffy map when
 // node i is a vertex, graded subdivision otherwise.
-void integrate_from_node(const CollocationContext& c, std::uint32_t i, const Element& e, ElementIntegrals& out) {
+void integrate_from_node(const CollocationContext& c, std::uint32_t i, const Element& e,
+                         ElementIntegrals& out) {
   const Vec3 x = c.mesh.nodes[i];
   const Vec3 rc = e.centroid - x;
-  const double far = c.quadrature.far_ratio;
-  if (dot(rc, rc) >= far * far * e.size * e.size) {
+  if (is_far(c, rc, e)) {
     Mat3 U, T;
     kelvin_ut(c.elastic, rc, e.normal, U, T);
     for (int a = 0; a < 3; ++a) add_scaled(out.h[a], T, e.area / 3.0);
@@ -37,13 +57,7 @@ void integrate_from_node(const CollocationContext& c, std::uint32_t i, const Ele
       add_scaled(g[a], U, N[a] * w);
     }
   };
-  int singular = -1;
-  for (int a = 0; a < 3; ++a)
-    if (e.nodes[a] == i) singular = a;
-  if (singular >= 0)
-    integrate_element_singular(c.quadrature, singular, p, e.area, accumulate);
-  else
-    integrate_element(c.quadrature, x, p, e.area, e.size, accumulate);
+  integrate_near(c, i, e, p, accumulate);
   for (int a = 0; a < 3; ++a) {
     add_scaled(out.g, g[a], 1.0);
     add_scaled(out.g_moment, g[a], p[a].z - e.centroid.z);
@@ -51,12 +65,12 @@ void integrate_from_node(const CollocationContext& c, std::uint32_t i, const Ele
 }
 
 // int N_a T over element e from node i alone: what a strip of H needs.
-void traction_from_node(const CollocationContext& c, std::uint32_t i, const Element& e, Mat3 (&h)[3]) {
+void traction_from_node(const CollocationContext& c, std::uint32_t i, const Element& e,
+                        Mat3 (&h)[3]) {
   h[0] = h[1] = h[2] = Mat3{};
   const Vec3 x = c.mesh.nodes[i];
   const Vec3 rc = e.centroid - x;
-  const double far = c.quadrature.far_ratio;
-  if (dot(rc, rc) >= far * far * e.size * e.size) {
+  if (is_far(c, rc, e)) {
     Mat3 T;
     kelvin_t(c.elastic, rc, e.normal, T);
     for (int a = 0; a < 3; ++a) add_scaled(h[a], T, e.area / 3.0);
@@ -68,22 +82,16 @@ void traction_from_node(const CollocationContext& c, std::uint32_t i, const Elem
     kelvin_t(c.elastic, y - x, e.normal, T);
     for (int a = 0; a < 3; ++a) add_scaled(h[a], T, N[a] * w);
   };
-  int singular = -1;
-  for (int a = 0; a < 3; ++a)
-    if (e.nodes[a] == i) singular = a;
-  if (singular >= 0)
-    integrate_element_singular(c.quadrature, singular, p, e.area, accumulate);
-  else
-    integrate_element(c.quadrature, x, p, e.area, e.size, accumulate);
+  integrate_near(c, i, e, p, accumulate);
 }
 
 // int U and int U (z - z_centroid) over element e from node i alone: what
 // a strip of the load operator needs (out.h stays zero).
-void loads_from_node(const CollocationContext& c, std::uint32_t i, const Element& e, ElementIntegrals& out) {
+void loads_from_node(const CollocationContext& c, std::uint32_t i, const Element& e,
+                     ElementIntegrals& out) {
   const Vec3 x = c.mesh.nodes[i];
   const Vec3 rc = e.centroid - x;
-  const double far = c.quadrature.far_ratio;
-  if (dot(rc, rc) >= far * far * e.size * e.size) {
+  if (is_far(c, rc, e)) {
     Mat3 U;
     kelvin_u(c.elastic, rc, U);
     add_scaled(out.g, U, e.area);
@@ -96,20 +104,15 @@ void loads_from_node(const CollocationContext& c, std::uint32_t i, const Element
     kelvin_u(c.elastic, y - x, U);
     for (int a = 0; a < 3; ++a) add_scaled(g[a], U, N[a] * w);
   };
-  int singular = -1;
-  for (int a = 0; a < 3; ++a)
-    if (e.nodes[a] == i) singular = a;
-  if (singular >= 0)
-    integrate_element_singular(c.quadrature, singular, p, e.area, accumulate);
-  else
-    integrate_element(c.quadrature, x, p, e.area, e.size, accumulate);
+  integrate_near(c, i, e, p, accumulate);
   for (int a = 0; a < 3; ++a) {
     add_scaled(out.g, g[a], 1.0);
     add_scaled(out.g_moment, g[a], p[a].z - e.centroid.z);
   }
 }
 
-void put(const Mat3& m, Eigen::Ref<Eigen::MatrixXd> out, Eigen::Index row, Eigen::Index col, bool add) {
+void put(const Mat3& m, Eigen::Ref<Eigen::MatrixXd> out, Eigen::Index row, Eigen::Index col,
+         bool add) {
   for (int r = 0; r < 3; ++r)
     for (int q = 0; q < 3; ++q) {
       if (add)
@@ -135,8 +138,8 @@ struct ElementStamps {
 };
 
 // out(row + r, col + k) += sum_c g_rc D(6e + c, k) + g_moment_rc D(6e + 3 + c, k).
-void add_loads(const ElementIntegrals& in, const Eigen::MatrixXd& D, std::uint32_t e, Eigen::Ref<Eigen::MatrixXd> out,
-               Eigen::Index row, Eigen::Index col) {
+void add_loads(const ElementIntegrals& in, const Eigen::MatrixXd& D, std::uint32_t e,
+               Eigen::Ref<Eigen::MatrixXd> out, Eigen::Index row, Eigen::Index col) {
   for (int k = 0; k < kBasisCount; ++k)
     for (int r = 0; r < 3; ++r) {
       double sum = 0;
@@ -148,8 +151,10 @@ void add_loads(const ElementIntegrals& in, const Eigen::MatrixXd& D, std::uint32
 
 }  // namespace
 
-void TractionKernel::dense_block_with_loads(const Cluster& rows, const Cluster& cols, const Eigen::MatrixXd& densities,
-                                            Eigen::Ref<Eigen::MatrixXd> h_out, Eigen::Ref<Eigen::MatrixXd> loads) const {
+void TractionKernel::dense_block_with_loads(const Cluster& rows, const Cluster& cols,
+                                            const Eigen::MatrixXd& densities,
+                                            Eigen::Ref<Eigen::MatrixXd> h_out,
+                                            Eigen::Ref<Eigen::MatrixXd> loads) const {
   h_out.setZero();
   thread_local ElementStamps stamps;
   for (std::uint32_t p = rows.begin; p < rows.end; ++p) {
@@ -173,7 +178,8 @@ void TractionKernel::dense_block_with_loads(const Cluster& rows, const Cluster& 
   }
 }
 
-void TractionKernel::row_strip(std::uint32_t row_position, const Cluster& cols, Eigen::Ref<Eigen::MatrixXd> out) const {
+void TractionKernel::row_strip(std::uint32_t row_position, const Cluster& cols,
+                               Eigen::Ref<Eigen::MatrixXd> out) const {
   out.setZero();
   const std::uint32_t i = nodes_.order[row_position];
   thread_local ElementStamps stamps;
@@ -194,7 +200,8 @@ void TractionKernel::row_strip(std::uint32_t row_position, const Cluster& cols, 
     }
 }
 
-void TractionKernel::col_strip(std::uint32_t col_position, const Cluster& rows, Eigen::Ref<Eigen::MatrixXd> out) const {
+void TractionKernel::col_strip(std::uint32_t col_position, const Cluster& rows,
+                               Eigen::Ref<Eigen::MatrixXd> out) const {
   out.setZero();
   const std::uint32_t j = nodes_.order[col_position];
   for (std::uint32_t q = rows.begin; q < rows.end; ++q) {
@@ -210,12 +217,15 @@ void TractionKernel::col_strip(std::uint32_t col_position, const Cluster& rows, 
   }
 }
 
-LoadKernel::LoadKernel(CollocationContext context, const ClusterTree& nodes, const Eigen::MatrixXd& densities)
+LoadKernel::LoadKernel(CollocationContext context, const ClusterTree& nodes,
+                       const Eigen::MatrixXd& densities)
     : c_(context), nodes_(nodes), densities_(densities), owned_(context.mesh.nodes.size()) {
-  for (std::uint32_t e = 0; e < c_.mesh.elements.size(); ++e) owned_[c_.mesh.elements[e].nodes[0]].push_back(e);
+  for (std::uint32_t e = 0; e < c_.mesh.elements.size(); ++e)
+    owned_[c_.mesh.elements[e].nodes[0]].push_back(e);
 }
 
-void LoadKernel::row_strip(std::uint32_t row_position, const Cluster& cols, Eigen::Ref<Eigen::MatrixXd> out) const {
+void LoadKernel::row_strip(std::uint32_t row_position, const Cluster& cols,
+                           Eigen::Ref<Eigen::MatrixXd> out) const {
   out.setZero();
   const std::uint32_t i = nodes_.order[row_position];
   for (std::uint32_t q = cols.begin; q < cols.end; ++q)
@@ -226,7 +236,8 @@ void LoadKernel::row_strip(std::uint32_t row_position, const Cluster& cols, Eige
     }
 }
 
-void LoadKernel::col_strip(std::uint32_t col_position, const Cluster& rows, Eigen::Ref<Eigen::MatrixXd> out) const {
+void LoadKernel::col_strip(std::uint32_t col_position, const Cluster& rows,
+                           Eigen::Ref<Eigen::MatrixXd> out) const {
   out.setZero();
   const std::uint32_t j = nodes_.order[col_position];
   for (std::uint32_t p = rows.begin; p < rows.end; ++p)
