@@ -24,6 +24,16 @@ function(adit_add_test name)
     PROPERTIES ENVIRONMENT "ADIT_KEPT_RESULTS=off")
 endfunction()
 
+# adit_tests_without_kept_results(): called at the end of a folder's list,
+# switches kept results off for the tests it added with plain add_test (those
+# that run a program or script rather than Catch cases), like the Catch tests.
+function(adit_tests_without_kept_results)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(test IN LISTS tests)
+    set_property(TEST "${test}" APPEND PROPERTY ENVIRONMENT "ADIT_KEPT_RESULTS=off")
+  endforeach()
+endfunction()
+
 file(GLOB_RECURSE test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 list(SORT test_lists)
 foreach(list_file ${test_lists})
