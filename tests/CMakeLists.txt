@@ -45,4 +45,12 @@ foreach(list_file ${test_lists})
   endif()
   get_filename_component(dir ${list_file} DIRECTORY)
   add_subdirectory(${dir})
+  # CMake 3.25 cannot set a test's properties from here, so each folder with
+  # plain add_test calls the function itself; one that forgets is named.
+  get_property(plain_tests DIRECTORY ${dir} PROPERTY TESTS)
+  file(STRINGS ${list_file} kept_results_off REGEX "^[ \t]*adit_tests_without_kept_results\\(\\)")
+  if(plain_tests AND NOT kept_results_off)
+    message(FATAL_ERROR "${list_file} adds tests with add_test: end it with "
+      "adit_tests_without_kept_results() so they do not keep results beside the examples")
+  endif()
 endforeach()

@@ -154,3 +154,6 @@ gui_test(gui_save_picture 60
 target_sources(gui_app_test PRIVATE app_seismic_test.cpp ${gui_dir}/seismic_state.cpp ${gui_dir}/density_job.cpp
                ${gui_dir}/script_events.cpp)
 add_dependencies(gui_app_test catalogue_import)
+
+# Kept results off for every test here (gui_test sets it too).
+adit_tests_without_kept_results()
