@@ -25,3 +25,6 @@ if(ADIT_FUZZ_CLANGXX)
     set_tests_properties(fuzz_run_${target} PROPERTIES LABELS fuzz TIMEOUT 600 RESOURCE_LOCK adit_fuzz_build)
   endforeach()
 endif()
+
+# Kept results off, as for the Catch tests (tests/CMakeLists.txt).
+adit_tests_without_kept_results()

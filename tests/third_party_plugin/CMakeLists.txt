@@ -16,3 +16,6 @@ add_test(NAME third_party_plugin
     -DCONFIG=$<CONFIG>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/third_party_plugin_test.cmake)
 set_tests_properties(third_party_plugin PROPERTIES TIMEOUT 300 LABELS "third-party")
+
+# Kept results off, as for the Catch tests (tests/CMakeLists.txt).
+adit_tests_without_kept_results()

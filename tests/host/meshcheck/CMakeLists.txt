@@ -12,3 +12,6 @@ add_test(NAME meshcheck_check_command
 adit_add_test(meshcheck_defect_list_test
   SOURCES defect_list_test.cpp
   LIBRARIES adit_meshcheck adit_surface_formats)
+
+# Kept results off, as for the Catch tests (tests/CMakeLists.txt).
+adit_tests_without_kept_results()

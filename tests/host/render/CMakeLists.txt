@@ -117,3 +117,6 @@ set(level_plan_out ${PROJECT_BINARY_DIR}/tests/adit_render_level_plan.png)
 add_test(NAME adit_render_level_plan
   COMMAND sh -c "rm -f '${level_plan_out}' && env -u DISPLAY '$<TARGET_FILE:adit>' render '${PROJECT_SOURCE_DIR}/assets/examples/powerhouse_seismic.adit' --level-plan 'level 10' -o '${level_plan_out}' --width 640 --height 400 && '$<TARGET_FILE:gui_screenshot_check>' '${level_plan_out}' 25 75 10 70")
 set_tests_properties(adit_render_level_plan PROPERTIES TIMEOUT 300)
+
+# Kept results off, as for the Catch tests (tests/CMakeLists.txt).
+adit_tests_without_kept_results()

@@ -14,3 +14,6 @@ add_test(NAME "conformance: catalogue_import with the ToC2ME catalogue"
          COMMAND sh -c "if [ ! -f '${toc2me}' ]; then echo 'skipped: ${toc2me} is absent'; exit 77; fi; exec \"$0\" conformance \"$1\" --sample '${toc2me}'"
                  $<TARGET_FILE:adit> $<TARGET_FILE:catalogue_import>)
 set_tests_properties("conformance: catalogue_import with the ToC2ME catalogue" PROPERTIES SKIP_RETURN_CODE 77)
+
+# Kept results off, as for the Catch tests (tests/CMakeLists.txt).
+adit_tests_without_kept_results()

@@ -4,3 +4,6 @@ adit_add_test(test_extrusion_mesher SOURCES extrusion_mesher_test.cpp
 # The mesher conformance battery (host/core/conformance/mesher_battery.cpp)
 # run on the built plugin through `adit conformance`.
 add_test(NAME "conformance: extrusion_mesher" COMMAND adit conformance $<TARGET_FILE:extrusion_mesher>)
+
+# Kept results off, as for the Catch tests (tests/CMakeLists.txt).
+adit_tests_without_kept_results()

@@ -10,3 +10,6 @@ add_test(NAME "include rules: plugins include only the SDK, the standard library
 add_test(NAME "include rules: the checker refuses bad includes"
   COMMAND ${CMAKE_COMMAND} -DCHECKER=${checker} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/self_test
     -P ${CMAKE_CURRENT_SOURCE_DIR}/include_rules_self_test.cmake)
+
+# Kept results off, as for the Catch tests (tests/CMakeLists.txt).
+adit_tests_without_kept_results()

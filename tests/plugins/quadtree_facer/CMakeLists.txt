@@ -4,3 +4,6 @@ adit_add_test(test_quadtree_facer SOURCES quadtree_facer_test.cpp facing_closes_
 # The mesher conformance battery (host/core/conformance/mesher_battery.cpp)
 # run on the built plugin through `adit conformance`.
 add_test(NAME "conformance: quadtree_facer" COMMAND adit conformance $<TARGET_FILE:quadtree_facer>)
+
+# Kept results off, as for the Catch tests (tests/CMakeLists.txt).
+adit_tests_without_kept_results()

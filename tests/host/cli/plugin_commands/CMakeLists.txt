@@ -85,3 +85,6 @@ add_test(NAME faulty_plugin_gui_throwing_layer_is_named_and_the_document_kept CO
    ADIT_PLUGIN_PATH='$<TARGET_FILE_DIR:faulty_runtime_plugin>' '$<TARGET_FILE:adit>' validate '${throw_dir}/saved.adit'")
 set_tests_properties(faulty_plugin_gui_hanging_layer_leaves_save_and_quit
   faulty_plugin_gui_throwing_layer_is_named_and_the_document_kept PROPERTIES TIMEOUT 180)
+
+# Kept results off, as for the Catch tests (tests/CMakeLists.txt).
+adit_tests_without_kept_results()

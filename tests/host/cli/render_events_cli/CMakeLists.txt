@@ -6,3 +6,6 @@ add_test(NAME render_events_cli
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/render_events_test.py $<TARGET_FILE:adit>
                  ${PROJECT_SOURCE_DIR}/assets/examples ${CMAKE_CURRENT_BINARY_DIR}/out)
 set_tests_properties(render_events_cli PROPERTIES TIMEOUT 240)
+
+# Kept results off, as for the Catch tests (tests/CMakeLists.txt).
+adit_tests_without_kept_results()

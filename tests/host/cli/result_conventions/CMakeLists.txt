@@ -5,3 +5,6 @@ add_test(NAME solve_principal_axes_convention
                  $<TARGET_FILE:adit> ${PROJECT_SOURCE_DIR}/assets/examples/sphere.adit
                  ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(solve_principal_axes_convention PROPERTIES TIMEOUT 120)
+
+# Kept results off, as for the Catch tests (tests/CMakeLists.txt).
+adit_tests_without_kept_results()

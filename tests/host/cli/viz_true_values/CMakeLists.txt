@@ -14,3 +14,6 @@ add_test(NAME viz_polydata_physical_range
                  $<TARGET_FILE:adit> ${PROJECT_SOURCE_DIR}/assets/examples/powerhouse.adit
                  ${CMAKE_CURRENT_BINARY_DIR}/physical_range)
 set_tests_properties(viz_polydata_physical_range PROPERTIES TIMEOUT 300)
+
+# Kept results off, as for the Catch tests (tests/CMakeLists.txt).
+adit_tests_without_kept_results()

@@ -36,3 +36,6 @@ foreach(dir ${plugin_dirs})
     endif()
   endforeach()
 endforeach()
+
+# Kept results off, as for the Catch tests (tests/CMakeLists.txt).
+adit_tests_without_kept_results()

@@ -27,3 +27,6 @@ foreach(example tunnel_ramp:obj stope:vtu powerhouse:stl)
   add_test(NAME "adit mesh: ${name}.${format}"
     COMMAND adit mesh ${PROJECT_SOURCE_DIR}/assets/examples/${name}.adit -o ${PROJECT_BINARY_DIR}/tests/${name}.${format})
 endforeach()
+
+# Kept results off, as for the Catch tests (tests/CMakeLists.txt).
+adit_tests_without_kept_results()

@@ -17,3 +17,6 @@ set(cli_out ${PROJECT_BINARY_DIR}/tests/reference_images_cylinder_north.png)
 add_test(NAME adit_render_matches_reference
   COMMAND sh -c "rm -f '${cli_out}' && env -u DISPLAY '$<TARGET_FILE:adit>' render '${PROJECT_SOURCE_DIR}/assets/examples/surfaces/cylinder.obj' -o '${cli_out}' --view north --width 320 --height 200 && '$<TARGET_FILE:compare_reference_image>' '${cli_out}' '${reference_dir}/cylinder_north.png' '${PROJECT_BINARY_DIR}/tests/reference_images_cylinder_north'")
 set_tests_properties(adit_render_matches_reference PROPERTIES TIMEOUT 60)
+
+# Kept results off, as for the Catch tests (tests/CMakeLists.txt).
+adit_tests_without_kept_results()

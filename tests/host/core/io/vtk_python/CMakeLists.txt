@@ -8,3 +8,6 @@ set_target_properties(vtk_write_samples PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PR
 add_test(NAME vtk_files_read_by_vtk
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtk_files_test.py
                  $<TARGET_FILE:vtk_write_samples> ${CMAKE_CURRENT_BINARY_DIR}/samples)
+
+# Kept results off, as for the Catch tests (tests/CMakeLists.txt).
+adit_tests_without_kept_results()
