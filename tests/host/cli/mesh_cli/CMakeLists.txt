@@ -1,8 +1,7 @@
 # `adit mesh --file-axes` end to end: the real program meshes an example in
 # another axis convention, and the surface reader (with the same mapping)
-# reads it back. Runs the program through plugin_commands' run_adit helper.
+# reads it back. Runs the program through tests/support's run_adit.
 adit_add_test(test_cli_mesh
-  SOURCES mesh_cli_test.cpp ${PROJECT_SOURCE_DIR}/tests/host/cli/plugin_commands/run_adit.cpp
+  SOURCES mesh_cli_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/run_adit.cpp
   LIBRARIES adit_surface_formats)
-target_include_directories(test_cli_mesh PRIVATE ${PROJECT_SOURCE_DIR}/tests/host/cli/plugin_commands)
 add_dependencies(test_cli_mesh adit extrusion_mesher skin_mesher quadtree_facer surface_io)

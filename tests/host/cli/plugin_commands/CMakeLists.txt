@@ -3,7 +3,7 @@
 # come from generator expressions: tests/host/cli is configured before
 # tests/host/core, where the fixtures are defined.
 find_package(nlohmann_json REQUIRED)
-adit_add_test(plugin_commands_test SOURCES plugin_commands_test.cpp run_adit.cpp
+adit_add_test(plugin_commands_test SOURCES plugin_commands_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/run_adit.cpp
   LIBRARIES nlohmann_json::nlohmann_json Adit::sdk)
 add_dependencies(plugin_commands_test adit good_plugin not_a_plugin other_sdk_plugin faulty_importer_plugin)
 target_compile_definitions(plugin_commands_test PRIVATE
@@ -14,7 +14,7 @@ target_compile_definitions(plugin_commands_test PRIVATE
 
 # The same programs with deliberately faulty plugins on the plugin path
 # (crashing, throwing and hanging fixtures of tests/host/core/plugins).
-adit_add_test(faulty_plugin_commands_test SOURCES faulty_plugin_commands_test.cpp run_adit.cpp
+adit_add_test(faulty_plugin_commands_test SOURCES faulty_plugin_commands_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/run_adit.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
 add_dependencies(faulty_plugin_commands_test adit adit-plugin-probe good_plugin crashing_id_plugin
   crashing_register_plugin throwing_id_plugin faulty_runtime_plugin bem_solver mohr_coulomb surface_io)

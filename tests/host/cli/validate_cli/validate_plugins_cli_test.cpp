@@ -3,10 +3,10 @@
 // misspelt parameter name and an unknown criterion id, each with the key
 // path in the model file, against the built Mohr-Coulomb and Drucker-Prager
 // plugins.
+#include "run_adit.h"
+
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -16,23 +16,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
-  int status = -1;
-  std::string out;  // standard output only
-};
+using adit::test::Run;
 
 Run validate(const std::string& arguments) {
-  const std::string command =
-      std::string(ADIT_BINARY_DIR) + "/bin/adit validate " + arguments + " 2>/dev/null";
-  Run run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  char buffer[4096];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
-  const int raw = ::pclose(pipe);
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return run;
+  return adit::test::run_adit("validate " + arguments);
 }
 
 // A model with a surface file beside it, in a folder removed at scope exit.
@@ -73,7 +60,7 @@ TEST_CASE("adit validate reports criterion parameters and ids by key path", "[cl
                   {"name": "waste", "E": 40000, "nu": 0.2, "criterion": {"plugin": "mohr-colomb"}}])");
   const Run run = validate(folder.model());
   INFO(run.out);
-  CHECK(run.status == 1);
+  CHECK(run.exit_code == 1);
   // Each message: the key path, the criterion's id, the problem.
   CHECK(has(run, "material.criterion.parameters.friction_angle: "));
   CHECK(has(run, "parameter 'friction_angle' = 95 deg is outside its range [0, 89] deg"));
@@ -92,11 +79,11 @@ TEST_CASE("adit validate accepts the criteria's parameters once --set corrects t
   const ModelFolder folder(R"(
     "material": {"E": 50000, "nu": 0.25, "criterion": {"plugin": "adit.drucker_prager",
                  "parameters": {"matching": "outer", "friction_angle": 95}}})");
-  CHECK(validate(folder.model()).status == 1);
+  CHECK(validate(folder.model()).exit_code == 1);
   const Run fixed =
       validate(folder.model() + " --set material.criterion.parameters.matching=middle" +
                " --set material.criterion.parameters.friction_angle=30");
   INFO(fixed.out);
-  CHECK(fixed.status == 0);
+  CHECK(fixed.exit_code == 0);
   CHECK(has(fixed, "valid"));
 }

@@ -7,5 +7,5 @@ adit_add_test(test_core_model
   LIBRARIES adit_core Eigen3::Eigen)
 
 # Runs the built `adit validate` on good and bad models.
-adit_add_test(test_cli_validate SOURCES validate_cli_test.cpp LIBRARIES adit_core)
+adit_add_test(test_cli_validate SOURCES validate_cli_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/run_adit.cpp LIBRARIES adit_core)
 add_dependencies(test_cli_validate adit)
