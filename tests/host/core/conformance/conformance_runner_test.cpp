@@ -2,28 +2,15 @@
 // (each broken contract fails, crashes included) and on a refused one.
 #include "core/conformance/conformance_runner.h"
 
+#include "report_queries.h"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 
 using namespace adit::core::conformance;
-
-namespace {
-
-const CheckResult* find_check(const Report& report, const std::string& check) {
-  for (const CheckResult& r : report.results())
-    if (r.check == check) return &r;
-  return nullptr;
-}
-
-std::string failures(const Report& report) {
-  std::string text;
-  for (const CheckResult& r : report.results())
-    if (!r.passed) text += r.check + ": " + r.detail + "\n";
-  return text;
-}
-
-}  // namespace
+using adit::core::test::failures;
+using adit::core::test::find_check;
 
 TEST_CASE("the good fixture passes every check, including the importer battery") {
   ConformanceRun run = run_conformance(GOOD_PLUGIN);

@@ -5,6 +5,7 @@
 #include "core/conformance/battery.h"
 #include "core/conformance/conformance_runner.h"
 
+#include "report_queries.h"
 #include "test_envelopes.h"
 
 #include <adit/failure_criterion.h>
@@ -16,6 +17,7 @@
 using namespace adit;
 using namespace adit::core;
 using namespace adit::core::conformance;
+using adit::core::test::failures;
 
 namespace {
 
@@ -113,13 +115,6 @@ bool failed(const Report& report, const std::string& check_part) {
   for (const CheckResult& r : report.results())
     if (!r.passed && r.check.find(check_part) != std::string::npos) return true;
   return false;
-}
-
-std::string failures(const Report& report) {
-  std::string text;
-  for (const CheckResult& r : report.results())
-    if (!r.passed) text += r.check + ": " + r.detail + "\n";
-  return text;
 }
 
 }  // namespace

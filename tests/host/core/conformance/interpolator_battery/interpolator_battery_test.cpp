@@ -2,26 +2,13 @@
 // each check it breaks, with the reason; shipped interpolators pass all.
 #include "core/conformance/conformance_runner.h"
 
+#include "report_queries.h"
+
 #include <catch2/catch.hpp>
 
 using namespace adit::core::conformance;
-
-namespace {
-
-const CheckResult* find_check(const Report& report, const std::string& check) {
-  for (const CheckResult& r : report.results())
-    if (r.check == check) return &r;
-  return nullptr;
-}
-
-std::string failures(const Report& report) {
-  std::string text;
-  for (const CheckResult& r : report.results())
-    if (!r.passed) text += r.check + ": " + r.detail + "\n";
-  return text;
-}
-
-}  // namespace
+using adit::core::test::failures;
+using adit::core::test::find_check;
 
 TEST_CASE("the interpolator battery fails a faulty interpolator on each broken contract") {
   const ConformanceRun run = run_conformance(FAULTY_INTERPOLATOR);
