@@ -181,6 +181,27 @@ void require_level_plan(const core::Document& document, const std::string& plan)
   throw UsageError("no level plan '" + plan + "' in the model (level plans: " + (plans.empty() ? "none" : plans) + ")");
 }
 
+// Whether the plan's field needs the solve: not when its grid is one an
+// importer read (velocity, confidence) or a density grid, holding the field
+// itself; a field on one of the model's grids (stresses, strength factors)
+// or on no grid at all comes from the solution.
+bool level_plan_needs_solution(const core::Document& document, const std::string& plan) {
+  const auto& layer =
+      std::get<core::VisualLayerData>(document.at(document.find_by_name(core::EntityKind::VisualLayer, plan)).data);
+  auto parameter = [&](const char* name) {
+    if (!layer.parameters.has(name)) return std::string();
+    const auto* text = std::get_if<std::string>(&layer.parameters.all().at(name));
+    return text ? *text : std::string();
+  };
+  const std::string field = parameter("field"), grid_name = parameter("grid");
+  for (core::EntityId id : document.ids(core::EntityKind::Dataset)) {
+    if (document.at(id).name == core::kResultsDatasetName) continue;
+    for (const Grid3D& grid : std::get<core::DatasetData>(document.at(id).data).grids)
+      if ((grid_name.empty() || grid.name == grid_name) && grid.fields.find(field)) return false;
+  }
+  return true;
+}
+
 int run_render(const std::vector<std::string>& args) {
   Arguments arguments(args, {"--wireframe", "--force", "--scale-bar", "--no-cache", "--resolve"},
                       {"-o", "--out", "--view", "--width", "--height", "--colour-map", "--title", "--colour-by",
@@ -241,8 +262,17 @@ int run_render(const std::vector<std::string>& args) {
         progress.finish();
         for (const std::string& w : warnings) std::cerr << "adit render: warning: " << w << "\n";
       }
-      if (auto plan = arguments.option("--level-plan")) require_level_plan(document, *plan);
-      const bool wants_layers = !layer_specs.empty() || !document.ids(core::EntityKind::VisualLayer).empty();
+      const std::optional<std::string> plan = arguments.option("--level-plan");
+      if (plan) {
+        require_level_plan(document, *plan);
+        // The picture shows the plan alone: the other layers are not built.
+        for (core::EntityId id : document.ids(core::EntityKind::VisualLayer))
+          if (document.at(id).name != *plan) document.remove(id);
+      }
+      // A level plan alone solves only for a field the solution gives.
+      const bool wants_layers =
+          !layer_specs.empty() ||
+          (plan ? level_plan_needs_solution(document, *plan) : !document.ids(core::EntityKind::VisualLayer).empty());
       if (wants_layers && !has_results(document)) solution = solve_into(registry, document, input, arguments.flag("--force"),
                             !arguments.flag("--no-cache") && !arguments.flag("--resolve"));
     } else if (is_result_file(input)) {

@@ -118,5 +118,13 @@ add_test(NAME adit_render_level_plan
   COMMAND sh -c "rm -f '${level_plan_out}' && env -u DISPLAY '$<TARGET_FILE:adit>' render '${PROJECT_SOURCE_DIR}/assets/examples/powerhouse_seismic.adit' --level-plan 'level 10' -o '${level_plan_out}' --width 640 --height 400 && '$<TARGET_FILE:gui_screenshot_check>' '${level_plan_out}' 25 75 10 70")
 set_tests_properties(adit_render_level_plan PROPERTIES TIMEOUT 300)
 
+# --level-plan solves only when the plan's field needs the solution: with a
+# solver that does not exist, the velocity plan renders and the whole model
+# and a sigma1 plan fail naming the solver.
+add_test(NAME adit_render_level_plan_solves_only_for_stresses
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/level_plan_solve_test.py $<TARGET_FILE:adit>
+          ${PROJECT_SOURCE_DIR}/assets/examples ${PROJECT_BINARY_DIR}/tests/level_plan_solve)
+set_tests_properties(adit_render_level_plan_solves_only_for_stresses PROPERTIES TIMEOUT 300)
+
 # Kept results off, as for the Catch tests (tests/CMakeLists.txt).
 adit_tests_without_kept_results()
