@@ -1,25 +1,12 @@
 #include "hardy_multiquadric.h"
 
 #include "partition_of_unity.h"
-#include <adit/interpolation/rbf_model.h>
+#include <adit/interpolation/global_rbf.h>
 #include <adit/interpolation/scattered_data.h>
 
 #include <adit/parameter_reading.h>
 
 namespace adit::hardy_multiquadric {
-
-namespace {
-class GlobalInterpolant : public Interpolant {
- public:
-  GlobalInterpolant(Vec3 frame_centre, interpolation::RbfModel model)
-      : frame_centre_(frame_centre), model_(std::move(model)) {}
-  double value(const Vec3& point) const override { return model_.value(point - frame_centre_); }
-
- private:
-  Vec3 frame_centre_;
-  interpolation::RbfModel model_;
-};
-}  // namespace
 
 std::string HardyMultiquadric::description() const {
   return "Hardy multiquadric sqrt(r^2 + c^2) with a linear term; exact at the data, reproduces linear fields. "
@@ -55,13 +42,7 @@ std::unique_ptr<Interpolant> HardyMultiquadric::fit(const std::vector<Vec3>& poi
     throw Error(id() + ": " + std::to_string(data.size()) + " points are too many for method global (at most " +
                 std::to_string(kGlobalLimit) + ", one dense system); use method local or auto");
 
-  progress.report(0.0, "solving the multiquadric system");
-  progress.check();
-  auto interpolant = std::make_unique<GlobalInterpolant>(
-      data.centre, interpolation::RbfModel::fit(interpolation::RbfKernel::Multiquadric, c, data.points(),
-                                                data.values, id() + ": the global system"));
-  progress.report(1.0, "solving the multiquadric system");
-  return interpolant;
+  return interpolation::fit_global_rbf(interpolation::RbfKernel::Multiquadric, c, data, id() + ": the global system", "solving the multiquadric system", progress);
 }
 
 }  // namespace adit::hardy_multiquadric

@@ -1,24 +1,11 @@
 #include "polyharmonic_spline.h"
 
-#include <adit/interpolation/rbf_model.h>
+#include <adit/interpolation/global_rbf.h>
 #include <adit/interpolation/scattered_data.h>
 
 #include <adit/parameter_reading.h>
 
 namespace adit::polyharmonic_spline {
-
-namespace {
-class SplineInterpolant : public Interpolant {
- public:
-  SplineInterpolant(Vec3 frame_centre, interpolation::RbfModel model)
-      : frame_centre_(frame_centre), model_(std::move(model)) {}
-  double value(const Vec3& point) const override { return model_.value(point - frame_centre_); }
-
- private:
-  Vec3 frame_centre_;
-  interpolation::RbfModel model_;
-};
-}  // namespace
 
 std::string PolyharmonicSpline::description() const {
   return "Polyharmonic spline r (3D thin-plate analogue) or r^3 with a linear term; global, exact at the data, "
@@ -43,12 +30,7 @@ std::unique_ptr<Interpolant> PolyharmonicSpline::fit(const std::vector<Vec3>& po
                 std::to_string(max_points) +
                 " (one dense system); raise max_points or use adit.interpolator.hardy_multiquadric (method local)");
   const interpolation::ScatteredData data = interpolation::prepare_data(id(), points, values, 1, progress);
-  progress.report(0.0, "solving the spline system");
-  progress.check();
-  auto interpolant = std::make_unique<SplineInterpolant>(
-      data.centre, interpolation::RbfModel::fit(kernel, 0.0, data.points(), data.values, id() + ": the system"));
-  progress.report(1.0, "solving the spline system");
-  return interpolant;
+  return interpolation::fit_global_rbf(kernel, 0.0, data, id() + ": the system", "solving the spline system", progress);
 }
 
 }  // namespace adit::polyharmonic_spline
