@@ -7,6 +7,7 @@
 #include <adit/viz/contour_display.h>
 #include <adit/error.h>
 #include <adit/viz/scalar_source.h>
+#include <adit/viz/stressed_walls.h>
 #include <adit/parameter_reading.h>
 #include <adit/viz/value_list.h>
 
@@ -80,15 +81,6 @@ std::vector<double> solution_values(const Solution& solution, const WallValues& 
   const auto source = viz::ScalarSource::resolve(fields, field, n, "the solution");
   for (std::size_t i = 0; i < n; ++i) values[rock_index[i]] = results[i].inside ? std::nan("") : source.at(i);
   return values;
-}
-
-// The walls a plane is cut by: the input's surfaces that carry stresses
-// (the solve's wall results), not other surfaces shown with them.
-std::vector<TriangleSurface> stressed_walls(const VisualInput& input) {
-  std::vector<TriangleSurface> walls;
-  for (const TriangleSurface& s : input.surfaces)
-    if (viz::stress_field(s.point_fields) || viz::stress_field(s.cell_fields)) walls.push_back(s);
-  return walls;
 }
 
 }  // namespace
@@ -185,7 +177,7 @@ RenderGeometry CuttingPlaneVisualizer::build_planes(const VisualInput& input, co
   } else if (evaluation == "auto") {
     direct = solution && derivable_from_solution(field);
   }
-  const std::vector<TriangleSurface> walls = direct ? stressed_walls(input) : std::vector<TriangleSurface>{};
+  const std::vector<TriangleSurface> walls = direct ? viz::stressed_walls(input) : std::vector<TriangleSurface>{};
   const WallValues on_walls(walls, field);
   const Vec3 box_lo = grid.origin, box_hi = grid.point(grid.dims[0] - 1, grid.dims[1] - 1, grid.dims[2] - 1);
   ExactSectionOptions exact;

@@ -7,6 +7,7 @@
 #include <adit/viz/grid_sampler.h>
 #include <adit/parameter_reading.h>
 #include <adit/viz/scalar_source.h>
+#include <adit/viz/stressed_walls.h>
 #include <adit/viz/value_list.h>
 
 #include <adit/plugin.h>
@@ -15,19 +16,6 @@
 #include <cmath>
 
 namespace adit::marching_cubes {
-namespace {
-
-// The walls to clip at: the input's surfaces that carry stresses (the
-// solve's wall results), not other surfaces shown with them.
-std::vector<TriangleSurface> stressed_walls(const VisualInput& input) {
-  std::vector<TriangleSurface> walls;
-  for (const TriangleSurface& s : input.surfaces)
-    if (viz::stress_field(s.point_fields) || viz::stress_field(s.cell_fields)) walls.push_back(s);
-  return walls;
-}
-
-}  // namespace
-
 std::string IsosurfaceVisualizer::description() const {
   return "Surfaces of constant value through the grid; in voxels crossing an opening's wall the "
          "values inside the opening are extrapolated from the rock so the surface meets the wall, and "
@@ -71,7 +59,7 @@ RenderGeometry IsosurfaceVisualizer::build(const VisualInput& input, const Param
     for (long long n = 0; n < count; ++n) isos.push_back(lo + (hi - lo) * (n + 1.0) / (count + 1.0));
   }
   const double opacity = param.real("opacity");
-  const std::vector<TriangleSurface> walls = param.boolean("clip") ? stressed_walls(input) : std::vector<TriangleSurface>{};
+  const std::vector<TriangleSurface> walls = param.boolean("clip") ? viz::stressed_walls(input) : std::vector<TriangleSurface>{};
 
   ScalarVolume volume;
   volume.dims = grid.dims;
