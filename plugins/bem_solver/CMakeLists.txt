@@ -16,6 +16,7 @@ add_library(adit_bem STATIC
   element_quadrature.cpp
   far_field_basis.cpp
   fast_field.cpp
+  fast_loads.cpp
   field_evaluator.cpp
   gmres.cpp
   hmatrix.cpp

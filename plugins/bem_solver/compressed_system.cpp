@@ -2,6 +2,7 @@
 
 #include "collocation_kernels.h"
 #include "far_field_basis.h"
+#include "fast_loads.h"
 #include "gmres.h"
 #include "hmatrix.h"
 #include "parallel.h"
@@ -21,13 +22,16 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 // Rank an admissible block is expected to need at relative accuracy eps
 // (measured on spheres and openings with eta = 1, see bench/bem).
-double expected_rank(double eps) { return 3.0 * (4.0 + 1.5 * std::log10(1.0 / eps)); }
+double expected_rank(double eps) {
+  return 3.0 * (4.0 + 1.5 * std::log10(1.0 / eps));
+}
 
 double leaf_bytes(const ClusterTree& rows, const ClusterTree& cols, int row_dofs, int col_dofs,
                   const std::vector<BlockLeaf>& leaves, double rank) {
   double words = 0;
   for (const BlockLeaf& l : leaves) {
-    const double m = row_dofs * double(rows.clusters[l.row].size()), n = col_dofs * double(cols.clusters[l.col].size());
+    const double m = row_dofs * double(rows.clusters[l.row].size()),
+                 n = col_dofs * double(cols.clusters[l.col].size());
     words += l.admissible ? std::min(rank * (m + n), m * n) : m * n;
   }
   return 8 * words;
@@ -45,7 +49,8 @@ void set_diagonal_from_row_sums(HMatrix& H, int threads) {
     if (b.row != b.col || b.low_rank) continue;
     const Cluster& c = nodes.clusters[b.row];
     for (std::uint32_t p = c.begin; p < c.end; ++p) {
-      const Eigen::Index local = 3 * Eigen::Index(p - c.begin), node = 3 * Eigen::Index(nodes.order[p]);
+      const Eigen::Index local = 3 * Eigen::Index(p - c.begin),
+                         node = 3 * Eigen::Index(nodes.order[p]);
       b.dense.block<3, 3>(local, local) = Eigen::Matrix3d::Identity() - sums.block<3, 3>(node, 0);
     }
   }
@@ -62,16 +67,19 @@ struct ClusterJacobi {
 
   explicit ClusterJacobi(const HMatrix& H) : nodes(&H.rows()) {
     for (const HBlock& b : H.blocks())
-      if (b.row == b.col && !b.low_rank) parts.push_back({&nodes->clusters[b.row], Eigen::PartialPivLU<Eigen::MatrixXd>(b.dense)});
+      if (b.row == b.col && !b.low_rank)
+        parts.push_back({&nodes->clusters[b.row], Eigen::PartialPivLU<Eigen::MatrixXd>(b.dense)});
   }
 
   void apply(const Eigen::VectorXd& v, Eigen::Ref<Eigen::VectorXd> out) const {
     for (const Part& part : parts) {
       const Cluster& c = *part.cluster;
       Eigen::VectorXd local(3 * c.size());
-      for (std::uint32_t p = c.begin; p < c.end; ++p) local.segment<3>(3 * (p - c.begin)) = v.segment<3>(3 * nodes->order[p]);
+      for (std::uint32_t p = c.begin; p < c.end; ++p)
+        local.segment<3>(3 * (p - c.begin)) = v.segment<3>(3 * nodes->order[p]);
       local = part.lu.solve(local);
-      for (std::uint32_t p = c.begin; p < c.end; ++p) out.segment<3>(3 * nodes->order[p]) = local.segment<3>(3 * (p - c.begin));
+      for (std::uint32_t p = c.begin; p < c.end; ++p)
+        out.segment<3>(3 * nodes->order[p]) = local.segment<3>(3 * (p - c.begin));
     }
   }
 };
@@ -96,74 +104,51 @@ CompressedPlan plan_compressed(const BoundaryMesh& mesh, const CompressedOptions
   const double h_bytes = leaf_bytes(plan.nodes, plan.nodes, 3, 3, plan.leaves, rank);
   const double krylov_bytes = 8.0 * (o.restart + 3) * n_dof * kBasisCount;
   double jacobi_bytes = 0;
-  for (int leaf : plan.nodes.leaves) jacobi_bytes += 8.0 * std::pow(3.0 * plan.nodes.clusters[leaf].size(), 2);
+  for (int leaf : plan.nodes.leaves)
+    jacobi_bytes += 8.0 * std::pow(3.0 * plan.nodes.clusters[leaf].size(), 2);
   plan.estimated_bytes = h_bytes + krylov_bytes + jacobi_bytes;
   return plan;
 }
 
-Eigen::MatrixXd solve_compressed(const CompressedPlan& plan, const BoundaryMesh& mesh, const ElasticConstants& elastic,
-                                 const QuadratureSettings& quadrature, const CompressedOptions& o, Progress& progress,
-                                 SolveReport& report, CompressedFigures& figures) {
+Eigen::MatrixXd solve_compressed(const CompressedPlan& plan, const BoundaryMesh& mesh,
+                                 const ElasticConstants& elastic,
+                                 const QuadratureSettings& quadrature, const CompressedOptions& o,
+                                 Progress& progress, SolveReport& report,
+                                 CompressedFigures& figures) {
   auto t0 = std::chrono::steady_clock::now();
   const double block_eps = 0.25 * o.tolerance;
   const CollocationContext context{mesh, elastic, quadrature};
-  const Eigen::MatrixXd densities = basis_densities(mesh);
   const TractionKernel h_kernel(context, plan.nodes);
   const ClusterTree& nodes = plan.nodes;
   HMatrix H(nodes, nodes, 3, 3);
   H.blocks().resize(plan.leaves.size());
-  // Dense leaves by row cluster, each adding its elements' loads to the
-  // rows it owns; admissible leaves by ACA+.
-  std::vector<std::vector<std::size_t>> dense_of_row(nodes.clusters.size());
-  std::vector<std::size_t> dense_rows, admissible;
-  std::vector<BlockLeaf> far_leaves;
-  for (std::size_t k = 0; k < plan.leaves.size(); ++k) {
-    const BlockLeaf& l = plan.leaves[k];
-    if (l.admissible) {
-      admissible.push_back(k);
-      far_leaves.push_back(l);
-    } else {
-      if (dense_of_row[l.row].empty()) dense_rows.push_back(l.row);
-      dense_of_row[l.row].push_back(k);
-    }
-  }
-  Eigen::MatrixXd near_loads = Eigen::MatrixXd::Zero(3 * Eigen::Index(nodes.order.size()), kBasisCount);
-  parallel_chunks(dense_rows.size(), o.threads, progress, "assembling the near field",
-                  [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
-                    for (std::size_t r = begin; r < end && !counter.stop; ++r) {
-                      const Cluster& rows = nodes.clusters[dense_rows[r]];
-                      auto loads = near_loads.middleRows(3 * Eigen::Index(rows.begin), 3 * Eigen::Index(rows.size()));
-                      for (std::size_t k : dense_of_row[dense_rows[r]]) {
-                        HBlock& b = H.blocks()[k];
-                        b.row = plan.leaves[k].row;
-                        b.col = plan.leaves[k].col;
-                        const Cluster& cols = nodes.clusters[b.col];
-                        b.dense.resize(3 * rows.size(), 3 * cols.size());
-                        h_kernel.dense_block_with_loads(rows, cols, densities, b.dense, loads);
+  std::vector<std::size_t> dense, admissible;
+  for (std::size_t k = 0; k < plan.leaves.size(); ++k)
+    (plan.leaves[k].admissible ? admissible : dense).push_back(k);
+  auto build_leaves = [&](const std::vector<std::size_t>& which, const char* stage) {
+    parallel_chunks(which.size(), o.threads, progress, stage,
+                    [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
+                      for (std::size_t a = begin; a < end && !counter.stop; ++a) {
+                        const std::size_t k = which[a];
+                        H.blocks()[k] =
+                            build_block(h_kernel, nodes, nodes, plan.leaves[k], block_eps, true);
+                        ++counter.done;
                       }
-                      ++counter.done;
-                    }
-                  });
+                    });
+  };
+  build_leaves(dense, "assembling the near field");
   figures.near_seconds = seconds_since(t0);
   auto t_phase = std::chrono::steady_clock::now();
-  parallel_chunks(admissible.size(), o.threads, progress, "compressing the far field",
-                  [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
-                    for (std::size_t a = begin; a < end && !counter.stop; ++a) {
-                      const std::size_t k = admissible[a];
-                      H.blocks()[k] = build_block(h_kernel, nodes, nodes, plan.leaves[k], block_eps, true);
-                      ++counter.done;
-                    }
-                  });
+  build_leaves(admissible, "compressing the far field");
   set_diagonal_from_row_sums(H, o.threads);
   figures.far_seconds = seconds_since(t_phase);
   t_phase = std::chrono::steady_clock::now();
-  // Far-field loads: the load operator times ones, block by block.
-  const LoadKernel load_kernel(context, nodes, densities);
-  Eigen::MatrixXd sum_columns = Eigen::MatrixXd::Zero(kBasisCount * Eigen::Index(nodes.order.size()), kBasisCount);
-  for (Eigen::Index row = 0; row < sum_columns.rows(); ++row) sum_columns(row, row % kBasisCount) = 1.0;
-  const Eigen::MatrixXd B = from_tree_order(near_loads, nodes, 3) +
-                            apply_without_storing(load_kernel, nodes, nodes, far_leaves, block_eps, sum_columns,
-                                                  o.threads, progress, "integrating the far-field loads");
+  FastLoadSettings load_settings;
+  load_settings.tolerance = block_eps;
+  load_settings.eta = o.eta;
+  load_settings.leaf_size = o.leaf_size;
+  load_settings.threads = o.threads;
+  const Eigen::MatrixXd B = fast_loads(mesh, elastic, quadrature, load_settings, progress);
   figures.loads_seconds = seconds_since(t_phase);
   const HMatrixFigures hf = H.figures();
   figures.matrix_bytes = hf.bytes;
@@ -178,7 +163,9 @@ Eigen::MatrixXd solve_compressed(const CompressedPlan& plan, const BoundaryMesh&
   const ClusterJacobi jacobi(H);
   GmresProblem problem;
   problem.multiply = [&](const Eigen::MatrixXd& Z) { return H.apply(Z, o.threads); };
-  problem.precondition = [&](const Eigen::VectorXd& v, Eigen::Ref<Eigen::VectorXd> out) { jacobi.apply(v, out); };
+  problem.precondition = [&](const Eigen::VectorXd& v, Eigen::Ref<Eigen::VectorXd> out) {
+    jacobi.apply(v, out);
+  };
   GmresSettings settings;
   settings.tolerance = 0.5 * o.tolerance;
   settings.max_iterations = o.max_iterations;

@@ -1,8 +1,9 @@
 // The collocation system solved without forming it: H as a hierarchical
 // matrix (ACA+ far field, dense near field with the dense path's
-// quadrature), the right-hand sides from the same near-field integrals
-// plus the single-layer loads of the far blocks by ACA+, and GMRES preconditioned by block Jacobi on the leaf
-// clusters. One tolerance drives ACA, recompression and GMRES.
+// quadrature), the right-hand sides by fast_loads() (the same rules near
+// the nodes, Chebyshev interpolation between far clusters), and GMRES
+// preconditioned by block Jacobi on the leaf clusters. One tolerance drives
+// ACA, recompression, the loads and GMRES.
 #pragma once
 
 #include "bem_system.h"
@@ -12,8 +13,9 @@
 namespace adit::bem {
 
 struct CompressedOptions {
-  double tolerance = 1e-5;     // relative; ACA and recompression use tolerance / 4, GMRES tolerance / 2
-  double eta = 1.0;            // admissibility: min(diam) <= eta * dist
+  double tolerance =
+      1e-5;          // relative; ACA and recompression use tolerance / 4, GMRES tolerance / 2
+  double eta = 1.0;  // admissibility: min(diam) <= eta * dist
   std::size_t leaf_size = 32;  // nodes (elements) per leaf cluster at most
   int threads = 1;
   int max_iterations = 1000;
@@ -37,15 +39,17 @@ struct CompressedFigures {
   std::size_t low_rank_blocks = 0, dense_blocks = 0;
   double assembly_seconds = 0, solve_seconds = 0;
   // Parts of the assembly: dense near-field leaves, ACA of the far leaves of
-  // H, and the far-field loads of the right-hand side.
+  // H, and the right-hand side (fast_loads.h).
   double near_seconds = 0, far_seconds = 0, loads_seconds = 0;
   double estimated_bytes = 0;  // the plan's estimate, for comparison
 };
 
 // Solution X (3N x 12) of H X = B; fills report (method, iterations,
 // residual) and figures. Throws like solve_system().
-Eigen::MatrixXd solve_compressed(const CompressedPlan& plan, const BoundaryMesh& mesh, const ElasticConstants& elastic,
-                                 const QuadratureSettings& quadrature, const CompressedOptions& options,
-                                 Progress& progress, SolveReport& report, CompressedFigures& figures);
+Eigen::MatrixXd solve_compressed(const CompressedPlan& plan, const BoundaryMesh& mesh,
+                                 const ElasticConstants& elastic,
+                                 const QuadratureSettings& quadrature,
+                                 const CompressedOptions& options, Progress& progress,
+                                 SolveReport& report, CompressedFigures& figures);
 
 }  // namespace adit::bem

@@ -11,8 +11,8 @@ std::size_t HBlock::bytes() const {
   return sizeof(double) * (low_rank ? factors.U.size() + factors.V.size() : dense.size());
 }
 
-HBlock build_block(const StripKernel& kernel, const ClusterTree& rows, const ClusterTree& cols, const BlockLeaf& leaf,
-                   double eps, bool recompress_factors) {
+HBlock build_block(const StripKernel& kernel, const ClusterTree& rows, const ClusterTree& cols,
+                   const BlockLeaf& leaf, double eps, bool recompress_factors) {
   const Cluster& r = rows.clusters[leaf.row];
   const Cluster& c = cols.clusters[leaf.col];
   const Eigen::Index m = r.size() * kernel.row_dofs(), n = c.size() * kernel.col_dofs();
@@ -30,7 +30,8 @@ HBlock build_block(const StripKernel& kernel, const ClusterTree& rows, const Clu
   }
   b.dense.resize(m, n);
   for (std::uint32_t p = r.begin; p < r.end; ++p)
-    kernel.row_strip(p, c, b.dense.middleRows(kernel.row_dofs() * (p - r.begin), kernel.row_dofs()));
+    kernel.row_strip(p, c,
+                     b.dense.middleRows(kernel.row_dofs() * (p - r.begin), kernel.row_dofs()));
   return b;
 }
 
@@ -50,21 +51,10 @@ Eigen::MatrixXd from_tree_order(const Eigen::MatrixXd& Xt, const ClusterTree& tr
 
 namespace {
 
-// Reports one batch's progress as its share of the whole stage.
-class ScaledProgress final : public Progress {
- public:
-  ScaledProgress(Progress& outer, double offset, double share) : outer_(outer), offset_(offset), share_(share) {}
-  void report(double fraction, const std::string& stage) override { outer_.report(offset_ + share_ * fraction, stage); }
-  bool cancelled() const override { return outer_.cancelled(); }
-
- private:
-  Progress& outer_;
-  double offset_, share_;
-};
-
 // Adds the rows [lo, hi) (tree-order dofs) of block b times Xt to Yt.
 void add_block_rows(const HBlock& b, const Cluster& r, const Cluster& c, int row_dofs, int col_dofs,
-                    const Eigen::MatrixXd& Xt, Eigen::Index lo, Eigen::Index hi, Eigen::MatrixXd& Yt) {
+                    const Eigen::MatrixXd& Xt, Eigen::Index lo, Eigen::Index hi,
+                    Eigen::MatrixXd& Yt) {
   const Eigen::Index r0 = row_dofs * Eigen::Index(r.begin), r1 = row_dofs * Eigen::Index(r.end);
   const Eigen::Index a = std::max(lo, r0), z = std::min(hi, r1);
   if (a >= z) return;
@@ -90,7 +80,8 @@ Eigen::MatrixXd HMatrix::apply(const Eigen::MatrixXd& X, int threads) const {
     const Eigen::Index lo = row_dofs_ * (Eigen::Index(rows_.order.size()) * t / t_count);
     const Eigen::Index hi = row_dofs_ * (Eigen::Index(rows_.order.size()) * (t + 1) / t_count);
     for (const HBlock& b : blocks_)
-      add_block_rows(b, rows_.clusters[b.row], cols_.clusters[b.col], row_dofs_, col_dofs_, Xt, lo, hi, Yt);
+      add_block_rows(b, rows_.clusters[b.row], cols_.clusters[b.col], row_dofs_, col_dofs_, Xt, lo,
+                     hi, Yt);
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < t_count; ++t) pool.emplace_back(run, t);
@@ -113,14 +104,14 @@ HMatrixFigures HMatrix::figures() const {
     }
   }
   f.mean_rank = f.low_rank_blocks ? rank_sum / f.low_rank_blocks : 0;
-  f.dense_equivalent_bytes = sizeof(double) * double(row_dofs_) * rows_.order.size() * double(col_dofs_) *
-                             cols_.order.size();
+  f.dense_equivalent_bytes = sizeof(double) * double(row_dofs_) * rows_.order.size() *
+                             double(col_dofs_) * cols_.order.size();
   return f;
 }
 
 HMatrix build_hmatrix(const StripKernel& kernel, const ClusterTree& rows, const ClusterTree& cols,
-                      const std::vector<BlockLeaf>& leaves, double eps, int threads, Progress& progress,
-                      const std::string& stage) {
+                      const std::vector<BlockLeaf>& leaves, double eps, int threads,
+                      Progress& progress, const std::string& stage) {
   HMatrix h(rows, cols, kernel.row_dofs(), kernel.col_dofs());
   h.blocks().resize(leaves.size());
   parallel_chunks(leaves.size(), threads, progress, stage,
@@ -131,30 +122,6 @@ HMatrix build_hmatrix(const StripKernel& kernel, const ClusterTree& rows, const 
                     }
                   });
   return h;
-}
-
-Eigen::MatrixXd apply_without_storing(const StripKernel& kernel, const ClusterTree& rows, const ClusterTree& cols,
-                                      const std::vector<BlockLeaf>& leaves, double eps, const Eigen::MatrixXd& X,
-                                      int threads, Progress& progress, const std::string& stage) {
-  const Eigen::MatrixXd Xt = to_tree_order(X, cols, kernel.col_dofs());
-  Eigen::MatrixXd Yt = Eigen::MatrixXd::Zero(kernel.row_dofs() * Eigen::Index(rows.order.size()), X.cols());
-  const std::size_t batch = 256;
-  std::vector<HBlock> built;
-  for (std::size_t first = 0; first < leaves.size(); first += batch) {
-    const std::size_t count = std::min(batch, leaves.size() - first);
-    built.assign(count, HBlock{});
-    ScaledProgress part(progress, double(first) / leaves.size(), double(count) / leaves.size());
-    parallel_chunks(count, threads, part, stage, [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
-      for (std::size_t k = begin; k < end && !counter.stop; ++k) {
-        built[k] = build_block(kernel, rows, cols, leaves[first + k], eps, false);
-        ++counter.done;
-      }
-    });
-    for (const HBlock& b : built)
-      add_block_rows(b, rows.clusters[b.row], cols.clusters[b.col], kernel.row_dofs(), kernel.col_dofs(), Xt, 0,
-                     Yt.rows(), Yt);
-  }
-  return from_tree_order(Yt, rows, kernel.row_dofs());
 }
 
 }  // namespace adit::bem

@@ -14,7 +14,7 @@
 namespace adit::bem {
 
 struct HBlock {
-  int row = 0, col = 0;   // clusters
+  int row = 0, col = 0;  // clusters
   bool low_rank = false;
   Eigen::MatrixXd dense;  // row dofs x col dofs, when not low rank
   LowRank factors;        // when low rank
@@ -23,8 +23,8 @@ struct HBlock {
 
 // Builds one leaf: dense, or ACA+ recompressed to relative accuracy eps
 // (dense after all when the rank does not pay).
-HBlock build_block(const StripKernel& kernel, const ClusterTree& rows, const ClusterTree& cols, const BlockLeaf& leaf,
-                   double eps, bool recompress_factors);
+HBlock build_block(const StripKernel& kernel, const ClusterTree& rows, const ClusterTree& cols,
+                   const BlockLeaf& leaf, double eps, bool recompress_factors);
 
 struct HMatrixFigures {
   std::size_t dense_blocks = 0, low_rank_blocks = 0, bytes = 0;
@@ -57,14 +57,8 @@ class HMatrix {
 
 // All leaves built on `threads` threads (deterministic: each leaf alone).
 HMatrix build_hmatrix(const StripKernel& kernel, const ClusterTree& rows, const ClusterTree& cols,
-                      const std::vector<BlockLeaf>& leaves, double eps, int threads, Progress& progress,
-                      const std::string& stage);
-
-// A X for an operator applied once: leaves are built in batches, applied
-// in leaf order and dropped, so only a batch is ever stored.
-Eigen::MatrixXd apply_without_storing(const StripKernel& kernel, const ClusterTree& rows, const ClusterTree& cols,
-                                      const std::vector<BlockLeaf>& leaves, double eps, const Eigen::MatrixXd& X,
-                                      int threads, Progress& progress, const std::string& stage);
+                      const std::vector<BlockLeaf>& leaves, double eps, int threads,
+                      Progress& progress, const std::string& stage);
 
 // Rows of X (entity numbering) permuted into tree order, and back.
 Eigen::MatrixXd to_tree_order(const Eigen::MatrixXd& X, const ClusterTree& tree, int dofs);

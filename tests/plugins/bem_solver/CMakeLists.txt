@@ -12,6 +12,7 @@ adit_add_test(test_bem_invariance SOURCES invariance_test.cpp LIBRARIES adit_bem
 adit_add_test(test_bem_tunnel SOURCES tunnel_test.cpp LIBRARIES adit_bem_testing)
 adit_add_test(test_bem_compressed SOURCES compressed_test.cpp LIBRARIES adit_bem_testing)
 adit_add_test(test_bem_fast_field SOURCES fast_field_test.cpp LIBRARIES adit_bem_testing)
+adit_add_test(test_bem_fast_loads SOURCES fast_loads_test.cpp LIBRARIES adit_bem_testing)
 # The conformance battery registers itself from inside adit_core: link it whole.
 adit_add_test(test_bem_conformance SOURCES solver_battery_test.cpp
   LIBRARIES adit_bem "$<LINK_LIBRARY:WHOLE_ARCHIVE,adit_core>")
