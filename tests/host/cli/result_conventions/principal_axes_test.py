@@ -16,24 +16,12 @@ import subprocess
 import sys
 
 import numpy as np
-import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "support"))
+from vtk_test_support import check, failures, finish, read  # noqa: E402
+
 HORIZONTAL = 1e-12
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL:", message)
-
-
-def read(path):
-    reader = vtk.vtkXMLImageDataReader() if path.endswith(".vti") else vtk.vtkXMLUnstructuredGridReader()
-    reader.SetFileName(path)
-    reader.Update()
-    return reader.GetOutput()
 
 
 def check_triads(data, what):
@@ -100,8 +88,7 @@ def main():
     with open(path, "w") as f:
         json.dump(general, f)
     solve_and_check(adit, path, os.path.join(work, "general"), "general field:")
-    if failures:
-        sys.exit(f"{len(failures)} checks failed")
+    finish()
     print("all checks passed")
 
 

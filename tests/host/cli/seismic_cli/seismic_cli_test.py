@@ -19,15 +19,11 @@ import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "support"))
+from vtk_test_support import check, failures, read  # noqa: E402
+
 ADIT, OUT = sys.argv[1], sys.argv[2]
 TOC2ME = "/work/shared/data/seismic/ToC2ME-Eaton2018/Catalog_Eaton2018_SRL.csv"
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL:", message)
 
 
 def adit(*args):
@@ -36,14 +32,6 @@ def adit(*args):
     if run.returncode != 0:
         print("adit", " ".join(args), "exited", run.returncode, run.stderr)
     return run
-
-
-def read_vti(path):
-    reader = vtk.vtkXMLImageDataReader()
-    reader.SetFileName(path)
-    reader.Update()
-    check(reader.GetErrorCode() == 0, f"{path}: VTK reports an error")
-    return reader.GetOutput()
 
 
 def density_of(image, name):
@@ -113,7 +101,7 @@ out = os.path.join(OUT, "count.vti")
 run = adit("density", csv, "--grid", grid, "--method", "count", "-o", out)
 check(run.returncode == 0, "adit density count exits 0")
 check(f"outside the grid {N - inside.sum()}" in run.stdout, "density reports the events outside: " + run.stdout)
-image = read_vti(out)
+image = read(out)
 check(image.GetDimensions() == CELLS, f"count: dimensions {image.GetDimensions()}")
 check(np.allclose(image.GetOrigin(), ORIGIN + np.array(SIZE) / np.array(CELLS) / 2, atol=1e-6), "count: cell centres")
 count = density_of(image, "event_density")
@@ -122,7 +110,7 @@ check(abs(count.sum() * volume - inside.sum()) < 1e-6, "count: total equals the 
 
 out = os.path.join(OUT, "distribute.vti")
 check(adit("density", csv, "--grid", grid, "--method", "distribute", "-o", out).returncode == 0, "distribute runs")
-image = read_vti(out)
+image = read(out)
 check(image.GetDimensions() == tuple(c + 1 for c in CELLS), f"distribute: dimensions {image.GetDimensions()}")
 distribute = density_of(image, "event_density")
 check(abs(distribute.sum() * volume - inside.sum()) < 1e-6,
@@ -133,7 +121,7 @@ energy = 10 ** (1.5 * magnitude + 4.8)
 out = os.path.join(OUT, "energy.vti")
 check(adit("density", csv, "--grid", grid, "--method", "distribute", "--energy",
            "--param", "energy_from_magnitude=true", "-o", out).returncode == 0, "energy density runs")
-image = read_vti(out)
+image = read(out)
 total = density_of(image, "energy_density").sum() * volume
 check(abs(total - energy[inside].sum()) < 1e-9 * energy[inside].sum(), f"energy: total {total} J")
 
@@ -143,7 +131,7 @@ window = inside & (times >= t0) & (times <= t1) & (magnitude >= -0.5) & (magnitu
 out = os.path.join(OUT, "window.vti")
 check(adit("density", csv, "--grid", grid, "--method", "count", "--from", "2016-10-31", "--to", "2016-11-04T00:00:00",
            "--magnitude", "-0.5,1.0", "-o", out).returncode == 0, "filtered density runs")
-total = density_of(read_vti(out), "event_density").sum() * volume
+total = density_of(read(out), "event_density").sum() * volume
 check(abs(total - window.sum()) < 1e-6, f"filters: total {total}, expected {window.sum()}")
 
 # usage errors
@@ -170,7 +158,7 @@ if os.path.exists(TOC2ME):
         out = os.path.join(OUT, f"toc2me-{method}.vti")
         run = adit("density", TOC2ME, "--grid", grid, "--method", method, "-o", out)
         check(run.returncode == 0, f"ToC2ME {method} runs")
-        total = density_of(read_vti(out), "event_density").sum() * volume
+        total = density_of(read(out), "event_density").sum() * volume
         check(abs(total - 4083) < 1e-6, f"ToC2ME {method}: total {total}, expected 4083")
 else:
     print("skipped the ToC2ME part:", TOC2ME, "is absent")

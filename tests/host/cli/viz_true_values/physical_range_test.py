@@ -8,30 +8,18 @@ usage: physical_range_test.py ADIT MODEL WORK_DIR
 """
 import os
 import shutil
-import subprocess
 import sys
 
 import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
-failures = []
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "support"))
+from vtk_test_support import check, finish, run  # noqa: E402
+
 
 # Planes through the caverns, where the old extrapolation went negative.
 PLANES = [("east-west", "0"), ("plan", "10"), ("north-south", "30"), ("plan", "0")]
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL:", message)
-
-
-def run(*args):
-    result = subprocess.run(list(args), capture_output=True, text=True)
-    if result.returncode != 0:
-        print(result.stdout, result.stderr)
-        sys.exit(f"{' '.join(args)} failed with exit code {result.returncode}")
 
 
 def plane(adit, grid, field, orientation, position, out):
@@ -70,8 +58,7 @@ def main():
             check(np.all(values["sigma2"] >= values["sigma3"] - 1e-4), f"{where}: sigma2 < sigma3 at a vertex")
             check(values["max_shear"].min() >= 0, f"{where}: max_shear down to {values['max_shear'].min():.3g}")
     print(f"lowest strength factor on {len(PLANES)} planes: {lowest:.3g}")
-    if failures:
-        sys.exit(f"{len(failures)} checks failed")
+    finish()
     print("all checks passed")
 
 

@@ -10,35 +10,14 @@ usage: true_values_test.py ADIT MODEL WORK_DIR
 """
 import os
 import shutil
-import subprocess
 import sys
 
 import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL:", message)
-
-
-def run(*args):
-    result = subprocess.run(list(args), capture_output=True, text=True)
-    if result.returncode != 0:
-        print(result.stdout, result.stderr)
-        sys.exit(f"{' '.join(args)} failed with exit code {result.returncode}")
-
-
-def read(path):
-    reader = {".vti": vtk.vtkXMLImageDataReader, ".vtu": vtk.vtkXMLUnstructuredGridReader,
-              ".vtp": vtk.vtkXMLPolyDataReader}[os.path.splitext(path)[1]]()
-    reader.SetFileName(path)
-    reader.Update()
-    return reader.GetOutput()
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "support"))
+from vtk_test_support import check, finish, read, run  # noqa: E402
 
 
 def probe(source, points, tolerance):
@@ -170,8 +149,7 @@ def main():
     check(error.max() <= 0.05 * span, f"plane: sigma1 differs from the grid's value by up to {error.max():.3g} MPa")
     check_bands(plane, "plane", 6)
 
-    if failures:
-        sys.exit(f"{len(failures)} checks failed")
+    finish()
     print("all checks passed")
 
 
