@@ -13,6 +13,33 @@ set_target_properties(adit_sdk PROPERTIES EXPORT_NAME sdk)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/AditPlugin.cmake)
 
+# adit_support_library(<name>): the library Adit::<name> (target
+# adit_<name>) from <folder>/src/*.cpp with headers <adit/<name>/...>, built
+# the one way every support library is: static and position independent, so
+# each plugin carries its own hidden copy and no library has to be found at
+# load time, and a plugin never exports its names; versioned with the Adit
+# package (SameMajorVersion). Called from the library's folder.
+function(adit_support_library name)
+  set(target adit_${name})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+  list(SORT sources)
+  add_library(${target} STATIC ${sources})
+  add_library(Adit::${name} ALIAS ${target})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${target} PUBLIC adit_sdk PRIVATE $<BUILD_INTERFACE:adit_warnings>)
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  set_target_properties(${target} PROPERTIES
+    EXPORT_NAME ${name}
+    VERSION ${PROJECT_VERSION}
+    POSITION_INDEPENDENT_CODE ON
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON)
+  install(TARGETS ${target} EXPORT AditTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY include/adit/${name} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/adit)
+endfunction()
+
 # The support libraries: Adit::viz (what visualizers and importers share),
 # Adit::meshing (what meshers share) and Adit::interpolation (what
 # interpolators share).
