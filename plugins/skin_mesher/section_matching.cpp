@@ -25,18 +25,7 @@ std::vector<Vec3> reversed(const std::vector<Vec3>& p, bool closed) {
   return r;
 }
 
-// Open chain fractions, and the point at a fraction of an open chain.
-std::vector<double> open_fractions(const std::vector<Vec3>& p) {
-  std::vector<double> f(p.size(), 0.0);
-  const double total = chain_length(p, false);
-  double s = 0;
-  for (std::size_t i = 1; i < p.size(); ++i) {
-    s += norm(p[i] - p[i - 1]);
-    f[i] = total > 0 ? s / total : 0;
-  }
-  return f;
-}
-
+// The point at a fraction of an open chain.
 Vec3 open_point(const std::vector<Vec3>& p, double t) {
   const double target = t * chain_length(p, false);
   double s = 0;
@@ -54,7 +43,7 @@ std::vector<Vec3> match_to(const std::vector<Vec3>& previous, const std::vector<
   const std::vector<Vec3> next = same_direction(previous, next_in, closed) ? next_in : reversed(next_in, closed);
   std::vector<Vec3> out;
   if (!closed) {
-    for (double f : open_fractions(previous)) out.push_back(open_point(next, f));
+    for (double f : vertex_fractions(previous, false)) out.push_back(open_point(next, f));
     return out;
   }
   const std::vector<double> fractions = vertex_fractions(previous);

@@ -120,9 +120,9 @@ std::vector<Vec3> resample(const std::vector<Vec3>& points, bool closed, double 
   return out;
 }
 
-std::vector<double> vertex_fractions(const std::vector<Vec3>& points) {
+std::vector<double> vertex_fractions(const std::vector<Vec3>& points, bool closed) {
   std::vector<double> f(points.size(), 0.0);
-  const double total = chain_length(points, true);
+  const double total = chain_length(points, closed);
   double s = 0;
   for (std::size_t i = 1; i < points.size(); ++i) {
     s += norm(points[i] - points[i - 1]);

@@ -39,8 +39,9 @@ double extent(const std::vector<Vec3>& points);
 std::vector<Vec3> resample(const std::vector<Vec3>& points, bool closed, double spacing,
                            double corner_deg);
 
-// Arc-length fraction of each vertex of a closed chain, from vertex 0.
-std::vector<double> vertex_fractions(const std::vector<Vec3>& points);
+// Arc-length fraction of each vertex of a closed (or open) chain, from
+// vertex 0; an open chain's last vertex is at 1.
+std::vector<double> vertex_fractions(const std::vector<Vec3>& points, bool closed = true);
 
 // Splits every segment longer than `spacing` into ceil(len/spacing) equal
 // parts; original vertices are kept.
