@@ -3,47 +3,44 @@
 #include <Eigen/Dense>
 
 #include <cmath>
-#include <unordered_map>
 #include <vector>
 
 namespace adit::bem {
 
 namespace {
 
-// Residual rows and columns of the block, each computed from the kernel's
-// strips (one strip serves all dofs of its entity).
+// Residual strips of the block: all rows of one row entity, or all columns
+// of one column entity, minus the crosses found so far.
 class Residual {
  public:
   Residual(const StripKernel& k, const Cluster& rows, const Cluster& cols)
-      : k_(k), rows_(rows), cols_(cols), m_(rows.size() * k.row_dofs()), n_(cols.size() * k.col_dofs()) {}
+      : k_(k),
+        rows_(rows),
+        cols_(cols),
+        m_(rows.size() * k.row_dofs()),
+        n_(cols.size() * k.col_dofs()) {}
 
   Eigen::Index rows() const { return m_; }
   Eigen::Index cols() const { return n_; }
+  int row_dofs() const { return k_.row_dofs(); }
+  int col_dofs() const { return k_.col_dofs(); }
 
-  Eigen::VectorXd row(Eigen::Index I) {
-    const std::uint32_t entity = static_cast<std::uint32_t>(I / k_.row_dofs());
-    auto it = row_strips_.find(entity);
-    if (it == row_strips_.end()) {
-      Eigen::MatrixXd strip(k_.row_dofs(), n_);
-      k_.row_strip(rows_.begin + entity, cols_, strip);
-      it = row_strips_.emplace(entity, std::move(strip)).first;
-    }
-    Eigen::VectorXd r = it->second.row(I % k_.row_dofs()).transpose();
-    for (std::size_t l = 0; l < u_.size(); ++l) r -= u_[l](I) * v_[l];
-    return r;
+  // row_dofs x cols of row entity r.
+  Eigen::MatrixXd row_strip(Eigen::Index r) const {
+    Eigen::MatrixXd strip(k_.row_dofs(), n_);
+    k_.row_strip(rows_.begin + static_cast<std::uint32_t>(r), cols_, strip);
+    for (std::size_t l = 0; l < u_.size(); ++l)
+      strip.noalias() -= u_[l].segment(r * k_.row_dofs(), k_.row_dofs()) * v_[l].transpose();
+    return strip;
   }
 
-  Eigen::VectorXd col(Eigen::Index J) {
-    const std::uint32_t entity = static_cast<std::uint32_t>(J / k_.col_dofs());
-    auto it = col_strips_.find(entity);
-    if (it == col_strips_.end()) {
-      Eigen::MatrixXd strip(m_, k_.col_dofs());
-      k_.col_strip(cols_.begin + entity, rows_, strip);
-      it = col_strips_.emplace(entity, std::move(strip)).first;
-    }
-    Eigen::VectorXd c = it->second.col(J % k_.col_dofs());
-    for (std::size_t l = 0; l < u_.size(); ++l) c -= v_[l](J) * u_[l];
-    return c;
+  // rows x col_dofs of column entity c.
+  Eigen::MatrixXd col_strip(Eigen::Index c) const {
+    Eigen::MatrixXd strip(m_, k_.col_dofs());
+    k_.col_strip(cols_.begin + static_cast<std::uint32_t>(c), rows_, strip);
+    for (std::size_t l = 0; l < u_.size(); ++l)
+      strip.noalias() -= u_[l] * v_[l].segment(c * k_.col_dofs(), k_.col_dofs()).transpose();
+    return strip;
   }
 
   void push(Eigen::VectorXd u, Eigen::VectorXd v) {
@@ -58,16 +55,24 @@ class Residual {
   const Cluster& rows_;
   const Cluster& cols_;
   Eigen::Index m_, n_;
-  std::unordered_map<std::uint32_t, Eigen::MatrixXd> row_strips_, col_strips_;
   std::vector<Eigen::VectorXd> u_, v_;
 };
 
-Eigen::Index argmax_unused(const Eigen::VectorXd& x, const std::vector<char>& used) {
+// The unused entity whose dofs hold the largest entry of x (entity e owns
+// x(e * dofs) .. x(e * dofs + dofs - 1)), or -1.
+Eigen::Index argmax_unused(const Eigen::Ref<const Eigen::VectorXd>& x, int dofs,
+                           const std::vector<char>& used) {
   Eigen::Index best = -1;
   double value = -1;
   for (Eigen::Index k = 0; k < x.size(); ++k)
-    if (!used[k] && std::fabs(x(k)) > value) value = std::fabs(x(k)), best = k;
+    if (!used[k / dofs] && std::fabs(x(k)) > value) value = std::fabs(x(k)), best = k / dofs;
   return best;
+}
+
+// The largest entry of a strip per position along it (max over its dofs).
+Eigen::VectorXd strip_peaks(const Eigen::MatrixXd& strip, bool rows_along) {
+  return rows_along ? Eigen::VectorXd(strip.cwiseAbs().colwise().maxCoeff().transpose())
+                    : Eigen::VectorXd(strip.cwiseAbs().rowwise().maxCoeff());
 }
 
 Eigen::Index first_unused(const std::vector<char>& used, Eigen::Index from) {
@@ -80,67 +85,95 @@ Eigen::Index first_unused(const std::vector<char>& used, Eigen::Index from) {
 
 }  // namespace
 
-bool cross_approximation(const StripKernel& kernel, const Cluster& rows, const Cluster& cols, double eps,
-                         Eigen::Index max_rank, LowRank& out) {
+// ACA+ by entity: each step takes the residual strips of one row entity and
+// one column entity (every dof of each from one strip evaluation) and
+// removes up to min(row_dofs, col_dofs) crosses from them, pivoting fully
+// on their small intersection. With one dof per entity this is plain ACA+.
+bool cross_approximation(const StripKernel& kernel, const Cluster& rows, const Cluster& cols,
+                         double eps, Eigen::Index max_rank, LowRank& out) {
   Residual res(kernel, rows, cols);
   const Eigen::Index m = res.rows(), n = res.cols();
-  std::vector<char> used_row(m, 0), used_col(n, 0);
-  // Reference row and column: their residuals show what the pivots missed.
-  Eigen::Index i_ref = m / 2, j_ref = n / 2;
-  Eigen::VectorXd r_ref = res.row(i_ref), c_ref = res.col(j_ref);
+  const int dr = res.row_dofs(), dc = res.col_dofs();
+  const Eigen::Index row_entities = m / dr, col_entities = n / dc;
+  std::vector<char> used_row(row_entities, 0), used_col(col_entities, 0);
+  // Reference strips: their residuals show what the pivots missed.
+  Eigen::Index i_ref = row_entities / 2, j_ref = col_entities / 2;
+  Eigen::MatrixXd r_ref = res.row_strip(i_ref), c_ref = res.col_strip(j_ref);
   double frob2 = 0;
   int failures = 0;
   while (true) {
     if (static_cast<Eigen::Index>(res.u().size()) >= max_rank) return false;
-    // Pivot where the reference residuals are largest.
-    const Eigen::Index j_try = argmax_unused(r_ref, used_col), i_try = argmax_unused(c_ref, used_row);
+    // Pivot entities where the reference residuals are largest.
+    const Eigen::VectorXd r_peaks = strip_peaks(r_ref, true), c_peaks = strip_peaks(c_ref, false);
+    const Eigen::Index j_try = argmax_unused(r_peaks, dc, used_col),
+                       i_try = argmax_unused(c_peaks, dr, used_row);
     if (i_try < 0 || j_try < 0) break;
-    Eigen::VectorXd row, col;
-    Eigen::Index i_star, j_star;
-    if (std::fabs(c_ref(i_try)) > std::fabs(r_ref(j_try))) {
-      i_star = i_try;
-      row = res.row(i_star);
-      j_star = argmax_unused(row, used_col);
-      if (j_star < 0) break;
-      col = res.col(j_star);
+    Eigen::MatrixXd R, C;
+    Eigen::Index I, J;
+    if (c_peaks.segment(i_try * dr, dr).maxCoeff() > r_peaks.segment(j_try * dc, dc).maxCoeff()) {
+      I = i_try;
+      R = res.row_strip(I);
+      J = argmax_unused(strip_peaks(R, true), dc, used_col);
+      if (J < 0) break;
+      C = res.col_strip(J);
     } else {
-      j_star = j_try;
-      col = res.col(j_star);
-      i_star = argmax_unused(col, used_row);
-      if (i_star < 0) break;
-      row = res.row(i_star);
+      J = j_try;
+      C = res.col_strip(J);
+      I = argmax_unused(strip_peaks(C, false), dr, used_row);
+      if (I < 0) break;
+      R = res.row_strip(I);
     }
-    used_row[i_star] = used_col[j_star] = 1;
-    const double pivot = row(j_star);
-    if (!(std::fabs(pivot) > 1e-300 && std::fabs(pivot) > 1e-15 * std::sqrt(frob2))) {
+    used_row[I] = used_col[J] = 1;
+    // Crosses through the intersection of the two strips, largest first.
+    bool any = false;
+    double step2 = 0;  // squared norms of this step's crosses
+    std::vector<char> row_done(dr, 0), col_done(dc, 0);
+    for (int step = 0; step < std::min(dr, dc); ++step) {
+      int a = -1, b = -1;
+      double pivot = 0;
+      for (int r = 0; r < dr; ++r)
+        for (int c = 0; c < dc; ++c)
+          if (!row_done[r] && !col_done[c] && std::fabs(R(r, J * dc + c)) > std::fabs(pivot))
+            pivot = R(r, J * dc + c), a = r, b = c;
+      if (a < 0 || !(std::fabs(pivot) > 1e-300 && std::fabs(pivot) > 1e-15 * std::sqrt(frob2)))
+        break;
+      row_done[a] = col_done[b] = 1;
+      any = true;
+      Eigen::VectorXd v = R.row(a).transpose() / pivot;
+      Eigen::VectorXd u = C.col(b);
+      // ||S_k||_F^2 = ||S_{k-1}||^2 + 2 sum_l (u.u_l)(v.v_l) + |u|^2 |v|^2
+      double cross = 0;
+      for (std::size_t l = 0; l < res.u().size(); ++l)
+        cross += u.dot(res.u()[l]) * v.dot(res.v()[l]);
+      const double step_norm = u.norm() * v.norm();
+      frob2 = std::max(0.0, frob2 + 2 * cross + step_norm * step_norm);
+      step2 += step_norm * step_norm;
+      R.noalias() -= u.segment(I * dr, dr) * v.transpose();
+      C.noalias() -= u * v.segment(J * dc, dc).transpose();
+      r_ref.noalias() -= u.segment(i_ref * dr, dr) * v.transpose();
+      c_ref.noalias() -= u * v.segment(j_ref * dc, dc).transpose();
+      res.push(std::move(u), std::move(v));
+    }
+    if (!any) {
       if (++failures > 3) break;
       continue;
     }
     failures = 0;
-    Eigen::VectorXd v = row / pivot;
-    Eigen::VectorXd& u = col;
-    // ||S_k||_F^2 = ||S_{k-1}||^2 + 2 sum_l (u.u_l)(v.v_l) + |u|^2 |v|^2
-    double cross = 0;
-    for (std::size_t l = 0; l < res.u().size(); ++l) cross += u.dot(res.u()[l]) * v.dot(res.v()[l]);
-    const double step = u.norm() * v.norm();
-    frob2 = std::max(0.0, frob2 + 2 * cross + step * step);
-    r_ref -= u(i_ref) * v;
-    c_ref -= v(j_ref) * u;
-    res.push(std::move(u), std::move(v));
     // A used reference is exact now: take a fresh one.
     if (used_row[i_ref]) {
       const Eigen::Index next = first_unused(used_row, i_ref + 1);
-      if (next >= 0) i_ref = next, r_ref = res.row(i_ref);
+      if (next >= 0) i_ref = next, r_ref = res.row_strip(i_ref);
     }
     if (used_col[j_ref]) {
       const Eigen::Index next = first_unused(used_col, j_ref + 1);
-      if (next >= 0) j_ref = next, c_ref = res.col(j_ref);
+      if (next >= 0) j_ref = next, c_ref = res.col_strip(j_ref);
     }
+    // This step's crosses, and the references standing for all row
+    // (column) entities, small against the approximation so far.
     const double frob = std::sqrt(frob2);
-    const bool step_small = step <= eps * frob;
-    // A reference row stands for m rows, a reference column for n columns.
-    const bool refs_small = r_ref.norm() * std::sqrt(double(m)) <= eps * frob &&
-                            c_ref.norm() * std::sqrt(double(n)) <= eps * frob;
+    const bool step_small = std::sqrt(step2) <= eps * frob;
+    const bool refs_small = r_ref.norm() * std::sqrt(double(row_entities)) <= eps * frob &&
+                            c_ref.norm() * std::sqrt(double(col_entities)) <= eps * frob;
     if (step_small && refs_small) break;
   }
   const Eigen::Index k = static_cast<Eigen::Index>(res.u().size());
@@ -156,11 +189,15 @@ bool cross_approximation(const StripKernel& kernel, const Cluster& rows, const C
 void recompress(LowRank& b, double eps) {
   const Eigen::Index k = b.rank();
   if (k == 0) return;
-  if (k > b.U.rows() || k > b.V.rows()) return;  // QR below needs tall factors; such blocks are tiny
+  if (k > b.U.rows() || k > b.V.rows())
+    return;  // QR below needs tall factors; such blocks are tiny
   const Eigen::HouseholderQR<Eigen::MatrixXd> qu(b.U), qv(b.V);
   const Eigen::MatrixXd ru = qu.matrixQR().topRows(k).triangularView<Eigen::Upper>();
   const Eigen::MatrixXd rv = qv.matrixQR().topRows(k).triangularView<Eigen::Upper>();
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(ru * rv.transpose(), Eigen::ComputeThinU | Eigen::ComputeThinV);
+  // Divide and conquer: several times faster than one-sided Jacobi at the
+  // ranks of far blocks (30 to 100).
+  const Eigen::BDCSVD<Eigen::MatrixXd> svd(ru * rv.transpose(),
+                                           Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd& s = svd.singularValues();
   const double total = s.squaredNorm();
   Eigen::Index r = k;
@@ -169,10 +206,15 @@ void recompress(LowRank& b, double eps) {
     --r;
     tail += s(r) * s(r);
   }
-  const Eigen::MatrixXd Qu = qu.householderQ() * Eigen::MatrixXd::Identity(b.U.rows(), k);
-  const Eigen::MatrixXd Qv = qv.householderQ() * Eigen::MatrixXd::Identity(b.V.rows(), k);
-  b.U = Qu * (svd.matrixU().leftCols(r) * s.head(r).asDiagonal());
-  b.V = Qv * svd.matrixV().leftCols(r);
+  // Q (W_r S_r; 0) by the reflectors, without forming Q.
+  Eigen::MatrixXd u = Eigen::MatrixXd::Zero(b.U.rows(), r),
+                  v = Eigen::MatrixXd::Zero(b.V.rows(), r);
+  u.topRows(k) = svd.matrixU().leftCols(r) * s.head(r).asDiagonal();
+  v.topRows(k) = svd.matrixV().leftCols(r);
+  u.applyOnTheLeft(qu.householderQ());
+  v.applyOnTheLeft(qv.householderQ());
+  b.U = std::move(u);
+  b.V = std::move(v);
 }
 
 }  // namespace adit::bem

@@ -3,6 +3,7 @@
 // the thread-count determinism and the memory refusal.
 #include "bem_solution.h"
 #include "cluster_tree.h"
+#include "kelvin_kernels.h"
 #include "low_rank.h"
 #include "solve_helpers.h"
 #include "test_meshes.h"
@@ -27,7 +28,9 @@ std::vector<Vec3> random_points(std::size_t n, Vec3 lo, Vec3 hi, unsigned seed) 
   std::mt19937 gen(seed);
   std::uniform_real_distribution<double> u(0, 1);
   std::vector<Vec3> p(n);
-  for (Vec3& x : p) x = {lo.x + (hi.x - lo.x) * u(gen), lo.y + (hi.y - lo.y) * u(gen), lo.z + (hi.z - lo.z) * u(gen)};
+  for (Vec3& x : p)
+    x = {lo.x + (hi.x - lo.x) * u(gen), lo.y + (hi.y - lo.y) * u(gen),
+         lo.z + (hi.z - lo.z) * u(gen)};
   return p;
 }
 
@@ -88,16 +91,21 @@ TEST_CASE("block leaves cover the matrix exactly once, and admissible ones are w
 // 1 / |x - y| between two point clouds, one dof per entity.
 class CoulombKernel final : public StripKernel {
  public:
-  CoulombKernel(const std::vector<Vec3>& x, const std::vector<Vec3>& y, const ClusterTree& rx, const ClusterTree& cy)
+  CoulombKernel(const std::vector<Vec3>& x, const std::vector<Vec3>& y, const ClusterTree& rx,
+                const ClusterTree& cy)
       : x_(x), y_(y), rx_(rx), cy_(cy) {}
   double entry(std::uint32_t i, std::uint32_t j) const { return 1.0 / norm(x_[i] - y_[j]); }
   int row_dofs() const override { return 1; }
   int col_dofs() const override { return 1; }
-  void row_strip(std::uint32_t p, const Cluster& cols, Eigen::Ref<Eigen::MatrixXd> out) const override {
-    for (std::uint32_t q = cols.begin; q < cols.end; ++q) out(0, q - cols.begin) = entry(rx_.order[p], cy_.order[q]);
+  void row_strip(std::uint32_t p, const Cluster& cols,
+                 Eigen::Ref<Eigen::MatrixXd> out) const override {
+    for (std::uint32_t q = cols.begin; q < cols.end; ++q)
+      out(0, q - cols.begin) = entry(rx_.order[p], cy_.order[q]);
   }
-  void col_strip(std::uint32_t q, const Cluster& rows, Eigen::Ref<Eigen::MatrixXd> out) const override {
-    for (std::uint32_t p = rows.begin; p < rows.end; ++p) out(p - rows.begin, 0) = entry(rx_.order[p], cy_.order[q]);
+  void col_strip(std::uint32_t q, const Cluster& rows,
+                 Eigen::Ref<Eigen::MatrixXd> out) const override {
+    for (std::uint32_t p = rows.begin; p < rows.end; ++p)
+      out(p - rows.begin, 0) = entry(rx_.order[p], cy_.order[q]);
   }
 
  private:
@@ -108,7 +116,8 @@ class CoulombKernel final : public StripKernel {
 TEST_CASE("ACA+ and recompression reproduce a smooth kernel block to the tolerance") {
   const auto x = random_points(300, {0, 0, 0}, {1, 1, 1}, 11);
   const auto y = random_points(400, {3, 0.5, 0}, {4, 2, 1}, 12);
-  const ClusterTree rx = build_cluster_tree(x, point_boxes(x), 1000), cy = build_cluster_tree(y, point_boxes(y), 1000);
+  const ClusterTree rx = build_cluster_tree(x, point_boxes(x), 1000),
+                    cy = build_cluster_tree(y, point_boxes(y), 1000);
   const CoulombKernel kernel(x, y, rx, cy);
   Eigen::MatrixXd exact(300, 400);
   for (std::uint32_t p = 0; p < 300; ++p)
@@ -120,8 +129,8 @@ TEST_CASE("ACA+ and recompression reproduce a smooth kernel block to the toleran
     const Eigen::Index aca_rank = lr.rank();
     recompress(lr, eps);
     const double error = (exact - lr.U * lr.V.transpose()).norm() / exact.norm();
-    std::printf("ACA+ eps %.0e: rank %ld -> %ld after recompression, error %.2e -> %.2e\n", eps, long(aca_rank),
-                long(lr.rank()), aca_error, error);
+    std::printf("ACA+ eps %.0e: rank %ld -> %ld after recompression, error %.2e -> %.2e\n", eps,
+                long(aca_rank), long(lr.rank()), aca_error, error);
     CHECK(aca_error < 3 * eps);
     CHECK(error < 5 * eps);
     CHECK(lr.rank() <= aca_rank);
@@ -130,6 +139,72 @@ TEST_CASE("ACA+ and recompression reproduce a smooth kernel block to the toleran
   // A rank cap below what the accuracy needs is reported, not truncated silently.
   LowRank capped;
   CHECK_FALSE(cross_approximation(kernel, rx.clusters[0], cy.clusters[0], 1e-10, 3, capped));
+}
+
+// The Kelvin traction kernel T(x - y) for a fixed normal between two point
+// clouds: 3 x 3 dofs per pair of entities, not symmetric.
+class TractionCloudKernel final : public StripKernel {
+ public:
+  TractionCloudKernel(const std::vector<Vec3>& x, const std::vector<Vec3>& y, const ClusterTree& rx,
+                      const ClusterTree& cy)
+      : x_(x), y_(y), rx_(rx), cy_(cy) {}
+  Mat3 entry(std::uint32_t i, std::uint32_t j) const {
+    Mat3 T;
+    kelvin_t(elastic_, y_[j] - x_[i], Vec3{0.6, 0.0, 0.8}, T);
+    return T;
+  }
+  int row_dofs() const override { return 3; }
+  int col_dofs() const override { return 3; }
+  void row_strip(std::uint32_t p, const Cluster& cols,
+                 Eigen::Ref<Eigen::MatrixXd> out) const override {
+    for (std::uint32_t q = cols.begin; q < cols.end; ++q) {
+      const Mat3 T = entry(rx_.order[p], cy_.order[q]);
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) out(r, 3 * (q - cols.begin) + c) = T[3 * r + c];
+    }
+  }
+  void col_strip(std::uint32_t q, const Cluster& rows,
+                 Eigen::Ref<Eigen::MatrixXd> out) const override {
+    for (std::uint32_t p = rows.begin; p < rows.end; ++p) {
+      const Mat3 T = entry(rx_.order[p], cy_.order[q]);
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) out(3 * (p - rows.begin) + r, c) = T[3 * r + c];
+    }
+  }
+
+ private:
+  const std::vector<Vec3>&x_, &y_;
+  const ClusterTree &rx_, &cy_;
+  ElasticConstants elastic_{30000.0, 0.2};
+};
+
+TEST_CASE("ACA+ by entity: three dofs per entity from one strip each, to the tolerance") {
+  const auto x = random_points(150, {0, 0, 0}, {1, 1, 1}, 21);
+  const auto y = random_points(200, {0.5, 2.5, 0}, {2, 3.5, 1}, 22);
+  const ClusterTree rx = build_cluster_tree(x, point_boxes(x), 1000),
+                    cy = build_cluster_tree(y, point_boxes(y), 1000);
+  const TractionCloudKernel kernel(x, y, rx, cy);
+  Eigen::MatrixXd exact(450, 600);
+  for (std::uint32_t p = 0; p < 150; ++p)
+    for (std::uint32_t q = 0; q < 200; ++q) {
+      const Mat3 T = kernel.entry(rx.order[p], cy.order[q]);
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) exact(3 * p + r, 3 * q + c) = T[3 * r + c];
+    }
+  for (double eps : {1e-4, 2.5e-6, 1e-8}) {
+    LowRank lr;
+    REQUIRE(cross_approximation(kernel, rx.clusters[0], cy.clusters[0], eps, 250, lr));
+    const double aca_error = (exact - lr.U * lr.V.transpose()).norm() / exact.norm();
+    const Eigen::Index aca_rank = lr.rank();
+    recompress(lr, eps);
+    const double error = (exact - lr.U * lr.V.transpose()).norm() / exact.norm();
+    std::printf(
+        "ACA+ by entity eps %.0e: rank %ld -> %ld after recompression, error %.2e -> %.2e\n", eps,
+        long(aca_rank), long(lr.rank()), aca_error, error);
+    CHECK(aca_error < 3 * eps);
+    CHECK(error < 5 * eps);
+    CHECK(lr.rank() <= aca_rank);
+  }
 }
 
 std::vector<double> wall_field(const Solution& s, const char* name) {
@@ -176,18 +251,23 @@ TEST_CASE("compressed and dense solves agree within ten times the tolerance") {
   const double tolerance = 1e-5;
   const auto shapes = cluster_of_openings();
   const auto dense = run_solver(shapes, general_field(), kRock, with_method("lu"));
-  const auto compressed = run_solver(shapes, general_field(), kRock, with_method("compressed", tolerance));
+  const auto compressed =
+      run_solver(shapes, general_field(), kRock, with_method("compressed", tolerance));
   REQUIRE(compressed->stats().method.find("compressed") != std::string::npos);
   const auto& figures = dynamic_cast<const BemSolution&>(*compressed).data().compressed;
-  std::printf("compressed %zu nodes: %zu low-rank blocks (mean rank %.1f, max %d), %.0f%% of dense memory, %d "
-              "iterations\n",
-              compressed->stats().nodes, figures.low_rank_blocks, figures.mean_rank, figures.max_rank,
-              100 * figures.matrix_bytes / figures.dense_bytes, compressed->stats().iterations);
+  std::printf(
+      "compressed %zu nodes: %zu low-rank blocks (mean rank %.1f, max %d), %.0f%% of dense memory, "
+      "%d "
+      "iterations\n",
+      compressed->stats().nodes, figures.low_rank_blocks, figures.mean_rank, figures.max_rank,
+      100 * figures.matrix_bytes / figures.dense_bytes, compressed->stats().iterations);
   CHECK(figures.low_rank_blocks > 0);
   CHECK(figures.matrix_bytes < 0.8 * figures.dense_bytes);
   CHECK(compressed->stats().iterations > 0);
-  const double du = relative_difference(wall_field(*dense, "displacement"), wall_field(*compressed, "displacement"));
-  const double ds = relative_difference(wall_field(*dense, "stress"), wall_field(*compressed, "stress"));
+  const double du = relative_difference(wall_field(*dense, "displacement"),
+                                        wall_field(*compressed, "displacement"));
+  const double ds =
+      relative_difference(wall_field(*dense, "stress"), wall_field(*compressed, "stress"));
   std::vector<Vec3> points = shell_points(3.0, 30);
   for (const Vec3& p : shell_points(2.5, 20, {6.0, 1.0, 0.5})) points.push_back(p);
   SilentProgress progress;
@@ -201,8 +281,9 @@ TEST_CASE("compressed and dense solves agree within ten times the tolerance") {
     uc.insert(uc.end(), {rc[k].displacement.x, rc[k].displacement.y, rc[k].displacement.z});
   }
   const double dsi = relative_difference(sd, sc), dui = relative_difference(ud, uc);
-  std::printf("compressed vs dense: wall u %.2e, wall stress %.2e, interior stress %.2e, interior u %.2e\n", du, ds,
-              dsi, dui);
+  std::printf(
+      "compressed vs dense: wall u %.2e, wall stress %.2e, interior stress %.2e, interior u %.2e\n",
+      du, ds, dsi, dui);
   CHECK(du < 10 * tolerance);
   CHECK(ds < 10 * tolerance);
   CHECK(dsi < 10 * tolerance);
@@ -218,22 +299,29 @@ TEST_CASE("compressed solve: the same result for one or two threads, auto switch
   CHECK(wall_field(*a, "displacement") == wall_field(*b, "displacement"));
   ParamValues automatic;
   automatic.set("compressed_min_nodes", 600LL);
-  CHECK(run_solver({icosphere(1.0, 3)}, general_field(), kRock, automatic)->stats().method.find("compressed") == 0);
-  CHECK(run_solver({icosphere(1.0, 2)}, general_field(), kRock, automatic)->stats().method == "dense LU");
+  CHECK(run_solver({icosphere(1.0, 3)}, general_field(), kRock, automatic)
+            ->stats()
+            .method.find("compressed") == 0);
+  CHECK(run_solver({icosphere(1.0, 2)}, general_field(), kRock, automatic)->stats().method ==
+        "dense LU");
 }
 
 TEST_CASE("a model that would not fit in memory is refused with the estimate and what to change") {
   ParamValues tight = with_method("compressed");
   tight.set("memory_limit", 0.001);  // 1 MB
-  CHECK_THROWS_WITH(run_solver({icosphere(1.0, 3)}, general_field(), kRock, tight),
-                    Catch::Contains("compressed solver needs about") && Catch::Contains("tolerance"));
+  CHECK_THROWS_WITH(
+      run_solver({icosphere(1.0, 3)}, general_field(), kRock, tight),
+      Catch::Contains("compressed solver needs about") && Catch::Contains("tolerance"));
   tight.set("method", std::string("dense"));
-  CHECK_THROWS_WITH(run_solver({icosphere(1.0, 3)}, general_field(), kRock, tight),
-                    Catch::Contains("dense LU solver needs about") && Catch::Contains("compressed"));
+  CHECK_THROWS_WITH(
+      run_solver({icosphere(1.0, 3)}, general_field(), kRock, tight),
+      Catch::Contains("dense LU solver needs about") && Catch::Contains("compressed"));
   // auto falls back to the compressed solver when only that fits.
   ParamValues fits;
   fits.set("memory_limit", 0.05);  // 50 MB: dense LU of 642 nodes needs 59 MB
-  CHECK(run_solver({icosphere(1.0, 3)}, general_field(), kRock, fits)->stats().method.find("compressed") == 0);
+  CHECK(run_solver({icosphere(1.0, 3)}, general_field(), kRock, fits)
+            ->stats()
+            .method.find("compressed") == 0);
 }
 
 }  // namespace
