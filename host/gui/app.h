@@ -8,6 +8,7 @@
 #include "core/document/document.h"
 #include "core/document/undo_stack.h"
 #include "core/plugins/plugin_registry.h"
+#include "gui/interpolate_form.h"
 #include "gui/line_query.h"
 #include "gui/log.h"
 #include "gui/modelling.h"
@@ -105,6 +106,9 @@ class App {
   // and picked.csv with the picked point's values when there is a pick.
   // Throws adit::Error without results or when a file cannot be written.
   void export_results(const std::string& folder);
+  // Analysis > Interpolate (interpolate_form.h): scattered samples onto a
+  // grid dataset with an interpolator plugin, on the worker.
+  InterpolateForm interpolate;
   // Adds a visual layer of that visualizer with its default parameters (one
   // undo step) and selects it.
   void add_visual_layer(const std::string& plugin_id);

@@ -45,6 +45,7 @@ constexpr HelpRow kScriptActions[] = {
     {"layer-show | layer-hide | layer-remove NAME", "show, hide or remove a layer"},
     {"picture FILE.png [WIDTH HEIGHT]", "save the view as a picture"},
     {"title TEXT | title off, scale-bar on|off", "a title on pictures; a scale bar (ortho views)"},
+    {"interpolate SOURCE --field NAME [--plugin ID] ...", "Analysis > Interpolate onto a grid dataset"},
     {"save [FILE.adit]", "save the model"},
     {"quit", "end the script and the program"},
     {"plane, draw, polyline, extrude, skin, face ...", "modelling (docs/scripting.md)"},

@@ -60,6 +60,7 @@ void draw_layout(App& app) {
   draw_modelling_windows(app);
   draw_envelope_window(app);
   draw_line_query_window(app);
+  draw_interpolate_window(app);
   draw_seismic_panel(app);
   draw_dialogs(app);
 }

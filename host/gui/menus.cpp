@@ -113,6 +113,7 @@ void analysis_menu(App& app) {
   if (ImGui::MenuItem("Cancel", nullptr, false, busy)) app.worker.cancel();
   if (ImGui::MenuItem("Clear results", nullptr, false, !busy && app.has_solution())) app.clear_results();
   ImGui::MenuItem("Line query", nullptr, &app.line_query.open);
+  ImGui::MenuItem("Interpolate...", nullptr, &app.interpolate.open);
   if (ImGui::MenuItem("Model errors", nullptr, false, !app.model_errors.empty())) app.show_model_errors = true;
   ImGui::EndMenu();
 }

@@ -28,6 +28,7 @@ void draw_seismic_panel(App& app);   // seismic_panel.cpp: event catalogues, the
 void draw_criterion_settings(App& app);  // criterion_panel.cpp: the material's failure criterion
 void draw_envelope_window(App& app);     // criterion_panel.cpp: its envelope and the picked Mohr circle
 void draw_line_query_window(App& app);  // line_query_window.cpp: Analysis > Line query
+void draw_interpolate_window(App& app);  // interpolate_window.cpp: Analysis > Interpolate
 void draw_check_panel(App& app);         // check_panel.cpp: the last mesh check and its defects
 void draw_model_errors_window(App& app);  // model_errors_window.cpp: errors the model opened with
 void draw_check_menu_items(App& app);    // check_panel.cpp: Geometry > Check meshes, Reorient normals

@@ -7,6 +7,7 @@
 #include "gui/app.h"
 #include "gui/panels.h"
 #include "gui/script_events.h"
+#include "gui/script_interpolate.h"
 #include "gui/script_settings.h"
 #include "gui/view_along.h"
 
@@ -290,7 +291,7 @@ ScriptEffect run_script_line(App& app, const std::string& line) {
   } else if (verb == "face") {
     part(app, core::kFacerId, t);
   } else if (verb == "show") {
-    need(t, 2, "show new-polyline|draw|extrude|skin|face [SET] | show shortcuts|scripting|line-query");
+    need(t, 2, "show new-polyline|draw|extrude|skin|face [SET] | show shortcuts|scripting|line-query|interpolate");
     const core::EntityId set =
         t.size() > 2 ? named(app, t[2], core::EntityKind::PolylineSet) : app.selected;
     if (t[1] == "new-polyline")
@@ -309,6 +310,8 @@ ScriptEffect run_script_line(App& app, const std::string& line) {
       open_help(HelpTopic::Scripting);
     else if (t[1] == "line-query")
       app.line_query.open = true;
+    else if (t[1] == "interpolate")
+      app.interpolate.open = true;
     else
       throw Error("nothing to show called '" + t[1] + "'");
   } else if (verb == "undo") {
@@ -379,6 +382,8 @@ ScriptEffect run_script_line(App& app, const std::string& line) {
     return ScriptEffect::Quit;
   } else if (verb == "line-query") {
     line_query_action(app, t);
+  } else if (verb == "interpolate") {
+    run_interpolate_line(app, t);
   } else if (verb == "export-results") {
     need(t, 2, "export-results FOLDER");
     app.export_results(rest(t, 1));

@@ -36,6 +36,9 @@
 //   line-query X0,Y0,Z0 X1,Y1,Z1 SAMPLES FIELD CSV_FILE [PNG_FILE]
 //                        Analysis > Line query: every field as CSV, FIELD's graph as PNG
 //   export-results FOLDER   File > Export results (walls.vtu, NAME.vti, picked.csv)
+//   interpolate SOURCE --field NAME [--plugin ID] [--param k=v]... [--grid ...] [--as NAME]
+//                        Analysis > Interpolate (script_interpolate.h)
+//   show interpolate     its window
 //   save [FILE.adit]     File > Save (As)
 //   quit                 end the script and the program (refused with unsaved changes)
 //

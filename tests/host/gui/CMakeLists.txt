@@ -101,6 +101,8 @@ adit_add_test(gui_app_test
           app_model_errors_test.cpp ${gui_dir}/model_errors.cpp app_kept_results_test.cpp
           ${gui_dir}/viewport_overlay.cpp ${gui_dir}/motion_quality.cpp ${gui_dir}/opaque_image.cpp
           app_line_query_test.cpp ${gui_dir}/app_line_query.cpp ${gui_dir}/line_query.cpp
+          app_interpolate_test.cpp ${gui_dir}/interpolate_form.cpp ${gui_dir}/script_interpolate.cpp
+          ${PROJECT_SOURCE_DIR}/tests/support/run_adit.cpp
   LIBRARIES adit_render adit_core ImGui::ImGui Threads::Threads)
 target_include_directories(gui_app_test PRIVATE ${PROJECT_SOURCE_DIR}/host)
 # The modelling tests import a DXF and mesh with the real plugins; the
@@ -108,6 +110,8 @@ target_include_directories(gui_app_test PRIVATE ${PROJECT_SOURCE_DIR}/host)
 # import OBJ surfaces with them.
 add_dependencies(gui_app_test extrusion_mesher skin_mesher quadtree_facer dxf_import bem_solver mohr_coulomb
                  surface_io wall_contours cutting_plane)
+# Analysis > Interpolate runs interpolator plugins and compares with `adit interpolate`.
+add_dependencies(gui_app_test adit delaunay_linear shepard array_import)
 
 # A Mohr-Coulomb material (cohesion 5 MPa, friction 30 deg) after Analysis >
 # Run and a pick: the failure-envelope window with the picked state and its
@@ -157,3 +161,19 @@ add_dependencies(gui_app_test catalogue_import)
 
 # Kept results off for every test here (gui_test sets it too).
 adit_tests_without_kept_results()
+
+# Analysis > Interpolate through the script runner under xvfb-run: the
+# seismic example's velocity samples (a CSV of points with a field column,
+# its rows inside the openings, NaN, left out) around the powerhouse by Delaunay-linear and then by Shepard (two
+# datasets, each on its own cutting plane), a picture of each, and the
+# window open in the final screenshot. The values themselves are checked
+# in gui_app_test against `adit interpolate`.
+set(interp_dir ${PROJECT_BINARY_DIR}/tests/gui_interpolate)
+set(interp_input "${interp_dir}/velocity.csv --field \"velocity (m/s)\"")
+file(WRITE ${PROJECT_BINARY_DIR}/tests/gui_interpolate.script
+  "interpolate ${interp_input} --plugin adit.interpolator.delaunay_linear --grid -15,-25,10,90,84,0,45,42,0\n"
+  "view plan\npicture ${interp_dir}/delaunay.png 640 400\n"
+  "interpolate ${interp_input} --plugin adit.interpolator.inverse_distance --param power=2 --grid -15,-25,10,90,84,0,45,42,0\n"
+  "layer-hide adit.visualizer.cutting_plane\npicture ${interp_dir}/shepard.png 640 400\nshow interpolate\n")
+gui_test(gui_interpolate 120
+  "rm -rf '${interp_dir}' && mkdir -p '${interp_dir}' && grep -v NaN '${examples}/powerhouse_velocity.csv' > '${interp_dir}/velocity.csv' && @GUI@ --screenshot '${interp_dir}/window.png' --frames 3 --script '${PROJECT_BINARY_DIR}/tests/gui_interpolate.script' '${examples}/powerhouse.adit' && for p in delaunay shepard; do '$<TARGET_FILE:gui_screenshot_check>' \"${interp_dir}/$p.png\" || exit 1; done && ! cmp -s '${interp_dir}/delaunay.png' '${interp_dir}/shepard.png'")
