@@ -30,7 +30,7 @@ constexpr HelpRow kShortcuts[] = {
     {"left drag", "orbit"},
     {"right or middle drag", "pan"},
     {"wheel", "zoom"},
-    {"click", "pick a point: stresses, trends and plunges, Mohr circle"},
+    {"click", "pick a point (stresses, trends and plunges, Mohr circle), an event or a sensor"},
     {"Enter / Escape / Backspace", "while drawing: finish / cancel / remove the last point"},
 };
 
@@ -46,6 +46,7 @@ constexpr HelpRow kScriptActions[] = {
     {"picture FILE.png [WIDTH HEIGHT]", "save the view as a picture"},
     {"title TEXT | title off, scale-bar on|off", "a title on pictures; a scale bar (ortho views)"},
     {"interpolate SOURCE --field NAME [--plugin ID] ...", "Analysis > Interpolate onto a grid dataset"},
+    {"pick X Y Z", "click what is shown straight above X Y Z: a point, an event or a sensor"},
     {"save [FILE.adit]", "save the model"},
     {"quit", "end the script and the program"},
     {"plane, draw, polyline, extrude, skin, face ...", "modelling (docs/scripting.md)"},

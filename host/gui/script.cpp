@@ -8,6 +8,7 @@
 #include "gui/panels.h"
 #include "gui/script_events.h"
 #include "gui/script_interpolate.h"
+#include "gui/script_pick.h"
 #include "gui/script_settings.h"
 #include "gui/view_along.h"
 
@@ -384,6 +385,8 @@ ScriptEffect run_script_line(App& app, const std::string& line) {
     line_query_action(app, t);
   } else if (verb == "interpolate") {
     run_interpolate_line(app, t);
+  } else if (verb == "pick") {
+    run_pick_line(app, t);
   } else if (verb == "export-results") {
     need(t, 2, "export-results FOLDER");
     app.export_results(rest(t, 1));

@@ -39,6 +39,7 @@
 //   interpolate SOURCE --field NAME [--plugin ID] [--param k=v]... [--grid ...] [--as NAME]
 //                        Analysis > Interpolate (script_interpolate.h)
 //   show interpolate     its window
+//   pick X Y Z           a click straight above X Y Z: a point, event or sensor (script_pick.h)
 //   save [FILE.adit]     File > Save (As)
 //   quit                 end the script and the program (refused with unsaved changes)
 //

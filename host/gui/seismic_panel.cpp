@@ -211,11 +211,38 @@ void picked_event_window(App& app) {
   if (!open) app.viewport.clear_pick();
 }
 
+// A sensor's name and position (to the millimetre, as the sensor file
+// gives it) and its other columns, beside the picked event's window.
+void picked_sensor_window(App& app) {
+  const auto& pick = app.viewport.picked_sensor();
+  if (!pick) return;
+  // Top right of the viewport, where the picked point's values show.
+  const ImGuiViewport* screen = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(screen->WorkPos.x + screen->WorkSize.x - 10.0f * ImGui::GetFontSize(),
+                                 screen->WorkPos.y + 10.0f),
+                          ImGuiCond_Appearing, ImVec2(1.0f, 0.0f));
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  bool open = true;
+  if (ImGui::Begin("Picked sensor", &open,
+                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+    ImGui::Dummy(ImVec2(11.0f * ImGui::GetFontSize(), 0.0f));  // room for the title
+    ImGui::TextDisabled("%s, sensor %zu", pick->dataset.c_str(), pick->sensor + 1);
+    ImGui::Text("%-12s %s", "name", pick->name.c_str());
+    ImGui::Text("%-12s %.3f", "x", pick->position.x);
+    ImGui::Text("%-12s %.3f", "y", pick->position.y);
+    ImGui::Text("%-12s %.3f", "z", pick->position.z);
+    for (const auto& [key, value] : pick->attributes) ImGui::Text("%-12s %.6g", key.c_str(), value);
+  }
+  ImGui::End();
+  if (!open) app.viewport.clear_pick();
+}
+
 }  // namespace
 
 void draw_seismic_panel(App& app) {
   const auto catalogues = SeismicState::catalogues(app);
   picked_event_window(app);
+  picked_sensor_window(app);
   if (catalogues.empty()) return;
   const ImGuiViewport* screen = ImGui::GetMainViewport();
   // Bottom right of the viewport, above the log, clear of the colour bars.

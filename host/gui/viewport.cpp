@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace adit::gui {
 
@@ -118,12 +119,28 @@ void Viewport::handle_mouse(float width, float height) {
 
 void Viewport::pick_at(const core::Document& document, float x, float y, float width, float height) {
   const float ndc_x = 2.0f * x / width - 1.0f, ndc_y = 1.0f - 2.0f * y / height;
-  const render::Ray ray = render::pick_ray(camera_, engine_->origin(), ndc_x, ndc_y, width / height);
+  pick_along(document, render::pick_ray(camera_, engine_->origin(), ndc_x, ndc_y, width / height));
+}
+
+void Viewport::pick_along(const core::Document& document, const render::Ray& ray) {
   picked_ = render::pick(scene_, ray);
   picked_values_.reset();
   picked_event_ = render::pick_event(document, options_.events, ray);
-  if (picked_event_ && picked_ && picked_->distance < picked_event_->distance) picked_event_.reset();
-  if (picked_event_) picked_.reset();  // the event is in front of the surface
+  picked_sensor_ = render::pick_sensor(document, ray);
+  // A marker or sphere in front of (or on) the surface hides it.
+  double nearest = picked_ ? picked_->distance : std::numeric_limits<double>::infinity();
+  if (picked_event_ && picked_event_->distance <= nearest) {
+    nearest = picked_event_->distance;
+    picked_.reset();
+  } else {
+    picked_event_.reset();
+  }
+  if (picked_sensor_ && picked_sensor_->distance <= nearest) {
+    picked_.reset();
+    picked_event_.reset();
+  } else {
+    picked_sensor_.reset();
+  }
   if (picked_) picked_values_ = render::values_near(document, picked_->position);
 }
 

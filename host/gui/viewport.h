@@ -10,6 +10,7 @@
 #include "render/camera.h"
 #include "render/document_scene.h"
 #include "render/gl_engine.h"
+#include "render/array_layers.h"
 #include "render/picking.h"
 #include "render/visual_layers.h"
 #include "render/scene.h"
@@ -98,6 +99,12 @@ class Viewport {
   const std::optional<render::PointValues>& picked_values() const { return picked_values_; }
   // The event sphere last picked when nearer than any surface there.
   const std::optional<render::EventPick>& picked_event() const { return picked_event_; }
+  // The sensor marker last picked when nearer than any surface or event there.
+  const std::optional<render::SensorPick>& picked_sensor() const { return picked_sensor_; }
+  // What a click along `ray` picks (a click casts its ray from the camera,
+  // a script's `pick` one of its own): only the nearest of a surface point,
+  // an event sphere and a sensor marker stays picked.
+  void pick_along(const core::Document& document, const render::Ray& ray);
   // View > Save picture: at the next draw, the view is drawn once more at
   // width x height (0: the viewport's size) with full multisampling, colour
   // bar and triad, and written to `path` as PNG (atomically); the result
@@ -110,6 +117,7 @@ class Viewport {
     picked_.reset();
     picked_values_.reset();
     picked_event_.reset();
+    picked_sensor_.reset();
   }
   // Releases GL objects while the context is still current.
   void release_gl();
@@ -132,6 +140,7 @@ class Viewport {
   std::optional<render::PickHit> picked_;
   std::optional<render::PointValues> picked_values_;
   std::optional<render::EventPick> picked_event_;
+  std::optional<render::SensorPick> picked_sensor_;
   std::vector<render::SceneLayer> extra_layers_;
   bool xray_ = true;
   struct Focus {
