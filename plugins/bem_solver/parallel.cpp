@@ -21,12 +21,18 @@ void parallel_chunks(std::size_t count, int threads, Progress& progress, const s
   std::exception_ptr failure;
   std::mutex failure_mutex;
   const std::size_t n_threads = std::max<std::size_t>(1, std::min<std::size_t>(threads, count));
-  // Interleaved chunks balance work whose cost varies along the range.
-  const std::size_t chunk = std::max<std::size_t>(1, std::min<std::size_t>(64, count / (8 * n_threads) + 1));
-  auto run = [&](std::size_t t) {
+  // Chunks handed out as threads free up balance work whose cost varies
+  // along the range (far blocks of very different sizes); each item's
+  // result depends on the item alone, so the order taken does not matter.
+  const std::size_t chunk = std::max<std::size_t>(1, std::min<std::size_t>(64, count / (16 * n_threads) + 1));
+  std::atomic<std::size_t> next{0};
+  auto run = [&](std::size_t) {
     try {
-      for (std::size_t begin = t * chunk; begin < count && !counter.stop; begin += n_threads * chunk)
+      while (!counter.stop) {
+        const std::size_t begin = next.fetch_add(chunk);
+        if (begin >= count) break;
         work(begin, std::min(count, begin + chunk), counter);
+      }
     } catch (...) {
       std::lock_guard<std::mutex> lock(failure_mutex);
       if (!failure) failure = std::current_exception();

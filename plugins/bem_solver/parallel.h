@@ -1,5 +1,7 @@
-// Runs work(begin, end) over [0, count) on `threads` threads, in fixed
-// contiguous chunks so the result never depends on timing. Workers count
+// Runs work(begin, end) over [0, count) on `threads` threads, in chunks of
+// fixed bounds taken by whichever thread is free: work must make each
+// item's result depend on that item alone (write it by index), so the
+// result never depends on timing or the thread count. Workers count
 // finished items; the calling thread alone talks to Progress (reports and
 // cancellation), so Progress implementations need not be thread-safe.
 #pragma once
