@@ -2,7 +2,8 @@
 // 40,000 nodes and a cluster of caverns, with the dense solver's figures
 // side by side where it fits; then grids around the two-sphere model and
 // the 20,000-node sphere.
-//   usage: bench_bem_compressed [max_nodes=40000] [threads=0] [dense_max_nodes=5000] [grid_max_side=100]
+//   usage: bench_bem_compressed [max_nodes=40000] [threads=0] [dense_max_nodes=5000]
+//   [grid_max_side=100]
 //                               [min_nodes=0]
 #include "analytic_solutions.h"
 #include "bem_solution.h"
@@ -18,6 +19,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -27,7 +29,8 @@ using namespace adit::bem::test;
 double cpu_seconds() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+         1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
 double peak_memory_mb() {
@@ -45,10 +48,18 @@ struct Row {
 };
 
 void print_header() {
-  std::printf("%-10s %-10s %7s %8s %9s %8s %8s %6s %9s %9s %9s %7s %9s %9s %9s %7s %7s %7s\n", "model", "method",
-              "nodes", "elements", "assembly_s", "solve_s", "cpu_s", "iters", "matrix_MB", "estim_MB", "peak_MB",
-              "ratio%", "wall_max", "wall_rms", "int_1.2a", "near_s", "far_s", "loads_s");
+  std::printf("%-10s %-10s %7s %8s %9s %8s %8s %6s %9s %9s %9s %7s %9s %9s %9s %7s %7s %7s\n",
+              "model", "method", "nodes", "elements", "assembly_s", "solve_s", "cpu_s", "iters",
+              "matrix_MB", "estim_MB", "peak_MB", "ratio%", "wall_max", "wall_rms", "int_1.2a",
+              "near_s", "far_s", "loads_s");
 }
+
+// Compressed sphere solves (nodes, assembly + solve wall and CPU seconds)
+// for the growth exponent.
+struct Growth {
+  double nodes, wall, cpu;
+};
+std::vector<Growth> sphere_growth;
 
 std::unique_ptr<Solution> run_case(const Row& row, const std::vector<TriangleSurface>& surfaces,
                                    const std::string& method, long threads) {
@@ -68,16 +79,45 @@ std::unique_ptr<Solution> run_case(const Row& row, const std::vector<TriangleSur
   if (row.sphere) {
     auto exact = [&](Vec3 x) { return sphere_general(kRadius, kFar, kE, kNu, x); };
     const ErrorSummary wall = wall_error(*solution, exact, 10.0);
-    const ErrorSummary inner = interior_error(*solution, shell_points(1.2 * kRadius, 60), exact, 10.0);
-    std::snprintf(errors, sizeof errors, "%9.4f %9.4f %9.4f", wall.max_stress, wall.rms_stress, inner.max_stress);
+    const ErrorSummary inner =
+        interior_error(*solution, shell_points(1.2 * kRadius, 60), exact, 10.0);
+    std::snprintf(errors, sizeof errors, "%9.4f %9.4f %9.4f", wall.max_stress, wall.rms_stress,
+                  inner.max_stress);
   }
-  std::printf("%-10s %-10s %7zu %8zu %9.2f %8.2f %8.2f %6d %9.0f %9.0f %9.0f %7.2f %s %7.2f %7.2f %7.2f\n",
-              row.model.c_str(), compressed ? "compressed" : method.c_str(), st.nodes, st.elements,
-              st.assembly_seconds, st.solve_seconds, cpu, st.iterations, matrix_mb, estimate_mb, peak_memory_mb(),
-              100.0 * matrix_mb / (8 * n_dof * n_dof / 1e6), errors, figures.near_seconds, figures.far_seconds,
-              figures.loads_seconds);
+  std::printf(
+      "%-10s %-10s %7zu %8zu %9.2f %8.2f %8.2f %6d %9.0f %9.0f %9.0f %7.2f %s %7.2f %7.2f %7.2f\n",
+      row.model.c_str(), compressed ? "compressed" : method.c_str(), st.nodes, st.elements,
+      st.assembly_seconds, st.solve_seconds, cpu, st.iterations, matrix_mb, estimate_mb,
+      peak_memory_mb(), 100.0 * matrix_mb / (8 * n_dof * n_dof / 1e6), errors, figures.near_seconds,
+      figures.far_seconds, figures.loads_seconds);
   std::fflush(stdout);
+  if (row.sphere && compressed)
+    sphere_growth.push_back({double(st.nodes), st.assembly_seconds + st.solve_seconds, cpu});
   return solution;
+}
+
+// Slope of log(time) against log(N) between successive sizes and over the
+// whole sequence; N log N has a slope of about 1.1 over these sizes.
+void print_growth() {
+  if (sphere_growth.size() < 2) return;
+  auto slope = [](const Growth& a, const Growth& b, double Growth::*t) {
+    return std::log(b.*t / a.*t) / std::log(b.nodes / a.nodes);
+  };
+  auto nlogn = [](const Growth& a, const Growth& b) {
+    return std::log(b.nodes * std::log(b.nodes) / (a.nodes * std::log(a.nodes))) /
+           std::log(b.nodes / a.nodes);
+  };
+  std::printf(
+      "growth of the compressed sphere solves (time ~ N^k; N log N would give the last column):\n");
+  for (std::size_t k = 1; k < sphere_growth.size(); ++k) {
+    const Growth &a = sphere_growth[k - 1], &b = sphere_growth[k];
+    std::printf("  %6.0f -> %6.0f nodes: k = %.2f (wall), %.2f (cpu); N log N: %.2f\n", a.nodes,
+                b.nodes, slope(a, b, &Growth::wall), slope(a, b, &Growth::cpu), nlogn(a, b));
+  }
+  const Growth &a = sphere_growth.front(), &b = sphere_growth.back();
+  std::printf("  %6.0f -> %6.0f nodes: k = %.2f (wall), %.2f (cpu); N log N: %.2f\n", a.nodes,
+              b.nodes, slope(a, b, &Growth::wall), slope(a, b, &Growth::cpu), nlogn(a, b));
+  std::fflush(stdout);
 }
 
 // Six parallel caverns (radius 6 m, 80 m long, 25 m apart), like a row of powerhouse caverns.
@@ -92,17 +132,20 @@ std::vector<TriangleSurface> caverns(int segments) {
   return out;
 }
 
-void grid_case(const Solution& solution, const std::string& label, double half, int side, double sphere_radius) {
+void grid_case(const Solution& solution, const std::string& label, double half, int side,
+               double sphere_radius) {
   std::vector<Vec3> points;
   const double step = 2 * half / (side - 1);
   for (int k = 0; k < side; ++k)
     for (int j = 0; j < side; ++j)
-      for (int i = 0; i < side; ++i) points.push_back({-half + i * step, -half + j * step, -half + k * step});
+      for (int i = 0; i < side; ++i)
+        points.push_back({-half + i * step, -half + j * step, -half + k * step});
   SilentProgress progress;
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = cpu_seconds();
   const std::vector<PointResult> res = solution.evaluate(points, progress);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::size_t inside = 0;
   for (const PointResult& r : res) inside += r.inside;
   double worst = 0;
@@ -111,12 +154,15 @@ void grid_case(const Solution& solution, const std::string& label, double half, 
       const double R = norm(points[p]);
       if (res[p].inside || R < 1.2 * sphere_radius) continue;
       const ElasticField ref = sphere_general(sphere_radius, kFar, kE, kNu, points[p]);
-      for (int c = 0; c < 6; ++c) worst = std::max(worst, std::fabs(-res[p].stress[c] - ref.stress[c]) / 10.0);
+      for (int c = 0; c < 6; ++c)
+        worst = std::max(worst, std::fabs(-res[p].stress[c] - ref.stress[c]) / 10.0);
     }
-  std::printf("grid %3d^3 = %7zu points around %-24s %7zu nodes: %7.2f s (cpu %7.2f s), %zu inside, max error "
-              "(R >= 1.2a) %.4f\n",
-              side, points.size(), label.c_str(), solution.stats().nodes, seconds, cpu_seconds() - cpu0, inside,
-              worst);
+  std::printf(
+      "grid %3d^3 = %7zu points around %-24s %7zu nodes: %7.2f s (cpu %7.2f s), %zu inside, max "
+      "error "
+      "(R >= 1.2a) %.4f\n",
+      side, points.size(), label.c_str(), solution.stats().nodes, seconds, cpu_seconds() - cpu0,
+      inside, worst);
   std::fflush(stdout);
 }
 
@@ -140,6 +186,7 @@ int main(int argc, char** argv) {
     auto solution = run_case(row, mesh, "compressed", threads);
     if (frequency == 45) grid_sphere = std::move(solution);
   }
+  print_growth();
   for (int segments : {24, 40, 56}) {
     const std::vector<TriangleSurface> mesh = caverns(segments);
     std::size_t nodes = 0;
@@ -160,7 +207,8 @@ int main(int argc, char** argv) {
   }
   if (grid_sphere) {
     for (int side : {50, 100})
-      if (side <= grid_max_side) grid_case(*grid_sphere, "the sphere", 3.0 * kRadius, side, kRadius);
+      if (side <= grid_max_side)
+        grid_case(*grid_sphere, "the sphere", 3.0 * kRadius, side, kRadius);
   }
   return 0;
 }
