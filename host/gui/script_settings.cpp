@@ -43,7 +43,7 @@ void set_visuals(App& app, const std::vector<core::VisualSpec>& now, const std::
                  const std::string& key) {
   if (wanted.size() != now.size())
     throw Error("set " + key + ": a script changes visuals, it does not add or remove them (use layer)");
-  const std::vector<core::EntityId> ids = app.document.ids(core::EntityKind::VisualLayer);
+  const std::vector<core::EntityId> ids = core::saved_visual_layers(app.document);
   for (std::size_t i = 0; i < wanted.size() && i < ids.size(); ++i) {
     if (wanted[i].plugin != now[i].plugin)
       throw Error("set " + key + ": a layer's plugin is not changed by a script (remove it and add another)");

@@ -154,15 +154,24 @@ void fill_document(const ModelContents& contents, core::Document& document) {
     return data;
   };
   core::load_into_document(contents.model, document, loaders);
-  // Level plans: the drawing at its elevation and the plane beneath it.
-  for (std::size_t i = 0; i < contents.level_plan_drawings.size(); ++i) {
+  // Level plans: the drawing at its elevation and the plane beneath it. The
+  // document keeps each entry (load_into_document), now with its two
+  // entities, so it saves as one again; a plan whose drawing did not open
+  // stays as it was read.
+  core::DocumentSettings settings = document.settings();
+  const std::size_t plans = std::min(settings.level_plans.size(), contents.level_plan_drawings.size());
+  for (std::size_t i = 0; i < plans; ++i) {
     const std::vector<Polyline>& drawing = contents.level_plan_drawings[i];
     if (drawing.empty()) continue;
-    const core::LevelPlanSpec& plan = contents.model.level_plans[i];
-    document.add(drawing_name(plan.name),
-                 core::PolylineSetData{at_elevation(drawing, plan.elevation, drawing_lift(drawing))});
-    document.add(plan.name, contents.level_plan_layers[i]);
+    core::DocumentLevelPlan& kept = settings.level_plans[i];
+    const core::LevelPlanSpec& plan = kept.spec;
+    const double lift = drawing_lift(drawing);
+    kept.drawing = document.add(drawing_name(plan.name),
+                                core::PolylineSetData{at_elevation(drawing, plan.elevation, lift)});
+    kept.layer = document.add(plan.name, contents.level_plan_layers[i]);
+    kept.opened_parameters = contents.level_plan_layers[i].parameters;
   }
+  if (!settings.level_plans.empty()) document.set_settings(std::move(settings));
   // Recipe excavations: the mesh built from their parts.
   for (std::size_t i = 0; i < contents.model.excavations.size(); ++i) {
     const core::ExcavationSpec& spec = contents.model.excavations[i];

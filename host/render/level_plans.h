@@ -5,6 +5,8 @@
 // "level_plans" entry (docs/model-format.md) opens as two entities: the
 // drawing as a polyline set "<name> drawing" and a plan cutting plane
 // layer "<name>"; `adit render --level-plan NAME` draws only those two.
+// The document keeps the entry (core::DocumentLevelPlan), so a saved model
+// holds it again (core/document/level_plan_entries.h).
 #pragma once
 
 #include "core/document/entity.h"

@@ -4,10 +4,16 @@
 
 namespace adit::core {
 
+bool operator==(const DocumentLevelPlan& a, const DocumentLevelPlan& b) {
+  return a.spec == b.spec && a.layer == b.layer && a.drawing == b.drawing &&
+         a.opened_parameters.all() == b.opened_parameters.all();
+}
+
 bool operator==(const DocumentSettings& a, const DocumentSettings& b) {
   return a.units.length == b.units.length && a.units.stress == b.units.stress &&
          a.axes == b.axes && a.material == b.material && a.materials == b.materials &&
-         a.field_stress == b.field_stress && a.analysis == b.analysis && a.plugins == b.plugins;
+         a.field_stress == b.field_stress && a.analysis == b.analysis && a.plugins == b.plugins &&
+         a.level_plans == b.level_plans;
 }
 
 EntityId Document::add(std::string name, EntityData data) {

@@ -15,6 +15,20 @@
 
 namespace adit::core {
 
+// A model's "level_plans" entry as it opened (render/level_plans.h shows it
+// as a drawing polyline set and a plan cutting plane layer). Saving writes
+// the entry again, not those two entities, with the layer's later edits
+// (field, grid, elevation, parameters) carried into it.
+struct DocumentLevelPlan {
+  LevelPlanSpec spec;
+  // kNoEntity: the plan did not open (its drawing was unreadable); it is
+  // saved as it was read.
+  EntityId layer = kNoEntity;
+  EntityId drawing = kNoEntity;
+  ParamValues opened_parameters;  // the layer's parameters as it opened
+};
+bool operator==(const DocumentLevelPlan& a, const DocumentLevelPlan& b);
+
 // Everything in a model that is not an entity.
 struct DocumentSettings {
   Units units;
@@ -24,6 +38,7 @@ struct DocumentSettings {
   FieldStressSpec field_stress;
   AnalysisSpec analysis;
   std::map<std::string, std::string> plugins;  // interface kind -> plugin id
+  std::vector<DocumentLevelPlan> level_plans;
 };
 bool operator==(const DocumentSettings& a, const DocumentSettings& b);
 

@@ -1,10 +1,13 @@
 #include "core/document/document_model.h"
 
+#include "core/document/level_plan_entries.h"
 #include "core/model/grid_lattice.h"
 
 #include <adit/error.h>
 
 #include <map>
+#include <optional>
+#include <set>
 
 namespace adit::core {
 
@@ -18,6 +21,10 @@ void load_into_document(const Model& model, Document& document, const ModelFileL
   settings.field_stress = model.field_stress;
   settings.analysis = model.analysis;
   settings.plugins = model.plugins;
+  // Kept as read: a host with the importer and visualizer plugins opens them
+  // (render/level_plans.h); either way they save as they came.
+  for (const LevelPlanSpec& plan : model.level_plans)
+    settings.level_plans.push_back({plan, kNoEntity, kNoEntity, {}});
   document.set_settings(std::move(settings));
 
   std::map<std::string, EntityId> sets;
@@ -151,9 +158,14 @@ Model model_from_document(const Document& document) {
   model.field_stress = settings.field_stress;
   model.analysis = settings.analysis;
   model.plugins = settings.plugins;
+  for (const DocumentLevelPlan& plan : settings.level_plans)
+    if (std::optional<LevelPlanSpec> spec = saved_level_plan(document, plan))
+      model.level_plans.push_back(*spec);
+  const std::set<EntityId> in_level_plans = level_plan_entities(document);
 
   for (EntityId id : document.ids()) {
     const Entity& entity = document.at(id);
+    if (in_level_plans.count(id)) continue;
     if (auto* set = std::get_if<PolylineSetData>(&entity.data)) {
       model.polyline_sets.push_back({entity.name, set->polylines});
     } else if (auto* excavation = std::get_if<ExcavationData>(&entity.data)) {
@@ -178,6 +190,14 @@ Model model_from_document(const Document& document) {
     }
   }
   return model;
+}
+
+std::vector<EntityId> saved_visual_layers(const Document& document) {
+  const std::set<EntityId> in_level_plans = level_plan_entities(document);
+  std::vector<EntityId> layers;
+  for (EntityId id : document.ids(EntityKind::VisualLayer))
+    if (!in_level_plans.count(id)) layers.push_back(id);
+  return layers;
 }
 
 }  // namespace adit::core

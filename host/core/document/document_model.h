@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace adit::core {
 
@@ -25,9 +26,14 @@ void load_into_document(const Model& model, Document& document,
                         const ModelFileLoaders& loaders = {});
 
 // The model to save. Datasets without a source file (analysis results),
-// meshes and result fields are not part of the model file. Throws
+// meshes and result fields are not part of the model file. Level plans are
+// saved as their entries (level_plan_entries.h), their drawings and layers
+// not as polyline sets and visuals. Throws
 // adit::Error when a part input refers to a removed polyline set, or two
 // polyline sets that recipes refer to share a name.
 Model model_from_document(const Document& document);
+
+// The visual layers model_from_document lists as "visuals", in that order.
+std::vector<EntityId> saved_visual_layers(const Document& document);
 
 }  // namespace adit::core

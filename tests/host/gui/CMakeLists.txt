@@ -178,3 +178,17 @@ file(WRITE ${PROJECT_BINARY_DIR}/tests/gui_interpolate.script
   "layer-hide adit.visualizer.cutting_plane\npicture ${interp_dir}/shepard.png 640 400\nshow interpolate\n")
 gui_test(gui_interpolate 120
   "rm -rf '${interp_dir}' && mkdir -p '${interp_dir}' && grep -v NaN '${examples}/powerhouse_velocity.csv' > '${interp_dir}/velocity.csv' && @GUI@ --screenshot '${interp_dir}/window.png' --frames 3 --script '${PROJECT_BINARY_DIR}/tests/gui_interpolate.script' '${examples}/powerhouse.adit' && for p in delaunay shepard; do '$<TARGET_FILE:gui_screenshot_check>' \"${interp_dir}/$p.png\" || exit 1; done && ! cmp -s '${interp_dir}/delaunay.png' '${interp_dir}/shepard.png'")
+
+# Level plans saved from the desktop program: the seismic example opened
+# and saved by a scripted run, that file opened and saved again; both keep
+# the example's level_plans entry (not its drawing and plane as a polyline
+# set and a layer), and `adit render --level-plan` draws the saved file's
+# plan. Without --screenshot (the example's wall contours layer reports
+# that there are no results to contour before an analysis, which an
+# unattended run counts as a failure): `quit` ends each run, and a line
+# that fails leaves the program open until the test's timeout.
+set(plan_dir ${PROJECT_BINARY_DIR}/tests/gui_level_plan_round_trip)
+file(WRITE ${PROJECT_BINARY_DIR}/tests/gui_level_plan_save.script "save ${plan_dir}/saved.adit\nquit\n")
+file(WRITE ${PROJECT_BINARY_DIR}/tests/gui_level_plan_save_again.script "save ${plan_dir}/again.adit\nquit\n")
+gui_test(gui_level_plan_round_trip 120
+  "rm -rf '${plan_dir}' && mkdir -p '${plan_dir}' && @GUI@ --script '${PROJECT_BINARY_DIR}/tests/gui_level_plan_save.script' '${examples}/powerhouse_seismic.adit' && @GUI@ --script '${PROJECT_BINARY_DIR}/tests/gui_level_plan_save_again.script' '${plan_dir}/saved.adit' && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/level_plan_round_trip.py' '${examples}/powerhouse_seismic.adit' '${plan_dir}/saved.adit' '${plan_dir}/again.adit' && env -u DISPLAY '$<TARGET_FILE:adit>' render '${plan_dir}/saved.adit' --level-plan 'level 10' -o '${plan_dir}/level_10.png' --width 640 --height 400 && '$<TARGET_FILE:gui_screenshot_check>' '${plan_dir}/level_10.png' 25 75 10 70")
