@@ -54,6 +54,10 @@ void draw_document_tree(App& app) {
       if (ImGui::IsItemClicked()) app.selected = id;
       if (ImGui::BeginPopupContextItem()) {  // right click on the node
         app.selected = id;
+        if (entity.kind() == core::EntityKind::Dataset &&
+            !interpolable_fields(document, entity.name).empty() &&
+            ImGui::MenuItem("Interpolate..."))
+          open_interpolate_form(app.interpolate, document, entity.name);
         if (ImGui::MenuItem("Delete")) to_remove = id;
         ImGui::EndPopup();
       }

@@ -118,6 +118,19 @@ std::vector<std::string> interpolable_datasets(const core::Document& document) {
   return names;
 }
 
+void open_interpolate_form(InterpolateForm& form, const core::Document& document,
+                           const std::string& dataset) {
+  form.open = true;
+  form.from_csv = false;
+  form.dataset = dataset;
+  const std::vector<std::string> fields = interpolable_fields(document, dataset);
+  if (std::find(fields.begin(), fields.end(), form.field) == fields.end())
+    form.field = fields.empty() ? "" : fields.front();
+  form.grid_set = false;
+  form.result_name.clear();
+  form.error.clear();
+}
+
 core::ScatteredSamples form_samples(const core::Document& document, const InterpolateForm& form) {
   if (form.field.empty()) throw Error("choose the field to interpolate");
   if (form.from_csv) {

@@ -50,6 +50,12 @@ std::vector<std::string> interpolable_fields(const core::Document& document,
 // Datasets with at least one such scalar, in document order.
 std::vector<std::string> interpolable_datasets(const core::Document& document);
 
+// Opens the form on `dataset` (the document tree's Interpolate... item):
+// its first interpolable scalar unless the form's field is one of its, and
+// the grid back to the samples' box.
+void open_interpolate_form(InterpolateForm& form, const core::Document& document,
+                           const std::string& dataset);
+
 // The form's samples. Throws adit::Error naming the file, line or dataset.
 core::ScatteredSamples form_samples(const core::Document& document, const InterpolateForm& form);
 

@@ -187,6 +187,17 @@ TEST_CASE(
   const std::vector<std::string> fields = interpolable_fields(app.document, "events");
   CHECK(std::find(fields.begin(), fields.end(), "magnitude") != fields.end());
 
+  // The document tree's Interpolate... on the catalogue fills the form.
+  app.interpolate.from_csv = true;
+  app.interpolate.field = "magnitude";
+  open_interpolate_form(app.interpolate, app.document, "events");
+  CHECK(app.interpolate.open);
+  CHECK_FALSE(app.interpolate.from_csv);
+  CHECK(app.interpolate.dataset == "events");
+  CHECK(app.interpolate.field == "magnitude");  // one of its scalars: kept
+  open_interpolate_form(app.interpolate, app.document, "velocity");
+  CHECK(app.interpolate.field == interpolable_fields(app.document, "velocity").front());
+
   // No --grid: the events' box with 32 cells along its longest side.
   run_script_line(
       app,
