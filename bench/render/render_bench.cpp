@@ -13,7 +13,8 @@
 //
 // --events N: instead of the model, N seismic events (a synthetic
 // catalogue: 200 m cube, Gutenberg-Richter magnitudes with b = 1, 30 days)
-// drawn as spheres sized and coloured by magnitude, one instanced draw;
+// drawn as spheres sized and coloured by magnitude (impostors: a plain
+// point under 1.5 px radius, else a sprite or quad shaded as the sphere);
 // prints the time to build the event layer (what a time-window slider
 // costs per move, half the window shown) and the orbit's frame times.
 //
@@ -157,7 +158,6 @@ int events_bench(std::size_t count, int width, int height, const std::string& pi
   t0 = Clock::now();
   const render::Scene scene = render::scene_from_document(document, options);
   const double build_ms = ms_since(t0);
-  const std::size_t facets = scene.layers.at(0).glyphs.shape.indices.size() / 3;
 
   auto context = render::create_egl_surfaceless_context();
   render::GlEngine engine;
@@ -172,7 +172,7 @@ int events_bench(std::size_t count, int width, int height, const std::string& pi
     for (Run& run : runs) orbit(engine, renderer, scene, run, &run == &runs.front() ? picture : "");
   }
   for (const std::string& e : engine.take_errors()) std::cerr << "bench_render: " << e << "\n";
-  std::printf("events             %zu spheres of %zu triangles, one instanced draw\n", count, facets);
+  std::printf("events             %zu spheres, impostors (points, sprites or quads by size on screen)\n", count);
   std::printf("renderer           %s\n", render::GlEngine::driver_description().c_str());
   std::printf("event layer built  %.1f ms (all events), %.1f ms (a 15-day window, half of them)\n", build_ms,
               window_ms);

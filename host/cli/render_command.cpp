@@ -378,7 +378,7 @@ CommandRegistration registration(
      "                      elevation over its field contoured on a horizontal plane\n"
      "                      there), in the plan view unless --view says otherwise\n\n"
      "Seismic event catalogues (datasets read by a catalogue importer) are drawn as\n"
-     "spheres, one instanced draw for every event shown:\n"
+     "spheres (impostors: one point each, shaded as the exact sphere):\n"
      "  --colour-by ATTR    the attribute that colours them, with its own colour bar:\n"
      "                      magnitude (default), energy (as log10 J), time (days\n"
      "                      since the first event) or any other numeric column\n"

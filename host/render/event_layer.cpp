@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <map>
 
 namespace adit::render {
 namespace {
@@ -139,47 +138,6 @@ std::vector<std::string> colourable_attributes(const PointSet& events) {
   return names;
 }
 
-RenderMesh event_sphere(int subdivisions) {
-  if (subdivisions < 0) {  // an octahedron: 8 triangles
-    RenderMesh mesh;
-    mesh.positions = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-    mesh.normals = mesh.positions;
-    mesh.indices = {0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5};
-    return mesh;
-  }
-  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Vec3> v = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
-                         {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
-  std::vector<std::uint32_t> f = {0, 11, 5, 0, 5,  1,  0,  1,  7,  0,  7, 10, 0, 10, 11,
-                                  1, 5,  9, 5, 11, 4,  11, 10, 2,  10, 7, 6,  7, 1,  8,
-                                  3, 9,  4, 3, 4,  2,  3,  2,  6,  3,  6, 8,  3, 8,  9,
-                                  4, 9,  5, 2, 4,  11, 6,  2,  10, 8,  6, 7,  9, 8,  1};
-  for (Vec3& p : v) p = (1.0 / norm(p)) * p;
-  for (int s = 0; s < subdivisions; ++s) {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> middle;
-    auto mid = [&](std::uint32_t a, std::uint32_t b) {
-      const auto key = std::minmax(a, b);
-      const auto it = middle.find(key);
-      if (it != middle.end()) return it->second;
-      const Vec3 m = 0.5 * (v[a] + v[b]);
-      v.push_back((1.0 / norm(m)) * m);
-      return middle[key] = std::uint32_t(v.size() - 1);
-    };
-    std::vector<std::uint32_t> finer;
-    for (std::size_t i = 0; i < f.size(); i += 3) {
-      const std::uint32_t a = f[i], b = f[i + 1], c = f[i + 2];
-      const std::uint32_t ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
-      finer.insert(finer.end(), {a, ab, ca, b, bc, ab, c, ca, bc, ab, bc, ca});
-    }
-    f = std::move(finer);
-  }
-  RenderMesh mesh;
-  mesh.positions = v;
-  mesh.normals = v;  // a unit sphere's normal is its position
-  mesh.indices = std::move(f);
-  return mesh;
-}
-
 EventGlyphs event_glyphs(const PointSet& events, const EventDisplay& display,
                          const std::string& name) {
   EventGlyphs out;
@@ -190,25 +148,20 @@ EventGlyphs event_glyphs(const PointSet& events, const EventDisplay& display,
 
   SceneLayer& layer = out.layer;
   layer.name = name;
-  layer.kind = LayerKind::Glyphs;
-  // Fewer facets for big catalogues: 320 triangles look round; on a
-  // software renderer the frame time follows the triangle count, so a
-  // catalogue past 50,000 events gets octahedra (a few pixels each there).
-  layer.glyphs.shape = event_sphere(out.total <= 5000    ? 2
-                                    : out.total <= 20000 ? 1
-                                    : out.total <= 50000 ? 0
-                                                         : -1);
+  layer.kind = LayerKind::Spheres;
   // The range of the whole catalogue, so colours do not shift with the window.
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (double v : colouring.values)
     if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   if (!(lo <= hi)) lo = 0, hi = 1;
-  layer.glyphs.instances.reserve(out.events.size());
+  SphereSet& spheres = layer.spheres;
+  spheres.centres.reserve(out.events.size());
+  spheres.radii.reserve(out.events.size());
+  spheres.scalars.reserve(out.events.size());
   for (std::size_t i : out.events) {
-    const double r = radii[i];
-    const double value = std::isfinite(colouring.values[i]) ? colouring.values[i] : lo;
-    layer.glyphs.instances.push_back(
-        {events.positions[i], {Vec3{r, 0, 0}, Vec3{0, r, 0}, Vec3{0, 0, r}}, float(value)});
+    spheres.centres.push_back(events.positions[i]);
+    spheres.radii.push_back(float(radii[i]));
+    spheres.scalars.push_back(float(std::isfinite(colouring.values[i]) ? colouring.values[i] : lo));
   }
   layer.style.use_scalars = true;
   layer.style.scalars = {display.colour_map, float(lo), float(hi > lo ? hi : lo + 1.0), 0};

@@ -1,9 +1,10 @@
 // Seismic events on screen (issue 13 section 2): every event of a
-// catalogue that passes the time window and magnitude range is a low-poly
-// sphere, one instance of the glyph path (so 100,000 events are one draw
-// call), sized by magnitude or energy and coloured by any scalar attribute
-// with its own colour bar. Events outside the filters are left out of the
-// glyph set, not faded.
+// catalogue that passes the time window and magnitude range is a sphere,
+// drawn by the engine as an impostor (render/sphere_set.h: one point per
+// event, shaded as the exact sphere, so 100,000 events are a few draw
+// calls and picking's ray-sphere test agrees with the picture), sized by
+// magnitude or energy and coloured by any scalar attribute with its own
+// colour bar. Events outside the filters are left out, not faded.
 //
 // Size laws (r_max = catalogue diagonal / 40, r_min = diagonal / 400):
 //   magnitude  r = r_max * 10^((M - M_max) / 2)   (source radius ~ moment^(1/3),
@@ -59,10 +60,10 @@ struct EventDisplayOptions {
   }
 };
 
-// The glyph layer of one catalogue and which event each instance is.
+// The sphere layer of one catalogue and which event each sphere is.
 struct EventGlyphs {
   SceneLayer layer;
-  std::vector<std::size_t> events;  // catalogue index per instance
+  std::vector<std::size_t> events;  // catalogue index per sphere
   std::size_t total = 0;            // events in the catalogue
 };
 
@@ -104,10 +105,5 @@ std::optional<EventPick> pick_event(const core::Document& document,
                                     const EventDisplayOptions& options, const Ray& ray);
 std::vector<std::pair<std::string, std::string>> event_attributes(const PointSet& events,
                                                                   std::size_t i);
-
-// The low-poly sphere every event is drawn as (an icosahedron subdivided
-// `subdivisions` times: 20 * 4^n triangles, unit radius, smooth normals;
-// below 0 an octahedron, 8 triangles).
-RenderMesh event_sphere(int subdivisions);
 
 }  // namespace adit::render

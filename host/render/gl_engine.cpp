@@ -1,5 +1,6 @@
 // [SECTION] GPU meshes and upload
 // [SECTION] Frame: background, opaque meshes, transparent layers, axis triad, overlay
+// [SECTION] Impostor spheres
 #include "render/gl_engine.h"
 
 #include "render/draw_order.h"
@@ -23,6 +24,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace adit::render {
@@ -31,11 +33,15 @@ namespace adit::render {
 
 namespace {
 
-enum class MeshKind { Triangles, Lines, Glyphs };
+enum class MeshKind { Triangles, Lines, Glyphs, Spheres };
 
 struct GpuMesh {
   MeshKind kind = MeshKind::Triangles;
   GLuint vao = 0;
+  // Spheres: centre, radius and scalar of each (5 floats, as uploaded),
+  // and a VAO reading the frame's large ones per instance (quads).
+  std::vector<float> spheres;
+  GLuint instanced_vao = 0;
   std::vector<GLuint> buffers;
   GLsizei index_count = 0, instance_count = 0;
   bool has_normals = false, has_scalars = false;
@@ -92,6 +98,7 @@ GpuMesh upload_arrays(MeshKind kind, const std::vector<float>& positions, const 
 
 void destroy(GpuMesh& gpu) {
   glDeleteVertexArrays(1, &gpu.vao);
+  if (gpu.instanced_vao) glDeleteVertexArrays(1, &gpu.instanced_vao);
   glDeleteBuffers(static_cast<GLsizei>(gpu.buffers.size()), gpu.buffers.data());
   gpu = GpuMesh{};
 }
@@ -156,12 +163,33 @@ std::string variant_defines(unsigned variant) {
   return defines;
 }
 
+// The three ways a sphere is drawn, by its radius on the screen (pixels):
+// a plain point below kLodRadius, a point sprite up to the sprite limit,
+// a quad beyond (see kSphereVertex).
+enum class SpherePass : unsigned { Lod = 0, Sprite = 1, Quad = 2 };
+constexpr float kLodRadius = 2.0f;
+// Sprites vanish whole once their centre leaves the picture: beyond this,
+// quads.
+constexpr float kSpriteRadiusLimit = 16.0f;
+
+std::string sphere_pass_define(SpherePass pass) {
+  switch (pass) {
+    case SpherePass::Lod: return "#define SPHERE_LOD\n";
+    case SpherePass::Sprite: return "#define SPHERE_SPRITE\n";
+    case SpherePass::Quad: return "#define SPHERE_QUAD\n";
+  }
+  return "";
+}
+
 }  // namespace
 
 struct GlEngine::Impl {
   GLuint background_program = 0, overlay_program = 0, composite_program = 0;
-  // Mesh programs by variant, compiled when first drawn with.
-  std::map<unsigned, GLuint> mesh_programs;
+  // Mesh programs by variant, compiled when first drawn with; sphere
+  // programs by variant and pass (pass << 8 | variant).
+  std::map<unsigned, GLuint> mesh_programs, sphere_programs;
+  float sprite_radius_limit = kSpriteRadiusLimit;
+  glm::mat4 projection{1.0f};  // of the frame being drawn
   // The transparent pass's weight depth range (u_depth_near, u_depth_far).
   float oit_depth_near = 0.0f, oit_depth_far = 1.0f;
   GLuint empty_vao = 0, overlay_vao = 0, overlay_vbo = 0;
@@ -186,8 +214,11 @@ struct GlEngine::Impl {
 
   GLint uniform(GLuint program, const char* name) const { return glGetUniformLocation(program, name); }
   GLuint mesh_program(unsigned variant);
+  GLuint sphere_program(unsigned variant, SpherePass pass);
+  void set_look(GLuint program, const DrawStyle& style, glm::vec3 colour, float opacity);
+  void draw_spheres(GpuMesh& mesh, const DrawStyle& style, const glm::mat4& view);
   void draw_background();
-  void draw_mesh(const GpuMesh& mesh, const DrawStyle& style, const glm::mat4& view,
+  void draw_mesh(GpuMesh& mesh, const DrawStyle& style, const glm::mat4& view,
                  const glm::mat4& view_projection, const glm::mat4& model = glm::mat4(1.0f));
   void draw_transparent(const std::vector<std::size_t>& items, const glm::mat4& view,
                         const glm::mat4& view_projection);
@@ -230,6 +261,11 @@ GlEngine::GlEngine() : impl_(std::make_unique<Impl>()) {
   GLint max_samples = 4;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   m.samples = std::clamp(max_samples, 1, 4);
+  // A sprite is 2 r + 3 pixels across; beyond the driver's largest point, quads.
+  GLfloat point_sizes[2] = {1.0f, 64.0f};
+  glGetFloatv(GL_POINT_SIZE_RANGE, point_sizes);
+  m.sprite_radius_limit = std::clamp(0.5f * (point_sizes[1] - 3.0f), kLodRadius, kSpriteRadiusLimit);
+  m.sphere_program(kUseScalars | kBands | kLit | kOit, SpherePass::Sprite);
 }
 
 GlEngine::~GlEngine() {
@@ -243,6 +279,7 @@ GlEngine::~GlEngine() {
   glDeleteVertexArrays(1, &m.overlay_vao);
   glDeleteVertexArrays(1, &m.empty_vao);
   for (auto& entry : m.mesh_programs) glDeleteProgram(entry.second);
+  for (auto& entry : m.sphere_programs) glDeleteProgram(entry.second);
   glDeleteProgram(m.background_program);
   glDeleteProgram(m.overlay_program);
   glDeleteProgram(m.composite_program);
@@ -343,6 +380,46 @@ MeshId GlEngine::upload_glyphs(const GlyphSet& glyphs) {
   return id;
 }
 
+MeshId GlEngine::upload_spheres(const SphereSet& spheres) {
+  if (std::string problem = check_spheres(spheres); !problem.empty()) {
+    fail(problem);
+    return {};
+  }
+  // Per sphere: centre (scene coordinates), radius, scalar (5 floats).
+  const std::size_t n = spheres.centres.size();
+  GpuMesh gpu;
+  gpu.kind = MeshKind::Spheres;
+  gpu.spheres.reserve(n * 5);
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::vec3 c = to_scene(spheres.centres[i]);
+    gpu.spheres.insert(gpu.spheres.end(),
+                       {c.x, c.y, c.z, spheres.radii[i], spheres.scalars.empty() ? 0.0f : spheres.scalars[i]});
+  }
+  // Points read every sphere per vertex; quads the frame's large ones per
+  // instance, from a buffer of their own.
+  gpu.buffers.push_back(make_buffer(GL_ARRAY_BUFFER, gpu.spheres.data(), gpu.spheres.size() * sizeof(float)));
+  gpu.buffers.push_back(make_buffer(GL_ARRAY_BUFFER, nullptr, 0));
+  const GLsizei stride = 5 * sizeof(float);
+  for (GLuint* vao : {&gpu.vao, &gpu.instanced_vao}) {
+    glGenVertexArrays(1, vao);
+    glBindVertexArray(*vao);
+    glBindBuffer(GL_ARRAY_BUFFER, gpu.buffers[vao == &gpu.vao ? 0 : 1]);
+    float_attribute(0, 4, stride, 0);
+    float_attribute(1, 1, stride, 4 * sizeof(float));
+    if (vao == &gpu.instanced_vao) {
+      glVertexAttribDivisor(0, 1);
+      glVertexAttribDivisor(1, 1);
+    }
+  }
+  glBindVertexArray(0);
+  gpu.instance_count = static_cast<GLsizei>(n);
+  gpu.has_scalars = !spheres.scalars.empty();
+  gpu.bounds = sphere_bounds(spheres, [this](Vec3 p) { return to_scene(p); });
+  const MeshId id{impl_->next_id++};
+  impl_->meshes[id.value] = std::move(gpu);
+  return id;
+}
+
 void GlEngine::release(MeshId mesh) {
   auto it = impl_->meshes.find(mesh.value);
   if (it == impl_->meshes.end()) return fail("release of unknown mesh " + std::to_string(mesh.value));
@@ -406,12 +483,27 @@ void GlEngine::Impl::draw_background() {
 GLuint GlEngine::Impl::mesh_program(unsigned variant) {
   auto found = mesh_programs.find(variant);
   if (found != mesh_programs.end()) return found->second;
-  const GLuint program = gl::build_program(gl::kMeshVertex, gl::kMeshFragment, "mesh", variant_defines(variant));
+  const GLuint program =
+      gl::build_program(gl::kMeshVertex, gl::kMeshFragment, "mesh", variant_defines(variant),
+                        std::string(gl::kShadingLibrary) + gl::kOutputLibrary);
   mesh_programs[variant] = program;
   return program;
 }
 
-void GlEngine::Impl::draw_mesh(const GpuMesh& mesh, const DrawStyle& style, const glm::mat4& view,
+void GlEngine::Impl::set_look(GLuint p, const DrawStyle& style, glm::vec3 colour, float opacity) {
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, colour_maps.at(style.scalars.map));
+  glUniform1i(uniform(p, "u_colour_map"), 0);
+  glUniform3fv(uniform(p, "u_colour"), 1, glm::value_ptr(colour));
+  glUniform1f(uniform(p, "u_min"), style.scalars.min);
+  glUniform1f(uniform(p, "u_max"), style.scalars.max);
+  glUniform1i(uniform(p, "u_bands"), std::max(style.scalars.bands, 0));
+  glUniform1f(uniform(p, "u_opacity"), opacity);
+  glUniform1f(uniform(p, "u_depth_near"), oit_depth_near);
+  glUniform1f(uniform(p, "u_depth_far"), oit_depth_far);
+}
+
+void GlEngine::Impl::draw_mesh(GpuMesh& mesh, const DrawStyle& style, const glm::mat4& view,
                                const glm::mat4& view_projection, const glm::mat4& model) {
   const bool scalars = style.use_scalars && mesh.has_scalars && style.scalars.max > style.scalars.min;
   const float opacity = std::clamp(style.opacity, 0.0f, 1.0f);
@@ -434,18 +526,10 @@ void GlEngine::Impl::draw_mesh(const GpuMesh& mesh, const DrawStyle& style, cons
     glUniformMatrix4fv(uniform(p, "u_view"), 1, GL_FALSE, glm::value_ptr(view));
     glUniformMatrix4fv(uniform(p, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
     glUniformMatrix4fv(uniform(p, "u_model"), 1, GL_FALSE, glm::value_ptr(model));
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, colour_maps.at(style.scalars.map));
-    glUniform1i(uniform(p, "u_colour_map"), 0);
-    glUniform3fv(uniform(p, "u_colour"), 1, glm::value_ptr(colour));
-    glUniform1f(uniform(p, "u_min"), style.scalars.min);
-    glUniform1f(uniform(p, "u_max"), style.scalars.max);
-    glUniform1i(uniform(p, "u_bands"), std::max(style.scalars.bands, 0));
-    glUniform1f(uniform(p, "u_opacity"), look_opacity);
-    glUniform1f(uniform(p, "u_depth_near"), oit_depth_near);
-    glUniform1f(uniform(p, "u_depth_far"), oit_depth_far);
+    set_look(p, style, colour, look_opacity);
     return true;
   };
+  if (mesh.kind == MeshKind::Spheres) return draw_spheres(mesh, style, view);
   if (!use_look(scalars, style.colour, style.lit && mesh.kind != MeshKind::Lines, opacity)) return;
   glBindVertexArray(mesh.vao);
   // Attributes a mesh lacks read these constants.
@@ -611,7 +695,8 @@ void GlEngine::end_frame() {
   glClear(GL_DEPTH_BUFFER_BIT);
   const float aspect = float(m.frame.width) / float(m.frame.height);
   const glm::mat4 view = m.frame.camera.view_matrix();
-  const glm::mat4 view_projection = m.frame.camera.projection_matrix(aspect, m.frame.scene_bounds) * view;
+  m.projection = m.frame.camera.projection_matrix(aspect, m.frame.scene_bounds);
+  const glm::mat4 view_projection = m.projection * view;
   std::vector<DrawItem> items;
   for (const auto& [id, style] : m.queue) items.push_back({m.meshes.at(id.value).bounds, style.opacity});
   std::vector<std::size_t> transparent;
@@ -670,6 +755,94 @@ Image GlEngine::read_pixels() {
   for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
   flip_rows(image);
   return image;
+}
+
+// [SECTION] Impostor spheres
+
+GLuint GlEngine::Impl::sphere_program(unsigned variant, SpherePass pass) {
+  const unsigned key = unsigned(pass) << 8 | variant;
+  auto found = sphere_programs.find(key);
+  if (found != sphere_programs.end()) return found->second;
+  const GLuint program =
+      gl::build_program(gl::kSphereVertex, gl::kSphereFragment, "sphere", variant_defines(variant) + sphere_pass_define(pass),
+                        std::string(gl::kShadingLibrary) + gl::kOutputLibrary, gl::kShadingLibrary);
+  sphere_programs[key] = program;
+  return program;
+}
+
+namespace {
+
+// The radius on the screen (pixels) that kSphereVertex finds for a sphere
+// at view-space centre c: half the larger side of its exact rectangle; 0
+// when the eye is inside it (not drawn).
+float screen_radius(glm::vec3 c, float r, const glm::mat4& projection, glm::vec2 viewport) {
+  if (projection[3][3] == 1.0f)  // orthographic
+    return 0.5f * r * std::max(projection[0][0] * viewport.x, projection[1][1] * viewport.y);
+  const float d = -c.z;
+  if (d <= r * 1.001f) return 0.0f;
+  auto extent = [&](float a, float scale) {  // tangent slopes' spread, in NDC
+    const float k = r * std::sqrt(std::max(a * a + d * d - r * r, 0.0f));
+    return 2.0f * k / (d * d - r * r) * scale;
+  };
+  return 0.25f * std::max(extent(c.x, projection[0][0]) * viewport.x, extent(c.y, projection[1][1]) * viewport.y);
+}
+
+}  // namespace
+
+void GlEngine::Impl::draw_spheres(GpuMesh& mesh, const DrawStyle& style, const glm::mat4& view) {
+  if (mesh.instance_count == 0) return;
+  const bool scalars = style.use_scalars && mesh.has_scalars && style.scalars.max > style.scalars.min;
+  const float opacity = std::clamp(style.opacity, 0.0f, 1.0f);
+  unsigned variant = style.lit ? kLit : 0u;
+  if (scalars) variant |= kUseScalars | (style.scalars.bands > 0 ? kBands : 0u);
+  if (opacity < 1.0f) variant |= kOit;
+  const glm::vec2 viewport(float(frame.width), float(frame.height));
+  // The large ones are picked here, with a margin (the vertex shader has
+  // the last word): an instanced draw of every sphere would cost a software
+  // renderer far more than the few quads it draws.
+  std::vector<float> large;
+  for (std::size_t i = 0; i < mesh.spheres.size(); i += 5) {
+    const glm::vec3 c(view * glm::vec4(mesh.spheres[i], mesh.spheres[i + 1], mesh.spheres[i + 2], 1.0f));
+    if (screen_radius(c, mesh.spheres[i + 3], projection, viewport) >= 0.9f * sprite_radius_limit)
+      large.insert(large.end(), mesh.spheres.begin() + std::ptrdiff_t(i), mesh.spheres.begin() + std::ptrdiff_t(i + 5));
+  }
+  const glm::mat4 inverse_projection = glm::inverse(projection);
+  struct Pass {
+    SpherePass kind;
+    float min, max;
+  };
+  const Pass passes[] = {{SpherePass::Lod, 0.0f, kLodRadius},
+                         {SpherePass::Sprite, kLodRadius, sprite_radius_limit},
+                         {SpherePass::Quad, sprite_radius_limit, std::numeric_limits<float>::infinity()}};
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  for (const Pass& pass : passes) {
+    if (pass.kind == SpherePass::Quad && large.empty()) continue;
+    GLuint p = 0;
+    try {
+      p = sphere_program(variant, pass.kind);
+    } catch (const Error& e) {
+      errors.push_back(e.what());
+      break;
+    }
+    glUseProgram(p);
+    glUniformMatrix4fv(uniform(p, "u_view"), 1, GL_FALSE, glm::value_ptr(view));
+    glUniformMatrix4fv(uniform(p, "u_projection"), 1, GL_FALSE, glm::value_ptr(projection));
+    glUniformMatrix4fv(uniform(p, "u_inverse_projection"), 1, GL_FALSE, glm::value_ptr(inverse_projection));
+    glUniform2f(uniform(p, "u_viewport"), viewport.x, viewport.y);
+    glUniform1f(uniform(p, "u_pixel_min"), pass.min);
+    glUniform1f(uniform(p, "u_pixel_max"), pass.max);
+    set_look(p, style, style.colour, opacity);
+    if (pass.kind == SpherePass::Quad) {
+      glBindBuffer(GL_ARRAY_BUFFER, mesh.buffers[1]);
+      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(large.size() * sizeof(float)), large.data(), GL_STREAM_DRAW);
+      glBindVertexArray(mesh.instanced_vao);
+      glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(large.size() / 5));
+    } else {
+      glBindVertexArray(mesh.vao);
+      glDrawArrays(GL_POINTS, 0, mesh.instance_count);
+    }
+  }
+  glDisable(GL_PROGRAM_POINT_SIZE);
 }
 
 }  // namespace adit::render

@@ -23,6 +23,7 @@ class GlEngine final : public RenderEngine {
   MeshId upload_triangles(const RenderMesh& mesh) override;
   MeshId upload_lines(const RenderMesh& mesh) override;
   MeshId upload_glyphs(const GlyphSet& glyphs) override;
+  MeshId upload_spheres(const SphereSet& spheres) override;
   void release(MeshId mesh) override;
   Bounds bounds(MeshId mesh) const override;
   void begin_frame(const FrameSettings& frame) override;

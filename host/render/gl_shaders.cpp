@@ -48,19 +48,48 @@ void main() {
 }
 )";
 
-// Two-sided Blinn-Phong with a key light above-left of the viewer, a weaker
-// fill from the right and a sky/ground ambient, in view space so the
-// lighting follows the camera. Without normals the face normal comes from
-// screen-space derivatives (flat shading).
-const char* const kMeshFragment = R"(#version 330 core
-in vec3 v_view_position;
-in vec3 v_view_normal;
-in float v_scalar;
+// What mesh and sphere shaders share, inserted after the switches
+// (USE_SCALARS, BANDS, LIT, OIT): the scalar's colour and two-sided
+// Blinn-Phong with a key light above-left of the viewer, a weaker fill from
+// the right and a sky/ground ambient, in view space so the lighting follows
+// the camera (kShadingLibrary); the fragment's output, plain or weighted
+// for the transparent pass (kOutputLibrary).
+const char* const kShadingLibrary = R"(
 uniform vec3 u_colour;
 uniform sampler2D u_colour_map;
 uniform float u_min;
 uniform float u_max;
 uniform int u_bands;
+vec3 base_colour(float scalar) {
+  vec3 base = u_colour;
+#ifdef USE_SCALARS
+  float t = clamp((scalar - u_min) / (u_max - u_min), 0.0, 1.0);
+#ifdef BANDS
+  t = (min(floor(t * float(u_bands)), float(u_bands - 1)) + 0.5) / float(u_bands);
+#endif
+  base = texture(u_colour_map, vec2(t * (255.0 / 256.0) + 0.5 / 256.0, 0.5)).rgb;
+#endif
+  return base;
+}
+// n: any length (zero: facing the viewer); view_position: the point shaded.
+vec3 shade(vec3 base, vec3 n, vec3 view_position) {
+#ifdef LIT
+  n = length(n) > 0.0 ? normalize(n) : vec3(0.0, 0.0, 1.0);
+  vec3 v = normalize(-view_position);
+  if (dot(n, v) < 0.0) n = -n;
+  vec3 key = normalize(vec3(-0.3, 0.45, 0.85));
+  vec3 fill = normalize(vec3(0.65, -0.2, 0.45));
+  float diffuse = 0.56 * max(dot(n, key), 0.0) + 0.28 * max(dot(n, fill), 0.0);
+  float ambient = 0.28 + 0.06 * n.y;
+  float specular = 0.16 * pow(max(dot(n, normalize(key + v)), 0.0), 40.0);
+  return base * (ambient + diffuse) + vec3(specular);
+#else
+  return base;
+#endif
+}
+)";
+
+const char* const kOutputLibrary = R"(
 uniform float u_opacity;
 uniform float u_depth_near;
 uniform float u_depth_far;
@@ -68,44 +97,176 @@ layout(location = 0) out vec4 frag_colour;
 #ifdef OIT
 layout(location = 1) out vec4 frag_weight;
 #endif
-void main() {
-  vec3 base = u_colour;
-#ifdef USE_SCALARS
-  float t = clamp((v_scalar - u_min) / (u_max - u_min), 0.0, 1.0);
-#ifdef BANDS
-  t = (min(floor(t * float(u_bands)), float(u_bands - 1)) + 0.5) / float(u_bands);
-#endif
-  base = texture(u_colour_map, vec2(t * (255.0 / 256.0) + 0.5 / 256.0, 0.5)).rgb;
-#endif
-  vec3 colour = base;
-#ifdef LIT
-#ifdef HAS_NORMALS
-  vec3 n = v_view_normal;
-#else
-  vec3 n = cross(dFdx(v_view_position), dFdy(v_view_position));
-#endif
-  n = length(n) > 0.0 ? normalize(n) : vec3(0.0, 0.0, 1.0);
-  vec3 v = normalize(-v_view_position);
-  if (dot(n, v) < 0.0) n = -n;
-  vec3 key = normalize(vec3(-0.3, 0.45, 0.85));
-  vec3 fill = normalize(vec3(0.65, -0.2, 0.45));
-  float diffuse = 0.56 * max(dot(n, key), 0.0) + 0.28 * max(dot(n, fill), 0.0);
-  float ambient = 0.28 + 0.06 * n.y;
-  float specular = 0.16 * pow(max(dot(n, normalize(key + v)), 0.0), 40.0);
-  colour = base * (ambient + diffuse) + vec3(specular);
-#endif
+void write_colour(vec3 colour, vec3 view_position) {
 #ifdef OIT
   // Weighted blended order-independent transparency (McGuire & Bavoil
   // 2013): target 0 sums premultiplied colour * w in rgb and multiplies
   // (1 - alpha) into a (the revealage); target 1 sums alpha * w. The
   // weight falls with depth across the scene's depth range (0 nearest,
   // 1 farthest) so nearer surfaces dominate, within half-float range.
-  float d = clamp((-v_view_position.z - u_depth_near) / max(u_depth_far - u_depth_near, 1e-6), 0.0, 1.0);
+  float d = clamp((-view_position.z - u_depth_near) / max(u_depth_far - u_depth_near, 1e-6), 0.0, 1.0);
   float w = u_opacity * max(1e-2, 3e3 * pow(1.0 - d, 3.0));
   frag_colour = vec4(colour * u_opacity * w, u_opacity);
   frag_weight = vec4(u_opacity * w);
 #else
   frag_colour = vec4(colour, u_opacity);
+#endif
+}
+)";
+
+// Without normals the face normal comes from screen-space derivatives
+// (flat shading).
+const char* const kMeshFragment = R"(#version 330 core
+in vec3 v_view_position;
+in vec3 v_view_normal;
+in float v_scalar;
+void main() {
+  vec3 n = vec3(0.0);
+#ifdef LIT
+#ifdef HAS_NORMALS
+  n = v_view_normal;
+#else
+  n = cross(dFdx(v_view_position), dFdy(v_view_position));
+#endif
+#endif
+  write_colour(shade(base_colour(v_scalar), n, v_view_position), v_view_position);
+}
+)";
+
+// Impostor spheres, one per vertex (points) or per instance (a quad of
+// four strip vertices): the vertex finds the sphere's exact screen
+// rectangle (the tangent planes through the eye; orthographic: a circle)
+// and its radius in pixels, and draws it only in its pass's pixel range
+// [u_pixel_min, u_pixel_max):
+//   SPHERE_LOD     small spheres (level of detail): a round point at the
+//                  sphere's nearest depth, its normal from the point's
+//                  own coordinates (no per-pixel depth: a depth error
+//                  under the sphere's radius, under 2 px on the screen);
+//   SPHERE_SPRITE  a point sprite covering the rectangle;
+//   SPHERE_QUAD    a quad of the rectangle (large spheres: points have a
+//                  size limit and vanish whole when their centre leaves
+//                  the picture; quads clip like triangles).
+// Sprites and quads cast the pixel's ray against the sphere in the
+// fragment shader: the hit's normal, colour and depth (so spheres cut
+// walls and each other), or nothing (discard), exactly as picking does.
+const char* const kSphereVertex = R"(#version 330 core
+layout(location = 0) in vec4 a_sphere;
+layout(location = 1) in float a_scalar;
+uniform mat4 u_view;
+uniform mat4 u_projection;
+uniform vec2 u_viewport;
+uniform float u_pixel_min;
+uniform float u_pixel_max;
+#if defined(SPHERE_LOD)
+flat out vec4 v_lod;  // shaded colour, view-space z
+#else
+flat out vec3 v_centre;
+flat out float v_radius;
+flat out float v_scalar;
+#endif
+void cull() {
+  gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+  gl_PointSize = 1.0;
+}
+// The tangents from the eye to the circle (centre a across, d ahead,
+// radius r) as slopes across/ahead, in NDC after `scale`.
+vec2 tangents(float a, float d, float r, float scale) {
+  float k = r * sqrt(max(a * a + d * d - r * r, 0.0));
+  float e = d * d - r * r;
+  return vec2((a * d - k) / e, (a * d + k) / e) * scale;
+}
+void main() {
+  vec3 c = (u_view * vec4(a_sphere.xyz, 1.0)).xyz;
+  float r = a_sphere.w;
+  bool orthographic = u_projection[3][3] == 1.0;
+  vec2 lo, hi;
+  vec3 front;
+  if (orthographic) {
+    vec2 middle = (u_projection * vec4(c, 1.0)).xy;
+    vec2 extent = r * vec2(u_projection[0][0], u_projection[1][1]);
+    lo = middle - extent;
+    hi = middle + extent;
+    front = c + vec3(0.0, 0.0, r);
+  } else {
+    float d = -c.z;
+    if (d <= r * 1.001) {  // the eye inside or level with it: not drawn
+      cull();
+      return;
+    }
+    vec2 x = tangents(c.x, d, r, u_projection[0][0]);
+    vec2 y = tangents(c.y, d, r, u_projection[1][1]);
+    lo = vec2(x.x, y.x);
+    hi = vec2(x.y, y.y);
+    front = c * (1.0 - r / length(c));
+  }
+  vec2 pixels = (hi - lo) * 0.5 * u_viewport;
+  float radius_pixels = 0.5 * max(pixels.x, pixels.y);
+  if (radius_pixels < u_pixel_min || radius_pixels >= u_pixel_max) {
+    cull();
+    return;
+  }
+  vec4 clip = u_projection * vec4(front, 1.0);
+  float depth = clamp(clip.z / clip.w, -1.0, 1.0);
+#if defined(SPHERE_LOD)
+  // Each point's setup costs a software renderer per value it carries:
+  // one, shaded here as the sphere's middle.
+  v_lod = vec4(shade(base_colour(a_scalar), -c, c), c.z);
+#else
+  v_centre = c;
+  v_radius = r;
+  v_scalar = a_scalar;
+#endif
+#if defined(SPHERE_QUAD)
+  vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1));
+  gl_Position = vec4(mix(lo, hi, corner), depth, 1.0);
+#else
+  gl_Position = vec4(0.5 * (lo + hi), depth, 1.0);
+#if defined(SPHERE_LOD)
+  gl_PointSize = max(2.0 * radius_pixels, 1.0);
+#else
+  gl_PointSize = 2.0 * radius_pixels + 1.0;
+#endif
+#endif
+}
+)";
+
+const char* const kSphereFragment = R"(#version 330 core
+#if defined(SPHERE_LOD)
+flat in vec4 v_lod;
+#else
+flat in vec3 v_centre;
+flat in float v_radius;
+flat in float v_scalar;
+#endif
+uniform mat4 u_projection;
+uniform mat4 u_inverse_projection;
+uniform vec2 u_viewport;
+void main() {
+#if defined(SPHERE_LOD)
+  // Round from 4 px across (the corner pixels of smaller points lie inside
+  // the circle anyway).
+  vec2 across = gl_PointCoord * 2.0 - 1.0;
+  if (dot(across, across) > 1.0) discard;
+  write_colour(v_lod.rgb, vec3(0.0, 0.0, v_lod.w));
+#else
+  vec3 base = base_colour(v_scalar);
+  // The pixel's ray in view space, from the near plane to the far plane.
+  vec2 ndc = gl_FragCoord.xy / u_viewport * 2.0 - 1.0;
+  vec4 near_point = u_inverse_projection * vec4(ndc, -1.0, 1.0);
+  vec4 far_point = u_inverse_projection * vec4(ndc, 1.0, 1.0);
+  vec3 origin = near_point.xyz / near_point.w;
+  vec3 direction = normalize(far_point.xyz / far_point.w - origin);
+  // Closest approach first, then back along the ray: no cancellation of
+  // large squares when the sphere is small and far.
+  vec3 to_centre = v_centre - origin;
+  float along = dot(to_centre, direction);
+  vec3 across = to_centre - along * direction;
+  float miss = v_radius * v_radius - dot(across, across);
+  if (miss < 0.0) discard;
+  vec3 hit = origin + (along - sqrt(miss)) * direction;
+  vec4 clip = u_projection * vec4(hit, 1.0);
+  gl_FragDepth = clamp(clip.z / clip.w, -1.0, 1.0) * 0.5 + 0.5;
+  write_colour(shade(base, hit - v_centre, hit), hit);
 #endif
 }
 )";
@@ -196,9 +357,10 @@ GLuint compile(GLenum type, const char* source, const std::string& defines, cons
 }  // namespace
 
 unsigned int build_program(const char* vertex, const char* fragment, const std::string& what,
-                           const std::string& defines) {
-  GLuint vs = compile(GL_VERTEX_SHADER, vertex, defines, what + " vertex");
-  GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, defines, what + " fragment");
+                           const std::string& defines, const std::string& fragment_library,
+                           const std::string& vertex_library) {
+  GLuint vs = compile(GL_VERTEX_SHADER, vertex, defines + vertex_library, what + " vertex");
+  GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, defines + fragment_library, what + " fragment");
   GLuint program = glCreateProgram();
   glAttachShader(program, vs);
   glAttachShader(program, fs);

@@ -46,6 +46,13 @@ MeshId MockEngine::upload_glyphs(const GlyphSet& glyphs) {
               glyph_bounds(glyphs, scene)});
 }
 
+MeshId MockEngine::upload_spheres(const SphereSet& spheres) {
+  if (std::string problem = check_spheres(spheres); !problem.empty()) fail(problem);
+  auto scene = [this](Vec3 p) { return to_scene(p); };
+  return add({MeshKind::Spheres, 0, 0, spheres.centres.size(), !spheres.scalars.empty(), false,
+              sphere_bounds(spheres, scene)});
+}
+
 void MockEngine::release(MeshId mesh) {
   record(mesh);
   meshes_.erase(mesh.value);

@@ -12,7 +12,7 @@ namespace adit::render {
 
 class MockEngine final : public RenderEngine {
  public:
-  enum class MeshKind { Triangles, Lines, Glyphs };
+  enum class MeshKind { Triangles, Lines, Glyphs, Spheres };
   struct MeshRecord {
     MeshKind kind;
     std::size_t vertices = 0, primitives = 0, instances = 0;
@@ -32,6 +32,7 @@ class MockEngine final : public RenderEngine {
   MeshId upload_triangles(const RenderMesh& mesh) override;
   MeshId upload_lines(const RenderMesh& mesh) override;
   MeshId upload_glyphs(const GlyphSet& glyphs) override;
+  MeshId upload_spheres(const SphereSet& spheres) override;
   void release(MeshId mesh) override;
   Bounds bounds(MeshId mesh) const override;
   void begin_frame(const FrameSettings& frame) override;

@@ -15,6 +15,7 @@
 #include "render/camera.h"
 #include "render/colour_map.h"
 #include "render/image.h"
+#include "render/sphere_set.h"
 
 #include <adit/geometry.h>
 #include <adit/render_geometry.h>
@@ -93,6 +94,9 @@ class RenderEngine {
   // Line segments: 2 indices each.
   virtual MeshId upload_lines(const RenderMesh& mesh) = 0;
   virtual MeshId upload_glyphs(const GlyphSet& glyphs) = 0;
+  // Impostor spheres (see sphere_set.h); lit, and coloured by their scalars
+  // like a mesh.
+  virtual MeshId upload_spheres(const SphereSet& spheres) = 0;
   virtual void release(MeshId mesh) = 0;
   // Scene-coordinate bounds of an uploaded mesh.
   virtual Bounds bounds(MeshId mesh) const = 0;

@@ -79,13 +79,15 @@ Vec3 Scene::centre() const {
   for (const SceneLayer& layer : layers) {
     for (Vec3 p : layer.mesh.positions) box.add(p);
     for (const GlyphInstance& g : layer.glyphs.instances) box.add(g.origin);
+    for (Vec3 c : layer.spheres.centres) box.add(c);
   }
   return box.centre();
 }
 
 bool Scene::empty() const {
   for (const SceneLayer& layer : layers)
-    if (!layer.mesh.indices.empty() || !layer.glyphs.instances.empty()) return false;
+    if (!layer.mesh.indices.empty() || !layer.glyphs.instances.empty() || !layer.spheres.centres.empty())
+      return false;
   return true;
 }
 
@@ -105,6 +107,7 @@ void SceneRenderer::upload(const Scene& scene) {
       case LayerKind::Triangles: ids_.push_back(engine_.upload_triangles(layer.mesh)); break;
       case LayerKind::Lines: ids_.push_back(engine_.upload_lines(layer.mesh)); break;
       case LayerKind::Glyphs: ids_.push_back(engine_.upload_glyphs(layer.glyphs)); break;
+      case LayerKind::Spheres: ids_.push_back(engine_.upload_spheres(layer.spheres)); break;
     }
   }
 }

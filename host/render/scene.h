@@ -14,13 +14,14 @@
 
 namespace adit::render {
 
-enum class LayerKind { Triangles, Lines, Glyphs };
+enum class LayerKind { Triangles, Lines, Glyphs, Spheres };
 
 struct SceneLayer {
   std::string name;
   LayerKind kind = LayerKind::Triangles;
   RenderMesh mesh;   // Triangles, Lines
   GlyphSet glyphs;   // Glyphs
+  SphereSet spheres;  // Spheres
   DrawStyle style;
   bool visible = true;
   // What the scalars of a scalar-coloured layer are ("sigma1", "MPa"):

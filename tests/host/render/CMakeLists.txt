@@ -99,6 +99,8 @@ add_dependencies(render_exact_planes_test cutting_plane marching_cubes bem_solve
 
 # Seismic events as spheres: filters, size laws, colouring and picking.
 adit_add_test(render_events_test SOURCES event_layer_test.cpp LIBRARIES adit_render)
+# Events as impostor spheres through OpenGL (EGL): the picture against picking.
+adit_add_test(render_sphere_impostors_test SOURCES sphere_impostors_test.cpp LIBRARIES adit_render)
 
 # Sensors, rays and grid points through the array importer plugin, and
 # .vti grids by the host's reader, as a model's datasets; velocity with

@@ -67,12 +67,14 @@ TEST_CASE("events outside the time window and magnitude range are not drawn") {
   }
   CHECK(expected == 71);
   CHECK(glyphs.events.size() == expected);
-  CHECK(glyphs.layer.glyphs.instances.size() == expected);
+  CHECK(glyphs.layer.kind == LayerKind::Spheres);
+  CHECK(glyphs.layer.spheres.centres.size() == expected);
+  CHECK(glyphs.layer.spheres.radii.size() == expected);
   CHECK(glyphs.total == 300);
   CHECK(glyphs.events.front() == 50);
   CHECK(glyphs.events.back() == 120);
   for (std::size_t k = 0; k < glyphs.events.size(); ++k)
-    CHECK(glyphs.layer.glyphs.instances[k].origin == events.positions[glyphs.events[k]]);
+    CHECK(glyphs.layer.spheres.centres[k] == events.positions[glyphs.events[k]]);
 
   SECTION("through the document's scene and a render engine") {
     core::Document document;
@@ -99,7 +101,7 @@ TEST_CASE("events outside the time window and magnitude range are not drawn") {
     options.events.per_dataset.clear();
     const Scene all = scene_from_document(document, options);
     REQUIRE(all.layers.size() == 1);
-    CHECK(all.layers[0].glyphs.instances.size() == 300);
+    CHECK(all.layers[0].spheres.centres.size() == 300);
   }
 }
 
@@ -125,19 +127,19 @@ TEST_CASE("events coloured by time, energy or any column, with a bar naming it")
   EventGlyphs glyphs = event_glyphs(events, display, "events");
   CHECK(glyphs.layer.field == "days since 2026-03-02");
   CHECK(glyphs.layer.unit == "d");
-  CHECK(glyphs.layer.glyphs.instances[48].scalar == Approx(2.0));  // 48 hours
+  CHECK(glyphs.layer.spheres.scalars[48] == Approx(2.0));  // 48 hours
   CHECK(glyphs.layer.value_max == Approx(2.0));
 
   display.colour_by = "energy";
   glyphs = event_glyphs(events, display, "events");
   CHECK(glyphs.layer.field == "log10 energy");
   CHECK(glyphs.layer.unit == "J");
-  CHECK(glyphs.layer.glyphs.instances[0].scalar == Approx(1.8));  // 1.5 * -2 + 4.8
+  CHECK(glyphs.layer.spheres.scalars[0] == Approx(1.8));  // 1.5 * -2 + 4.8
 
   display.colour_by = "EventID";
   display.filter.from = kStart + 40 * 3600.0;
   glyphs = event_glyphs(events, display, "events");
-  CHECK(glyphs.layer.glyphs.instances.front().scalar == Approx(140.0));
+  CHECK(glyphs.layer.spheres.scalars.front() == Approx(140.0));
   // The whole catalogue's range, so colours stay put while the window moves.
   CHECK(glyphs.layer.value_min == Approx(100.0));
 
@@ -175,23 +177,5 @@ TEST_CASE("picking an event returns its attributes, at mine coordinates too") {
     // A ray between events misses (radii are below half the spacing here).
     options.defaults.filter.to.reset();
     CHECK_FALSE(pick_event(document, options, {offset + Vec3{7.5, 0.0, 100.0}, {0.0, 0.0, -1.0}}));
-  }
-}
-
-TEST_CASE("the event sphere is a closed unit sphere") {
-  for (int n : {-1, 0, 1, 2}) {
-    const RenderMesh sphere = event_sphere(n);
-    CHECK(sphere.indices.size() == (n < 0 ? 24u : 3u * 20u * std::size_t(std::pow(4, n))));
-    for (Vec3 p : sphere.positions) CHECK(norm(p) == Approx(1.0));
-    // Outward: each triangle's normal points away from the centre.
-    for (std::size_t i = 0; i < sphere.indices.size(); i += 3) {
-      const Vec3 a = sphere.positions[sphere.indices[i]],
-                 b = sphere.positions[sphere.indices[i + 1]],
-                 c = sphere.positions[sphere.indices[i + 2]];
-      const Vec3 e1 = b - a, e2 = c - a;
-      const Vec3 n3{e1.y * e2.z - e1.z * e2.y, e1.z * e2.x - e1.x * e2.z,
-                    e1.x * e2.y - e1.y * e2.x};
-      CHECK(dot(n3, a + b + c) > 0);
-    }
   }
 }
