@@ -37,12 +37,13 @@ endif()
 # text COMMAND with @GUI@ standing for the program under xvfb-run;
 # gui_screenshot_test writes SHOT after ARGS and checks that it shows the
 # model (then runs any further shell text given). The program's recent
-# files and recovery stay out of the user's home.
+# files and recovery stay out of the user's home, in a folder of the
+# test's own (tests run in parallel).
 function(gui_test name timeout command)
   string(REPLACE "@GUI@" "xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>'" command "${command}")
   add_test(NAME ${name} COMMAND sh -c "${command}")
   set_tests_properties(${name} PROPERTIES
-    ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home;ADIT_KEPT_RESULTS=off" TIMEOUT ${timeout})
+    ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home/${name};ADIT_KEPT_RESULTS=off" TIMEOUT ${timeout})
 endfunction()
 function(gui_screenshot_test name timeout shot args)
   gui_test(${name} ${timeout}

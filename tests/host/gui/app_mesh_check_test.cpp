@@ -49,7 +49,7 @@ bool logged(const App& app, const std::string& text) {
 }  // namespace
 
 TEST_CASE("Check meshes lists each defect, and a row frames the camera on it", "[gui][check]") {
-  fresh_home("gui_check_home");
+  fresh_home("gui_check_defects");
   App app(quiet());
   app.document.add("stope", box_excavation({0, 0, 0}, {20, 10, 8}, true));
   app.document.add("pillar", box_excavation({100, 0, 0}, {104, 4, 4}, false));
@@ -85,7 +85,7 @@ TEST_CASE("Check meshes lists each defect, and a row frames the camera on it", "
 }
 
 TEST_CASE("results go stale when an excavation changes, not for other edits", "[gui][check]") {
-  fresh_home("gui_check_home");
+  fresh_home("gui_check_stale");
   App app(quiet());
   const core::EntityId stope = app.document.add("stope", box_excavation({0, 0, 0}, {20, 10, 8}, true));
   app.run_mesh_check();
@@ -115,7 +115,7 @@ TEST_CASE("results go stale when an excavation changes, not for other edits", "[
 }
 
 TEST_CASE("an empty document has nothing to check", "[gui][check]") {
-  fresh_home("gui_check_home");
+  fresh_home("gui_check_empty");
   App app(quiet());
   app.run_mesh_check();
   app.worker.wait();
@@ -124,7 +124,7 @@ TEST_CASE("an empty document has nothing to check", "[gui][check]") {
 }
 
 TEST_CASE("Reorient normals writes a surface file's fix beside it, as one undo step", "[gui][check]") {
-  const fs::path home = fresh_home("gui_check_home");
+  const fs::path home = fresh_home("gui_check_reorient_file");
   // A copy of the test model, so the fixed file is written in the build tree.
   const fs::path source = fs::path(ADIT_SOURCE_DIR) / "tests" / "host" / "gui";
   for (const char* name : {"mesh_defects.adit", "mesh_defects_stope.obj", "mesh_defects_drift.obj"})
@@ -166,7 +166,7 @@ TEST_CASE("Reorient normals writes a surface file's fix beside it, as one undo s
 }
 
 TEST_CASE("a mesh without a file is reoriented in the document only, and says so", "[gui][check]") {
-  fresh_home("gui_check_home");
+  fresh_home("gui_check_reorient_document");
   App app(quiet());
   core::ExcavationData inward = box_excavation({0, 0, 0}, {4, 4, 4}, false);
   for (Triangle& t : inward.mesh.triangles) std::swap(t[1], t[2]);

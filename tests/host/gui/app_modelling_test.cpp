@@ -25,7 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path modelling_home() { return test::fresh_app_home("gui_modelling_home"); }
+// Each test case its own home: CTest runs them in parallel.
+fs::path modelling_home(const char* name) { return test::fresh_app_home(name); }
 AppOptions quiet() { return test::quiet_options(); }
 
 // Every directed edge once and its reverse once (independent of the
@@ -60,7 +61,7 @@ void settle(App& app) {
 }  // namespace
 
 TEST_CASE("drawing on the work plane: snapped clicks become one polyline set", "[gui][modelling]") {
-  modelling_home();
+  modelling_home("gui_modelling_draw");
   App app(quiet());
   WorkPlaneTool& tool = app.modelling.tool;
   tool.settings = {PlaneKind::Plan, 5.0, 2.0, true, {}, {0, 0, 1}};
@@ -116,7 +117,7 @@ TEST_CASE("drawing on the work plane: snapped clicks become one polyline set", "
 }
 
 TEST_CASE("clicks near an existing vertex snap to it exactly, before the grid", "[gui][modelling]") {
-  modelling_home();
+  modelling_home("gui_modelling_snap");
   App app(quiet());
   WorkPlaneTool& tool = app.modelling.tool;
   tool.settings = {PlaneKind::Plan, 5.0, 2.0, true, {}, {0, 0, 1}};
@@ -149,7 +150,7 @@ TEST_CASE("clicks near an existing vertex snap to it exactly, before the grid", 
 }
 
 TEST_CASE("a dragged vertex stays in its polyline's plane whatever plane is set for drawing", "[gui][modelling]") {
-  modelling_home();
+  modelling_home("gui_modelling_drag");
   App app(quiet());
   run_script_line(app, "polyline contour closed 0 0 5; 10 0 5; 10 8 5; 0 8 5");
   const core::EntityId contour = app.document.find_by_name(core::EntityKind::PolylineSet, "contour");
@@ -174,7 +175,7 @@ TEST_CASE("a dragged vertex stays in its polyline's plane whatever plane is set 
 }
 
 TEST_CASE("typed coordinates: a bad line is named and nothing is added", "[gui][modelling]") {
-  modelling_home();
+  modelling_home("gui_modelling_typed");
   App app(quiet());
   app.modelling.typed.text = "0 0 0\n10 zero 0\n10 10 0\n";
   CHECK(app.modelling.add_typed_polyline() == core::kNoEntity);
@@ -186,7 +187,7 @@ TEST_CASE("typed coordinates: a bad line is named and nothing is added", "[gui][
 }
 
 TEST_CASE("a part re-meshes when its polyline is dragged and undo restores the mesh", "[gui][modelling]") {
-  modelling_home();
+  modelling_home("gui_modelling_remesh");
   App app(quiet());
   REQUIRE(app.registry.find("adit.mesher.extrusion"));
   for (const char* line : {"polyline contour closed 0 0 0; 10 0 0; 10 10 0; 0 10 0",
@@ -245,7 +246,7 @@ TEST_CASE("a part re-meshes when its polyline is dragged and undo restores the m
 
   // Saved and opened again: the model file keeps the recipe, and opening
   // builds the same mesh (no rebuild needed afterwards).
-  const fs::path file = fs::path(ADIT_BINARY_DIR) / "tests" / "gui_modelling_home" / "drift.adit";
+  const fs::path file = fs::path(ADIT_BINARY_DIR) / "tests" / "gui_modelling_remesh" / "drift.adit";
   app.save_as(file.string());
   App reopened(quiet());
   reopened.open(file.string());
@@ -258,7 +259,7 @@ TEST_CASE("a part re-meshes when its polyline is dragged and undo restores the m
 }
 
 TEST_CASE("a failing recipe goes to the log and scripts name the bad line", "[gui][modelling]") {
-  const fs::path home = modelling_home();
+  const fs::path home = modelling_home("gui_modelling_recipe");
   App app(quiet());
   run_script_line(app, "polyline s closed 0 0 0; 10 0 0; 10 10 0; 0 10 0");
   run_script_line(app, "polyline s2 closed 0 0 10; 10 0 10; 10 5 10; 10 10 10; 0 10 10");
@@ -281,7 +282,7 @@ TEST_CASE("a failing recipe goes to the log and scripts name the bad line", "[gu
 }
 
 TEST_CASE("File > Import of a DXF gives a polyline set the modelling tools edit", "[gui][modelling]") {
-  const fs::path home = modelling_home();
+  const fs::path home = modelling_home("gui_modelling_dxf");
   App app(quiet());
   // A closed LWPOLYLINE, a 12 m by 8 m tunnel contour in plan.
   const fs::path dxf = home / "contour.dxf";

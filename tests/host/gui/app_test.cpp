@@ -16,8 +16,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path fresh_home() {
-  const fs::path home = fs::path(ADIT_BINARY_DIR) / "tests" / "gui_app_home";
+// Each test case its own home: CTest runs them in parallel.
+fs::path fresh_home(const char* name) {
+  const fs::path home = fs::path(ADIT_BINARY_DIR) / "tests" / name;
   fs::remove_all(home);
   fs::create_directories(home);
   setenv("ADIT_GUI_HOME", home.c_str(), 1);  // recent files and recovery stay here
@@ -35,7 +36,7 @@ core::PolylineSetData square() {
 }  // namespace
 
 TEST_CASE("edits mark the document dirty, save makes it clean, open reads it back", "[gui][app]") {
-  const fs::path home = fresh_home();
+  const fs::path home = fresh_home("gui_app_dirty_save_open");
   AppOptions options;
   options.offer_recovery = false;
   App app(options);
@@ -83,7 +84,7 @@ TEST_CASE("edits mark the document dirty, save makes it clean, open reads it bac
 }
 
 TEST_CASE("opening a missing file logs an error and keeps the document", "[gui][app]") {
-  fresh_home();
+  fresh_home("gui_app_missing_file");
   AppOptions options;
   options.offer_recovery = false;
   App app(options);
