@@ -12,6 +12,9 @@
 
 namespace adit::render {
 
+// Confidence is drawn in tenths (0, 0.1, ... 1): so many saturation steps.
+constexpr int kConfidenceSteps = 10;
+
 // HSV to RGB, all in [0, 1] but the hue in degrees (any, taken mod 360).
 glm::vec3 hsv_to_rgb(float hue_degrees, float saturation, float value);
 

@@ -10,11 +10,9 @@
 namespace adit::render {
 namespace {
 
-constexpr int kSaturationSteps = 10;  // confidence drawn in tenths
-
 int saturation_step(double confidence) {
   if (std::isnan(confidence)) return 0;
-  return static_cast<int>(std::lround(std::clamp(confidence, 0.0, 1.0) * kSaturationSteps));
+  return static_cast<int>(std::lround(std::clamp(confidence, 0.0, 1.0) * kConfidenceSteps));
 }
 
 double confidence_at(const std::vector<const Grid3D*>& grids, const std::string& field, Vec3 point) {
@@ -42,6 +40,8 @@ SceneLayer flat_layer(const SceneLayer& from, glm::vec3 colour) {
   layer.style.use_scalars = false;
   layer.style.colour = colour;
   layer.style.lit = false;  // the colour is the reading: white stays white
+  layer.field = from.field;  // for its legend (use_scalars off: no colour bar)
+  layer.unit = from.unit;
   layer.mesh.opacity = from.mesh.opacity;
   return layer;
 }
@@ -76,7 +76,7 @@ std::vector<SceneLayer> recoloured(const SceneLayer& layer, const std::vector<co
     }
     auto group = groups.find({band, step});
     if (group == groups.end()) {
-      const double c = double(step) / kSaturationSteps;
+      const double c = double(step) / kConfidenceSteps;
       const glm::vec3 colour = corners == 3 ? confidence_fill(band, c) : confidence_line(c);
       group = groups.emplace(std::make_pair(band, step), flat_layer(layer, colour)).first;
     }
@@ -99,6 +99,7 @@ void colour_by_confidence(Scene& scene, const std::string& layer_name, const std
                           const std::string& confidence_field) {
   std::vector<SceneLayer> layers;
   std::string field;
+  ColourBar legend;
   for (SceneLayer& layer : scene.layers) {
     const bool ours = layer.name == layer_name && layer.style.use_scalars && !layer.field.empty() &&
                       layer.kind != LayerKind::Glyphs && layer.mesh.scalars.size() == layer.mesh.positions.size();
@@ -107,6 +108,8 @@ void colour_by_confidence(Scene& scene, const std::string& layer_name, const std
       continue;
     }
     field = layer.field;
+    if (layer.kind == LayerKind::Triangles && !legend.hue_confidence)
+      legend = {layer.style.scalars, layer.field, layer.unit, true, confidence_field};
     for (SceneLayer& part : recoloured(layer, grids, confidence_field)) layers.push_back(std::move(part));
   }
   scene.layers = std::move(layers);
@@ -118,6 +121,11 @@ void colour_by_confidence(Scene& scene, const std::string& layer_name, const std
     scene.colour_bars.erase(std::remove_if(scene.colour_bars.begin(), scene.colour_bars.end(),
                                            [&](const ColourBar& bar) { return bar.title == field; }),
                             scene.colour_bars.end());
+  // The hues and saturations shown need their own legend, once per field.
+  const bool listed = std::any_of(scene.colour_bars.begin(), scene.colour_bars.end(), [&](const ColourBar& bar) {
+    return bar.hue_confidence && bar.title == legend.title;
+  });
+  if (legend.hue_confidence && !listed && legend.mapping.max > legend.mapping.min) scene.colour_bars.push_back(legend);
 }
 
 void colour_by_confidence(Scene& scene, const core::Document& document) {

@@ -3,6 +3,7 @@
 // [SECTION] Impostor spheres
 #include "render/gl_engine.h"
 
+#include "render/confidence_legend.h"
 #include "render/draw_order.h"
 #include "render/font.h"
 #include "render/gl_frame_targets.h"
@@ -713,7 +714,9 @@ void GlEngine::end_frame() {
   Overlay overlay(m.font);
   if (m.triad) m.draw_triad(*m.triad, overlay);
   float bars_right = 0;
-  for (const ColourBar& bar : m.bars) bars_right = add_colour_bar(overlay, bar, m.frame.width, m.frame.height, bars_right);
+  for (const ColourBar& bar : m.bars)
+    bars_right = bar.hue_confidence ? add_confidence_legend(overlay, bar, m.frame.width, m.frame.height, bars_right)
+                                    : add_colour_bar(overlay, bar, m.frame.width, m.frame.height, bars_right);
   add_title(overlay, m.frame.title, m.frame.width);
   if (m.frame.scale_bar && m.frame.camera.orthographic())
     add_scale_bar(overlay, 2.0 * m.frame.camera.half_height() / m.frame.height, m.frame.width, m.frame.height);

@@ -72,7 +72,7 @@ void keep_level_plan(Scene& scene, const std::string& plan) {
       std::remove_if(scene.colour_bars.begin(), scene.colour_bars.end(),
                      [&](const ColourBar& bar) {
                        return std::none_of(scene.layers.begin(), scene.layers.end(), [&](const SceneLayer& l) {
-                         return l.style.use_scalars && l.field == bar.title;
+                         return (l.style.use_scalars || bar.hue_confidence) && l.field == bar.title;
                        });
                      }),
       scene.colour_bars.end());

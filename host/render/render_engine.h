@@ -59,6 +59,10 @@ struct ColourBar {
   ScalarMapping mapping;  // bands = number of intervals (0 draws 8 smooth steps)
   std::string title;      // "sigma1"
   std::string unit;       // "MPa"
+  // An hsv_confidence layer's legend (confidence_legend.h): a hue per
+  // interval up, saturation by `confidence` (its field's name) across.
+  bool hue_confidence = false;
+  std::string confidence = "";
 };
 
 // The triad's labels for east, north and up.

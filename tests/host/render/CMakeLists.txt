@@ -99,6 +99,9 @@ add_dependencies(render_exact_planes_test cutting_plane marching_cubes bem_solve
 
 # Seismic events as spheres: filters, size laws, colouring and picking.
 adit_add_test(render_events_test SOURCES event_layer_test.cpp LIBRARIES adit_render)
+# The hsv_confidence legend's cells against the mapping, through OpenGL (EGL).
+adit_add_test(render_confidence_legend_test SOURCES confidence_legend_test.cpp LIBRARIES adit_render)
+
 # Events as impostor spheres through OpenGL (EGL): the picture against picking.
 adit_add_test(render_sphere_impostors_test SOURCES sphere_impostors_test.cpp LIBRARIES adit_render)
 

@@ -129,7 +129,19 @@ TEST_CASE("a banded plane is regrouped into flat layers of its intervals' hues a
   check_colour(parts[0]->style.colour, {1, 0.7f, 0.7f});
   CHECK(parts[0]->mesh.positions[0] == Vec3{1000001, 6000001, -390});
   check_colour(parts[1]->style.colour, {0.3f, 1, 0.3f});
-  // The velocity bar went (its map no longer applies); sigma1's stays.
-  REQUIRE(scene.colour_bars.size() == 1);
+  // The velocity bar went (its map no longer applies); sigma1's stays, and
+  // the hues and saturations get their legend, over the plane's intervals.
+  REQUIRE(scene.colour_bars.size() == 2);
   CHECK(scene.colour_bars[0].title == "sigma1");
+  CHECK_FALSE(scene.colour_bars[0].hue_confidence);
+  const ColourBar& legend = scene.colour_bars[1];
+  CHECK(legend.hue_confidence);
+  CHECK(legend.title == "velocity");
+  CHECK(legend.confidence == "confidence");
+  CHECK(legend.mapping.min == 5000.0f);
+  CHECK(legend.mapping.max == 5600.0f);
+  CHECK(legend.mapping.bands == 6);
+  // Once per field, however often the scene is recoloured.
+  colour_by_confidence(scene, "velocity plan", {&grid}, "confidence");
+  CHECK(scene.colour_bars.size() == 2);
 }
