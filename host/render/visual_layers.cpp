@@ -4,6 +4,7 @@
 
 #include "render/colour_bars.h"
 
+#include <adit/viz/scalar_source.h>
 #include <adit/viz/stored_scalar.h>
 #include "core/plugins/parameter_parsing.h"
 #include "core/plugins/plugin_boundary.h"
@@ -80,6 +81,16 @@ std::vector<const void*> dataset_key(const core::Document& document) {
     }
   }
   return key;
+}
+
+// A model whose excavations are not analysed yet: no dataset carries wall
+// stresses. Its layers may fail only for want of the results to come.
+bool awaiting_analysis(const core::Document& document) {
+  if (document.ids(core::EntityKind::Excavation).empty()) return false;
+  for (core::EntityId id : document.ids(core::EntityKind::Dataset))
+    for (const TriangleSurface& s : std::get<core::DatasetData>(document.at(id).data).surfaces)
+      if (viz::stress_field(s.point_fields) || viz::stress_field(s.cell_fields)) return false;
+  return true;
 }
 
 }  // namespace
@@ -428,6 +439,10 @@ void VisualLayerBuilder::add_layers(Scene& scene, const core::Document& document
     input_key_ = std::move(key);
   }
   const bool exact = solution_ && !sweeping_;
+  // Before the analysis a layer that fails (walls coloured by stress with no
+  // walls analysed yet) waits quietly, as layers do in a model without data;
+  // it is built again, and its failure reported, once results come.
+  const bool quiet_failures = awaiting_analysis(document);
   // Pass 1: every layer over its own range (or the last shared range it
   // was asked for, which a sweep keeps). Builds start together and are
   // waited for together.
@@ -445,7 +460,7 @@ void VisualLayerBuilder::add_layers(Scene& scene, const core::Document& document
     const auto& layer = std::get<core::VisualLayerData>(document.at(id).data);
     Slot& slot = slots_[id];
     if (!slot.shown) continue;  // its first build runs
-    report(*slot.shown, errors);
+    if (!quiet_failures) report(*slot.shown, errors);
     if (!slot.shown->outcome.error.empty()) continue;
     const RenderGeometry& g = slot.shown->outcome.geometry;
     // An empty result (a plane outside the grid) takes no part in the colours.
@@ -511,7 +526,7 @@ void VisualLayerBuilder::add_layers(Scene& scene, const core::Document& document
     const core::Entity& entity = document.at(id);
     const auto& layer = std::get<core::VisualLayerData>(entity.data);
     Built& built = *slots_[id].shown;  // a build finished meanwhile may have replaced it
-    report(built, errors);
+    if (!quiet_failures) report(built, errors);
     if (!built.outcome.error.empty()) continue;
     const bool wider =
         built.outcome.follows_shared_range && shared_range_of(built.outcome.geometry);

@@ -52,6 +52,14 @@ endfunction()
 
 gui_screenshot_test(gui_screenshot 60 ${PROJECT_BINARY_DIR}/tests/gui_screenshot.png "--frames 5 ${screenshot_input}")
 
+# The seismic example opened before its analysis: its layer of wall stresses
+# waits for the results instead of failing the run (it said "the input has
+# no excavation surfaces" and the unattended run exited 1), while its
+# velocity plane on the imported grid draws.
+gui_screenshot_test(gui_screenshot_seismic_before_analysis 120
+  ${PROJECT_BINARY_DIR}/tests/gui_screenshot_seismic.png
+  "--frames 5 ${PROJECT_SOURCE_DIR}/assets/examples/powerhouse_seismic.adit")
+
 # The same after Analysis > Run on the sphere example: wall contours of
 # sigma1 with their colour bar, and the values at the picked centre.
 gui_screenshot_test(gui_screenshot_analysis 90 ${PROJECT_BINARY_DIR}/tests/gui_screenshot_analysis.png
