@@ -38,9 +38,12 @@ rm -rf "$reports"
 mkdir -p "$reports"
 # verify_asan_link_order=0: the preloaded library above comes before the ASan
 # runtime, which still intercepts malloc first (the library defines none).
+# handle_segv/sigbus/sigfpe=0: a crash stays the signal it is (Adit names a
+# crashing plugin by its signal, and the faulty-plugin tests expect it);
+# ASan's own checks do not depend on these handlers.
 # abort_on_error for UBSan too: its default exit code, 1, is what a test
 # expecting a refusal wants to see.
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:verify_asan_link_order=0:log_path=$reports/asan:log_exe_name=1"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:verify_asan_link_order=0:handle_segv=0:handle_sigbus=0:handle_sigfpe=0:log_path=$reports/asan:log_exe_name=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:abort_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/tools/sanitizer-suppressions/lsan.txt:print_suppressions=0"
 # No run keeps results beside the bundled examples (as in tools/run-tests.sh).
