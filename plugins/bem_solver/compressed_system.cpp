@@ -101,7 +101,10 @@ CompressedPlan plan_compressed(const BoundaryMesh& mesh, const CompressedOptions
   plan.leaves = build_block_leaves(plan.nodes, plan.nodes, o.eta);
   const double rank = expected_rank(0.25 * o.tolerance);
   const double n_dof = 3.0 * mesh.nodes.size();
-  const double h_bytes = leaf_bytes(plan.nodes, plan.nodes, 3, 3, plan.leaves, rank);
+  // The ranks are expected from the tolerance on spheres; irregular models
+  // (a row of caverns) stored up to 6% more (4.89 GB against 4.62 GB at
+  // 23,772 nodes), so the estimate that decides a refusal allows 15% more.
+  const double h_bytes = 1.15 * leaf_bytes(plan.nodes, plan.nodes, 3, 3, plan.leaves, rank);
   const double krylov_bytes = 8.0 * (o.restart + 3) * n_dof * kBasisCount;
   double jacobi_bytes = 0;
   for (int leaf : plan.nodes.leaves)
