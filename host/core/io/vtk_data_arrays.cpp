@@ -25,12 +25,6 @@ void put_u64(std::string& out, std::uint64_t v) {
   out.append(b, 8);
 }
 
-std::uint64_t get_u64(const char* p) {
-  std::uint64_t v = 0;
-  for (int k = 7; k >= 0; --k) v = (v << 8) | static_cast<unsigned char>(p[k]);
-  return v;
-}
-
 template <class T>
 void put_ascii(std::ostream& out, T v) {
   if constexpr (std::is_floating_point_v<T>) {
@@ -107,18 +101,27 @@ std::string zlib_blocks(const void* bytes, std::size_t size) {
   return out;
 }
 
-std::string unzip_blocks(const char* data, std::size_t available, const std::string& what) {
+std::uint64_t get_header_word(const char* p, int width) {
+  std::uint64_t v = 0;
+  for (int k = width - 1; k >= 0; --k) v = (v << 8) | static_cast<unsigned char>(p[k]);
+  return v;
+}
+
+std::string unzip_blocks(const char* data, std::size_t available, const std::string& what, int header_width) {
   auto fail = [&](const std::string& why) -> void { throw Error(what + ": " + why); };
-  if (available < 24) fail("compressed data ends inside its header");
-  const std::uint64_t blocks = get_u64(data), block_size = get_u64(data + 8), last = get_u64(data + 16);
+  const std::size_t w = static_cast<std::size_t>(header_width);
+  if (available < 3 * w) fail("compressed data ends inside its header");
+  const std::uint64_t blocks = get_header_word(data, header_width),
+                      block_size = get_header_word(data + w, header_width),
+                      last = get_header_word(data + 2 * w, header_width);
   if (block_size == 0 || block_size > (std::uint64_t{1} << 30) || last > block_size ||
-      blocks > (available - 24) / 8)
+      blocks > (available - 3 * w) / w)
     fail("the compressed data's header is invalid");
-  const char* sizes = data + 24;
-  std::size_t at = 24 + 8 * blocks;
+  const char* sizes = data + 3 * w;
+  std::size_t at = 3 * w + w * blocks;
   std::string out;
   for (std::uint64_t b = 0; b < blocks; ++b) {
-    const std::uint64_t packed = get_u64(sizes + 8 * b);
+    const std::uint64_t packed = get_header_word(sizes + w * b, header_width);
     if (packed > available - at) fail("compressed block " + std::to_string(b) + " runs past the end of the file");
     const std::uint64_t expected = (b + 1 == blocks && last != 0) ? last : block_size;
     const std::size_t start = out.size();

@@ -53,7 +53,13 @@ class VtkArrayWriter {
 std::string zlib_blocks(const void* bytes, std::size_t size);
 
 // The inverse; throws adit::Error with `what` in the message on bad data.
-std::string unzip_blocks(const char* data, std::size_t available, const std::string& what);
+// header_width: bytes per header word, 8 for header_type UInt64 (as Adit
+// writes) or 4 for UInt32 (VTK's default).
+std::string unzip_blocks(const char* data, std::size_t available, const std::string& what,
+                         int header_width = 8);
+
+// A little-endian header word of `width` bytes (4 or 8).
+std::uint64_t get_header_word(const char* p, int width);
 
 // Text safe inside an XML attribute.
 std::string xml_escape(const std::string& text);

@@ -93,8 +93,9 @@ class VtkText {
       fail(root.content_begin, "compressor '" + compressor + "' is not supported (only vtkZLibDataCompressor)");
     compressed_ = !compressor.empty();
     const std::string header = attribute(root, "header_type", "UInt32");
-    if (appended_end_ > 0 && header != "UInt64")
-      fail(root.content_begin, "header_type '" + header + "' is not supported for appended data (only UInt64)");
+    if (header != "UInt64" && header != "UInt32")
+      fail(root.content_begin, "header_type '" + header + "' is not supported (only UInt32 and UInt64)");
+    header_width_ = header == "UInt64" ? 8 : 4;
   }
 
   std::string attribute(const Element& e, const std::string& name, const std::string& fallback) const {
@@ -153,13 +154,13 @@ class VtkText {
     std::string bytes;
     const std::string what = path_ + ": DataArray '" + name + "'";
     if (compressed_) {
-      bytes = unzip_blocks(data, available, what);
+      bytes = unzip_blocks(data, available, what, header_width_);
     } else {
-      std::uint64_t size = 0;
-      if (available < 8) fail(e.content_begin, "DataArray '" + name + "' ends inside its header");
-      std::memcpy(&size, data, 8);
-      if (size > available - 8) fail(e.content_begin, "DataArray '" + name + "' runs past the end of the file");
-      bytes.assign(data + 8, size);
+      const std::size_t w = static_cast<std::size_t>(header_width_);
+      if (available < w) fail(e.content_begin, "DataArray '" + name + "' ends inside its header");
+      const std::uint64_t size = get_header_word(data, header_width_);
+      if (size > available - w) fail(e.content_begin, "DataArray '" + name + "' runs past the end of the file");
+      bytes.assign(data + w, size);
     }
     const std::string type = required(e, "type");
     if (type == "Float64") return convert<double>(bytes);
@@ -255,6 +256,7 @@ class VtkText {
   std::size_t pos_ = 0;
   std::size_t appended_begin_ = 0, appended_end_ = 0;
   bool compressed_ = false;
+  int header_width_ = 8;  // bytes per header word: 8 for UInt64, 4 for UInt32
 };
 
 const Element* child(const Element& e, const std::string& name) {

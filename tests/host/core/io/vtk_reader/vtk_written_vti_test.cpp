@@ -1,8 +1,9 @@
 // Image data written by VTK itself (vtkXMLImageDataWriter from
-// python3-vtk9, binary + zlib with UInt64 headers and ASCII;
+// python3-vtk9, binary + zlib with UInt64 headers as Adit writes them and
+// with VTK's default UInt32 headers, compressed or not, and ASCII;
 // write_vtk_image.py) read by Adit's .vti reader: dimensions, origin and
 // spacing at mine coordinates, and the velocity and confidence at known
-// nodes. VTK's default UInt32 headers are not read yet: refused, clearly.
+// nodes.
 #include "core/io/vtk_reader.h"
 
 #include <catch2/catch.hpp>
@@ -34,8 +35,8 @@ Grid3D written_by_vtk(const std::string& mode) {
 
 }  // namespace
 
-TEST_CASE("a .vti written by VTK's own writer reads back node by node, binary and ASCII") {
-  for (const std::string mode : {"binary", "ascii"}) {
+TEST_CASE("a .vti written by VTK's own writer reads back node by node, binary (either header type) and ASCII") {
+  for (const std::string mode : {"binary", "binary-uint32", "raw-uint32", "ascii"}) {
     INFO(mode);
     const Grid3D grid = written_by_vtk(mode);
     CHECK(grid.name == "tomography");
@@ -66,12 +67,4 @@ TEST_CASE("a .vti written by VTK's own writer reads back node by node, binary an
     CHECK(far.y == 6000040.0);
     CHECK(far.z == -795.0);
   }
-}
-
-TEST_CASE(
-    "a .vti with VTK's default UInt32 block headers is refused naming the file and the header "
-    "type") {
-  const std::string file = vtk_file("binary-uint32");
-  CHECK_THROWS_WITH(core::read_vti(file),
-                    Catch::Contains(file) && Catch::Contains("header_type 'UInt32'"));
 }

@@ -3,10 +3,11 @@
 = (i + j + k) / 6 at node (i, j, k), origin (500000, 6000000, -800),
 spacing (10, 20, 5).
 
-usage: write_vtk_image.py OUT.vti binary|binary-uint32|ascii
+usage: write_vtk_image.py OUT.vti binary|binary-uint32|raw-uint32|ascii
 
 binary: appended raw, zlib, UInt64 block headers (as Adit writes them);
-binary-uint32: the same with VTK's default UInt32 headers.
+binary-uint32: the same with VTK's default UInt32 headers;
+raw-uint32: appended raw, uncompressed, UInt32 headers.
 """
 import sys
 
@@ -33,7 +34,12 @@ if mode == "ascii":
 else:  # appended raw, zlib-compressed
     writer.SetDataModeToAppended()
     writer.EncodeAppendedDataOff()
-    writer.SetCompressorTypeToZLib()
+    if mode == "raw-uint32":
+        writer.SetCompressorTypeToNone()
+    else:
+        writer.SetCompressorTypeToZLib()
     if mode == "binary":
         writer.SetHeaderTypeToUInt64()
+    else:
+        writer.SetHeaderTypeToUInt32()
 sys.exit(0 if writer.Write() == 1 else 1)
