@@ -15,6 +15,7 @@ add_library(adit_bem STATIC
   compressed_system.cpp
   element_quadrature.cpp
   far_field_basis.cpp
+  far_pairs.cpp
   fast_field.cpp
   fast_loads.cpp
   field_evaluator.cpp

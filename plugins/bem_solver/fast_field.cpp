@@ -2,52 +2,21 @@
 
 #include "chebyshev_box.h"
 #include "cluster_tree.h"
+#include "far_pairs.h"
 #include "parallel.h"
 #include "point_source.h"
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 
 namespace adit::bem {
 
 namespace {
 
-// How a far pair (target cluster B, element cluster C) is summed.
-enum class FarMode : unsigned char {
-  Direct,   // every element at every point (one-point rule)
-  Sources,  // C's Chebyshev sources at every point of B
-  Targets,  // every element at B's Chebyshev nodes, interpolated
-  Both,     // C's Chebyshev sources at B's Chebyshev nodes
-};
-
-struct FarPair {
-  int cluster = 0;  // of the element tree
-  FarMode mode = FarMode::Direct;
-};
-
-FarMode cheapest(double targets, double elements, double nodes) {
-  const double direct = targets * elements, sources = targets * nodes, at_nodes = nodes * elements,
-               both = nodes * nodes;
-  const double best = std::min({direct, sources, at_nodes, both});
-  if (direct == best) return FarMode::Direct;
-  if (sources == best) return FarMode::Sources;
-  if (at_nodes == best) return FarMode::Targets;
-  return FarMode::Both;
-}
-
 void add_raw(const RawEvaluation& from, double w, RawEvaluation& to) {
   for (int c = 0; c < 6; ++c) to.stress[c] += w * from.stress[c];
   to.displacement = to.displacement + w * from.displacement;
   to.winding += w * from.winding;
-}
-
-std::vector<int> parents_of(const ClusterTree& tree) {
-  std::vector<int> parent(tree.clusters.size(), -1);
-  for (std::size_t c = 0; c < tree.clusters.size(); ++c)
-    for (int child : tree.clusters[c].child)
-      if (child >= 0) parent[child] = static_cast<int>(c);
-  return parent;
 }
 
 }  // namespace
@@ -76,10 +45,7 @@ std::vector<PointEvaluation> evaluate_points_fast(
   const ClusterTree elements =
       build_cluster_tree(centroids, element_boxes, settings.element_leaf_size);
   const ClusterTree targets = build_cluster_tree(points, point_boxes, settings.target_leaf_size);
-  std::vector<double> largest(elements.clusters.size(), 0);  // element size
-  for (std::size_t c = 0; c < elements.clusters.size(); ++c)
-    for (std::uint32_t q = elements.clusters[c].begin; q < elements.clusters[c].end; ++q)
-      largest[c] = std::max(largest[c], mesh.elements[elements.order[q]].size);
+  const std::vector<double> largest = largest_elements(mesh, elements);
   auto id_of = [&](const Cluster& c) { return &c - elements.clusters.data(); };
   // Far: every element beyond the one-point ratio of every point (so the
   // direct sums use that rule too, and no far element can be the nearest
@@ -90,40 +56,16 @@ std::vector<PointEvaluation> evaluate_points_fast(
     return dist > 0 && dist >= far_ratio * largest[id_of(b)] &&
            std::max(a.box.diameter(), b.support.diameter()) <= settings.eta * dist;
   };
-  // Pairs of about equal size: the larger of the two clusters is split
-  // (the grid's tree is much deeper than the elements').
-  std::vector<BlockLeaf> leaves;
-  std::function<void(int, int)> visit = [&](int r, int c) {
-    const Cluster& a = targets.clusters[r];
-    const Cluster& b = elements.clusters[c];
-    if (admissible(a, b)) return leaves.push_back({r, c, true});
-    if (a.leaf() && b.leaf()) return leaves.push_back({r, c, false});
-    if (b.leaf() || (!a.leaf() && a.box.diameter() >= b.support.diameter())) {
-      for (int i : a.child) visit(i, c);
-    } else {
-      for (int j : b.child) visit(r, j);
-    }
-  };
-  if (!points.empty() && !mesh.elements.empty()) visit(0, 0);
-
   const int p = settings.chebyshev_points > 0 ? settings.chebyshev_points
                                               : chebyshev_points_for(settings.tolerance);
   const int n_nodes = p * p * p;
-  std::vector<std::vector<int>> near_of(targets.clusters.size());
-  std::vector<std::vector<FarPair>> far_of(targets.clusters.size());
-  std::vector<char> needs_sources(elements.clusters.size(), 0),
-      has_local(targets.clusters.size(), 0);
-  for (const BlockLeaf& l : leaves) {
-    if (!l.admissible) {
-      near_of[l.row].push_back(l.col);
-      continue;
-    }
-    const FarMode mode = cheapest(double(targets.clusters[l.row].size()),
-                                  double(elements.clusters[l.col].size()), double(n_nodes));
-    far_of[l.row].push_back({l.col, mode});
-    if (mode == FarMode::Sources || mode == FarMode::Both) needs_sources[l.col] = 1;
-    if (mode == FarMode::Targets || mode == FarMode::Both) has_local[l.row] = 1;
-  }
+  // Pairs of about equal size: the larger of the two clusters is split
+  // (the grid's tree is much deeper than the elements').
+  const FarPairPlan plan = plan_far_pairs(targets, elements, admissible, n_nodes);
+  const auto& near_of = plan.near_of;
+  const auto& far_of = plan.far_of;
+  const auto& needs_sources = plan.needs_sources;
+  const auto& has_local = plan.has_local;
 
   // Chebyshev sources of the element clusters that need them.
   std::vector<PointSource> element_source(mesh.elements.size());

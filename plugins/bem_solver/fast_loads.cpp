@@ -3,13 +3,13 @@
 #include "chebyshev_box.h"
 #include "cluster_tree.h"
 #include "collocation_kernels.h"
+#include "far_pairs.h"
 #include "far_field_basis.h"
 #include "parallel.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <functional>
 
 namespace adit::bem {
 
@@ -67,32 +67,6 @@ void add_scaled(Loads& to, const Loads& from, double w) {
   for (std::size_t k = 0; k < to.size(); ++k) to[k] += w * from[k];
 }
 
-// How a far pair (node cluster, element cluster) is summed.
-enum class FarMode : unsigned char { Direct, Sources, Targets, Both };
-
-struct FarPair {
-  int cluster = 0;  // of the element tree
-  FarMode mode = FarMode::Direct;
-};
-
-FarMode cheapest(double targets, double elements, double nodes) {
-  const double direct = targets * elements, sources = targets * nodes, at_nodes = nodes * elements,
-               both = nodes * nodes;
-  const double best = std::min({direct, sources, at_nodes, both});
-  if (direct == best) return FarMode::Direct;
-  if (sources == best) return FarMode::Sources;
-  if (at_nodes == best) return FarMode::Targets;
-  return FarMode::Both;
-}
-
-std::vector<int> parents_of(const ClusterTree& tree) {
-  std::vector<int> parent(tree.clusters.size(), -1);
-  for (std::size_t c = 0; c < tree.clusters.size(); ++c)
-    for (int child : tree.clusters[c].child)
-      if (child >= 0) parent[child] = static_cast<int>(c);
-  return parent;
-}
-
 }  // namespace
 
 int load_chebyshev_points_for(double tolerance) {
@@ -116,10 +90,7 @@ Eigen::MatrixXd fast_loads(const BoundaryMesh& mesh, const ElasticConstants& ela
   for (std::size_t i = 0; i < mesh.nodes.size(); ++i) node_boxes[i].add(mesh.nodes[i]);
   const ClusterTree elements = build_cluster_tree(centroids, centroid_boxes, settings.leaf_size);
   const ClusterTree targets = build_cluster_tree(mesh.nodes, node_boxes, settings.leaf_size);
-  std::vector<double> largest(elements.clusters.size(), 0);  // element size
-  for (std::size_t c = 0; c < elements.clusters.size(); ++c)
-    for (std::uint32_t q = elements.clusters[c].begin; q < elements.clusters[c].end; ++q)
-      largest[c] = std::max(largest[c], mesh.elements[elements.order[q]].size);
+  const std::vector<double> largest = largest_elements(mesh, elements);
   auto id_of = [&](const Cluster& c) { return &c - elements.clusters.data(); };
   // Far: every element beyond the one-point ratio of every node, and well
   // separated for the interpolation.
@@ -128,38 +99,14 @@ Eigen::MatrixXd fast_loads(const BoundaryMesh& mesh, const ElasticConstants& ela
     return dist > 0 && dist >= quadrature.far_ratio * largest[id_of(b)] &&
            std::max(a.box.diameter(), b.box.diameter()) <= settings.eta * dist;
   };
-  std::vector<BlockLeaf> leaves;
-  std::function<void(int, int)> visit = [&](int r, int c) {
-    const Cluster& a = targets.clusters[r];
-    const Cluster& b = elements.clusters[c];
-    if (admissible(a, b)) return leaves.push_back({r, c, true});
-    if (a.leaf() && b.leaf()) return leaves.push_back({r, c, false});
-    if (b.leaf() || (!a.leaf() && a.box.diameter() >= b.box.diameter())) {
-      for (int i : a.child) visit(i, c);
-    } else {
-      for (int j : b.child) visit(r, j);
-    }
-  };
-  if (!mesh.nodes.empty() && !mesh.elements.empty()) visit(0, 0);
-
   const int p = settings.chebyshev_points > 0 ? settings.chebyshev_points
                                               : load_chebyshev_points_for(settings.tolerance);
   const int n_nodes = p * p * p;
-  std::vector<std::vector<int>> near_of(targets.clusters.size());
-  std::vector<std::vector<FarPair>> far_of(targets.clusters.size());
-  std::vector<char> needs_sources(elements.clusters.size(), 0),
-      has_local(targets.clusters.size(), 0);
-  for (const BlockLeaf& l : leaves) {
-    if (!l.admissible) {
-      near_of[l.row].push_back(l.col);
-      continue;
-    }
-    const FarMode mode = cheapest(double(targets.clusters[l.row].size()),
-                                  double(elements.clusters[l.col].size()), double(n_nodes));
-    far_of[l.row].push_back({l.col, mode});
-    if (mode == FarMode::Sources || mode == FarMode::Both) needs_sources[l.col] = 1;
-    if (mode == FarMode::Targets || mode == FarMode::Both) has_local[l.row] = 1;
-  }
+  const FarPairPlan plan = plan_far_pairs(targets, elements, admissible, n_nodes);
+  const auto& near_of = plan.near_of;
+  const auto& far_of = plan.far_of;
+  const auto& needs_sources = plan.needs_sources;
+  const auto& has_local = plan.has_local;
 
   std::vector<Loads> element_loads(mesh.elements.size());
   for (std::size_t e = 0; e < mesh.elements.size(); ++e)
