@@ -8,6 +8,7 @@
 #include "gui/panels.h"
 #include "gui/script_events.h"
 #include "gui/script_interpolate.h"
+#include "gui/script_number.h"
 #include "gui/script_pick.h"
 #include "gui/script_settings.h"
 #include "gui/view_along.h"
@@ -46,36 +47,24 @@ std::vector<std::string> tokens(const std::string& line) {
   return out;
 }
 
-double number(const std::string& text) {
-  std::size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(value)) throw Error("'" + text + "' is not a number");
-  return value;
-}
-
 // "X,Y,Z" (a line query's end).
 void point_of(const std::string& text, double (&point)[3]) {
   std::vector<std::string> cells;
   std::stringstream in(text);
   for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
   if (cells.size() != 3) throw Error("'" + text + "' is not a point X,Y,Z");
-  for (int k = 0; k < 3; ++k) point[k] = number(cells[k]);
+  for (int k = 0; k < 3; ++k) point[k] = script_number(cells[k]);
 }
 
 std::size_t index(const std::string& text) {
-  const double value = number(text);
+  const double value = script_number(text);
   if (value < 1 || value != std::floor(value)) throw Error("'" + text + "' is not a number from 1");
   return std::size_t(value) - 1;
 }
 
 Vec3 point(const std::vector<std::string>& t, std::size_t first) {
   if (t.size() < first + 3) throw Error("expected x y z");
-  return {number(t[first]), number(t[first + 1]), number(t[first + 2])};
+  return {script_number(t[first]), script_number(t[first + 1]), script_number(t[first + 2])};
 }
 
 core::EntityId named(const App& app, const std::string& name,
@@ -208,7 +197,7 @@ void line_query_action(App& app, const std::vector<std::string>& t) {
   LineQueryState& state = app.line_query;
   point_of(t[1], state.start);
   point_of(t[2], state.end);
-  const double samples = number(t[3]);
+  const double samples = script_number(t[3]);
   if (samples != std::floor(samples) || samples < 2 || samples > 1e6)
     throw Error("line-query: SAMPLES must be a whole number from 2 to 1000000, got '" + t[3] + "'");
   state.samples = int(samples);
@@ -250,9 +239,9 @@ ScriptEffect run_script_line(App& app, const std::string& line) {
       if (!(dot(s.normal, s.normal) > 0)) throw Error("the normal must not be zero");
       next = 8;
     } else {
-      s.offset = number(t[2]);
+      s.offset = script_number(t[2]);
     }
-    if (t.size() > next) s.spacing = number(t[next]);
+    if (t.size() > next) s.spacing = script_number(t[next]);
   } else if (verb == "grid") {
     need(t, 2, "grid on|off");
     app.modelling.tool.show_grid = t[1] == "on";
@@ -346,10 +335,10 @@ ScriptEffect run_script_line(App& app, const std::string& line) {
   } else if (verb == "orbit") {
     need(t, 3, "orbit YAW PITCH (degrees)");
     constexpr double kRadians = 3.14159265358979323846 / 180.0;
-    app.viewport.orbit(float(number(t[1]) * kRadians), float(number(t[2]) * kRadians));
+    app.viewport.orbit(float(script_number(t[1]) * kRadians), float(script_number(t[2]) * kRadians));
   } else if (verb == "zoom") {
     need(t, 2, "zoom FACTOR");
-    const double factor = number(t[1]);
+    const double factor = script_number(t[1]);
     if (!(factor > 0)) throw Error("the zoom factor must be above 0");
     app.viewport.zoom(float(factor));
   } else if (verb == "layer") {
@@ -394,8 +383,8 @@ ScriptEffect run_script_line(App& app, const std::string& line) {
     need(t, 2, "picture FILE.png [WIDTH HEIGHT]");
     int width = 0, height = 0;
     if (t.size() >= 4) {
-      width = int(number(t[2]));
-      height = int(number(t[3]));
+      width = int(script_number(t[2]));
+      height = int(script_number(t[3]));
     }
     app.save_picture(t[1], width, height);
   } else {

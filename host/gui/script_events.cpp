@@ -3,6 +3,7 @@
 #include "core/seismic/event_selection.h"
 #include "core/seismic/event_time.h"
 #include "gui/app.h"
+#include "gui/script_number.h"
 
 #include <adit/error.h>
 #include <adit/viz/axes.h>
@@ -17,18 +18,6 @@ const char* const kUsage =
     "events [DATASET] time FROM TO|off | magnitude MIN MAX|off | colour ATTR | "
     "size magnitude|energy|none | density count|distribute [energy] [grid NAME|cells N]|off | "
     "play [DAYS_PER_SECOND] [once] | pause | advance SECONDS | pick X Y Z";
-
-double number(const std::string& text) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(v)) throw Error("'" + text + "' is not a number");
-  return v;
-}
 
 double time_of(const std::string& text) {
   const std::optional<double> t = core::seismic::parse_time(text);
@@ -90,7 +79,7 @@ void run_events_line(App& app, const std::vector<std::string>& line) {
       d.filter.max_magnitude.reset();
     } else {
       need(t, 3);
-      const double lo = number(t[1]), hi = number(t[2]);
+      const double lo = script_number(t[1]), hi = script_number(t[2]);
       if (hi < lo) throw Error("events magnitude: MAX is below MIN");
       d.filter.min_magnitude = lo;
       d.filter.max_magnitude = hi;
@@ -122,7 +111,7 @@ void run_events_line(App& app, const std::vector<std::string>& line) {
         } else if (t[i] == "grid" && i + 1 < t.size()) {
           s.grid = t[++i];
         } else if (t[i] == "cells" && i + 1 < t.size()) {
-          const double n = number(t[++i]);
+          const double n = script_number(t[++i]);
           if (n < 1 || n > 512 || n != std::floor(n))
             throw Error("events density: cells from 1 to 512");
           s.cells = int(n);
@@ -135,7 +124,7 @@ void run_events_line(App& app, const std::vector<std::string>& line) {
     }
   } else if (what == "play") {
     if (t.size() > 1 && t[1] != "once") {
-      const double speed = number(t[1]);
+      const double speed = script_number(t[1]);
       if (!(speed > 0)) throw Error("events play: the speed must be above 0 days a second");
       c.playback.days_per_second = speed;
     }
@@ -145,12 +134,12 @@ void run_events_line(App& app, const std::vector<std::string>& line) {
     c.playback.playing = false;
   } else if (what == "advance") {
     need(t, 2);
-    const double seconds = number(t[1]);
+    const double seconds = script_number(t[1]);
     if (!(seconds >= 0)) throw Error("events advance: seconds from 0");
     app.seismic.tick(app, seconds);
   } else if (what == "pick") {
     need(t, 4);
-    const Vec3 p{number(t[1]), number(t[2]), number(t[3])};
+    const Vec3 p{script_number(t[1]), script_number(t[2]), script_number(t[3])};
     const Vec3 up = adit::from_enu(app.document.settings().axes, {0, 0, 1});
     const double height = 1e4;
     const auto pick = render::pick_event(app.document, app.viewport.options().events,

@@ -1,6 +1,7 @@
 #include "gui/script_pick.h"
 
 #include "gui/app.h"
+#include "gui/script_number.h"
 
 #include <adit/error.h>
 #include <adit/viz/axes.h>
@@ -12,18 +13,6 @@
 namespace adit::gui {
 namespace {
 
-double number(const std::string& text) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(v)) throw Error("pick: '" + text + "' is not a number");
-  return v;
-}
-
 std::string millimetres(Vec3 p) {
   char text[128];
   std::snprintf(text, sizeof text, "x %.3f y %.3f z %.3f", p.x, p.y, p.z);
@@ -34,7 +23,7 @@ std::string millimetres(Vec3 p) {
 
 void run_pick_line(App& app, const std::vector<std::string>& t) {
   if (t.size() != 4) throw Error("usage: pick X Y Z");
-  const Vec3 p{number(t[1]), number(t[2]), number(t[3])};
+  const Vec3 p{script_number(t[1]), script_number(t[2]), script_number(t[3])};
   const Vec3 up = adit::from_enu(app.document.settings().axes, {0, 0, 1});
   const double height = 1e4;
   app.viewport.pick_along(app.document, {p + height * up, -1.0 * up});
