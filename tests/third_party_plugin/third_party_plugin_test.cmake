@@ -34,7 +34,8 @@ foreach(example criterion viz)
   endif()
   run("configuring the ${example} example"
     ${CMAKE_COMMAND} -S ${source} -B ${build} -G ${GENERATOR}
-    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
+    "-DCMAKE_CXX_FLAGS=${EXAMPLE_FLAGS}" "-DCMAKE_SHARED_LINKER_FLAGS=${EXAMPLE_FLAGS}")
   run("building the ${example} example" ${CMAKE_COMMAND} --build ${build})
 endforeach()
 set(plugin ${example_build}/plugins/griffith_criterion.so)
