@@ -323,6 +323,15 @@ double seconds_of(const std::string& command) {
 
 }  // namespace
 
+// What the run's exit may take beyond a bare start-up's: 50 ms, but under
+// AddressSanitizer the exit's leak check scans the whole heap of a solve
+// (about 60 ms more than after --help in the sanitized suite).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kExitSlack = 0.5;
+#else
+constexpr double kExitSlack = 0.05;
+#endif
+
 TEST_CASE("adit solve reports the whole wait and its parts, which add up to it") {
   const fs::path dir = make_model_folder("timing");
   const fs::path log = dir / "stdout.txt";
@@ -346,7 +355,7 @@ TEST_CASE("adit solve reports the whole wait and its parts, which add up to it")
   CHECK(sum == Approx(total).epsilon(1e-9));
   // The whole wait: all of the run but the program's start-up and exit.
   INFO("wall " << wall << " s, start-up " << startup << " s, reported " << total << " s");
-  CHECK(total >= wall - startup - 0.05);
+  CHECK(total >= wall - startup - kExitSlack);
   CHECK(total <= wall);
   // The last line says the same, its parts adding up to its total to rounding.
   std::istringstream lines(slurp(log));
