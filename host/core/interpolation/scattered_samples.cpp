@@ -1,13 +1,13 @@
 #include "core/interpolation/scattered_samples.h"
 
 #include <adit/error.h>
+#include <adit/viz/delimited_text.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
 
 namespace adit::core {
 namespace {
@@ -19,12 +19,7 @@ std::string trimmed(const std::string& s) {
 }
 
 std::vector<std::string> cells_of(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  std::string cell;
-  while (std::getline(in, cell, ',')) cells.push_back(trimmed(cell));
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
+  return viz::split_cells(line, viz::Delimiter::Comma);
 }
 
 std::string lower(std::string s) {
