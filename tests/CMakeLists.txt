@@ -32,6 +32,7 @@ function(adit_tests_without_kept_results)
   foreach(test IN LISTS tests)
     set_property(TEST "${test}" APPEND PROPERTY ENVIRONMENT "ADIT_KEPT_RESULTS=off")
   endforeach()
+  set_property(GLOBAL APPEND PROPERTY ADIT_TESTS_WITHOUT_KEPT_RESULTS ${tests})
 endfunction()
 
 file(GLOB_RECURSE test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
@@ -46,11 +47,14 @@ foreach(list_file ${test_lists})
   get_filename_component(dir ${list_file} DIRECTORY)
   add_subdirectory(${dir})
   # CMake 3.25 cannot set a test's properties from here, so each folder with
-  # plain add_test calls the function itself; one that forgets is named.
+  # plain add_test calls the function itself, last; a test it missed is named.
   get_property(plain_tests DIRECTORY ${dir} PROPERTY TESTS)
-  file(STRINGS ${list_file} kept_results_off REGEX "^[ \t]*adit_tests_without_kept_results\\(\\)")
-  if(plain_tests AND NOT kept_results_off)
-    message(FATAL_ERROR "${list_file} adds tests with add_test: end it with "
-      "adit_tests_without_kept_results() so they do not keep results beside the examples")
-  endif()
+  get_property(kept_results_off GLOBAL PROPERTY ADIT_TESTS_WITHOUT_KEPT_RESULTS)
+  foreach(test IN LISTS plain_tests)
+    if(NOT test IN_LIST kept_results_off)
+      message(FATAL_ERROR "${list_file}: test '${test}' comes after adit_tests_without_kept_results() "
+        "or the list does not call it: end the list with it, so the test does not keep results "
+        "beside the examples")
+    endif()
+  endforeach()
 endforeach()

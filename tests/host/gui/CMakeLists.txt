@@ -43,7 +43,7 @@ function(gui_test name timeout command)
   string(REPLACE "@GUI@" "xvfb-run -a -s '-screen 0 1280x800x24' '$<TARGET_FILE:adit-gui>'" command "${command}")
   add_test(NAME ${name} COMMAND sh -c "${command}")
   set_tests_properties(${name} PROPERTIES
-    ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home/${name};ADIT_KEPT_RESULTS=off" TIMEOUT ${timeout})
+    ENVIRONMENT "ADIT_GUI_HOME=${PROJECT_BINARY_DIR}/tests/gui_home/${name}" TIMEOUT ${timeout})
 endfunction()
 function(gui_screenshot_test name timeout shot args)
   gui_test(${name} ${timeout}
@@ -169,8 +169,6 @@ target_sources(gui_app_test PRIVATE app_seismic_test.cpp ${gui_dir}/seismic_stat
                ${gui_dir}/script_events.cpp)
 add_dependencies(gui_app_test catalogue_import)
 
-# Kept results off for every test here (gui_test sets it too).
-adit_tests_without_kept_results()
 
 # Analysis > Interpolate through the script runner under xvfb-run: the
 # seismic example's velocity samples (a CSV of points with a field column,
@@ -201,3 +199,6 @@ file(WRITE ${PROJECT_BINARY_DIR}/tests/gui_level_plan_save.script "save ${plan_d
 file(WRITE ${PROJECT_BINARY_DIR}/tests/gui_level_plan_save_again.script "save ${plan_dir}/again.adit\nquit\n")
 gui_test(gui_level_plan_round_trip 120
   "rm -rf '${plan_dir}' && mkdir -p '${plan_dir}' && @GUI@ --script '${PROJECT_BINARY_DIR}/tests/gui_level_plan_save.script' '${examples}/powerhouse_seismic.adit' && @GUI@ --script '${PROJECT_BINARY_DIR}/tests/gui_level_plan_save_again.script' '${plan_dir}/saved.adit' && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/level_plan_round_trip.py' '${examples}/powerhouse_seismic.adit' '${plan_dir}/saved.adit' '${plan_dir}/again.adit' && env -u DISPLAY '$<TARGET_FILE:adit>' render '${plan_dir}/saved.adit' --level-plan 'level 10' -o '${plan_dir}/level_10.png' --width 640 --height 400 && '$<TARGET_FILE:gui_screenshot_check>' '${plan_dir}/level_10.png' 25 75 10 70")
+
+# Kept results off, as for the Catch tests (tests/CMakeLists.txt).
+adit_tests_without_kept_results()
