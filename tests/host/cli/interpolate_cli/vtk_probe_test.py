@@ -16,6 +16,9 @@ import sys
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "support"))
+from vtk_test_support import check, finish  # noqa: E402
+
 
 def velocity(x, y, z):
     return 5000.0 + 2.0 * (x - 500000.0) + 3.0 * (y - 6000000.0) - 4.0 * (z + 800.0)
@@ -32,7 +35,6 @@ with open(os.path.join(out, "grid.csv"), "w") as f:
 run = subprocess.run([adit, "interpolate", "grid.csv", "--field", "velocity", "--plugin",
                       "adit.interpolator.delaunay_linear", "--grid", "500000,6000000,-800,50,32,15,5,4,3",
                       "-o", "velocity.vti"], cwd=out, capture_output=True, text=True, timeout=120)
-failures = []
 if run.returncode != 0:
     print("FAIL: adit interpolate exit", run.returncode, run.stderr)
     sys.exit(1)
@@ -42,11 +44,9 @@ vtk.vtkOutputWindow.SetInstance(log)
 reader = vtk.vtkXMLImageDataReader()
 reader.SetFileName(os.path.join(out, "velocity.vti"))
 reader.Update()
-if log.GetOutput().strip():
-    failures.append("VTK reader: " + log.GetOutput())
+check(not log.GetOutput().strip(), "VTK reader: " + log.GetOutput())
 image = reader.GetOutput()
-if image.GetDimensions() != (6, 5, 4):
-    failures.append(f"dimensions {image.GetDimensions()}")
+check(image.GetDimensions() == (6, 5, 4), f"dimensions {image.GetDimensions()}")
 
 probe_points = vtk.vtkPoints()
 probe_points.SetDataTypeToDouble()  # float32 points are 0.5 m apart at 6e6 m
@@ -65,9 +65,7 @@ result = probe.GetOutput()
 valid = vtk_to_numpy(result.GetPointData().GetArray(probe.GetValidPointMaskArrayName()))
 values = vtk_to_numpy(result.GetPointData().GetArray("velocity"))
 for n, want in enumerate(wanted):
-    if valid[n] != 1 or abs(values[n] - want) > 1e-6:
-        failures.append(f"probe {n}: valid {valid[n]}, {values[n]} m/s, expected {want}")
+    check(valid[n] == 1 and abs(values[n] - want) <= 1e-6,
+          f"probe {n}: valid {valid[n]}, {values[n]} m/s, expected {want}")
 
-for f in failures:
-    print("FAIL:", f)
-sys.exit(1 if failures else 0)
+finish()
