@@ -14,20 +14,14 @@ import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "..", "support"))
+from vtk_test_support import check, failures, read  # noqa: E402
+
 RADIUS, PRESSURE, SPACING = 1.0, 10.0, 0.2
 # A grid edge between two points outside the sphere dips inside it by at
 # most its sagitta, h^2 / (8 a).
 CHORD_DIP = SPACING ** 2 / (8 * RADIUS)
 HIDDENPOINT = 2  # vtkDataSetAttributes::HIDDENPOINT
-
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL:", message)
-
 
 def sigma1_at(r):
     return PRESSURE * (1 + 0.5 * (RADIUS / r) ** 3)
@@ -35,15 +29,6 @@ def sigma1_at(r):
 
 def radius_for(sigma1):
     return RADIUS * (0.5 / (sigma1 / PRESSURE - 1)) ** (1 / 3)
-
-
-def read(path):
-    reader = {".vti": vtk.vtkXMLImageDataReader, ".vtu": vtk.vtkXMLUnstructuredGridReader,
-              ".vtp": vtk.vtkXMLPolyDataReader}[os.path.splitext(path)[1]]()
-    reader.SetFileName(path)
-    reader.Update()
-    check(reader.GetErrorCode() == 0, f"{path}: VTK reports an error")
-    return reader.GetOutput()
 
 
 def strings(data, name):
