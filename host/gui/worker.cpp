@@ -78,7 +78,7 @@ void Worker::poll() {
   }
   thread_.join();
   const std::shared_ptr<JobState> state = std::move(job_);
-  if (state->cancelled) {
+  if (state->cancelled || state->progress.cancel) {
     log_.warning(label_ + ": cancelled");
   } else if (!state->error.empty()) {
     log_.error(label_ + ": " + state->error);

@@ -34,7 +34,9 @@ class Worker {
   ~Worker();
 
   // job runs on the worker thread; finish (may be empty) on the GUI thread
-  // after the job succeeded. Errors and cancellation go to the log.
+  // after the job succeeded. Errors and cancellation go to the log. Cancel
+  // pressed before finish runs discards the result even when the job had
+  // already returned: what the user sees never depends on that race.
   // Returns false (and starts nothing) while another job runs.
   bool start(const std::string& label, std::function<void(Progress&)> job,
              std::function<void()> finish);

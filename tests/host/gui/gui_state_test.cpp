@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -139,6 +140,21 @@ TEST_CASE("worker: Cancel stops a job at its next check", "[gui]") {
   worker.wait();
   CHECK_FALSE(finished);
   CHECK(log.lines().back().text == "long: cancelled");
+}
+
+TEST_CASE("worker: Cancel after the job returned but before it is polled discards its result", "[gui]") {
+  Log log;
+  Worker worker(log);
+  std::atomic<bool> returned{false};
+  bool finished = false;
+  REQUIRE(worker.start("quick", [&](Progress&) { returned = true; }, [&] { finished = true; }));
+  while (!returned) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the job has most likely ended too
+  worker.cancel();
+  worker.wait();
+  CHECK_FALSE(worker.busy());
+  CHECK_FALSE(finished);
+  CHECK(log.lines().back().text == "quick: cancelled");
 }
 
 TEST_CASE("worker: a job that ignores Cancel is abandoned within the grace period, and the next job runs", "[gui]") {
