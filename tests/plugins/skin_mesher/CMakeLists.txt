@@ -1,8 +1,7 @@
 adit_add_test(test_skin_mesher SOURCES skin_mesher_test.cpp LIBRARIES adit_skin_mesher adit_mesh_invariants)
 
-# The mesher conformance battery (host/core/conformance/mesher_battery.cpp)
-# run on the built plugin through `adit conformance`.
-add_test(NAME "conformance: skin_mesher" COMMAND adit conformance $<TARGET_FILE:skin_mesher>)
+# The mesher conformance battery runs on the built plugin as
+# "conformance: skin_mesher", with every plugin's (tests/host/core/conformance).
 
 # Kept results off, as for the Catch tests (tests/CMakeLists.txt).
 adit_tests_without_kept_results()
