@@ -1,5 +1,6 @@
 #include "core/io/vtk_reader.h"
 
+#include "core/io/base64_decoding.h"
 #include "core/io/vtk_data_arrays.h"
 
 #include <adit/error.h>
@@ -56,9 +57,10 @@ class VtkText {
     const std::string format = attribute(e, "format", "ascii");
     std::vector<double> values;
     if (format == "appended") values = appended_numbers(e);
+    else if (format == "binary") values = inline_binary_numbers(e);
     else if (format == "ascii") values = ascii_numbers(e, expected);
-    else fail(e.content_begin, "DataArray '" + attribute(e, "Name", "") + "' is '" + format +
-                                   "'; only ASCII and raw appended VTK files (as adit writes them) are read");
+    else fail(e.content_begin, "DataArray '" + attribute(e, "Name", "") + "' has format '" + format +
+                                   "'; VTK's formats are ascii, binary and appended");
     if (expected != 0 && values.size() != expected)
       fail(e.content_begin, "DataArray '" + attribute(e, "Name", "") + "' has " + std::to_string(values.size()) +
                                 " values, expected " + std::to_string(expected));
@@ -77,14 +79,16 @@ class VtkText {
     return out;
   }
 
-  // Where the raw appended data starts and ends, and how it is packed
-  // (from the VTKFile element's attributes).
+  // Where the appended data starts and ends, how it is encoded (raw bytes,
+  // as adit writes it, or base64, VTK's default) and how it is packed (from
+  // the VTKFile element's attributes).
   void set_appended(const Element& root) {
     for (const Element& c : root.children)
       if (c.name == "AppendedData") {
-        if (attribute(c, "encoding", "") != "raw")
-          fail(c.content_begin, "AppendedData is '" + attribute(c, "encoding", "") +
-                                    "'; only raw appended data (as adit writes it) is read");
+        const std::string encoding = attribute(c, "encoding", "");
+        if (encoding != "raw" && encoding != "base64")
+          fail(c.content_begin, "AppendedData has encoding '" + encoding + "'; only raw and base64 are read");
+        appended_base64_ = encoding == "base64";
         appended_begin_ = c.content_begin;
         appended_end_ = c.content_end;
       }
@@ -147,21 +151,67 @@ class VtkText {
   std::vector<double> appended_numbers(const Element& e) const {
     const std::string name = attribute(e, "Name", "");
     if (appended_begin_ == 0) fail(e.content_begin, "DataArray '" + name + "' is appended but there is no AppendedData");
+    // The offset counts bytes of the section as stored (base64 characters
+    // when it is encoded).
     const std::size_t offset = std::strtoull(required(e, "offset").c_str(), nullptr, 10);
     if (offset >= appended_end_ - appended_begin_) fail(e.content_begin, "DataArray '" + name + "' has an offset past the data");
-    const char* data = text_.data() + appended_begin_ + offset;
-    const std::size_t available = appended_end_ - appended_begin_ - offset;
-    std::string bytes;
-    const std::string what = path_ + ": DataArray '" + name + "'";
-    if (compressed_) {
-      bytes = unzip_blocks(data, available, what, header_width_);
-    } else {
-      const std::size_t w = static_cast<std::size_t>(header_width_);
-      if (available < w) fail(e.content_begin, "DataArray '" + name + "' ends inside its header");
-      const std::uint64_t size = get_header_word(data, header_width_);
-      if (size > available - w) fail(e.content_begin, "DataArray '" + name + "' runs past the end of the file");
-      bytes.assign(data + w, size);
+    const std::size_t begin = appended_begin_ + offset;
+    return typed_values(e, appended_base64_ ? decoded_bytes(e, begin, appended_end_) : raw_bytes(e, begin, appended_end_));
+  }
+
+  // format="binary": base64 text inside the element.
+  std::vector<double> inline_binary_numbers(const Element& e) const {
+    return typed_values(e, decoded_bytes(e, e.content_begin, e.content_end));
+  }
+
+  // An array's bytes stored as they are in text_[begin, end): a header
+  // (the byte count, or the compressed blocks' header), then the data.
+  std::string raw_bytes(const Element& e, std::size_t begin, std::size_t end) const {
+    const std::string name = attribute(e, "Name", "");
+    const char* data = text_.data() + begin;
+    const std::size_t available = end - begin;
+    if (compressed_) return unzip_blocks(data, available, path_ + ": DataArray '" + name + "'", header_width_);
+    const std::size_t w = static_cast<std::size_t>(header_width_);
+    if (available < w) fail(e.content_begin, "DataArray '" + name + "' ends inside its header");
+    const std::uint64_t size = get_header_word(data, header_width_);
+    if (size > available - w) fail(e.content_begin, "DataArray '" + name + "' runs past the end of the file");
+    return std::string(data + w, size);
+  }
+
+  // The same layout base64-encoded in text_[begin, end). Only what the
+  // array's header says it holds is decoded (appended arrays follow one
+  // another in one section).
+  std::string decoded_bytes(const Element& e, std::size_t begin, std::size_t end) const {
+    const std::string name = attribute(e, "Name", "");
+    const std::size_t w = static_cast<std::size_t>(header_width_);
+    const std::size_t most = (end - begin) / 4 * 3;  // what the text could hold
+    auto decode = [&](std::size_t bytes) {
+      try {
+        return decode_base64(text_.data() + begin, end - begin, bytes);
+      } catch (const Base64Error& bad) {
+        fail(begin + bad.at, "DataArray '" + name + "': " + bad.what());
+      }
+    };
+    if (!compressed_) {
+      const std::uint64_t size = get_header_word(decode(w).data(), header_width_);
+      if (size > most) fail(e.content_begin, "DataArray '" + name + "' runs past the end of its data");
+      return decode(w + size).substr(w);
     }
+    const std::uint64_t blocks = get_header_word(decode(3 * w).data(), header_width_);
+    if (blocks > most / w) fail(e.content_begin, "DataArray '" + name + "': the compressed data's header is invalid");
+    const std::size_t header_bytes = (3 + blocks) * w;
+    const std::string header = decode(header_bytes);
+    std::uint64_t total = header_bytes;
+    for (std::uint64_t b = 0; b < blocks; ++b) {
+      total += get_header_word(header.data() + (3 + b) * w, header_width_);
+      if (total > most) fail(e.content_begin, "DataArray '" + name + "': compressed block " + std::to_string(b) + " runs past the end of its data");
+    }
+    const std::string bytes = decode(total);
+    return unzip_blocks(bytes.data(), bytes.size(), path_ + ": DataArray '" + name + "'", header_width_);
+  }
+
+  std::vector<double> typed_values(const Element& e, const std::string& bytes) const {
+    const std::string name = attribute(e, "Name", "");
     const std::string type = required(e, "type");
     if (type == "Float64") return convert<double>(bytes);
     if (type == "Float32") return convert<float>(bytes);
@@ -255,6 +305,7 @@ class VtkText {
   std::string path_;
   std::size_t pos_ = 0;
   std::size_t appended_begin_ = 0, appended_end_ = 0;
+  bool appended_base64_ = false;
   bool compressed_ = false;
   int header_width_ = 8;  // bytes per header word: 8 for UInt64, 4 for UInt32
 };

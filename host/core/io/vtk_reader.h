@@ -1,5 +1,7 @@
-// Reads the VTK XML files `adit solve` writes (see vtk_writer.h), ASCII or
-// raw appended (zlib-compressed or not, UInt64 headers): image data (.vti)
+// Reads the VTK XML files `adit solve` writes (see vtk_writer.h) and those
+// VTK's own writers write in any of their data modes: ASCII, inline binary
+// (base64), appended raw or appended base64 (VTK's default), zlib-compressed
+// or not, with UInt32 or UInt64 headers: image data (.vti)
 // as a Grid3D with its point fields and opening mask (from inside_opening,
 // the vtkGhostType hidden-point flag or NaN values, which come back as 0),
 // unstructured grids (.vtu) of triangles as excavation surfaces with point

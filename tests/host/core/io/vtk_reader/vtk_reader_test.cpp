@@ -123,7 +123,8 @@ TEST_CASE("bad VTK files are adit::Errors naming the file and line", "[vtk_reade
   };
   CHECK_THROWS_WITH(core::parse_vtk_result(replaced("1 2", "1 x"), "g.vti"), Catch::Contains("g.vti:7") && Catch::Contains("x"));
   CHECK_THROWS_WITH(core::parse_vtk_result(replaced("1 2", "1 2 3"), "g.vti"), Catch::Contains("3 values, expected 2"));
-  CHECK_THROWS_WITH(core::parse_vtk_result(replaced("ascii", "binary"), "g.vti"), Catch::Contains("ASCII"));
+  CHECK_THROWS_WITH(core::parse_vtk_result(replaced("ascii", "binary"), "g.vti"), Catch::Contains("g.vti:7") && Catch::Contains("base64"));
+  CHECK_THROWS_WITH(core::parse_vtk_result(replaced("ascii", "hex"), "g.vti"), Catch::Contains("format 'hex'"));
   CHECK_THROWS_WITH(core::parse_vtk_result(replaced("</PointData>", "</Pointdata>"), "g.vti"), Catch::Contains("g.vti:9"));
   CHECK_THROWS_WITH(core::parse_vtk_result(replaced("ImageData\"", "PolyData\""), "g.vti"), Catch::Contains("PolyData"));
   CHECK_THROWS_AS(core::parse_vtk_result("", "empty.vti"), Error);
