@@ -110,7 +110,7 @@ adit_add_test(gui_app_test
           app_model_errors_test.cpp ${gui_dir}/model_errors.cpp app_kept_results_test.cpp
           ${gui_dir}/viewport_overlay.cpp ${gui_dir}/motion_quality.cpp ${gui_dir}/opaque_image.cpp
           app_line_query_test.cpp ${gui_dir}/app_line_query.cpp ${gui_dir}/line_query.cpp
-          app_interpolate_test.cpp ${gui_dir}/interpolate_form.cpp ${gui_dir}/script_interpolate.cpp
+          app_interpolate_test.cpp app_interpolate_cancel_test.cpp ${gui_dir}/interpolate_form.cpp ${gui_dir}/script_interpolate.cpp
           app_pick_test.cpp ${gui_dir}/script_pick.cpp
           ${PROJECT_SOURCE_DIR}/tests/support/run_adit.cpp
   LIBRARIES adit_render adit_core ImGui::ImGui Threads::Threads)
