@@ -8,6 +8,7 @@
 #include "analytic_solutions.h"
 #include "bem_solution.h"
 #include "solve_helpers.h"
+#include "stage_clock.h"
 #include "test_meshes.h"
 
 #include <adit/progress.h>
@@ -26,13 +27,6 @@ namespace {
 using namespace adit;
 using namespace adit::bem::test;
 
-double cpu_seconds() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
-         1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-}
-
 double peak_memory_mb() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -48,10 +42,31 @@ struct Row {
 };
 
 void print_header() {
-  std::printf("%-10s %-10s %7s %8s %9s %8s %8s %6s %9s %9s %9s %7s %9s %9s %9s %7s %7s %7s\n",
-              "model", "method", "nodes", "elements", "assembly_s", "solve_s", "cpu_s", "iters",
-              "matrix_MB", "estim_MB", "peak_MB", "ratio%", "wall_max", "wall_rms", "int_1.2a",
-              "near_s", "far_s", "loads_s");
+  std::printf("%-10s %-10s %7s %8s %9s %8s %8s %6s %9s %9s %9s %7s %9s %9s %9s\n", "model",
+              "method", "nodes", "elements", "assembly_s", "solve_s", "cpu_s", "iters", "matrix_MB",
+              "estim_MB", "peak_MB", "ratio%", "wall_max", "wall_rms", "int_1.2a");
+  std::printf(
+      "  (each compressed solve is followed by its stages, wall/cpu seconds: near = dense near\n"
+      "  field, far = ACA + recompression of the far blocks (their CPU apart, and the mean rank\n"
+      "  before -> after recompression), diagonal = row sums, loads = right-hand sides,\n"
+      "  jacobi = LU of the diagonal leaves, gmres = iterations (products of H among them))\n");
+}
+
+std::string stage(const char* name, const bem::StageTime& t) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%s %.2f/%.2f", name, t.wall, t.cpu);
+  return text;
+}
+
+void print_stages(const bem::CompressedFigures& f) {
+  const bem::CompressedStages& s = f.stages;
+  std::printf(
+      "  stages: %s | %s (aca %.2f, recompression %.2f; rank %.1f -> %.1f) | %s | %s | %s | "
+      "%s (%d products %.2f/%.2f)\n",
+      stage("near", s.near).c_str(), stage("far", s.far).c_str(), s.aca_cpu, s.recompression_cpu,
+      s.aca_mean_rank, f.mean_rank, stage("diagonal", s.diagonal).c_str(),
+      stage("loads", s.loads).c_str(), stage("jacobi", s.preconditioner).c_str(),
+      stage("gmres", s.gmres).c_str(), s.products, s.product.wall, s.product.cpu);
 }
 
 // Compressed sphere solves (nodes, assembly + solve wall and CPU seconds)
@@ -66,9 +81,9 @@ std::unique_ptr<Solution> run_case(const Row& row, const std::vector<TriangleSur
   ParamValues params;
   params.set("threads", static_cast<long long>(threads));
   params.set("method", method);
-  const double cpu0 = cpu_seconds();
+  const double cpu0 = bem::process_cpu_seconds();
   auto solution = run_solver(surfaces, constant_field_from_tension(kFar), {kE, kNu}, params);
-  const double cpu = cpu_seconds() - cpu0;
+  const double cpu = bem::process_cpu_seconds() - cpu0;
   const SolveStats st = solution->stats();
   const auto& figures = dynamic_cast<const bem::BemSolution&>(*solution).data().compressed;
   const bool compressed = st.method.find("compressed") != std::string::npos;
@@ -84,12 +99,11 @@ std::unique_ptr<Solution> run_case(const Row& row, const std::vector<TriangleSur
     std::snprintf(errors, sizeof errors, "%9.4f %9.4f %9.4f", wall.max_stress, wall.rms_stress,
                   inner.max_stress);
   }
-  std::printf(
-      "%-10s %-10s %7zu %8zu %9.2f %8.2f %8.2f %6d %9.0f %9.0f %9.0f %7.2f %s %7.2f %7.2f %7.2f\n",
-      row.model.c_str(), compressed ? "compressed" : method.c_str(), st.nodes, st.elements,
-      st.assembly_seconds, st.solve_seconds, cpu, st.iterations, matrix_mb, estimate_mb,
-      peak_memory_mb(), 100.0 * matrix_mb / (8 * n_dof * n_dof / 1e6), errors, figures.near_seconds,
-      figures.far_seconds, figures.loads_seconds);
+  std::printf("%-10s %-10s %7zu %8zu %9.2f %8.2f %8.2f %6d %9.0f %9.0f %9.0f %7.2f %s\n",
+              row.model.c_str(), compressed ? "compressed" : method.c_str(), st.nodes, st.elements,
+              st.assembly_seconds, st.solve_seconds, cpu, st.iterations, matrix_mb, estimate_mb,
+              peak_memory_mb(), 100.0 * matrix_mb / (8 * n_dof * n_dof / 1e6), errors);
+  if (compressed) print_stages(figures);
   std::fflush(stdout);
   if (row.sphere && compressed)
     sphere_growth.push_back({double(st.nodes), st.assembly_seconds + st.solve_seconds, cpu});
@@ -142,7 +156,7 @@ void grid_case(const Solution& solution, const std::string& label, double half, 
         points.push_back({-half + i * step, -half + j * step, -half + k * step});
   SilentProgress progress;
   const auto t0 = std::chrono::steady_clock::now();
-  const double cpu0 = cpu_seconds();
+  const double cpu0 = bem::process_cpu_seconds();
   const std::vector<PointResult> res = solution.evaluate(points, progress);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -161,8 +175,8 @@ void grid_case(const Solution& solution, const std::string& label, double half, 
       "grid %3d^3 = %7zu points around %-24s %7zu nodes: %7.2f s (cpu %7.2f s), %zu inside, max "
       "error "
       "(R >= 1.2a) %.4f\n",
-      side, points.size(), label.c_str(), solution.stats().nodes, seconds, cpu_seconds() - cpu0,
-      inside, worst);
+      side, points.size(), label.c_str(), solution.stats().nodes, seconds,
+      bem::process_cpu_seconds() - cpu0, inside, worst);
   std::fflush(stdout);
 }
 

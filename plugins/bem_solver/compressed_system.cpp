@@ -5,6 +5,7 @@
 #include "fast_loads.h"
 #include "gmres.h"
 #include "hmatrix.h"
+#include "low_rank.h"
 #include "parallel.h"
 
 #include <Eigen/LU>
@@ -118,7 +119,9 @@ Eigen::MatrixXd solve_compressed(const CompressedPlan& plan, const BoundaryMesh&
                                  const QuadratureSettings& quadrature, const CompressedOptions& o,
                                  Progress& progress, SolveReport& report,
                                  CompressedFigures& figures) {
-  auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = std::chrono::steady_clock::now();
+  CompressedStages& stages = figures.stages;
+  StageClock clock;
   const double block_eps = 0.25 * o.tolerance;
   const CollocationContext context{mesh, elastic, quadrature};
   const TractionKernel h_kernel(context, plan.nodes);
@@ -128,31 +131,55 @@ Eigen::MatrixXd solve_compressed(const CompressedPlan& plan, const BoundaryMesh&
   std::vector<std::size_t> dense, admissible;
   for (std::size_t k = 0; k < plan.leaves.size(); ++k)
     (plan.leaves[k].admissible ? admissible : dense).push_back(k);
-  auto build_leaves = [&](const std::vector<std::size_t>& which, const char* stage) {
-    parallel_chunks(which.size(), o.threads, progress, stage,
-                    [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
-                      for (std::size_t a = begin; a < end && !counter.stop; ++a) {
-                        const std::size_t k = which[a];
-                        H.blocks()[k] =
-                            build_block(h_kernel, nodes, nodes, plan.leaves[k], block_eps, true);
-                        ++counter.done;
+  parallel_chunks(dense.size(), o.threads, progress, "assembling the near field",
+                  [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
+                    for (std::size_t a = begin; a < end && !counter.stop; ++a) {
+                      const std::size_t k = dense[a];
+                      H.blocks()[k] =
+                          build_block(h_kernel, nodes, nodes, plan.leaves[k], block_eps, false);
+                      ++counter.done;
+                    }
+                  });
+  stages.near = clock.lap();
+  // The far leaves, with the CPU time of the crosses and of their
+  // recompression kept apart (per block, summed in block order below).
+  std::vector<double> aca_cpu(admissible.size()), recompression_cpu(admissible.size()),
+      aca_rank(admissible.size());
+  parallel_chunks(admissible.size(), o.threads, progress, "compressing the far field",
+                  [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
+                    for (std::size_t a = begin; a < end && !counter.stop; ++a) {
+                      const double c0 = thread_cpu_seconds();
+                      HBlock& b = H.blocks()[admissible[a]];
+                      b = build_block(h_kernel, nodes, nodes, plan.leaves[admissible[a]], block_eps,
+                                      false);
+                      const double c1 = thread_cpu_seconds();
+                      if (b.low_rank) {
+                        aca_rank[a] = double(b.factors.rank());
+                        recompress(b.factors, block_eps);
                       }
-                    });
-  };
-  build_leaves(dense, "assembling the near field");
-  figures.near_seconds = seconds_since(t0);
-  auto t_phase = std::chrono::steady_clock::now();
-  build_leaves(admissible, "compressing the far field");
+                      aca_cpu[a] = c1 - c0;
+                      recompression_cpu[a] = thread_cpu_seconds() - c1;
+                      ++counter.done;
+                    }
+                  });
+  stages.far = clock.lap();
+  std::size_t low_rank = 0;
+  for (std::size_t a = 0; a < admissible.size(); ++a) {
+    stages.aca_cpu += aca_cpu[a];
+    stages.recompression_cpu += recompression_cpu[a];
+    stages.aca_mean_rank += aca_rank[a];
+    low_rank += H.blocks()[admissible[a]].low_rank;
+  }
+  if (low_rank) stages.aca_mean_rank /= double(low_rank);
   set_diagonal_from_row_sums(H, o.threads);
-  figures.far_seconds = seconds_since(t_phase);
-  t_phase = std::chrono::steady_clock::now();
+  stages.diagonal = clock.lap();
   FastLoadSettings load_settings;
   load_settings.tolerance = block_eps;
   load_settings.eta = o.eta;
   load_settings.leaf_size = o.leaf_size;
   load_settings.threads = o.threads;
   const Eigen::MatrixXd B = fast_loads(mesh, elastic, quadrature, load_settings, progress);
-  figures.loads_seconds = seconds_since(t_phase);
+  stages.loads = clock.lap();
   const HMatrixFigures hf = H.figures();
   figures.matrix_bytes = hf.bytes;
   figures.dense_bytes = hf.dense_equivalent_bytes;
@@ -162,10 +189,20 @@ Eigen::MatrixXd solve_compressed(const CompressedPlan& plan, const BoundaryMesh&
   figures.dense_blocks = hf.dense_blocks;
   figures.assembly_seconds = seconds_since(t0);
 
-  t0 = std::chrono::steady_clock::now();
+  const auto t_solve = std::chrono::steady_clock::now();
+  clock.restart();
   const ClusterJacobi jacobi(H);
+  stages.preconditioner = clock.lap();
   GmresProblem problem;
-  problem.multiply = [&](const Eigen::MatrixXd& Z) { return H.apply(Z, o.threads); };
+  problem.multiply = [&](const Eigen::MatrixXd& Z) {
+    const StageClock product_clock;
+    Eigen::MatrixXd W = H.apply(Z, o.threads);
+    const StageTime t = product_clock.elapsed();
+    stages.product.wall += t.wall;
+    stages.product.cpu += t.cpu;
+    ++stages.products;
+    return W;
+  };
   problem.precondition = [&](const Eigen::VectorXd& v, Eigen::Ref<Eigen::VectorXd> out) {
     jacobi.apply(v, out);
   };
@@ -176,7 +213,8 @@ Eigen::MatrixXd solve_compressed(const CompressedPlan& plan, const BoundaryMesh&
   settings.stage = "solving (compressed GMRES + cluster block Jacobi)";
   GmresOutcome outcome;
   Eigen::MatrixXd X = gmres(problem, B, settings, progress, outcome);
-  figures.solve_seconds = seconds_since(t0);
+  stages.gmres = clock.lap();
+  figures.solve_seconds = seconds_since(t_solve);
   report.method = "compressed GMRES + cluster block Jacobi";
   report.iterations = outcome.iterations;
   report.residual = outcome.residual;

@@ -9,6 +9,7 @@
 #include "bem_system.h"
 #include "cluster_tree.h"
 #include "linear_solvers.h"
+#include "stage_clock.h"
 
 namespace adit::bem {
 
@@ -32,16 +33,29 @@ struct CompressedPlan {
 
 CompressedPlan plan_compressed(const BoundaryMesh& mesh, const CompressedOptions& options);
 
+// Where the time of a compressed solve goes, stage by stage.
+struct CompressedStages {
+  StageTime near;  // dense near-field leaves of H
+  StageTime far;   // ACA and recompression of the far leaves
+  // Parts of `far`: thread CPU summed over the blocks; mean rank of the
+  // crosses before recompression.
+  double aca_cpu = 0, recompression_cpu = 0, aca_mean_rank = 0;
+  StageTime diagonal;        // H_ii from the row sums
+  StageTime loads;           // the right-hand sides (fast_loads.h)
+  StageTime preconditioner;  // LU of the diagonal leaves
+  StageTime gmres;           // the iterations, products included
+  int products = 0;          // products of H (all running columns at once)
+  StageTime product;         // their total
+};
+
 struct CompressedFigures {
   double matrix_bytes = 0, dense_bytes = 0;  // stored H, and H dense
   double mean_rank = 0;
   int max_rank = 0;
   std::size_t low_rank_blocks = 0, dense_blocks = 0;
   double assembly_seconds = 0, solve_seconds = 0;
-  // Parts of the assembly: dense near-field leaves, ACA of the far leaves of
-  // H, and the right-hand side (fast_loads.h).
-  double near_seconds = 0, far_seconds = 0, loads_seconds = 0;
   double estimated_bytes = 0;  // the plan's estimate, for comparison
+  CompressedStages stages;
 };
 
 // Solution X (3N x 12) of H X = B; fills report (method, iterations,

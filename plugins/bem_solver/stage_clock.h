@@ -1,0 +1,54 @@
+// Wall and CPU seconds of one stage of a solve. CPU is the whole process's
+// (all threads), so on a loaded machine it moves less than wall time.
+#pragma once
+
+#include <sys/resource.h>
+#include <time.h>
+
+#include <chrono>
+
+namespace adit::bem {
+
+struct StageTime {
+  double wall = 0, cpu = 0;  // seconds
+};
+
+inline double process_cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+         1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+// CPU seconds of the calling thread: parts of a parallel stage, summed over
+// the items each thread runs.
+inline double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+class StageClock {
+ public:
+  StageClock() { restart(); }
+  void restart() {
+    wall0_ = std::chrono::steady_clock::now();
+    cpu0_ = process_cpu_seconds();
+  }
+  StageTime elapsed() const {
+    return {std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count(),
+            process_cpu_seconds() - cpu0_};
+  }
+  // elapsed(), then restart(): consecutive stages.
+  StageTime lap() {
+    const StageTime t = elapsed();
+    restart();
+    return t;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point wall0_;
+  double cpu0_ = 0;
+};
+
+}  // namespace adit::bem
