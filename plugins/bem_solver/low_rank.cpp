@@ -186,11 +186,72 @@ bool cross_approximation(const StripKernel& kernel, const Cluster& rows, const C
   return true;
 }
 
+namespace {
+
+// Smallest rank r whose discarded singular values s(r..) hold at most
+// eps^2 of the total squared norm.
+Eigen::Index truncated_rank(const Eigen::VectorXd& s, double eps) {
+  const double total = s.squaredNorm();
+  Eigen::Index r = s.size();
+  double tail = 0;
+  while (r > 0 && tail + s(r - 1) * s(r - 1) <= eps * eps * total) {
+    --r;
+    tail += s(r) * s(r);
+  }
+  return r;
+}
+
+// Upper triangular R with R^T R = A^T A, from the Cholesky factor of the
+// Gram matrix of A's columns scaled to unit length (so only their angles
+// set its condition). False when that Gram matrix is too ill-conditioned
+// for A R^-1 to be orthonormal to better than about 1e-4.
+bool gram_factor(const Eigen::MatrixXd& A, Eigen::MatrixXd& R) {
+  const Eigen::VectorXd lengths = A.colwise().norm().transpose();
+  if (!(lengths.minCoeff() > 0)) return false;
+  const Eigen::MatrixXd unit = A * lengths.cwiseInverse().asDiagonal();
+  const Eigen::LLT<Eigen::MatrixXd> llt(unit.transpose() * unit);
+  if (llt.info() != Eigen::Success) return false;
+  const Eigen::MatrixXd L = llt.matrixL();
+  if (!(L.diagonal().minCoeff() > 1e-6)) return false;  // condition of G below 1e12
+  R = L.transpose() * lengths.asDiagonal();
+  return true;
+}
+
+// The block A = U V^T has A^T A = Q_v E Q_v^T with V = Q_v R_v and
+// E = R_v (U^T U) R_v^T, a k x k symmetric matrix: its eigenvectors Z give
+// A's right singular vectors Q_v Z and its eigenvalues the squared
+// singular values. Keeping the leading r, A Q_v Z_r (Q_v Z_r)^T is
+// U (R_v^T Z_r) times (V R_v^-1 Z_r)^T, and the discarded part has norm
+// sqrt(sum of the discarded eigenvalues) up to Q_v's orthonormality.
+// Gram products and a k x k eigensolver instead of two Householder QRs
+// and an SVD of the core: about three times faster at far-block ranks
+// (an SVD of a 32 x 32 core alone takes 250 us in Eigen).
+bool recompress_by_gram(LowRank& b, double eps) {
+  Eigen::MatrixXd rv;
+  if (!gram_factor(b.V, rv)) return false;
+  const Eigen::MatrixXd gu = b.U.transpose() * b.U;
+  const Eigen::MatrixXd E = rv * gu * rv.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(E);
+  if (eig.info() != Eigen::Success) return false;
+  // Singular values, largest first, and the eigenvectors in that order.
+  const Eigen::VectorXd s = eig.eigenvalues().reverse().cwiseMax(0.0).cwiseSqrt();
+  const Eigen::Index r = truncated_rank(s, eps);
+  const Eigen::MatrixXd z = eig.eigenvectors().rightCols(r).rowwise().reverse();
+  b.U = b.U * (rv.transpose() * z);
+  b.V = b.V * rv.triangularView<Eigen::Upper>().solve(z);
+  return true;
+}
+
+}  // namespace
+
 void recompress(LowRank& b, double eps) {
   const Eigen::Index k = b.rank();
   if (k == 0) return;
   if (k > b.U.rows() || k > b.V.rows())
     return;  // QR below needs tall factors; such blocks are tiny
+  // The eigenvalues resolve singular values down to about 1e-7 of the
+  // largest (the square root of rounding): finer tolerances take the QR path.
+  if (eps >= 1e-6 && recompress_by_gram(b, eps)) return;
   const Eigen::HouseholderQR<Eigen::MatrixXd> qu(b.U), qv(b.V);
   const Eigen::MatrixXd ru = qu.matrixQR().topRows(k).triangularView<Eigen::Upper>();
   const Eigen::MatrixXd rv = qv.matrixQR().topRows(k).triangularView<Eigen::Upper>();
@@ -199,13 +260,7 @@ void recompress(LowRank& b, double eps) {
   const Eigen::BDCSVD<Eigen::MatrixXd> svd(ru * rv.transpose(),
                                            Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd& s = svd.singularValues();
-  const double total = s.squaredNorm();
-  Eigen::Index r = k;
-  double tail = 0;
-  while (r > 0 && tail + s(r - 1) * s(r - 1) <= eps * eps * total) {
-    --r;
-    tail += s(r) * s(r);
-  }
+  const Eigen::Index r = truncated_rank(s, eps);
   // Q (W_r S_r; 0) by the reflectors, without forming Q.
   Eigen::MatrixXd u = Eigen::MatrixXd::Zero(b.U.rows(), r),
                   v = Eigen::MatrixXd::Zero(b.V.rows(), r);

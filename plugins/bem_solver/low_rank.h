@@ -1,7 +1,9 @@
 // Low-rank approximation of admissible blocks: adaptive cross
 // approximation with partial pivoting and reference row/column (ACA+,
-// Grasedyck), then recompression by QR of both factors and an SVD of the
-// small core. Block ~ U V^T.
+// Grasedyck), then recompression to the tolerance from the factors' Gram
+// matrices and a small symmetric eigenproblem (Householder QR of both
+// factors and an SVD of the core when a Gram matrix is too ill-conditioned).
+// Block ~ U V^T.
 #pragma once
 
 #include "strip_kernel.h"
