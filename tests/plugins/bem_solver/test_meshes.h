@@ -18,4 +18,8 @@ TriangleSurface geodesic_sphere(double radius, int frequency, Vec3 centre = {});
 // elements are near-equilateral, capped by fans at both ends.
 TriangleSurface cylinder(double radius, double z0, double z1, int segments);
 
+// Closed box [lo, hi] meshed on a grid of about `spacing` per side (each
+// square split in two), normals out of the box: a stope.
+TriangleSurface closed_box(Vec3 lo, Vec3 hi, double spacing);
+
 }  // namespace adit::bem::test
