@@ -1,10 +1,9 @@
 // The compressed solver on mine-sized models: a sequence of spheres up to
-// 40,000 nodes and a cluster of caverns, with the dense solver's figures
+// 40,000 nodes, a row of caverns and a block of stopes, with the dense solver's figures
 // side by side where it fits; then grids around the two-sphere model and
 // the 20,000-node sphere.
 //   usage: bench_bem_compressed [max_nodes=40000] [threads=0] [dense_max_nodes=5000]
-//   [grid_max_side=100]
-//                               [min_nodes=0]
+//                               [grid_max_side=100] [min_nodes=0]
 #include "analytic_solutions.h"
 #include "bem_solution.h"
 #include "solve_helpers.h"
@@ -45,10 +44,13 @@ void print_header() {
   std::printf("%-10s %-10s %7s %8s %9s %8s %8s %6s %9s %9s %9s %7s %9s %9s %9s\n", "model",
               "method", "nodes", "elements", "assembly_s", "solve_s", "cpu_s", "iters", "matrix_MB",
               "estim_MB", "peak_MB", "ratio%", "wall_max", "wall_rms", "int_1.2a");
+  std::printf("  (estim_MB: the matrix_MB that the solver estimated before assembling)\n");
   std::printf(
       "  (each compressed solve is followed by its stages, wall/cpu seconds: near = dense near\n"
       "  field, far = ACA + recompression of the far blocks (their CPU apart, and the mean rank\n"
-      "  before -> after recompression), diagonal = row sums, loads = right-hand sides,\n"
+      "  before -> after recompression, and span/N: the far blocks' rows + columns per node,\n"
+      "  which grows with the block tree's levels), diagonal = row sums, loads = right-hand "
+      "sides,\n"
       "  jacobi = LU of the diagonal leaves, gmres = iterations (products of H among them))\n");
 }
 
@@ -58,15 +60,16 @@ std::string stage(const char* name, const bem::StageTime& t) {
   return text;
 }
 
-void print_stages(const bem::CompressedFigures& f) {
+void print_stages(const bem::CompressedFigures& f, std::size_t nodes) {
   const bem::CompressedStages& s = f.stages;
   std::printf(
-      "  stages: %s | %s (aca %.2f, recompression %.2f; rank %.1f -> %.1f) | %s | %s | %s | "
-      "%s (%d products %.2f/%.2f)\n",
+      "  stages: %s | %s (aca %.2f, recompression %.2f; rank %.1f -> %.1f; span/N %.0f) | %s | "
+      "%s | %s | %s (%d products %.2f/%.2f)\n",
       stage("near", s.near).c_str(), stage("far", s.far).c_str(), s.aca_cpu, s.recompression_cpu,
-      s.aca_mean_rank, f.mean_rank, stage("diagonal", s.diagonal).c_str(),
-      stage("loads", s.loads).c_str(), stage("jacobi", s.preconditioner).c_str(),
-      stage("gmres", s.gmres).c_str(), s.products, s.product.wall, s.product.cpu);
+      s.aca_mean_rank, f.mean_rank, s.far_span / double(nodes),
+      stage("diagonal", s.diagonal).c_str(), stage("loads", s.loads).c_str(),
+      stage("jacobi", s.preconditioner).c_str(), stage("gmres", s.gmres).c_str(), s.products,
+      s.product.wall, s.product.cpu);
 }
 
 // Compressed sphere solves (nodes, assembly + solve wall and CPU seconds)
@@ -89,7 +92,7 @@ std::unique_ptr<Solution> run_case(const Row& row, const std::vector<TriangleSur
   const bool compressed = st.method.find("compressed") != std::string::npos;
   const double n_dof = 3.0 * st.nodes;
   const double matrix_mb = compressed ? figures.matrix_bytes / 1e6 : 8 * n_dof * n_dof / 1e6;
-  const double estimate_mb = compressed ? figures.estimated_bytes / 1e6 : 0;
+  const double estimate_mb = compressed ? figures.estimated_matrix_bytes / 1e6 : 0;
   char errors[64] = "        -         -         -";
   if (row.sphere) {
     auto exact = [&](Vec3 x) { return sphere_general(kRadius, kFar, kE, kNu, x); };
@@ -103,7 +106,7 @@ std::unique_ptr<Solution> run_case(const Row& row, const std::vector<TriangleSur
               row.model.c_str(), compressed ? "compressed" : method.c_str(), st.nodes, st.elements,
               st.assembly_seconds, st.solve_seconds, cpu, st.iterations, matrix_mb, estimate_mb,
               peak_memory_mb(), 100.0 * matrix_mb / (8 * n_dof * n_dof / 1e6), errors);
-  if (compressed) print_stages(figures);
+  if (compressed) print_stages(figures, st.nodes);
   std::fflush(stdout);
   if (row.sphere && compressed)
     sphere_growth.push_back({double(st.nodes), st.assembly_seconds + st.solve_seconds, cpu});
@@ -132,6 +135,38 @@ void print_growth() {
   std::printf("  %6.0f -> %6.0f nodes: k = %.2f (wall), %.2f (cpu); N log N: %.2f\n", a.nodes,
               b.nodes, slope(a, b, &Growth::wall), slope(a, b, &Growth::cpu), nlogn(a, b));
   std::fflush(stdout);
+}
+
+// Largest difference of the wall stresses of two solves of one model,
+// relative to the largest wall stress.
+double wall_stress_difference(const Solution& a, const Solution& b) {
+  double diff = 0, scale = 0;
+  const auto wa = a.wall_results(), wb = b.wall_results();
+  for (std::size_t s = 0; s < wa.size(); ++s) {
+    const Field *fa = wa[s].point_fields.find("stress"), *fb = wb[s].point_fields.find("stress");
+    if (!fa || !fb) return -1;
+    for (std::size_t k = 0; k < fa->values.size(); ++k) {
+      diff = std::max(diff, std::fabs(fa->values[k] - fb->values[k]));
+      scale = std::max(scale, std::fabs(fa->values[k]));
+    }
+  }
+  return diff / scale;
+}
+
+// A block of 4 x 3 open stopes, 15 m x 25 m in plan and 30 m high, with
+// 10 m pillars between them: 12 closed boxes meshed at `spacing`.
+std::vector<TriangleSurface> stope_block(double spacing) {
+  std::vector<TriangleSurface> out;
+  const double width = 15, length = 25, height = 30, pillar = 10;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const Vec3 lo{(i - 2) * (width + pillar) + 0.5 * pillar,
+                    (j - 1.5) * (length + pillar) + 0.5 * pillar, -0.5 * height};
+      TriangleSurface s = closed_box(lo, lo + Vec3{width, length, height}, spacing);
+      s.name = "stope " + std::to_string(j + 1) + "-" + std::to_string(i + 1);
+      out.push_back(std::move(s));
+    }
+  return out;
 }
 
 // Six parallel caverns (radius 6 m, 80 m long, 25 m apart), like a row of powerhouse caverns.
@@ -210,6 +245,21 @@ int main(int argc, char** argv) {
     const Row row{"caverns", false};
     if (static_cast<long>(nodes) <= dense_max_nodes) run_case(row, mesh, "dense", threads);
     run_case(row, mesh, "compressed", threads);
+  }
+  for (double spacing : {3.0, 2.0, 1.4, 1.0}) {  // 4,104 to 37,824 nodes
+    const std::vector<TriangleSurface> mesh = stope_block(spacing);
+    std::size_t nodes = 0;
+    for (const TriangleSurface& s : mesh) nodes += s.vertices.size();
+    if (static_cast<long>(nodes) > max_nodes) break;
+    if (static_cast<long>(nodes) < min_nodes) continue;
+    const Row row{"stopes", false};
+    std::unique_ptr<Solution> dense;
+    if (static_cast<long>(nodes) <= dense_max_nodes) dense = run_case(row, mesh, "dense", threads);
+    auto compressed = run_case(row, mesh, "compressed", threads);
+    if (dense)
+      std::printf(
+          "  stopes %zu nodes: compressed against dense wall stresses: %.2e of the largest\n",
+          nodes, wall_stress_difference(*dense, *compressed));
   }
   // Two 2,562-node spheres (5,124 nodes), 12 m apart.
   const std::vector<TriangleSurface> pair = {geodesic_sphere(kRadius, 16, {-6.0 - kRadius, 0, 0}),

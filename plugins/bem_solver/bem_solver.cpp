@@ -135,7 +135,7 @@ std::unique_ptr<Solution> BemSolver::solve(const SolveProblem& problem, const Pa
     co.tolerance = options.tolerance;
     co.threads = data.threads;
     co.max_iterations = options.max_iterations;
-    const CompressedPlan plan = plan_compressed(data.mesh, co);
+    const CompressedPlan plan = plan_compressed(data.mesh, data.elastic, data.evaluation.quadrature, co);
     if (memory_limit > 0 && plan.estimated_bytes > memory_limit)
       refuse("compressed solver", nodes, plan.estimated_bytes, memory_limit,
              "raise the tolerance (now " + std::to_string(options.tolerance) +
@@ -143,6 +143,7 @@ std::unique_ptr<Solution> BemSolver::solve(const SolveProblem& problem, const Pa
     const Eigen::MatrixXd X = solve_compressed(plan, data.mesh, data.elastic, data.evaluation.quadrature, co,
                                                progress, report, data.compressed);
     data.compressed.estimated_bytes = plan.estimated_bytes;
+    data.compressed.estimated_matrix_bytes = plan.matrix_bytes;
     data.stats.assembly_seconds = data.compressed.assembly_seconds;
     linear_solve_seconds = data.compressed.solve_seconds;
     store_displacements(X, data.displacements);

@@ -21,19 +21,49 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Rank an admissible block is expected to need at relative accuracy eps
-// (measured on spheres and openings with eta = 1, see bench/bem).
-double expected_rank(double eps) {
-  return 3.0 * (4.0 + 1.5 * std::log10(1.0 / eps));
+// Size class of a far block: log2 of its larger cluster.
+int size_class(const ClusterTree& tree, const BlockLeaf& l) {
+  const std::size_t n = std::max(tree.clusters[l.row].size(), tree.clusters[l.col].size());
+  int c = 0;
+  while ((std::size_t(2) << c) <= n) ++c;
+  return c;
 }
 
-double leaf_bytes(const ClusterTree& rows, const ClusterTree& cols, int row_dofs, int col_dofs,
-                  const std::vector<BlockLeaf>& leaves, double rank) {
+// Bytes H will take: the near blocks exactly, each far block at the mean
+// rank that ACA + recompression reach on a sample of the far blocks of
+// its size class (every k-th of the class, about 16 a class), since the
+// ranks depend on the geometry (22 on a sphere, 60 between the faces of
+// a block of stopes at 1e-5) more than on the tolerance alone.
+double sampled_matrix_bytes(const ClusterTree& nodes, const std::vector<BlockLeaf>& leaves,
+                            const StripKernel& kernel, double eps) {
+  constexpr std::size_t kSamplesPerClass = 16;
+  std::vector<std::vector<std::size_t>> by_class;
+  for (std::size_t k = 0; k < leaves.size(); ++k) {
+    if (!leaves[k].admissible) continue;
+    const int c = size_class(nodes, leaves[k]);
+    if (c >= static_cast<int>(by_class.size())) by_class.resize(c + 1);
+    by_class[c].push_back(k);
+  }
   double words = 0;
-  for (const BlockLeaf& l : leaves) {
-    const double m = row_dofs * double(rows.clusters[l.row].size()),
-                 n = col_dofs * double(cols.clusters[l.col].size());
-    words += l.admissible ? std::min(rank * (m + n), m * n) : m * n;
+  for (const BlockLeaf& l : leaves)
+    if (!l.admissible)
+      words += 9.0 * double(nodes.clusters[l.row].size()) * double(nodes.clusters[l.col].size());
+  for (const std::vector<std::size_t>& members : by_class) {
+    if (members.empty()) continue;
+    const std::size_t stride = std::max<std::size_t>(1, members.size() / kSamplesPerClass);
+    double sampled_words = 0, sampled_full = 0;  // stored, and as (m + n) of each sample
+    for (std::size_t s = stride / 2; s < members.size(); s += stride) {
+      const BlockLeaf& l = leaves[members[s]];
+      const HBlock b = build_block(kernel, nodes, nodes, l, eps, true);
+      sampled_words += double(b.bytes()) / sizeof(double);
+      sampled_full += 3.0 * double(nodes.clusters[l.row].size() + nodes.clusters[l.col].size());
+    }
+    const double rank = sampled_words / sampled_full;  // words per row + column
+    for (std::size_t k : members) {
+      const double m = 3.0 * double(nodes.clusters[leaves[k].row].size()),
+                   n = 3.0 * double(nodes.clusters[leaves[k].col].size());
+      words += std::min(rank * (m + n), m * n);
+    }
   }
   return 8 * words;
 }
@@ -87,7 +117,8 @@ struct ClusterJacobi {
 
 }  // namespace
 
-CompressedPlan plan_compressed(const BoundaryMesh& mesh, const CompressedOptions& o) {
+CompressedPlan plan_compressed(const BoundaryMesh& mesh, const ElasticConstants& elastic,
+                               const QuadratureSettings& quadrature, const CompressedOptions& o) {
   CompressedPlan plan;
   std::vector<Box> element_boxes(mesh.elements.size());
   for (std::size_t e = 0; e < mesh.elements.size(); ++e)
@@ -100,17 +131,17 @@ CompressedPlan plan_compressed(const BoundaryMesh& mesh, const CompressedOptions
   }
   plan.nodes = build_cluster_tree(mesh.nodes, node_supports, o.leaf_size);
   plan.leaves = build_block_leaves(plan.nodes, plan.nodes, o.eta);
-  const double rank = expected_rank(0.25 * o.tolerance);
+  const TractionKernel kernel(CollocationContext{mesh, elastic, quadrature}, plan.nodes);
+  // The sample's ranks stand for their classes within a few per cent
+  // (test_bem_compressed); 10% more keeps the estimate above what is stored.
+  plan.matrix_bytes =
+      1.1 * sampled_matrix_bytes(plan.nodes, plan.leaves, kernel, 0.25 * o.tolerance);
   const double n_dof = 3.0 * mesh.nodes.size();
-  // The ranks are expected from the tolerance on spheres; irregular models
-  // (a row of caverns) stored up to 6% more (4.89 GB against 4.62 GB at
-  // 23,772 nodes), so the estimate that decides a refusal allows 15% more.
-  const double h_bytes = 1.15 * leaf_bytes(plan.nodes, plan.nodes, 3, 3, plan.leaves, rank);
   const double krylov_bytes = 8.0 * (o.restart + 3) * n_dof * kBasisCount;
   double jacobi_bytes = 0;
   for (int leaf : plan.nodes.leaves)
     jacobi_bytes += 8.0 * std::pow(3.0 * plan.nodes.clusters[leaf].size(), 2);
-  plan.estimated_bytes = h_bytes + krylov_bytes + jacobi_bytes;
+  plan.estimated_bytes = plan.matrix_bytes + krylov_bytes + jacobi_bytes;
   return plan;
 }
 
@@ -169,6 +200,8 @@ Eigen::MatrixXd solve_compressed(const CompressedPlan& plan, const BoundaryMesh&
     stages.recompression_cpu += recompression_cpu[a];
     stages.aca_mean_rank += aca_rank[a];
     low_rank += H.blocks()[admissible[a]].low_rank;
+    const BlockLeaf& leaf = plan.leaves[admissible[a]];
+    stages.far_span += double(nodes.clusters[leaf.row].size() + nodes.clusters[leaf.col].size());
   }
   if (low_rank) stages.aca_mean_rank /= double(low_rank);
   set_diagonal_from_row_sums(H, o.threads);

@@ -23,15 +23,19 @@ struct CompressedOptions {
   int restart = 60;
 };
 
-// The cluster trees and block leaves: cheap to build, and enough to
-// estimate the memory before anything large is allocated.
+// The cluster trees and block leaves, and the memory the solve will take,
+// estimated before anything large is allocated (a sample of the far
+// blocks is built for their ranks: about 1% of the far field's time).
 struct CompressedPlan {
   ClusterTree nodes;
   std::vector<BlockLeaf> leaves;
-  double estimated_bytes = 0;
+  double matrix_bytes = 0;     // H, from the ranks of a sample of its far blocks
+  double estimated_bytes = 0;  // H, the Krylov basis and the block Jacobi factors
 };
 
-CompressedPlan plan_compressed(const BoundaryMesh& mesh, const CompressedOptions& options);
+CompressedPlan plan_compressed(const BoundaryMesh& mesh, const ElasticConstants& elastic,
+                               const QuadratureSettings& quadrature,
+                               const CompressedOptions& options);
 
 // Where the time of a compressed solve goes, stage by stage.
 struct CompressedStages {
@@ -40,6 +44,9 @@ struct CompressedStages {
   // Parts of `far`: thread CPU summed over the blocks; mean rank of the
   // crosses before recompression.
   double aca_cpu = 0, recompression_cpu = 0, aca_mean_rank = 0;
+  // Sum over the far blocks of their row and column nodes: what the far
+  // field's cost and storage follow (N times the block tree's levels).
+  double far_span = 0;
   StageTime diagonal;        // H_ii from the row sums
   StageTime loads;           // the right-hand sides (fast_loads.h)
   StageTime preconditioner;  // LU of the diagonal leaves
@@ -54,7 +61,8 @@ struct CompressedFigures {
   int max_rank = 0;
   std::size_t low_rank_blocks = 0, dense_blocks = 0;
   double assembly_seconds = 0, solve_seconds = 0;
-  double estimated_bytes = 0;  // the plan's estimate, for comparison
+  double estimated_bytes = 0;         // the plan's estimate, for comparison
+  double estimated_matrix_bytes = 0;  // its part for H (against matrix_bytes)
   CompressedStages stages;
 };
 

@@ -306,6 +306,27 @@ TEST_CASE("compressed solve: the same result for one or two threads, auto switch
         "dense LU");
 }
 
+// Two stopes (closed boxes) with a 10 m pillar between them: flat faces
+// facing each other need higher ranks than a sphere.
+std::vector<TriangleSurface> two_stopes() {
+  return {closed_box({0, 0, 0}, {15, 25, 30}, 2.5), closed_box({25, 0, 0}, {40, 25, 30}, 2.5)};
+}
+
+TEST_CASE("the estimate of the matrix is never below what is stored, and close to it") {
+  const auto model = GENERATE(as<std::string>{}, "sphere", "openings", "stopes");
+  const std::vector<TriangleSurface> shapes = model == "sphere"     ? std::vector{icosphere(1.0, 4)}
+                                              : model == "openings" ? cluster_of_openings()
+                                                                    : two_stopes();
+  const auto solution = run_solver(shapes, general_field(), kRock, with_method("compressed"));
+  const auto& f = dynamic_cast<const BemSolution&>(*solution).data().compressed;
+  std::printf("%s, %zu nodes: H estimated %.1f MB, stored %.1f MB (mean rank %.1f)\n",
+              model.c_str(), solution->stats().nodes, f.estimated_matrix_bytes / 1e6,
+              f.matrix_bytes / 1e6, f.mean_rank);
+  CHECK(f.estimated_matrix_bytes >= f.matrix_bytes);
+  CHECK(f.estimated_matrix_bytes <= 1.2 * f.matrix_bytes);
+  CHECK(f.estimated_bytes > f.estimated_matrix_bytes);  // the Krylov basis and Jacobi on top
+}
+
 TEST_CASE("a model that would not fit in memory is refused with the estimate and what to change") {
   ParamValues tight = with_method("compressed");
   tight.set("memory_limit", 0.001);  // 1 MB
