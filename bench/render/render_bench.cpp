@@ -9,14 +9,16 @@
 // four-sample rows are the still frame's cost.
 //
 //   bench_render [MODEL] [--width W --height H] [--picture FILE.png] [--spacing S]
-//   bench_render --events N [--width W --height H] [--picture FILE.png]
+//   bench_render --events N [--width W --height H] [--picture FILE.png] [--no-occlusion]
 //
 // --events N: instead of the model, N seismic events (a synthetic
 // catalogue: 200 m cube, Gutenberg-Richter magnitudes with b = 1, 30 days)
 // drawn as spheres sized and coloured by magnitude (impostors: a plain
 // point under 1.5 px radius, else a sprite or quad shaded as the sphere);
 // prints the time to build the event layer (what a time-window slider
-// costs per move, half the window shown) and the orbit's frame times.
+// costs per move, half the window shown), the orbit's frame times and how
+// many spheres a frame left out as hidden behind nearer ones
+// (render/sphere_occlusion.h; --no-occlusion draws them all).
 //
 // Besides wall-clock frame times it prints the process CPU time per frame
 // (all threads, llvmpipe's rasteriser threads included): on a machine
@@ -46,6 +48,7 @@
 #include <numeric>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 using namespace adit;
@@ -83,39 +86,52 @@ core::GridSpec grid_around(const core::Document& document, double spacing) {
 struct Run {
   int width, height, samples;
   double mean = 0, median = 0, worst = 0, cpu = 0;
+  bool occlusion = true;  // hidden spheres left out (render/sphere_occlusion.h)
+  double hidden = 0;      // spheres left out as hidden, per frame
 };
 
-// 36 frames orbiting the scene, each timed.
-void orbit(render::GlEngine& engine, render::SceneRenderer& renderer, const render::Scene& scene, Run& run,
-           const std::string& picture) {
-  engine.set_samples(run.samples);
-  run.samples = engine.samples();
+// 36 frames orbiting the scene, each timed. Runs of one picture size and
+// sample count take turns at each camera position (a fair comparison on a
+// machine shared with other work); each says whether hidden spheres are
+// left out.
+void orbit(render::GlEngine& engine, render::SceneRenderer& renderer, const render::Scene& scene,
+           const std::vector<Run*>& runs, const std::string& picture) {
+  Run& first = *runs.front();
+  engine.set_samples(first.samples);
+  for (Run* run : runs) run->samples = engine.samples();
   render::FrameSettings frame;
-  frame.width = run.width;
-  frame.height = run.height;
+  frame.width = first.width;
+  frame.height = first.height;
   frame.camera.set_axes(scene.axes);
   frame.camera.set_view(render::ViewPreset::Iso);
-  frame.camera.fit(renderer.bounds(scene), float(run.width) / float(run.height));
+  frame.camera.fit(renderer.bounds(scene), float(first.width) / float(first.height));
   renderer.draw(scene, frame);  // warm-up: framebuffer, shaders
   engine.finish();
   const int steps = 36;
-  std::vector<double> frame_ms;
-  double cpu_ms = 0;
+  std::vector<std::vector<double>> frame_ms(runs.size());
+  std::vector<double> cpu_ms(runs.size(), 0.0);
   for (int s = 0; s < steps; ++s) {
     frame.camera.orbit(2.0f * 3.14159265f / steps, 0.0f);
-    const auto tf = Clock::now();
-    const double cf = process_cpu_ms();
-    renderer.draw(scene, frame);
-    engine.finish();
-    frame_ms.push_back(ms_since(tf));
-    cpu_ms += process_cpu_ms() - cf;
-    if (s == steps / 8 && !picture.empty()) render::write_png(engine.read_pixels(), picture);
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      engine.set_sphere_occlusion(runs[r]->occlusion);
+      const auto tf = Clock::now();
+      const double cf = process_cpu_ms();
+      renderer.draw(scene, frame);
+      engine.finish();
+      frame_ms[r].push_back(ms_since(tf));
+      cpu_ms[r] += process_cpu_ms() - cf;
+      runs[r]->hidden += double(engine.hidden_spheres()) / steps;
+      if (r == 0 && s == steps / 8 && !picture.empty()) render::write_png(engine.read_pixels(), picture);
+    }
   }
-  std::sort(frame_ms.begin(), frame_ms.end());
-  run.mean = std::accumulate(frame_ms.begin(), frame_ms.end(), 0.0) / frame_ms.size();
-  run.median = frame_ms[frame_ms.size() / 2];
-  run.worst = frame_ms.back();
-  run.cpu = cpu_ms / steps;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    std::vector<double>& ms = frame_ms[r];
+    std::sort(ms.begin(), ms.end());
+    runs[r]->mean = std::accumulate(ms.begin(), ms.end(), 0.0) / ms.size();
+    runs[r]->median = ms[ms.size() / 2];
+    runs[r]->worst = ms.back();
+    runs[r]->cpu = cpu_ms[r] / steps;
+  }
 }
 
 void print_run(const Run& run) {
@@ -125,7 +141,7 @@ void print_run(const Run& run) {
               run.samples == 1 ? "; target < 33 ms" : "");
 }
 
-int events_bench(std::size_t count, int width, int height, const std::string& picture) {
+int events_bench(std::size_t count, int width, int height, const std::string& picture, bool occlusion) {
   std::mt19937_64 random(13);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::exponential_distribution<double> above(std::log(10.0));  // b = 1
@@ -161,7 +177,15 @@ int events_bench(std::size_t count, int width, int height, const std::string& pi
 
   auto context = render::create_egl_surfaceless_context();
   render::GlEngine engine;
-  std::vector<Run> runs = {{width, height, 4}, {width, height, 1}, {970, 620, 4}, {970, 620, 1}};
+  const bool occlude = occlusion && engine.sphere_occlusion();
+  // With and without leaving hidden spheres out, frame by frame.
+  std::vector<Run> runs;
+  for (const auto& [w, h, samples] : {std::tuple{width, height, 4}, {width, height, 1}, {970, 620, 4}, {970, 620, 1}})
+    for (const bool on : {true, false})
+      if (occlude || !on) {
+        runs.push_back(Run{w, h, samples});
+        runs.back().occlusion = on;
+      }
   t0 = Clock::now();
   double upload_ms = 0;
   {
@@ -169,7 +193,11 @@ int events_bench(std::size_t count, int width, int height, const std::string& pi
     renderer.upload(scene);
     engine.finish();
     upload_ms = ms_since(t0);
-    for (Run& run : runs) orbit(engine, renderer, scene, run, &run == &runs.front() ? picture : "");
+    for (std::size_t r = 0; r < runs.size(); r += occlude ? 2 : 1) {
+      std::vector<Run*> turns{&runs[r]};
+      if (occlude) turns.push_back(&runs[r + 1]);
+      orbit(engine, renderer, scene, turns, r == 0 ? picture : "");
+    }
   }
   for (const std::string& e : engine.take_errors()) std::cerr << "bench_render: " << e << "\n";
   std::printf("events             %zu spheres, impostors (points, sprites or quads by size on screen)\n", count);
@@ -177,7 +205,16 @@ int events_bench(std::size_t count, int width, int height, const std::string& pi
   std::printf("event layer built  %.1f ms (all events), %.1f ms (a 15-day window, half of them)\n", build_ms,
               window_ms);
   std::printf("uploaded           %.1f ms\n", upload_ms);
-  for (const Run& run : runs) print_run(run);
+  std::printf("hidden spheres     %s\n",
+              occlude ? "left out, and drawn in the next row, frame by frame at the same camera"
+                      : "drawn (--no-occlusion, or a hardware renderer)");
+  for (const Run& run : runs) {
+    print_run(run);
+    if (run.occlusion)
+      std::printf("  %.0f of %zu spheres left out as hidden a frame\n", run.hidden, count);
+    else if (occlude)
+      std::printf("  every sphere drawn\n");
+  }
   return 0;
 }
 
@@ -189,20 +226,22 @@ int main(int argc, char** argv) {
   int width = 1280, height = 800;
   double spacing = 3.0;
   std::size_t events = 0;
+  bool occlusion = true;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--events" && i + 1 < argc) {
       events = std::stoul(argv[++i]);
       continue;
     }
-    if (arg == "--width" && i + 1 < argc) width = std::stoi(argv[++i]);
+    if (arg == "--no-occlusion") occlusion = false;
+    else if (arg == "--width" && i + 1 < argc) width = std::stoi(argv[++i]);
     else if (arg == "--height" && i + 1 < argc) height = std::stoi(argv[++i]);
     else if (arg == "--picture" && i + 1 < argc) picture = argv[++i];
     else if (arg == "--spacing" && i + 1 < argc) spacing = std::stod(argv[++i]);
     else model = arg;
   }
   try {
-    if (events > 0) return events_bench(events, width, height, picture);
+    if (events > 0) return events_bench(events, width, height, picture, occlusion);
     core::PluginRegistry registry(core::PluginRegistry::standard_folders());
     registry.rescan();
     core::Document document;
@@ -247,10 +286,11 @@ int main(int argc, char** argv) {
     // default 1280 x 800 window; with and without 4x multisampling.
     // (samples() reports what the engine draws with; 1 is really one.)
     std::vector<Run> runs = {{width, height, 4}, {width, height, 1}, {970, 620, 4}, {970, 620, 1}};
+    for (Run& run : runs) run.occlusion = engine.sphere_occlusion();
     {
       render::SceneRenderer renderer(engine);
       renderer.upload(scene);
-      for (Run& run : runs) orbit(engine, renderer, scene, run, &run == &runs.front() ? picture : "");
+      for (Run& run : runs) orbit(engine, renderer, scene, {&run}, &run == &runs.front() ? picture : "");
     }
     for (const std::string& e : engine.take_errors()) std::cerr << "bench_render: " << e << "\n";
     std::printf("model              %s\n", model.c_str());

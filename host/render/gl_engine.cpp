@@ -8,6 +8,7 @@
 #include "render/font.h"
 #include "render/gl_frame_targets.h"
 #include "render/gl_shaders.h"
+#include "render/sphere_occlusion.h"
 #include "render/render_geometry_checks.h"
 #include "render/overlay.h"
 #include "render/shapes.h"
@@ -40,9 +41,10 @@ struct GpuMesh {
   MeshKind kind = MeshKind::Triangles;
   GLuint vao = 0;
   // Spheres: centre, radius and scalar of each (5 floats, as uploaded),
-  // and a VAO reading the frame's large ones per instance (quads).
+  // a VAO reading the frame's large ones per instance (quads) and one
+  // reading the frame's unhidden ones per vertex (render/sphere_occlusion.h).
   std::vector<float> spheres;
-  GLuint instanced_vao = 0;
+  GLuint instanced_vao = 0, shown_vao = 0;
   std::vector<GLuint> buffers;
   GLsizei index_count = 0, instance_count = 0;
   bool has_normals = false, has_scalars = false;
@@ -100,6 +102,7 @@ GpuMesh upload_arrays(MeshKind kind, const std::vector<float>& positions, const 
 void destroy(GpuMesh& gpu) {
   glDeleteVertexArrays(1, &gpu.vao);
   if (gpu.instanced_vao) glDeleteVertexArrays(1, &gpu.instanced_vao);
+  if (gpu.shown_vao) glDeleteVertexArrays(1, &gpu.shown_vao);
   glDeleteBuffers(static_cast<GLsizei>(gpu.buffers.size()), gpu.buffers.data());
   gpu = GpuMesh{};
 }
@@ -190,6 +193,12 @@ struct GlEngine::Impl {
   // programs by variant and pass (pass << 8 | variant).
   std::map<unsigned, GLuint> mesh_programs, sphere_programs;
   float sprite_radius_limit = kSpriteRadiusLimit;
+  // Leave out plain-point spheres hidden behind others (a software
+  // renderer's cost is per point); and its working buffers.
+  bool sphere_occlusion = false;
+  SphereOcclusion occlusion;
+  std::vector<float> shown_spheres, large_spheres;
+  std::size_t hidden_spheres = 0;  // left out in the last frame
   glm::mat4 projection{1.0f};  // of the frame being drawn
   // The transparent pass's weight depth range (u_depth_near, u_depth_far).
   float oit_depth_near = 0.0f, oit_depth_far = 1.0f;
@@ -267,6 +276,7 @@ GlEngine::GlEngine() : impl_(std::make_unique<Impl>()) {
   glGetFloatv(GL_POINT_SIZE_RANGE, point_sizes);
   m.sprite_radius_limit = std::clamp(0.5f * (point_sizes[1] - 3.0f), kLodRadius, kSpriteRadiusLimit);
   m.sphere_program(kUseScalars | kBands | kLit | kOit, SpherePass::Sprite);
+  m.sphere_occlusion = software_renderer();
 }
 
 GlEngine::~GlEngine() {
@@ -396,15 +406,17 @@ MeshId GlEngine::upload_spheres(const SphereSet& spheres) {
     gpu.spheres.insert(gpu.spheres.end(),
                        {c.x, c.y, c.z, spheres.radii[i], spheres.scalars.empty() ? 0.0f : spheres.scalars[i]});
   }
-  // Points read every sphere per vertex; quads the frame's large ones per
-  // instance, from a buffer of their own.
+  // Points read every sphere per vertex (or, on a software renderer, the
+  // frame's unhidden ones from a buffer of their own); quads the frame's
+  // large ones per instance, from another.
   gpu.buffers.push_back(make_buffer(GL_ARRAY_BUFFER, gpu.spheres.data(), gpu.spheres.size() * sizeof(float)));
   gpu.buffers.push_back(make_buffer(GL_ARRAY_BUFFER, nullptr, 0));
+  gpu.buffers.push_back(make_buffer(GL_ARRAY_BUFFER, nullptr, 0));
   const GLsizei stride = 5 * sizeof(float);
-  for (GLuint* vao : {&gpu.vao, &gpu.instanced_vao}) {
+  for (GLuint* vao : {&gpu.vao, &gpu.instanced_vao, &gpu.shown_vao}) {
     glGenVertexArrays(1, vao);
     glBindVertexArray(*vao);
-    glBindBuffer(GL_ARRAY_BUFFER, gpu.buffers[vao == &gpu.vao ? 0 : 1]);
+    glBindBuffer(GL_ARRAY_BUFFER, gpu.buffers[vao == &gpu.vao ? 0 : vao == &gpu.instanced_vao ? 1 : 2]);
     float_attribute(0, 4, stride, 0);
     float_attribute(1, 1, stride, 4 * sizeof(float));
     if (vao == &gpu.instanced_vao) {
@@ -446,6 +458,7 @@ void GlEngine::begin_frame(const FrameSettings& frame) {
   m.targets.prepare(frame.width, frame.height, m.samples);
   m.frame = frame;
   m.in_frame = true;
+  m.hidden_spheres = 0;
   m.queue.clear();
   m.bars.clear();
   m.triad.reset();
@@ -742,6 +755,10 @@ void GlEngine::set_samples(int samples) {
 
 int GlEngine::samples() const { return impl_->samples; }
 
+void GlEngine::set_sphere_occlusion(bool on) { impl_->sphere_occlusion = on; }
+bool GlEngine::sphere_occlusion() const { return impl_->sphere_occlusion; }
+std::size_t GlEngine::hidden_spheres() const { return impl_->hidden_spheres; }
+
 void GlEngine::finish() { glFinish(); }
 
 Image GlEngine::read_pixels() {
@@ -773,25 +790,6 @@ GLuint GlEngine::Impl::sphere_program(unsigned variant, SpherePass pass) {
   return program;
 }
 
-namespace {
-
-// The radius on the screen (pixels) that kSphereVertex finds for a sphere
-// at view-space centre c: half the larger side of its exact rectangle; 0
-// when the eye is inside it (not drawn).
-float screen_radius(glm::vec3 c, float r, const glm::mat4& projection, glm::vec2 viewport) {
-  if (projection[3][3] == 1.0f)  // orthographic
-    return 0.5f * r * std::max(projection[0][0] * viewport.x, projection[1][1] * viewport.y);
-  const float d = -c.z;
-  if (d <= r * 1.001f) return 0.0f;
-  auto extent = [&](float a, float scale) {  // tangent slopes' spread, in NDC
-    const float k = r * std::sqrt(std::max(a * a + d * d - r * r, 0.0f));
-    return 2.0f * k / (d * d - r * r) * scale;
-  };
-  return 0.25f * std::max(extent(c.x, projection[0][0]) * viewport.x, extent(c.y, projection[1][1]) * viewport.y);
-}
-
-}  // namespace
-
 void GlEngine::Impl::draw_spheres(GpuMesh& mesh, const DrawStyle& style, const glm::mat4& view) {
   if (mesh.instance_count == 0) return;
   const bool scalars = style.use_scalars && mesh.has_scalars && style.scalars.max > style.scalars.min;
@@ -800,15 +798,19 @@ void GlEngine::Impl::draw_spheres(GpuMesh& mesh, const DrawStyle& style, const g
   if (scalars) variant |= kUseScalars | (style.scalars.bands > 0 ? kBands : 0u);
   if (opacity < 1.0f) variant |= kOit;
   const glm::vec2 viewport(float(frame.width), float(frame.height));
-  // The large ones are picked here, with a margin (the vertex shader has
-  // the last word): an instanced draw of every sphere would cost a software
-  // renderer far more than the few quads it draws.
-  std::vector<float> large;
-  for (std::size_t i = 0; i < mesh.spheres.size(); i += 5) {
-    const glm::vec3 c(view * glm::vec4(mesh.spheres[i], mesh.spheres[i + 1], mesh.spheres[i + 2], 1.0f));
-    if (screen_radius(c, mesh.spheres[i + 3], projection, viewport) >= 0.9f * sprite_radius_limit)
-      large.insert(large.end(), mesh.spheres.begin() + std::ptrdiff_t(i), mesh.spheres.begin() + std::ptrdiff_t(i + 5));
-  }
+  // The large ones are picked here (an instanced draw of every sphere
+  // would cost a software renderer far more than the few quads it draws)
+  // and, on a software renderer, the plain points nearer ones hide are
+  // left out (its cost is per point).
+  SphereFrame selection;
+  selection.view = view;
+  selection.projection = projection;
+  selection.viewport = viewport;
+  selection.point_radius = kLodRadius;
+  selection.large_radius = sprite_radius_limit;
+  selection.occlude = sphere_occlusion && opacity >= 1.0f && targets.samples() == 1;
+  hidden_spheres += occlusion.select(mesh.spheres, selection, shown_spheres, large_spheres);
+  const std::vector<float>& large = large_spheres;
   const glm::mat4 inverse_projection = glm::inverse(projection);
   struct Pass {
     SpherePass kind;
@@ -818,6 +820,15 @@ void GlEngine::Impl::draw_spheres(GpuMesh& mesh, const DrawStyle& style, const g
                          {SpherePass::Sprite, kLodRadius, sprite_radius_limit},
                          {SpherePass::Quad, sprite_radius_limit, std::numeric_limits<float>::infinity()}};
   glEnable(GL_PROGRAM_POINT_SIZE);
+  GLsizei points = mesh.instance_count;
+  GLuint point_vao = mesh.vao;
+  if (selection.occlude) {
+    glBindBuffer(GL_ARRAY_BUFFER, mesh.buffers[2]);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(shown_spheres.size() * sizeof(float)), shown_spheres.data(),
+                 GL_STREAM_DRAW);
+    points = GLsizei(shown_spheres.size() / 5);
+    point_vao = mesh.shown_vao;
+  }
   for (const Pass& pass : passes) {
     if (pass.kind == SpherePass::Quad && large.empty()) continue;
     GLuint p = 0;
@@ -841,8 +852,8 @@ void GlEngine::Impl::draw_spheres(GpuMesh& mesh, const DrawStyle& style, const g
       glBindVertexArray(mesh.instanced_vao);
       glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(large.size() / 5));
     } else {
-      glBindVertexArray(mesh.vao);
-      glDrawArrays(GL_POINTS, 0, mesh.instance_count);
+      glBindVertexArray(point_vao);
+      glDrawArrays(GL_POINTS, 0, points);
     }
   }
   glDisable(GL_PROGRAM_POINT_SIZE);

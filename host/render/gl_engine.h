@@ -6,6 +6,7 @@
 
 #include "render/render_engine.h"
 
+#include <cstddef>
 #include <map>
 #include <memory>
 
@@ -41,6 +42,13 @@ class GlEngine final : public RenderEngine {
   // frame's picture stays readable meanwhile.
   void set_samples(int samples);
   int samples() const;
+  // Spheres drawn as plain points that nearer ones hide are left out
+  // (render/sphere_occlusion.h): on by default on a software renderer,
+  // whose cost is per point; the picture is the same either way.
+  void set_sphere_occlusion(bool on);
+  bool sphere_occlusion() const;
+  // How many spheres the last frame left out.
+  std::size_t hidden_spheres() const;
   // Waits until every queued command has run (for timing frames).
   void finish();
   // Problems met since the last call (bad meshes, GL errors), for the log.

@@ -133,3 +133,8 @@ set_tests_properties(adit_render_level_plan_solves_only_for_stresses PROPERTIES 
 
 # Kept results off, as for the Catch tests (tests/CMakeLists.txt).
 adit_tests_without_kept_results()
+
+# Impostor spheres hidden behind others left out on a software renderer:
+# which (no OpenGL), and that the picture does not change (EGL).
+adit_add_test(render_sphere_occlusion_test SOURCES sphere_occlusion_test.cpp sphere_occlusion_picture_test.cpp
+              LIBRARIES adit_render)
