@@ -1,8 +1,7 @@
 #include "fast_field.h"
 
-#include "chebyshev_box.h"
 #include "cluster_tree.h"
-#include "far_pairs.h"
+#include "far_pair_sum.h"
 #include "parallel.h"
 #include "point_source.h"
 
@@ -13,11 +12,37 @@ namespace adit::bem {
 
 namespace {
 
-void add_raw(const RawEvaluation& from, double w, RawEvaluation& to) {
-  for (int c = 0; c < 6; ++c) to.stress[c] += w * from.stress[c];
-  to.displacement = to.displacement + w * from.displacement;
-  to.winding += w * from.winding;
-}
+// Stress, displacement and winding number at points (far_pair_sum.h).
+struct FieldPayload {
+  using Source = PointSource;
+  using Value = RawEvaluation;
+  const BoundaryMesh& mesh;
+  const ElasticConstants& elastic;
+  const CurrentBoundaryState& state;
+  const QuadratureSettings& quad;
+  std::vector<PointSource> sources;  // of each element
+
+  FieldPayload(const BoundaryMesh& m, const ElasticConstants& e, const CurrentBoundaryState& s,
+               const QuadratureSettings& q)
+      : mesh(m), elastic(e), state(s), quad(q), sources(m.elements.size()) {
+    for (std::size_t k = 0; k < sources.size(); ++k) sources[k] = point_source(state.far[k]);
+  }
+  const PointSource& source(std::uint32_t e) const { return sources[e]; }
+  void add_source(const PointSource& s, Vec3 x, RawEvaluation& out) const {
+    add_point_source(elastic, s.strength, s.position, x, out);
+  }
+  void add_far(std::uint32_t e, Vec3 x, RawEvaluation& out) const {
+    bem::add_far(elastic, state.far[e], x, out);
+  }
+  void add_near(std::uint32_t e, std::uint32_t, Vec3 x, RawEvaluation& out) const {
+    add_element(mesh, elastic, state, quad, x, e, out);
+  }
+  static void add_scaled(RawEvaluation& to, const RawEvaluation& from, double w) {
+    for (int c = 0; c < 6; ++c) to.stress[c] += w * from.stress[c];
+    to.displacement = to.displacement + w * from.displacement;
+    to.winding += w * from.winding;
+  }
+};
 
 }  // namespace
 
@@ -62,115 +87,10 @@ std::vector<PointEvaluation> evaluate_points_fast(
   // Pairs of about equal size: the larger of the two clusters is split
   // (the grid's tree is much deeper than the elements').
   const FarPairPlan plan = plan_far_pairs(targets, elements, admissible, n_nodes);
-  const auto& near_of = plan.near_of;
-  const auto& far_of = plan.far_of;
-  const auto& needs_sources = plan.needs_sources;
-  const auto& has_local = plan.has_local;
-
-  // Chebyshev sources of the element clusters that need them.
-  std::vector<PointSource> element_source(mesh.elements.size());
-  for (std::size_t e = 0; e < mesh.elements.size(); ++e)
-    element_source[e] = point_source(state.far[e]);
-  std::vector<std::vector<PointSource>> cluster_sources(elements.clusters.size());
-  std::vector<int> source_clusters;
-  for (std::size_t c = 0; c < elements.clusters.size(); ++c)
-    if (needs_sources[c]) source_clusters.push_back(static_cast<int>(c));
-  parallel_chunks(source_clusters.size(), settings.threads, progress, "gathering far-field sources",
-                  [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
-                    std::vector<double> w(n_nodes);
-                    for (std::size_t k = begin; k < end && !counter.stop; ++k) {
-                      const Cluster& c = elements.clusters[source_clusters[k]];
-                      const ChebyshevBox box(c.box, p);
-                      std::vector<PointSource>& out = cluster_sources[source_clusters[k]];
-                      out.assign(n_nodes, PointSource{});
-                      for (int m = 0; m < n_nodes; ++m) out[m].position = box.node(m);
-                      for (std::uint32_t q = c.begin; q < c.end; ++q) {
-                        const PointSource& s = element_source[elements.order[q]];
-                        box.weights(s.position, w.data());
-                        for (int m = 0; m < n_nodes; ++m) out[m].add_scaled(s, w[m]);
-                      }
-                      ++counter.done;
-                    }
-                  });
-
-  // Fields at the Chebyshev nodes of target clusters, from their far pairs.
-  std::vector<std::vector<RawEvaluation>> local(targets.clusters.size());
-  std::vector<int> local_clusters;
-  for (std::size_t c = 0; c < targets.clusters.size(); ++c)
-    if (has_local[c]) local_clusters.push_back(static_cast<int>(c));
-  parallel_chunks(local_clusters.size(), settings.threads, progress, "evaluating the far field",
-                  [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
-                    for (std::size_t k = begin; k < end && !counter.stop; ++k) {
-                      const int b = local_clusters[k];
-                      const ChebyshevBox box(targets.clusters[b].box, p);
-                      std::vector<RawEvaluation>& out = local[b];
-                      out.assign(n_nodes, RawEvaluation{});
-                      for (const FarPair& pair : far_of[b]) {
-                        const Cluster& c = elements.clusters[pair.cluster];
-                        if (pair.mode == FarMode::Targets) {
-                          for (int m = 0; m < n_nodes; ++m) {
-                            const Vec3 x = box.node(m);
-                            for (std::uint32_t q = c.begin; q < c.end; ++q)
-                              add_far(elastic, state.far[elements.order[q]], x, out[m]);
-                          }
-                        } else if (pair.mode == FarMode::Both) {
-                          const std::vector<PointSource>& sources = cluster_sources[pair.cluster];
-                          for (int m = 0; m < n_nodes; ++m) {
-                            const Vec3 x = box.node(m);
-                            for (const PointSource& s : sources)
-                              add_point_source(elastic, s.strength, s.position, x, out[m]);
-                          }
-                        }
-                      }
-                      ++counter.done;
-                    }
-                  });
-
-  // Each target leaf sums, point by point in a fixed order: its near pairs,
-  // then from the root down the direct and source-side far pairs of every
-  // cluster containing it, and the interpolated fields of those clusters.
-  const std::vector<int> parent = parents_of(targets);
-  std::vector<RawEvaluation> raw(points.size());
-  parallel_chunks(targets.leaves.size(), settings.threads, progress, "evaluating stresses",
-                  [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
-                    std::vector<double> w(n_nodes);
-                    std::vector<int> chain;
-                    for (std::size_t k = begin; k < end && !counter.stop; ++k) {
-                      const int leaf = targets.leaves[k];
-                      chain.clear();
-                      for (int c = leaf; c >= 0; c = parent[c]) chain.push_back(c);
-                      std::reverse(chain.begin(), chain.end());
-                      const Cluster& t = targets.clusters[leaf];
-                      for (std::uint32_t pos = t.begin; pos < t.end; ++pos) {
-                        const std::uint32_t point = targets.order[pos];
-                        const Vec3 x = points[point];
-                        RawEvaluation& r = raw[point];
-                        for (int col : near_of[leaf]) {
-                          const Cluster& c = elements.clusters[col];
-                          for (std::uint32_t q = c.begin; q < c.end; ++q)
-                            add_element(mesh, elastic, state, quad, x, elements.order[q], r);
-                        }
-                        for (int b : chain) {
-                          for (const FarPair& pair : far_of[b]) {
-                            const Cluster& c = elements.clusters[pair.cluster];
-                            if (pair.mode == FarMode::Direct) {
-                              for (std::uint32_t q = c.begin; q < c.end; ++q)
-                                add_far(elastic, state.far[elements.order[q]], x, r);
-                            } else if (pair.mode == FarMode::Sources) {
-                              for (const PointSource& s : cluster_sources[pair.cluster])
-                                add_point_source(elastic, s.strength, s.position, x, r);
-                            }
-                          }
-                          if (has_local[b]) {
-                            const ChebyshevBox box(targets.clusters[b].box, p);
-                            box.weights(x, w.data());
-                            for (int m = 0; m < n_nodes; ++m) add_raw(local[b][m], w[m], r);
-                          }
-                        }
-                      }
-                      ++counter.done;
-                    }
-                  });
+  const std::vector<RawEvaluation> raw = sum_far_pairs(
+      FieldPayload(mesh, elastic, state, quad), targets, points, elements, plan, p,
+      settings.threads, progress,
+      {"gathering far-field sources", "evaluating the far field", "evaluating stresses"});
 
   std::vector<PointEvaluation> results(points.size());
   parallel_chunks(points.size(), settings.threads, progress, "blending stresses at the walls",

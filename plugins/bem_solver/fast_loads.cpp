@@ -1,11 +1,9 @@
 #include "fast_loads.h"
 
-#include "chebyshev_box.h"
 #include "cluster_tree.h"
 #include "collocation_kernels.h"
-#include "far_pairs.h"
 #include "far_field_basis.h"
-#include "parallel.h"
+#include "far_pair_sum.h"
 
 #include <algorithm>
 #include <array>
@@ -63,9 +61,39 @@ void add_point_loads(const ElasticConstants& c, const Loads& s, Vec3 y, Vec3 x, 
   }
 }
 
-void add_scaled(Loads& to, const Loads& from, double w) {
+void add_loads(Loads& to, const Loads& from, double w) {
   for (std::size_t k = 0; k < to.size(); ++k) to[k] += w * from[k];
 }
+
+// The twelve loads at the nodes (far_pair_sum.h): point loads of the
+// elements' one-point rules far away, the dense assembly's rules near.
+struct LoadPayload {
+  struct Source {
+    Vec3 position;
+    Loads strength{};
+    void add_scaled(const Source& s, double w) { add_loads(strength, s.strength, w); }
+  };
+  using Value = Loads;
+  const CollocationContext& context;
+  std::vector<Source> sources;  // of each element, at its centroid
+
+  explicit LoadPayload(const CollocationContext& c) : context(c), sources(c.mesh.elements.size()) {
+    for (std::size_t e = 0; e < sources.size(); ++e)
+      sources[e] = {c.mesh.elements[e].centroid, point_loads(c.mesh.elements[e])};
+  }
+  const Source& source(std::uint32_t e) const { return sources[e]; }
+  void add_source(const Source& s, Vec3 x, Loads& out) const {
+    add_point_loads(context.elastic, s.strength, s.position, x, out);
+  }
+  void add_far(std::uint32_t e, Vec3 x, Loads& out) const { add_source(sources[e], x, out); }
+  void add_near(std::uint32_t e, std::uint32_t node, Vec3, Loads& out) const {
+    const Element& element = context.mesh.elements[e];
+    Mat3 g, g_z;
+    single_layer_from_node(context, node, element, g, g_z);
+    add_basis_loads(g, g_z, element.normal, out);
+  }
+  static void add_scaled(Loads& to, const Loads& from, double w) { add_loads(to, from, w); }
+};
 
 }  // namespace
 
@@ -103,131 +131,10 @@ Eigen::MatrixXd fast_loads(const BoundaryMesh& mesh, const ElasticConstants& ela
                                               : load_chebyshev_points_for(settings.tolerance);
   const int n_nodes = p * p * p;
   const FarPairPlan plan = plan_far_pairs(targets, elements, admissible, n_nodes);
-  const auto& near_of = plan.near_of;
-  const auto& far_of = plan.far_of;
-  const auto& needs_sources = plan.needs_sources;
-  const auto& has_local = plan.has_local;
-
-  std::vector<Loads> element_loads(mesh.elements.size());
-  for (std::size_t e = 0; e < mesh.elements.size(); ++e)
-    element_loads[e] = point_loads(mesh.elements[e]);
-
-  // Chebyshev sources of the element clusters that need them.
-  std::vector<std::vector<Loads>> cluster_sources(elements.clusters.size());
-  std::vector<std::vector<Vec3>> source_nodes(elements.clusters.size());
-  std::vector<int> source_clusters;
-  for (std::size_t c = 0; c < elements.clusters.size(); ++c)
-    if (needs_sources[c]) source_clusters.push_back(static_cast<int>(c));
-  parallel_chunks(source_clusters.size(), settings.threads, progress,
-                  "gathering the far-field loads",
-                  [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
-                    std::vector<double> w(n_nodes);
-                    for (std::size_t k = begin; k < end && !counter.stop; ++k) {
-                      const Cluster& c = elements.clusters[source_clusters[k]];
-                      const ChebyshevBox box(c.box, p);
-                      std::vector<Loads>& out = cluster_sources[source_clusters[k]];
-                      out.assign(n_nodes, Loads{});
-                      source_nodes[source_clusters[k]].resize(n_nodes);
-                      for (int m = 0; m < n_nodes; ++m)
-                        source_nodes[source_clusters[k]][m] = box.node(m);
-                      for (std::uint32_t q = c.begin; q < c.end; ++q) {
-                        const std::uint32_t e = elements.order[q];
-                        box.weights(centroids[e], w.data());
-                        for (int m = 0; m < n_nodes; ++m)
-                          add_scaled(out[m], element_loads[e], w[m]);
-                      }
-                      ++counter.done;
-                    }
-                  });
-
-  // Displacements at the Chebyshev nodes of node clusters, from their far pairs.
-  std::vector<std::vector<Loads>> local(targets.clusters.size());
-  std::vector<int> local_clusters;
-  for (std::size_t c = 0; c < targets.clusters.size(); ++c)
-    if (has_local[c]) local_clusters.push_back(static_cast<int>(c));
-  parallel_chunks(local_clusters.size(), settings.threads, progress,
-                  "integrating the far-field loads",
-                  [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
-                    for (std::size_t k = begin; k < end && !counter.stop; ++k) {
-                      const int b = local_clusters[k];
-                      const ChebyshevBox box(targets.clusters[b].box, p);
-                      std::vector<Loads>& out = local[b];
-                      out.assign(n_nodes, Loads{});
-                      for (const FarPair& pair : far_of[b]) {
-                        const Cluster& c = elements.clusters[pair.cluster];
-                        for (int m = 0; m < n_nodes; ++m) {
-                          const Vec3 x = box.node(m);
-                          if (pair.mode == FarMode::Targets) {
-                            for (std::uint32_t q = c.begin; q < c.end; ++q) {
-                              const std::uint32_t e = elements.order[q];
-                              add_point_loads(elastic, element_loads[e], centroids[e], x, out[m]);
-                            }
-                          } else if (pair.mode == FarMode::Both) {
-                            const std::vector<Loads>& sources = cluster_sources[pair.cluster];
-                            const std::vector<Vec3>& at = source_nodes[pair.cluster];
-                            for (int s = 0; s < n_nodes; ++s)
-                              add_point_loads(elastic, sources[s], at[s], x, out[m]);
-                          }
-                        }
-                      }
-                      ++counter.done;
-                    }
-                  });
-
-  // Each node leaf sums, node by node in a fixed order: its near pairs with
-  // the assembly's rules, then from the root down the direct and
-  // source-side far pairs of every cluster containing it, and the
-  // interpolated displacements of those clusters.
-  const std::vector<int> parent = parents_of(targets);
-  std::vector<Loads> sums(mesh.nodes.size(), Loads{});
-  parallel_chunks(targets.leaves.size(), settings.threads, progress, "integrating the loads",
-                  [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
-                    std::vector<double> w(n_nodes);
-                    std::vector<int> chain;
-                    for (std::size_t k = begin; k < end && !counter.stop; ++k) {
-                      const int leaf = targets.leaves[k];
-                      chain.clear();
-                      for (int c = leaf; c >= 0; c = parent[c]) chain.push_back(c);
-                      std::reverse(chain.begin(), chain.end());
-                      const Cluster& t = targets.clusters[leaf];
-                      for (std::uint32_t pos = t.begin; pos < t.end; ++pos) {
-                        const std::uint32_t node = targets.order[pos];
-                        const Vec3 x = mesh.nodes[node];
-                        Loads& out = sums[node];
-                        for (int col : near_of[leaf]) {
-                          const Cluster& c = elements.clusters[col];
-                          for (std::uint32_t q = c.begin; q < c.end; ++q) {
-                            const Element& e = mesh.elements[elements.order[q]];
-                            Mat3 g, g_z;
-                            single_layer_from_node(context, node, e, g, g_z);
-                            add_basis_loads(g, g_z, e.normal, out);
-                          }
-                        }
-                        for (int b : chain) {
-                          for (const FarPair& pair : far_of[b]) {
-                            const Cluster& c = elements.clusters[pair.cluster];
-                            if (pair.mode == FarMode::Direct) {
-                              for (std::uint32_t q = c.begin; q < c.end; ++q) {
-                                const std::uint32_t e = elements.order[q];
-                                add_point_loads(elastic, element_loads[e], centroids[e], x, out);
-                              }
-                            } else if (pair.mode == FarMode::Sources) {
-                              const std::vector<Loads>& sources = cluster_sources[pair.cluster];
-                              const std::vector<Vec3>& at = source_nodes[pair.cluster];
-                              for (int s = 0; s < n_nodes; ++s)
-                                add_point_loads(elastic, sources[s], at[s], x, out);
-                            }
-                          }
-                          if (has_local[b]) {
-                            const ChebyshevBox box(targets.clusters[b].box, p);
-                            box.weights(x, w.data());
-                            for (int m = 0; m < n_nodes; ++m) add_scaled(out, local[b][m], w[m]);
-                          }
-                        }
-                      }
-                      ++counter.done;
-                    }
-                  });
+  const std::vector<Loads> sums = sum_far_pairs(
+      LoadPayload(context), targets, mesh.nodes, elements, plan, p, settings.threads, progress,
+      {"gathering the far-field loads", "integrating the far-field loads",
+       "integrating the loads"});
 
   Eigen::MatrixXd B(3 * Eigen::Index(mesh.nodes.size()), kBasisCount);
   for (std::size_t i = 0; i < mesh.nodes.size(); ++i)
