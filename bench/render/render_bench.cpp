@@ -178,11 +178,12 @@ int events_bench(std::size_t count, int width, int height, const std::string& pi
   auto context = render::create_egl_surfaceless_context();
   render::GlEngine engine;
   const bool occlude = occlusion && engine.sphere_occlusion();
-  // With and without leaving hidden spheres out, frame by frame.
+  // Moving frames with and without leaving hidden spheres out, taking
+  // turns frame by frame (multisampled still frames draw every sphere).
   std::vector<Run> runs;
   for (const auto& [w, h, samples] : {std::tuple{width, height, 4}, {width, height, 1}, {970, 620, 4}, {970, 620, 1}})
     for (const bool on : {true, false})
-      if (occlude || !on) {
+      if (on ? occlude && samples == 1 : true) {
         runs.push_back(Run{w, h, samples});
         runs.back().occlusion = on;
       }
@@ -193,10 +194,10 @@ int events_bench(std::size_t count, int width, int height, const std::string& pi
     renderer.upload(scene);
     engine.finish();
     upload_ms = ms_since(t0);
-    for (std::size_t r = 0; r < runs.size(); r += occlude ? 2 : 1) {
-      std::vector<Run*> turns{&runs[r]};
-      if (occlude) turns.push_back(&runs[r + 1]);
-      orbit(engine, renderer, scene, turns, r == 0 ? picture : "");
+    for (std::size_t r = 0; r < runs.size();) {
+      std::vector<Run*> turns{&runs[r++]};
+      if (turns[0]->occlusion) turns.push_back(&runs[r++]);  // its pair without
+      orbit(engine, renderer, scene, turns, turns[0] == &runs.front() ? picture : "");
     }
   }
   for (const std::string& e : engine.take_errors()) std::cerr << "bench_render: " << e << "\n";
@@ -206,14 +207,14 @@ int events_bench(std::size_t count, int width, int height, const std::string& pi
               window_ms);
   std::printf("uploaded           %.1f ms\n", upload_ms);
   std::printf("hidden spheres     %s\n",
-              occlude ? "left out, and drawn in the next row, frame by frame at the same camera"
+              occlude ? "left out in moving frames, compared frame by frame with drawing them"
                       : "drawn (--no-occlusion, or a hardware renderer)");
   for (const Run& run : runs) {
     print_run(run);
     if (run.occlusion)
       std::printf("  %.0f of %zu spheres left out as hidden a frame\n", run.hidden, count);
-    else if (occlude)
-      std::printf("  every sphere drawn\n");
+    else if (occlude && run.samples == 1)
+      std::printf("  every sphere drawn (the frames above without leaving hidden ones out)\n");
   }
   return 0;
 }
