@@ -3,7 +3,8 @@
 // coloured by magnitude and cut by a wall, drawn by the engine with and
 // without leaving them out, at one and four samples a pixel and in
 // perspective and orthographic views: every pixel the same, while a good
-// part of the events is left out (at one sample a pixel).
+// part of the events is left out (at one sample a pixel); none when the
+// events are transparent.
 #include "render/document_scene.h"
 #include "render/event_layer.h"
 #include "render/gl_engine.h"
@@ -107,5 +108,13 @@ TEST_CASE("leaving hidden spheres out changes no pixel of the picture", "[egl]")
       CHECK(fewer.hidden == 0);
     CHECK(differing_pixels(all.image, fewer.image) == 0);
   }
+  // Transparent events show what is behind them: none is left out.
+  Scene transparent = scene;
+  REQUIRE(transparent.layers[0].kind == LayerKind::Spheres);
+  transparent.layers[0].style.opacity = 0.5f;
+  SceneRenderer see_through(engine);
+  see_through.upload(transparent);
+  engine.set_samples(1);
+  CHECK(draw(engine, see_through, transparent, ViewPreset::Iso, 1.0f, true).hidden == 0);
   CHECK(engine.take_errors().empty());
 }
