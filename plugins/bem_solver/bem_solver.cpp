@@ -12,6 +12,7 @@
 #include <adit/parameter_reading.h>
 
 #include <chrono>
+#include <optional>
 
 namespace adit::bem {
 
@@ -57,11 +58,12 @@ std::vector<ParamDesc> BemSolver::parameters() const {
       integer_param("threads", 0, 0, 256, "Worker threads for assembly and evaluation (0: all cores)."),
       choice_param("method", "auto", {"auto", "dense", "compressed", "lu", "gmres"},
                    "dense: the full matrix, by LU or GMRES (lu, gmres to force one); compressed: a hierarchical "
-                   "matrix (ACA) with GMRES, for large models; auto: compressed from compressed_min_nodes on, or "
-                   "when the dense matrix would not fit in memory."),
+                   "matrix (ACA) with GMRES, for large models; auto: compressed from compressed_min_nodes on where it "
+                   "is faster, or when the dense matrix would not fit in memory."),
       integer_param("lu_max_nodes", 1500, 0, 1e9, "Dense solver: LU up to this many nodes, GMRES above."),
-      integer_param("compressed_min_nodes", 6000, 0, 1e9,
-                    "With method auto: the compressed solver from this many nodes (below, dense is faster)."),
+      integer_param("compressed_min_nodes", 3000, 0, 1e9,
+                    "With method auto: from this many nodes, the compressed solver when its estimated matrix is "
+                    "below 40% of the dense one, where it is faster (below 3,000 nodes dense is faster)."),
       real_param("tolerance", 1e-5, "",
                  "Relative accuracy of the linear algebra: GMRES residual, and for the compressed solver also "
                  "its low-rank blocks.",
@@ -125,17 +127,25 @@ std::unique_ptr<Solution> BemSolver::solve(const SolveProblem& problem, const Pa
   const std::size_t nodes = data.mesh.nodes.size();
   const double dense_bytes = dense_solver_bytes(nodes, uses_lu(options, nodes), options.restart);
   const bool fits_dense = memory_limit <= 0 || dense_bytes <= memory_limit;
-  const bool compressed =
+  CompressedOptions co;
+  co.tolerance = options.tolerance;
+  co.threads = data.threads;
+  co.max_iterations = options.max_iterations;
+  std::optional<CompressedPlan> compressed_plan;  // cheap next to the solve: trees and a sample
+  const bool consider_compressed =
       method == "compressed" ||
       (method == "auto" && (nodes >= static_cast<std::size_t>(p.integer("compressed_min_nodes")) || !fits_dense));
+  if (consider_compressed) compressed_plan = plan_compressed(data.mesh, data.elastic, data.evaluation.quadrature, co);
+  // auto: the compressed solver's time follows its matrix, about 2.2 times
+  // the dense solver's per byte (bench_bem_compressed: spheres and a block
+  // of stopes, 2,562 to 4,842 nodes), so it is faster below about 45% of
+  // the dense matrix; 40% keeps the exact dense solve at the break-even.
+  const bool compressed = consider_compressed && (method == "compressed" || !fits_dense ||
+                                                  compressed_plan->matrix_bytes <= 0.4 * 72.0 * double(nodes) * double(nodes));
   SolveReport report;
   double linear_solve_seconds = 0;
   if (compressed) {
-    CompressedOptions co;
-    co.tolerance = options.tolerance;
-    co.threads = data.threads;
-    co.max_iterations = options.max_iterations;
-    const CompressedPlan plan = plan_compressed(data.mesh, data.elastic, data.evaluation.quadrature, co);
+    const CompressedPlan& plan = *compressed_plan;
     if (memory_limit > 0 && plan.estimated_bytes > memory_limit)
       refuse("compressed solver", nodes, plan.estimated_bytes, memory_limit,
              "raise the tolerance (now " + std::to_string(options.tolerance) +

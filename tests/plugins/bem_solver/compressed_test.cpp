@@ -290,18 +290,25 @@ TEST_CASE("compressed and dense solves agree within ten times the tolerance") {
   CHECK(dui < 10 * tolerance);
 }
 
-TEST_CASE("compressed solve: the same result for one or two threads, auto switches by size") {
+TEST_CASE("compressed solve: the same result for one or two threads, auto takes it where it pays") {
   ParamValues one = with_method("compressed"), two = with_method("compressed");
   one.set("threads", 1LL);
   two.set("threads", 2LL);
   const auto a = run_solver({icosphere(1.0, 3)}, general_field(), kRock, one);
   const auto b = run_solver({icosphere(1.0, 3)}, general_field(), kRock, two);
   CHECK(wall_field(*a, "displacement") == wall_field(*b, "displacement"));
+  // Above compressed_min_nodes, auto takes the compressed solver when its
+  // estimated matrix is below 40% of the dense one: four spheres far apart
+  // (mostly low-rank interactions), not one sphere of as many nodes.
   ParamValues automatic;
   automatic.set("compressed_min_nodes", 600LL);
-  CHECK(run_solver({icosphere(1.0, 3)}, general_field(), kRock, automatic)
-            ->stats()
-            .method.find("compressed") == 0);
+  std::vector<TriangleSurface> apart;
+  for (int k = 0; k < 4; ++k) apart.push_back(icosphere(1.0, 3, {12.0 * k, 0, 0}));
+  CHECK(run_solver(apart, general_field(), kRock, automatic)->stats().method.find("compressed") ==
+        0);
+  const std::string one_sphere =
+      run_solver({icosphere(1.0, 4)}, general_field(), kRock, automatic)->stats().method;
+  CHECK(one_sphere == "GMRES + block Jacobi");  // the dense GMRES above lu_max_nodes
   CHECK(run_solver({icosphere(1.0, 2)}, general_field(), kRock, automatic)->stats().method ==
         "dense LU");
 }
