@@ -137,6 +137,12 @@ void print_growth() {
   std::fflush(stdout);
 }
 
+std::size_t node_count(const std::vector<TriangleSurface>& surfaces) {
+  std::size_t nodes = 0;
+  for (const TriangleSurface& s : surfaces) nodes += s.vertices.size();
+  return nodes;
+}
+
 // Largest difference of the wall stresses of two solves of one model,
 // relative to the largest wall stress.
 double wall_stress_difference(const Solution& a, const Solution& b) {
@@ -238,8 +244,7 @@ int main(int argc, char** argv) {
   print_growth();
   for (int segments : {24, 40, 56}) {
     const std::vector<TriangleSurface> mesh = caverns(segments);
-    std::size_t nodes = 0;
-    for (const TriangleSurface& s : mesh) nodes += s.vertices.size();
+    const std::size_t nodes = node_count(mesh);
     if (static_cast<long>(nodes) > max_nodes) break;
     if (static_cast<long>(nodes) < min_nodes) continue;
     const Row row{"caverns", false};
@@ -248,8 +253,7 @@ int main(int argc, char** argv) {
   }
   for (double spacing : {3.0, 2.0, 1.4, 1.0}) {  // 4,104 to 37,824 nodes
     const std::vector<TriangleSurface> mesh = stope_block(spacing);
-    std::size_t nodes = 0;
-    for (const TriangleSurface& s : mesh) nodes += s.vertices.size();
+    const std::size_t nodes = node_count(mesh);
     if (static_cast<long>(nodes) > max_nodes) break;
     if (static_cast<long>(nodes) < min_nodes) continue;
     const Row row{"stopes", false};
