@@ -31,8 +31,9 @@ core::DatasetData import_dataset(const core::PluginRegistry& registry, const std
   if (!std::filesystem::is_regular_file(path, error)) throw Error("cannot read '" + path + "'");
   core::DatasetData dataset;
   if (importer_id.empty() && is_vti_file(path)) {
-    // VTK image data, as adit solve and adit density write it: the host's
-    // own reader (ASCII, raw or zlib-compressed appended data).
+    // VTK image data, as adit solve and adit density or VTK's own writer
+    // write it: the host's reader (ASCII, inline base64, raw or base64
+    // appended data, zlib-compressed or not).
     dataset.grids.push_back(core::read_vti(path));
     return dataset;
   }
