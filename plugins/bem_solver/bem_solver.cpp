@@ -63,7 +63,7 @@ std::vector<ParamDesc> BemSolver::parameters() const {
       integer_param("lu_max_nodes", 1500, 0, 1e9, "Dense solver: LU up to this many nodes, GMRES above."),
       integer_param("compressed_min_nodes", 3000, 0, 1e9,
                     "With method auto: from this many nodes, the compressed solver when its estimated matrix is "
-                    "below 40% of the dense one, where it is faster (below 3,000 nodes dense is faster)."),
+                    "below 45% of the dense one, where it is faster (below 3,000 nodes dense is faster)."),
       real_param("tolerance", 1e-5, "",
                  "Relative accuracy of the linear algebra: GMRES residual, and for the compressed solver also "
                  "its low-rank blocks.",
@@ -137,11 +137,14 @@ std::unique_ptr<Solution> BemSolver::solve(const SolveProblem& problem, const Pa
       (method == "auto" && (nodes >= static_cast<std::size_t>(p.integer("compressed_min_nodes")) || !fits_dense));
   if (consider_compressed) compressed_plan = plan_compressed(data.mesh, data.elastic, data.evaluation.quadrature, co);
   // auto: the compressed solver's time follows its matrix, about 2.2 times
-  // the dense solver's per byte (bench_bem_compressed: spheres and a block
-  // of stopes, 2,562 to 4,842 nodes), so it is faster below about 45% of
-  // the dense matrix; 40% keeps the exact dense solve at the break-even.
-  const bool compressed = consider_compressed && (method == "compressed" || !fits_dense ||
-                                                  compressed_plan->matrix_bytes <= 0.4 * 72.0 * double(nodes) * double(nodes));
+  // the dense solver's per byte stored (bench_bem_compressed: spheres and a
+  // block of stopes, 2,562 to 4,842 nodes), so it is faster below about 45%
+  // of the dense matrix stored, 49% estimated (the estimate is ~1.09x what
+  // is stored); 45% estimated leaves the break-even to the dense solve.
+  const bool compressed =
+      consider_compressed &&
+      (method == "compressed" || !fits_dense ||
+       compressed_plan->matrix_bytes <= 0.45 * 72.0 * double(nodes) * double(nodes));
   SolveReport report;
   double linear_solve_seconds = 0;
   if (compressed) {
