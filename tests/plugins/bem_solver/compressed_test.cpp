@@ -319,6 +319,35 @@ std::vector<TriangleSurface> two_stopes() {
   return {closed_box({0, 0, 0}, {15, 25, 30}, 2.5), closed_box({25, 0, 0}, {40, 25, 30}, 2.5)};
 }
 
+TEST_CASE("two stopes: compressed and dense LU agree within ten times the tolerance") {
+  const double tolerance = 1e-5;
+  const auto dense = run_solver(two_stopes(), general_field(), kRock, with_method("lu"));
+  const auto compressed =
+      run_solver(two_stopes(), general_field(), kRock, with_method("compressed", tolerance));
+  const double ds =
+      relative_difference(wall_field(*dense, "stress"), wall_field(*compressed, "stress"));
+  const double du = relative_difference(wall_field(*dense, "displacement"),
+                                        wall_field(*compressed, "displacement"));
+  // In the pillar between them and above the block.
+  std::vector<Vec3> points;
+  for (int k = 0; k < 5; ++k) points.push_back({17.0 + 1.5 * k, 12.5, 15.0});
+  for (int k = 0; k < 5; ++k) points.push_back({8.0 * k, 12.0, 38.0});
+  SilentProgress progress;
+  const auto rd = dense->evaluate(points, progress), rc = compressed->evaluate(points, progress);
+  std::vector<double> sd, sc;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    REQUIRE_FALSE(rd[k].inside);
+    sd.insert(sd.end(), rd[k].stress.begin(), rd[k].stress.end());
+    sc.insert(sc.end(), rc[k].stress.begin(), rc[k].stress.end());
+  }
+  const double dsi = relative_difference(sd, sc);
+  std::printf("two stopes, compressed vs LU: wall stress %.2e, wall u %.2e, rock stress %.2e\n", ds,
+              du, dsi);
+  CHECK(ds < 10 * tolerance);
+  CHECK(du < 10 * tolerance);
+  CHECK(dsi < 10 * tolerance);
+}
+
 TEST_CASE("the estimate of the matrix is never below what is stored, and close to it") {
   const auto model = GENERATE(as<std::string>{}, "sphere", "openings", "stopes");
   const std::vector<TriangleSurface> shapes = model == "sphere"     ? std::vector{icosphere(1.0, 4)}
