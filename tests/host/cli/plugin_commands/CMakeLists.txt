@@ -53,6 +53,13 @@ set_tests_properties(faulty_plugin_gui_starts_and_draws faulty_plugin_gui_crash_
 # picture went on without it) and the program quits, all within seconds of
 # the analysis; the picture names the layer it left out.
 set(hang_dir ${faulty_gui_dir}/hanging)
+# The run takes about 16 s; 60 s tells a hang cut short by the patience from
+# one that is not (which the 180 s timeout stops). Sanitized (ASan + UBSan)
+# the same run took 64-69 s on a loaded machine, so it gets 150 s.
+set(hang_run_limit 60)
+if(ADIT_SANITIZERS)
+  set(hang_run_limit 150)
+endif()
 file(WRITE ${faulty_gui_dir}/hanging.script
   "analyse\nlayer test.visualizer.hanging\nlayer-show test.visualizer.hanging\nsave ${hang_dir}/while_building.adit\n"
   "picture ${hang_dir}/picture.png 640 400\nsave ${hang_dir}/after_picture.adit\nquit\n")
@@ -62,7 +69,7 @@ add_test(NAME faulty_plugin_gui_hanging_layer_leaves_save_and_quit COMMAND sh -c
    ${faulty_gui} --layer-patience 3 --script '${faulty_gui_dir}/hanging.script' \
    '${PROJECT_SOURCE_DIR}/assets/examples/sphere.adit' 2> '${hang_dir}/err.txt'; code=$?; \
    seconds=$(( $(date +%s) - start )); cat '${hang_dir}/err.txt'; echo exit code $code after $seconds s; \
-   test $code -eq 0 && test $seconds -lt 60 && \
+   test $code -eq 0 && test $seconds -lt ${hang_run_limit} && \
    grep -q \"picture ${hang_dir}/picture.png drawn without layer 'test.visualizer.hanging' (test.visualizer.hanging): its build does not return\" '${hang_dir}/err.txt' && \
    '$<TARGET_FILE:gui_screenshot_check>' '${hang_dir}/picture.png' 20 80 10 90 && \
    for saved in while_building after_picture; do grep -q '\"plugin\": \"test.visualizer.hanging\"' \"${hang_dir}/$saved.adit\" && \
