@@ -2,10 +2,8 @@
 // (all threads), so on a loaded machine it moves less than wall time.
 #pragma once
 
-#include <sys/resource.h>
-#include <time.h>
-
 #include <chrono>
+#include <ctime>
 
 namespace adit::bem {
 
@@ -13,15 +11,10 @@ struct StageTime {
   double wall = 0, cpu = 0;  // seconds
 };
 
-inline double process_cpu_seconds() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
-         1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-}
+inline double process_cpu_seconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
 // CPU seconds of the calling thread: parts of a parallel stage, summed over
-// the items each thread runs.
+// the items each thread runs (POSIX clock_gettime, declared by <ctime> here).
 inline double thread_cpu_seconds() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
