@@ -74,6 +74,7 @@ void Viewport::apply_focus() {
   box.add(glm::vec3(float(c.x) - r, float(c.y) - r, float(c.z) - r));
   box.add(glm::vec3(float(c.x) + r, float(c.y) + r, float(c.z) + r));
   camera_.fit(box, aspect_);
+  framed_ = box;
 }
 
 void Viewport::rebuild(const core::Document& document, render::VisualLayerBuilder& layers, Log& log) {
@@ -102,17 +103,21 @@ void Viewport::rebuild(const core::Document& document, render::VisualLayerBuilde
 void Viewport::handle_mouse(float width, float height) {
   ImGuiIO& io = ImGui::GetIO();
   if (ImGui::IsItemHovered()) {
-    if (io.MouseWheel != 0.0f) camera_.zoom(std::pow(1.15f, io.MouseWheel));
+    if (io.MouseWheel != 0.0f) zoom(std::pow(1.15f, io.MouseWheel));
     if (ImGui::IsKeyPressed('F', false) && !io.WantTextInput) fit_pending_ = true;
   }
   if (ImGui::IsItemActivated()) dragged_ = 0.0f;
   if (ImGui::IsItemActive()) {
     const ImVec2 d = io.MouseDelta;
     dragged_ += std::fabs(d.x) + std::fabs(d.y);
-    if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && !left_captured_)
-      camera_.orbit(d.x * 0.008f, d.y * 0.008f);
-    else if (ImGui::IsMouseDown(ImGuiMouseButton_Right) || ImGui::IsMouseDown(ImGuiMouseButton_Middle))
+    if (d.x == 0.0f && d.y == 0.0f) {
+      // no motion: the framing stays
+    } else if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && !left_captured_) {
+      orbit(d.x * 0.008f, d.y * 0.008f);
+    } else if (ImGui::IsMouseDown(ImGuiMouseButton_Right) || ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
       camera_.pan(d.x / std::max(height, 1.0f), -d.y / std::max(height, 1.0f));
+      framed_.reset();
+    }
   }
   (void)width;
 }
@@ -155,6 +160,8 @@ void Viewport::write_picture(Log& log) {
   frame.width = request.width > 0 ? request.width : int(last_width_);
   frame.height = request.height > 0 ? request.height : int(last_height_);
   frame.camera = camera_;
+  if (framed_ && request.width > 0 && request.height > 0)
+    frame.camera.fit(*framed_, float(request.width) / float(request.height));
   frame.scale_bar = scale_bar_;
   frame.title = picture_title_;
   try {
@@ -197,7 +204,9 @@ void Viewport::draw(const core::Document& document, render::VisualLayerBuilder& 
   last_width_ = float(width);
   last_height_ = float(height);
   if (fit_pending_) {
-    camera_.fit(renderer_->bounds(scene_), aspect_);
+    const render::Bounds bounds = renderer_->bounds(scene_);
+    camera_.fit(bounds, aspect_);
+    framed_ = bounds;
     fit_pending_ = false;
     focus_.reset();
   }

@@ -51,9 +51,15 @@ class Viewport {
   // A title at the top left of saved pictures ("" for none).
   void set_picture_title(std::string title) { picture_title_ = std::move(title); }
   // Turns the camera about its target (radians), as a left drag does.
-  void orbit(float yaw, float pitch) { camera_.orbit(yaw, pitch); }
+  void orbit(float yaw, float pitch) {
+    camera_.orbit(yaw, pitch);
+    framed_.reset();
+  }
   // factor > 1 moves closer, as the wheel does.
-  void zoom(float factor) { camera_.zoom(factor); }
+  void zoom(float factor) {
+    camera_.zoom(factor);
+    framed_.reset();
+  }
   void set_wireframe(bool on);
   // Multisampled frames while the view moves too (by default only on a GPU:
   // a software renderer draws moving frames at one sample).
@@ -134,6 +140,11 @@ class Viewport {
   render::Scene scene_;
   render::Camera camera_;
   bool scene_dirty_ = true, fit_pending_ = true;
+  // What the camera was last fitted to, until the user moves it: a picture
+  // of another shape fits the same box to its own shape, so it does not
+  // depend on the viewport's size when the fit ran (in the first frames,
+  // before the window's layout settles, it is another size).
+  std::optional<render::Bounds> framed_;
   float aspect_ = 1.5f;
   float dragged_ = 0.0f;
   float last_width_ = 0.0f, last_height_ = 0.0f;  // mouse travel since the left button went down
