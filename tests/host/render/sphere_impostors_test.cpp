@@ -4,6 +4,7 @@
 // event's exact sphere, as pick_event casts it, or the wall's triangle),
 // at mine coordinates, with a wall cutting through the cloud, at zooms
 // where the spheres are plain points (level of detail), sprites and quads.
+#include "event_blob.h"
 #include "render/document_scene.h"
 #include "render/event_layer.h"
 #include "render/gl_engine.h"
@@ -20,25 +21,12 @@ using namespace adit::render;
 
 namespace {
 
-const Vec3 kOffset{500000.0, 6000000.0, -800.0};
+const Vec3 kOffset = test::kMineOffset;
 
 // 60 events in a 40 m blob, magnitudes -2 .. 1.
 void add_events(core::Document& document) {
-  std::mt19937 random(7);
-  std::uniform_real_distribution<double> unit(-20.0, 20.0);
-  PointSet events;
-  Field time{"time", FieldKind::Scalar, "s", {}}, magnitude{"magnitude", FieldKind::Scalar, "", {}};
-  for (int i = 0; i < 60; ++i) {
-    events.positions.push_back(kOffset + Vec3{unit(random), unit(random), unit(random)});
-    time.values.push_back(1.77e9 + 60.0 * i);
-    magnitude.values.push_back(-2.0 + 3.0 * (i % 10) / 9.0);
-  }
-  events.attributes.set(time);
-  events.attributes.set(magnitude);
-  core::DatasetData data;
-  data.source_file = "events.csv";
-  data.point_sets.push_back(events);
-  document.add("events", std::move(data));
+  test::add_event_blob(document, 60, 20.0, 7,
+                       [](int i, std::mt19937&) { return -2.0 + 3.0 * (i % 10) / 9.0; });
 }
 
 enum class Seen { Background, Event, Wall };

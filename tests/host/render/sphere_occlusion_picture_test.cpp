@@ -5,6 +5,7 @@
 // perspective and orthographic views: every pixel the same, while a good
 // part of the events is left out (at one sample a pixel); none when the
 // events are transparent.
+#include "event_blob.h"
 #include "render/document_scene.h"
 #include "render/event_layer.h"
 #include "render/gl_engine.h"
@@ -19,26 +20,13 @@ using namespace adit::render;
 
 namespace {
 
-const Vec3 kOffset{500000.0, 6000000.0, -800.0};
+const Vec3 kOffset = test::kMineOffset;
 
 // 20,000 events in a 60 m blob, Gutenberg-Richter magnitudes (b = 1).
 Scene dense_scene(core::Document& document) {
-  std::mt19937 random(11);
-  std::uniform_real_distribution<double> unit(-30.0, 30.0);
   std::exponential_distribution<double> above(2.302585);
-  PointSet events;
-  Field time{"time", FieldKind::Scalar, "s", {}}, magnitude{"magnitude", FieldKind::Scalar, "", {}};
-  for (int i = 0; i < 20000; ++i) {
-    events.positions.push_back(kOffset + Vec3{unit(random), unit(random), unit(random)});
-    time.values.push_back(1.77e9 + 60.0 * i);
-    magnitude.values.push_back(-2.0 + above(random));
-  }
-  events.attributes.set(time);
-  events.attributes.set(magnitude);
-  core::DatasetData data;
-  data.source_file = "events.csv";
-  data.point_sets.push_back(events);
-  document.add("events", std::move(data));
+  test::add_event_blob(document, 20000, 30.0, 11,
+                       [&](int, std::mt19937& random) { return -2.0 + above(random); });
   Scene scene = scene_from_document(document, SceneOptions{});
   TriangleSurface wall;
   wall.name = "wall";
