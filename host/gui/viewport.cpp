@@ -203,8 +203,11 @@ void Viewport::draw(const core::Document& document, render::VisualLayerBuilder& 
   aspect_ = float(width) / float(height);
   last_width_ = float(width);
   last_height_ = float(height);
-  if (fit_pending_) {
-    const render::Bounds bounds = renderer_->bounds(scene_);
+  // A fit waits for something to fit: while the first layers still build,
+  // the scene can be empty, and fitting nothing would leave the camera
+  // where it was.
+  const render::Bounds bounds = fit_pending_ ? renderer_->bounds(scene_) : render::Bounds{};
+  if (fit_pending_ && !bounds.empty()) {
     camera_.fit(bounds, aspect_);
     framed_ = bounds;
     fit_pending_ = false;
