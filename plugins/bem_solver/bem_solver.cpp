@@ -1,11 +1,11 @@
 #include "bem_solver.h"
 
+#include <adit/machine_memory.h>
 #include "bem_solution.h"
 #include "bem_solution_file.h"
 #include "bem_system.h"
 #include "compressed_system.h"
 #include "linear_solvers.h"
-#include <adit/machine_memory.h>
 #include "parallel.h"
 
 #include <adit/error.h>
@@ -26,18 +26,33 @@ SolveMethod dense_method(const std::string& m) {
 }
 
 bool uses_lu(const SolveOptions& o, std::size_t nodes) {
-  return o.method == SolveMethod::DenseLU || (o.method == SolveMethod::Automatic && nodes <= o.lu_max_nodes);
+  return o.method == SolveMethod::DenseLU ||
+         (o.method == SolveMethod::Automatic && nodes <= o.lu_max_nodes);
 }
 
 [[noreturn]] void refuse(const std::string& what, std::size_t nodes, double need, double limit,
                          const std::string& advice) {
-  throw NotEnoughMemory("the " + what + " needs about " + format_bytes(need) + " for " + std::to_string(nodes) +
-              " nodes, more than the " + format_bytes(limit) + " allowed (parameter memory_limit, 0: 90% of the "
-              "available memory): " + advice);
+  throw NotEnoughMemory("the " + what + " needs about " + format_bytes(need) + " for " +
+                        std::to_string(nodes) + " nodes, more than the " + format_bytes(limit) +
+                        " allowed (parameter memory_limit, 0: 90% of the "
+                        "available memory): " +
+                        advice);
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// auto: the compressed solver's time follows the numbers its matrix
+// holds, about 1.8 times the dense solver's CPU per number (bench_bem_compressed
+// at one thread, single-precision blocks: 140 against 79 ns on the
+// 2,562-node sphere, 134 against 70 at 4,842, 179 against 103 on the
+// 4,104-node block of stopes), so it is faster below about 55% of the
+// dense matrix's 9 N^2 numbers, 60% estimated (the estimate is ~1.09x what
+// is stored); 50% estimated leaves the break-even to the dense solve.
+bool compressed_is_faster(const CompressedPlan& plan, std::size_t nodes) {
+  const double dense_entries = 9.0 * double(nodes) * double(nodes);
+  return plan.matrix_entries <= 0.5 * dense_entries;
 }
 
 void store_displacements(const Eigen::MatrixXd& X, BasisDisplacements& out) {
@@ -55,54 +70,72 @@ std::string BemSolver::description() const {
 
 std::vector<ParamDesc> BemSolver::parameters() const {
   return {
-      integer_param("threads", 0, 0, 256, "Worker threads for assembly and evaluation (0: all cores)."),
+      integer_param("threads", 0, 0, 256,
+                    "Worker threads for assembly and evaluation (0: all cores)."),
       choice_param("method", "auto", {"auto", "dense", "compressed", "lu", "gmres"},
-                   "dense: the full matrix, by LU or GMRES (lu, gmres to force one); compressed: a hierarchical "
-                   "matrix (ACA) with GMRES, for large models; auto: compressed from compressed_min_nodes on where it "
+                   "dense: the full matrix, by LU or GMRES (lu, gmres to force one); compressed: a "
+                   "hierarchical "
+                   "matrix (ACA) with GMRES, for large models; auto: compressed from "
+                   "compressed_min_nodes on where it "
                    "is faster, or when the dense matrix would not fit in memory."),
-      integer_param("lu_max_nodes", 1500, 0, 1e9, "Dense solver: LU up to this many nodes, GMRES above."),
+      integer_param("lu_max_nodes", 1500, 0, 1e9,
+                    "Dense solver: LU up to this many nodes, GMRES above."),
       integer_param("compressed_min_nodes", 3000, 0, 1e9,
-                    "With method auto: from this many nodes, the compressed solver when its estimated matrix is "
-                    "below 45% of the dense one, where it is faster (below 3,000 nodes dense is faster)."),
+                    "With method auto: from this many nodes, the compressed solver when its "
+                    "estimated matrix holds "
+                    "below 50% of the dense one's numbers, where it is faster (below 3,000 nodes "
+                    "dense is faster)."),
       real_param("tolerance", 1e-5, "",
-                 "Relative accuracy of the linear algebra: GMRES residual, and for the compressed solver also "
-                 "its low-rank blocks.",
+                 "Relative accuracy of the linear algebra: GMRES residual, and for the compressed "
+                 "solver also "
+                 "its low-rank blocks (from 4e-6 up, its blocks are stored in single precision, "
+                 "all but the diagonal "
+                 "ones: half the memory, rounding 2^-24 of each number).",
                  1e-14, 1e-2),
-      real_param("memory_limit", 0.0, "GB", "Memory a solve may use (0: 90% of the memory available at the start).",
-                 0.0, 1e6),
+      real_param("memory_limit", 0.0, "GB",
+                 "Memory a solve may use (0: 90% of the memory available at the start).", 0.0, 1e6),
       integer_param("max_iterations", 1000, 1, 1e6, "GMRES: iterations at most."),
-      integer_param("singular_points", 6, 2, 32, "Gauss points per direction of the Duffy map on singular elements."),
-      real_param("near_field_ratio", 2.0, "", "Elements closer than this many element sizes are subdivided adaptively.",
-                 0.5, 100),
+      integer_param("singular_points", 6, 2, 32,
+                    "Gauss points per direction of the Duffy map on singular elements."),
+      real_param("near_field_ratio", 2.0, "",
+                 "Elements closer than this many element sizes are subdivided adaptively.", 0.5,
+                 100),
       real_param("seven_point_ratio", 4.0, "",
-                 "Below this distance ratio the 7-point rule is used, above the 3-point rule.", 0.5, 100),
-      real_param("one_point_ratio", 10.0, "", "Beyond this distance ratio one quadrature point per element is used.",
-                 0.5, 1000),
+                 "Below this distance ratio the 7-point rule is used, above the 3-point rule.", 0.5,
+                 100),
+      real_param("one_point_ratio", 10.0, "",
+                 "Beyond this distance ratio one quadrature point per element is used.", 0.5, 1000),
       real_param("wall_blend_fraction", 0.5, "",
-                 "Points nearer the wall than this fraction of the element size blend wall and interior values.", 0.0,
-                 5.0),
+                 "Points nearer the wall than this fraction of the element size blend wall and "
+                 "interior values.",
+                 0.0, 5.0),
       choice_param("field_evaluation", "auto", {"auto", "direct", "fast"},
-                   "Stresses at points: direct sums over all elements, or fast (clustered far field by Chebyshev "
-                   "interpolation at the tolerance, direct near the walls); auto: fast from 1e7 point-element pairs."),
-      real_param("feature_angle", 30.0, "deg", "Wall stresses are averaged to nodes across edges sharper than this.",
-                 0.0, 180.0),
+                   "Stresses at points: direct sums over all elements, or fast (clustered far "
+                   "field by Chebyshev "
+                   "interpolation at the tolerance, direct near the walls); auto: fast from 1e7 "
+                   "point-element pairs."),
+      real_param("feature_angle", 30.0, "deg",
+                 "Wall stresses are averaged to nodes across edges sharper than this.", 0.0, 180.0),
   };
 }
 
 std::unique_ptr<Solution> BemSolver::solve(const SolveProblem& problem, const ParamValues& params,
                                            Progress& progress) const {
   const Material& m = problem.material;
-  if (!(m.E > 0)) throw Error("material: Young's modulus E must be positive (got " + std::to_string(m.E) + " MPa)");
+  if (!(m.E > 0))
+    throw Error("material: Young's modulus E must be positive (got " + std::to_string(m.E) +
+                " MPa)");
   if (!(m.nu > -1.0 && m.nu < 0.5))
-    throw Error("material: Poisson's ratio must lie in (-1, 0.5) (got " + std::to_string(m.nu) + ")");
+    throw Error("material: Poisson's ratio must lie in (-1, 0.5) (got " + std::to_string(m.nu) +
+                ")");
 
   const ParameterReader p(*this, params);
   SolutionData data;
   data.threads = resolve_thread_count(p.integer("threads"));
   data.elastic = ElasticConstants(m.E, m.nu);
   data.evaluation.quadrature = make_quadrature_settings(
-      static_cast<int>(p.integer("singular_points")), p.real("near_field_ratio"), p.real("seven_point_ratio"),
-      p.real("one_point_ratio"));
+      static_cast<int>(p.integer("singular_points")), p.real("near_field_ratio"),
+      p.real("seven_point_ratio"), p.real("one_point_ratio"));
   data.evaluation.blend_fraction = p.real("wall_blend_fraction");
   const std::string field_method = p.choice("field_evaluation");
   data.evaluation.method = field_method == "fast"     ? FieldMethod::Fast
@@ -116,8 +149,8 @@ std::unique_ptr<Solution> BemSolver::solve(const SolveProblem& problem, const Pa
   options.tolerance = p.real("tolerance");
   options.max_iterations = static_cast<int>(p.integer("max_iterations"));
   options.threads = data.threads;
-  const double memory_limit =
-      p.real("memory_limit") > 0 ? 1e9 * p.real("memory_limit") : 0.9 * double(available_memory_bytes());
+  const double memory_limit = p.real("memory_limit") > 0 ? 1e9 * p.real("memory_limit")
+                                                         : 0.9 * double(available_memory_bytes());
 
   data.surfaces = problem.excavations;
   for (TriangleSurface& s : data.surfaces) s.point_fields = {}, s.cell_fields = {};
@@ -134,17 +167,12 @@ std::unique_ptr<Solution> BemSolver::solve(const SolveProblem& problem, const Pa
   std::optional<CompressedPlan> compressed_plan;  // cheap next to the solve: trees and a sample
   const bool consider_compressed =
       method == "compressed" ||
-      (method == "auto" && (nodes >= static_cast<std::size_t>(p.integer("compressed_min_nodes")) || !fits_dense));
-  if (consider_compressed) compressed_plan = plan_compressed(data.mesh, data.elastic, data.evaluation.quadrature, co);
-  // auto: the compressed solver's time follows its matrix, about 2.2 times
-  // the dense solver's per byte stored (bench_bem_compressed: spheres and a
-  // block of stopes, 2,562 to 4,842 nodes), so it is faster below about 45%
-  // of the dense matrix stored, 49% estimated (the estimate is ~1.09x what
-  // is stored); 45% estimated leaves the break-even to the dense solve.
-  const bool compressed =
-      consider_compressed &&
-      (method == "compressed" || !fits_dense ||
-       compressed_plan->matrix_bytes <= 0.45 * 72.0 * double(nodes) * double(nodes));
+      (method == "auto" &&
+       (nodes >= static_cast<std::size_t>(p.integer("compressed_min_nodes")) || !fits_dense));
+  if (consider_compressed)
+    compressed_plan = plan_compressed(data.mesh, data.elastic, data.evaluation.quadrature, co);
+  const bool compressed = consider_compressed && (method == "compressed" || !fits_dense ||
+                                                  compressed_is_faster(*compressed_plan, nodes));
   SolveReport report;
   double linear_solve_seconds = 0;
   if (compressed) {
@@ -153,8 +181,9 @@ std::unique_ptr<Solution> BemSolver::solve(const SolveProblem& problem, const Pa
       refuse("compressed solver", nodes, plan.estimated_bytes, memory_limit,
              "raise the tolerance (now " + std::to_string(options.tolerance) +
                  "), coarsen the mesh, or run on a machine with more memory");
-    const Eigen::MatrixXd X = solve_compressed(plan, data.mesh, data.elastic, data.evaluation.quadrature, co,
-                                               progress, report, data.compressed);
+    const Eigen::MatrixXd X =
+        solve_compressed(plan, data.mesh, data.elastic, data.evaluation.quadrature, co, progress,
+                         report, data.compressed);
     data.compressed.estimated_bytes = plan.estimated_bytes;
     data.compressed.estimated_matrix_bytes = plan.matrix_bytes;
     data.stats.assembly_seconds = data.compressed.assembly_seconds;
@@ -162,10 +191,11 @@ std::unique_ptr<Solution> BemSolver::solve(const SolveProblem& problem, const Pa
     store_displacements(X, data.displacements);
   } else {
     if (!fits_dense)
-      refuse(uses_lu(options, nodes) ? "dense LU solver" : "dense GMRES solver", nodes, dense_bytes, memory_limit,
-             "use method compressed (or auto)");
+      refuse(uses_lu(options, nodes) ? "dense LU solver" : "dense GMRES solver", nodes, dense_bytes,
+             memory_limit, "use method compressed (or auto)");
     auto t0 = std::chrono::steady_clock::now();
-    BemSystem system = assemble_system(data.mesh, data.elastic, data.evaluation.quadrature, data.threads, progress);
+    BemSystem system = assemble_system(data.mesh, data.elastic, data.evaluation.quadrature,
+                                       data.threads, progress);
     data.stats.assembly_seconds = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
     store_displacements(solve_system(system, options, progress, report), data.displacements);
@@ -173,7 +203,8 @@ std::unique_ptr<Solution> BemSolver::solve(const SolveProblem& problem, const Pa
   }  // the matrix is freed here: superposition needs only the twelve responses
   const auto t_wall = std::chrono::steady_clock::now();
   progress.report(0.0, "recovering wall stresses");
-  data.wall = recover_wall_stress(data.mesh, data.elastic, data.displacements, p.real("feature_angle"));
+  data.wall =
+      recover_wall_stress(data.mesh, data.elastic, data.displacements, p.real("feature_angle"));
   progress.report(1.0, "recovering wall stresses");
   data.stats.solve_seconds = linear_solve_seconds + seconds_since(t_wall);
   data.stats.nodes = data.mesh.nodes.size();

@@ -29,13 +29,17 @@ int size_class(const ClusterTree& tree, const BlockLeaf& l) {
   return c;
 }
 
-// Bytes H will take: the near blocks exactly, each far block at the mean
-// rank that ACA + recompression reach on a sample of the far blocks of
-// its size class (every k-th of the class, about 16 a class), since the
+// Numbers H will store: the near blocks exactly, each far block at the
+// mean rank that ACA + recompression reach on a sample of the far blocks
+// of its size class (every k-th of the class, about 16 a class), since the
 // ranks depend on the geometry (22 on a sphere, 60 between the faces of
 // a block of stopes at 1e-5) more than on the tolerance alone.
-double sampled_matrix_bytes(const ClusterTree& nodes, const std::vector<BlockLeaf>& leaves,
-                            const StripKernel& kernel, double eps) {
+struct MatrixEntries {
+  double diagonal = 0, rest = 0;  // the diagonal blocks (kept in double precision), the rest
+};
+
+MatrixEntries sampled_matrix_entries(const ClusterTree& nodes, const std::vector<BlockLeaf>& leaves,
+                                     const StripKernel& kernel, double eps) {
   constexpr std::size_t kSamplesPerClass = 16;
   std::vector<std::vector<std::size_t>> by_class;
   for (std::size_t k = 0; k < leaves.size(); ++k) {
@@ -44,28 +48,29 @@ double sampled_matrix_bytes(const ClusterTree& nodes, const std::vector<BlockLea
     if (c >= static_cast<int>(by_class.size())) by_class.resize(c + 1);
     by_class[c].push_back(k);
   }
-  double words = 0;
+  MatrixEntries entries;
   for (const BlockLeaf& l : leaves)
     if (!l.admissible)
-      words += 9.0 * double(nodes.clusters[l.row].size()) * double(nodes.clusters[l.col].size());
+      (l.row == l.col ? entries.diagonal : entries.rest) +=
+          9.0 * double(nodes.clusters[l.row].size()) * double(nodes.clusters[l.col].size());
   for (const std::vector<std::size_t>& members : by_class) {
     if (members.empty()) continue;
     const std::size_t stride = std::max<std::size_t>(1, members.size() / kSamplesPerClass);
-    double sampled_words = 0, sampled_full = 0;  // stored, and as (m + n) of each sample
+    double sampled = 0, sampled_full = 0;  // stored, and as (m + n) of each sample
     for (std::size_t s = stride / 2; s < members.size(); s += stride) {
       const BlockLeaf& l = leaves[members[s]];
       const HBlock b = build_block(kernel, nodes, nodes, l, eps, true);
-      sampled_words += double(b.bytes()) / sizeof(double);
+      sampled += double(b.entries());
       sampled_full += 3.0 * double(nodes.clusters[l.row].size() + nodes.clusters[l.col].size());
     }
-    const double rank = sampled_words / sampled_full;  // words per row + column
+    const double rank = sampled / sampled_full;  // entries per row + column
     for (std::size_t k : members) {
       const double m = 3.0 * double(nodes.clusters[leaves[k].row].size()),
                    n = 3.0 * double(nodes.clusters[leaves[k].col].size());
-      words += std::min(rank * (m + n), m * n);
+      entries.rest += std::min(rank * (m + n), m * n);
     }
   }
-  return 8 * words;
+  return entries;
 }
 
 // H_ii = I - sum_{j != i} H_ij (exterior domain), from three products with
@@ -134,8 +139,12 @@ CompressedPlan plan_compressed(const BoundaryMesh& mesh, const ElasticConstants&
   const TractionKernel kernel(CollocationContext{mesh, elastic, quadrature}, plan.nodes);
   // The sample's ranks stand for their classes within a few per cent
   // (test_bem_compressed); 10% more keeps the estimate above what is stored.
+  const double block_eps = 0.25 * o.tolerance;
+  const MatrixEntries entries = sampled_matrix_entries(plan.nodes, plan.leaves, kernel, block_eps);
+  plan.single_precision = block_eps >= kSinglePrecisionTolerance;
+  plan.matrix_entries = 1.1 * (entries.diagonal + entries.rest);
   plan.matrix_bytes =
-      1.1 * sampled_matrix_bytes(plan.nodes, plan.leaves, kernel, 0.25 * o.tolerance);
+      1.1 * (8.0 * entries.diagonal + (plan.single_precision ? 4.0 : 8.0) * entries.rest);
   const double n_dof = 3.0 * mesh.nodes.size();
   const double krylov_bytes = 8.0 * (o.restart + 3) * n_dof * kBasisCount;
   double jacobi_bytes = 0;
@@ -166,8 +175,10 @@ Eigen::MatrixXd solve_compressed(const CompressedPlan& plan, const BoundaryMesh&
                   [&](std::size_t begin, std::size_t end, WorkCounter& counter) {
                     for (std::size_t a = begin; a < end && !counter.stop; ++a) {
                       const std::size_t k = dense[a];
-                      H.blocks()[k] =
-                          build_block(h_kernel, nodes, nodes, plan.leaves[k], block_eps, false);
+                      HBlock& b = H.blocks()[k];
+                      b = build_block(h_kernel, nodes, nodes, plan.leaves[k], block_eps, false);
+                      // The diagonal blocks stay in double: their LU is the preconditioner.
+                      if (plan.single_precision && b.row != b.col) b.store_single();
                       ++counter.done;
                     }
                   });
@@ -188,6 +199,7 @@ Eigen::MatrixXd solve_compressed(const CompressedPlan& plan, const BoundaryMesh&
                         aca_rank[a] = double(b.factors.rank());
                         recompress(b.factors, block_eps);
                       }
+                      if (plan.single_precision) b.store_single();
                       aca_cpu[a] = c1 - c0;
                       recompression_cpu[a] = thread_cpu_seconds() - c1;
                       ++counter.done;
@@ -215,6 +227,7 @@ Eigen::MatrixXd solve_compressed(const CompressedPlan& plan, const BoundaryMesh&
   stages.loads = clock.lap();
   const HMatrixFigures hf = H.figures();
   figures.matrix_bytes = hf.bytes;
+  figures.matrix_entries = double(hf.entries);
   figures.dense_bytes = hf.dense_equivalent_bytes;
   figures.mean_rank = hf.mean_rank;
   figures.max_rank = hf.max_rank;

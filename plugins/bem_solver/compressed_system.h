@@ -29,7 +29,12 @@ struct CompressedOptions {
 struct CompressedPlan {
   ClusterTree nodes;
   std::vector<BlockLeaf> leaves;
-  double matrix_bytes = 0;     // H, from the ranks of a sample of its far blocks
+  double matrix_bytes = 0;    // H, from the ranks of a sample of its far blocks
+  double matrix_entries = 0;  // the numbers behind matrix_bytes, whatever their precision
+  // Blocks other than the diagonal ones stored in single precision
+  // (hmatrix.h): when the block tolerance, a quarter of the user's, is at
+  // least 1e-6.
+  bool single_precision = false;
   double estimated_bytes = 0;  // H, the Krylov basis and the block Jacobi factors
 };
 
@@ -57,6 +62,7 @@ struct CompressedStages {
 
 struct CompressedFigures {
   double matrix_bytes = 0, dense_bytes = 0;  // stored H, and H dense
+  double matrix_entries = 0;                 // numbers stored in H
   double mean_rank = 0;
   int max_rank = 0;
   std::size_t low_rank_blocks = 0, dense_blocks = 0;

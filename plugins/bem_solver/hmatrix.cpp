@@ -7,8 +7,30 @@
 
 namespace adit::bem {
 
+Eigen::Index HBlock::rank() const {
+  if (!low_rank) return 0;
+  return is_single() ? u_single.cols() : factors.rank();
+}
+
+std::size_t HBlock::entries() const {
+  if (is_single()) return dense_single.size() + u_single.size() + v_single.size();
+  return low_rank ? factors.U.size() + factors.V.size() : dense.size();
+}
+
 std::size_t HBlock::bytes() const {
-  return sizeof(double) * (low_rank ? factors.U.size() + factors.V.size() : dense.size());
+  return entries() * (is_single() ? sizeof(float) : sizeof(double));
+}
+
+void HBlock::store_single() {
+  if (low_rank) {
+    if (factors.rank() == 0) return;
+    u_single = factors.U.cast<float>();
+    v_single = factors.V.cast<float>();
+    factors = {};
+  } else {
+    dense_single = dense.cast<float>();
+    dense = {};
+  }
 }
 
 HBlock build_block(const StripKernel& kernel, const ClusterTree& rows, const ClusterTree& cols,
@@ -59,12 +81,20 @@ void add_block_rows(const HBlock& b, const Cluster& r, const Cluster& c, int row
   const Eigen::Index a = std::max(lo, r0), z = std::min(hi, r1);
   if (a >= z) return;
   const auto x = Xt.middleRows(col_dofs * Eigen::Index(c.begin), col_dofs * Eigen::Index(c.size()));
-  if (b.low_rank) {
+  auto y = Yt.middleRows(a, z - a);
+  if (b.is_single()) {
+    if (b.low_rank) {
+      const Eigen::MatrixXd w = b.v_single.transpose().cast<double>() * x;
+      y.noalias() += b.u_single.middleRows(a - r0, z - a).cast<double>() * w;
+    } else {
+      y.noalias() += b.dense_single.middleRows(a - r0, z - a).cast<double>() * x;
+    }
+  } else if (b.low_rank) {
     if (b.factors.rank() == 0) return;
     const Eigen::MatrixXd w = b.factors.V.transpose() * x;
-    Yt.middleRows(a, z - a).noalias() += b.factors.U.middleRows(a - r0, z - a) * w;
+    y.noalias() += b.factors.U.middleRows(a - r0, z - a) * w;
   } else {
-    Yt.middleRows(a, z - a).noalias() += b.dense.middleRows(a - r0, z - a) * x;
+    y.noalias() += b.dense.middleRows(a - r0, z - a) * x;
   }
 }
 
@@ -95,10 +125,11 @@ HMatrixFigures HMatrix::figures() const {
   double rank_sum = 0;
   for (const HBlock& b : blocks_) {
     f.bytes += b.bytes();
+    f.entries += b.entries();
     if (b.low_rank) {
       ++f.low_rank_blocks;
-      rank_sum += b.factors.rank();
-      f.max_rank = std::max<int>(f.max_rank, b.factors.rank());
+      rank_sum += b.rank();
+      f.max_rank = std::max<int>(f.max_rank, b.rank());
     } else {
       ++f.dense_blocks;
     }

@@ -13,12 +13,29 @@
 
 namespace adit::bem {
 
+// Blocks may be stored rounded to single precision: each number is then
+// off by at most 2^-24 (6e-8) of itself, while every product is still
+// formed in double precision. That is far below the errors the blocks
+// already carry (ACA and recompression to the block tolerance, at least
+// kSinglePrecisionTolerance when rounding is used, and the quadrature of
+// the near field) and halves the memory of H.
+constexpr double kSinglePrecisionTolerance = 1e-6;
+
 struct HBlock {
   int row = 0, col = 0;  // clusters
   bool low_rank = false;
   Eigen::MatrixXd dense;  // row dofs x col dofs, when not low rank
   LowRank factors;        // when low rank
+  // The same rounded to single precision by store_single() (the double
+  // ones are then empty).
+  Eigen::MatrixXf dense_single, u_single, v_single;
+  bool is_single() const { return dense_single.size() + u_single.size() + v_single.size() > 0; }
+  Eigen::Index rank() const;
   std::size_t bytes() const;
+  // Numbers stored, whatever their precision: what building and applying
+  // the block cost follows.
+  std::size_t entries() const;
+  void store_single();
 };
 
 // Builds one leaf: dense, or ACA+ recompressed to relative accuracy eps
@@ -27,7 +44,7 @@ HBlock build_block(const StripKernel& kernel, const ClusterTree& rows, const Clu
                    const BlockLeaf& leaf, double eps, bool recompress_factors);
 
 struct HMatrixFigures {
-  std::size_t dense_blocks = 0, low_rank_blocks = 0, bytes = 0;
+  std::size_t dense_blocks = 0, low_rank_blocks = 0, bytes = 0, entries = 0;
   double dense_equivalent_bytes = 0;
   double mean_rank = 0;
   int max_rank = 0;

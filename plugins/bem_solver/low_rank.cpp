@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -10,7 +11,9 @@ namespace adit::bem {
 namespace {
 
 // Residual strips of the block: all rows of one row entity, or all columns
-// of one column entity, minus the crosses found so far.
+// of one column entity, minus the crosses found so far. The crosses are
+// kept side by side in two matrices, so taking them off a strip is one
+// matrix product rather than one pass over the strip per cross.
 class Residual {
  public:
   Residual(const StripKernel& k, const Cluster& rows, const Cluster& cols)
@@ -24,38 +27,60 @@ class Residual {
   Eigen::Index cols() const { return n_; }
   int row_dofs() const { return k_.row_dofs(); }
   int col_dofs() const { return k_.col_dofs(); }
+  Eigen::Index rank() const { return rank_; }
 
   // row_dofs x cols of row entity r.
   Eigen::MatrixXd row_strip(Eigen::Index r) const {
-    Eigen::MatrixXd strip(k_.row_dofs(), n_);
+    const int dr = k_.row_dofs();
+    Eigen::MatrixXd strip(dr, n_);
     k_.row_strip(rows_.begin + static_cast<std::uint32_t>(r), cols_, strip);
-    for (std::size_t l = 0; l < u_.size(); ++l)
-      strip.noalias() -= u_[l].segment(r * k_.row_dofs(), k_.row_dofs()) * v_[l].transpose();
+    if (rank_ > 0)
+      strip.noalias() -= u_.block(r * dr, 0, dr, rank_) * v_.leftCols(rank_).transpose();
     return strip;
   }
 
   // rows x col_dofs of column entity c.
   Eigen::MatrixXd col_strip(Eigen::Index c) const {
-    Eigen::MatrixXd strip(m_, k_.col_dofs());
+    const int dc = k_.col_dofs();
+    Eigen::MatrixXd strip(m_, dc);
     k_.col_strip(cols_.begin + static_cast<std::uint32_t>(c), rows_, strip);
-    for (std::size_t l = 0; l < u_.size(); ++l)
-      strip.noalias() -= u_[l] * v_[l].segment(c * k_.col_dofs(), k_.col_dofs()).transpose();
+    if (rank_ > 0)
+      strip.noalias() -= u_.leftCols(rank_) * v_.block(c * dc, 0, dc, rank_).transpose();
     return strip;
   }
 
-  void push(Eigen::VectorXd u, Eigen::VectorXd v) {
-    u_.push_back(std::move(u));
-    v_.push_back(std::move(v));
+  // sum over the crosses l so far of (u . u_l)(v . v_l): the cross term of
+  // the approximation's squared Frobenius norm when u v^T joins it.
+  double overlap(const Eigen::VectorXd& u, const Eigen::VectorXd& v) const {
+    if (rank_ == 0) return 0;
+    const Eigen::VectorXd a = u_.leftCols(rank_).transpose() * u;
+    const Eigen::VectorXd b = v_.leftCols(rank_).transpose() * v;
+    return a.dot(b);
   }
-  const std::vector<Eigen::VectorXd>& u() const { return u_; }
-  const std::vector<Eigen::VectorXd>& v() const { return v_; }
+
+  void push(const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+    if (rank_ == u_.cols()) {  // room doubles, so copies stay linear in the rank
+      const Eigen::Index room = std::max<Eigen::Index>(8, 2 * rank_);
+      u_.conservativeResize(m_, room);
+      v_.conservativeResize(n_, room);
+    }
+    u_.col(rank_) = u;
+    v_.col(rank_) = v;
+    ++rank_;
+  }
+
+  void take(LowRank& out) {
+    out.U = u_.leftCols(rank_);
+    out.V = v_.leftCols(rank_);
+  }
 
  private:
   const StripKernel& k_;
   const Cluster& rows_;
   const Cluster& cols_;
   Eigen::Index m_, n_;
-  std::vector<Eigen::VectorXd> u_, v_;
+  Eigen::MatrixXd u_, v_;  // crosses in the first rank_ columns
+  Eigen::Index rank_ = 0;
 };
 
 // The unused entity whose dofs hold the largest entry of x (entity e owns
@@ -102,7 +127,7 @@ bool cross_approximation(const StripKernel& kernel, const Cluster& rows, const C
   double frob2 = 0;
   int failures = 0;
   while (true) {
-    if (static_cast<Eigen::Index>(res.u().size()) >= max_rank) return false;
+    if (res.rank() >= max_rank) return false;
     // Pivot entities where the reference residuals are largest.
     const Eigen::VectorXd r_peaks = strip_peaks(r_ref, true), c_peaks = strip_peaks(c_ref, false);
     const Eigen::Index j_try = argmax_unused(r_peaks, dc, used_col),
@@ -142,9 +167,7 @@ bool cross_approximation(const StripKernel& kernel, const Cluster& rows, const C
       Eigen::VectorXd v = R.row(a).transpose() / pivot;
       Eigen::VectorXd u = C.col(b);
       // ||S_k||_F^2 = ||S_{k-1}||^2 + 2 sum_l (u.u_l)(v.v_l) + |u|^2 |v|^2
-      double cross = 0;
-      for (std::size_t l = 0; l < res.u().size(); ++l)
-        cross += u.dot(res.u()[l]) * v.dot(res.v()[l]);
+      const double cross = res.overlap(u, v);
       const double step_norm = u.norm() * v.norm();
       frob2 = std::max(0.0, frob2 + 2 * cross + step_norm * step_norm);
       step2 += step_norm * step_norm;
@@ -152,7 +175,7 @@ bool cross_approximation(const StripKernel& kernel, const Cluster& rows, const C
       C.noalias() -= u * v.segment(J * dc, dc).transpose();
       r_ref.noalias() -= u.segment(i_ref * dr, dr) * v.transpose();
       c_ref.noalias() -= u * v.segment(j_ref * dc, dc).transpose();
-      res.push(std::move(u), std::move(v));
+      res.push(u, v);
     }
     if (!any) {
       if (++failures > 3) break;
@@ -176,13 +199,7 @@ bool cross_approximation(const StripKernel& kernel, const Cluster& rows, const C
                             c_ref.norm() * std::sqrt(double(col_entities)) <= eps * frob;
     if (step_small && refs_small) break;
   }
-  const Eigen::Index k = static_cast<Eigen::Index>(res.u().size());
-  out.U.resize(m, k);
-  out.V.resize(n, k);
-  for (Eigen::Index l = 0; l < k; ++l) {
-    out.U.col(l) = res.u()[l];
-    out.V.col(l) = res.v()[l];
-  }
+  res.take(out);
   return true;
 }
 

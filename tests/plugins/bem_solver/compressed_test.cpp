@@ -298,7 +298,7 @@ TEST_CASE("compressed solve: the same result for one or two threads, auto takes 
   const auto b = run_solver({icosphere(1.0, 3)}, general_field(), kRock, two);
   CHECK(wall_field(*a, "displacement") == wall_field(*b, "displacement"));
   // Above compressed_min_nodes, auto takes the compressed solver when its
-  // estimated matrix is below 45% of the dense one: four spheres far apart
+  // estimated matrix holds below 50% of the dense one's numbers: four spheres far apart
   // (mostly low-rank interactions), not one sphere of as many nodes.
   ParamValues automatic;
   automatic.set("compressed_min_nodes", 600LL);
