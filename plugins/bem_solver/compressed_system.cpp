@@ -29,17 +29,18 @@ int size_class(const ClusterTree& tree, const BlockLeaf& l) {
   return c;
 }
 
-// Numbers H will store: the near blocks exactly, each far block at the
-// mean rank that ACA + recompression reach on a sample of the far blocks
-// of its size class (every k-th of the class, about 16 a class), since the
-// ranks depend on the geometry (22 on a sphere, 60 between the faces of
-// a block of stopes at 1e-5) more than on the tolerance alone.
-struct MatrixEntries {
-  double diagonal = 0, rest = 0;  // the diagonal blocks (kept in double precision), the rest
+// What ACA + recompression reach on a sample of the far blocks of each
+// size class (every k-th of the class, about 16 a class): the ranks depend
+// on the geometry (22 on a sphere, 60 between the faces of a block of
+// stopes at 1e-5) more than on the tolerance alone.
+struct FarClassSample {
+  double entries_per_span = 0;  // stored per row + column of the low-rank samples
+  double dense_share = 0;       // of the samples whose rank did not pay
 };
 
-MatrixEntries sampled_matrix_entries(const ClusterTree& nodes, const std::vector<BlockLeaf>& leaves,
-                                     const StripKernel& kernel, double eps) {
+std::vector<FarClassSample> sample_far_classes(const ClusterTree& nodes,
+                                               const std::vector<BlockLeaf>& leaves,
+                                               const StripKernel& kernel, double eps) {
   constexpr std::size_t kSamplesPerClass = 16;
   std::vector<std::vector<std::size_t>> by_class;
   for (std::size_t k = 0; k < leaves.size(); ++k) {
@@ -48,27 +49,59 @@ MatrixEntries sampled_matrix_entries(const ClusterTree& nodes, const std::vector
     if (c >= static_cast<int>(by_class.size())) by_class.resize(c + 1);
     by_class[c].push_back(k);
   }
-  MatrixEntries entries;
-  for (const BlockLeaf& l : leaves)
-    if (!l.admissible)
-      (l.row == l.col ? entries.diagonal : entries.rest) +=
-          9.0 * double(nodes.clusters[l.row].size()) * double(nodes.clusters[l.col].size());
-  for (const std::vector<std::size_t>& members : by_class) {
+  std::vector<FarClassSample> classes(by_class.size());
+  for (std::size_t c = 0; c < by_class.size(); ++c) {
+    const std::vector<std::size_t>& members = by_class[c];
     if (members.empty()) continue;
     const std::size_t stride = std::max<std::size_t>(1, members.size() / kSamplesPerClass);
-    double sampled = 0, sampled_full = 0;  // stored, and as (m + n) of each sample
+    double stored = 0, span = 0, samples = 0, dense = 0;
     for (std::size_t s = stride / 2; s < members.size(); s += stride) {
       const BlockLeaf& l = leaves[members[s]];
       const HBlock b = build_block(kernel, nodes, nodes, l, eps, true);
-      sampled += double(b.entries());
-      sampled_full += 3.0 * double(nodes.clusters[l.row].size() + nodes.clusters[l.col].size());
+      ++samples;
+      if (!b.low_rank) {
+        ++dense;
+        continue;
+      }
+      stored += double(b.entries());
+      span += 3.0 * double(nodes.clusters[l.row].size() + nodes.clusters[l.col].size());
     }
-    const double rank = sampled / sampled_full;  // entries per row + column
-    for (std::size_t k : members) {
-      const double m = 3.0 * double(nodes.clusters[leaves[k].row].size()),
-                   n = 3.0 * double(nodes.clusters[leaves[k].col].size());
-      entries.rest += std::min(rank * (m + n), m * n);
+    classes[c].dense_share = dense / samples;
+    classes[c].entries_per_span = span > 0 ? stored / span : 0;
+  }
+  return classes;
+}
+
+// Far blocks of a class where most samples were cheaper dense are built
+// dense at once: ACA would reach the rank where low rank stops paying and
+// be thrown away (on a block of stopes most leaf-sized far blocks, half
+// the far field's time).
+void build_dense_where_low_rank_does_not_pay(const ClusterTree& nodes,
+                                             const std::vector<FarClassSample>& classes,
+                                             std::vector<BlockLeaf>& leaves) {
+  for (BlockLeaf& l : leaves)
+    if (l.admissible && classes[size_class(nodes, l)].dense_share >= 0.5) l.admissible = false;
+}
+
+// Numbers H will store: the dense blocks exactly, each far block at its
+// class's sampled rank (dense when that does not pay).
+struct MatrixEntries {
+  double diagonal = 0, rest = 0;  // the diagonal blocks (kept in double precision), the rest
+};
+
+MatrixEntries matrix_entries(const ClusterTree& nodes, const std::vector<BlockLeaf>& leaves,
+                             const std::vector<FarClassSample>& classes) {
+  MatrixEntries entries;
+  for (const BlockLeaf& l : leaves) {
+    const double m = 3.0 * double(nodes.clusters[l.row].size()),
+                 n = 3.0 * double(nodes.clusters[l.col].size());
+    if (!l.admissible) {
+      (l.row == l.col ? entries.diagonal : entries.rest) += m * n;
+      continue;
     }
+    const FarClassSample& c = classes[size_class(nodes, l)];
+    entries.rest +=
+        std::min(m * n, (1 - c.dense_share) * c.entries_per_span * (m + n) + c.dense_share * m * n);
   }
   return entries;
 }
@@ -140,7 +173,10 @@ CompressedPlan plan_compressed(const BoundaryMesh& mesh, const ElasticConstants&
   // The sample's ranks stand for their classes within a few per cent
   // (test_bem_compressed); 10% more keeps the estimate above what is stored.
   const double block_eps = 0.25 * o.tolerance;
-  const MatrixEntries entries = sampled_matrix_entries(plan.nodes, plan.leaves, kernel, block_eps);
+  const std::vector<FarClassSample> classes =
+      sample_far_classes(plan.nodes, plan.leaves, kernel, block_eps);
+  build_dense_where_low_rank_does_not_pay(plan.nodes, classes, plan.leaves);
+  const MatrixEntries entries = matrix_entries(plan.nodes, plan.leaves, classes);
   plan.single_precision = block_eps >= kSinglePrecisionTolerance;
   plan.matrix_entries = 1.1 * (entries.diagonal + entries.rest);
   plan.matrix_bytes =

@@ -73,28 +73,37 @@ Eigen::MatrixXd from_tree_order(const Eigen::MatrixXd& Xt, const ClusterTree& tr
 
 namespace {
 
-// Adds the rows [lo, hi) (tree-order dofs) of block b times Xt to Yt.
+// Rows of a product are formed in groups on a fixed grid of this many
+// dofs, whatever the threads: a product's rounding depends on how many
+// rows it forms at once, so the result does not depend on the thread count.
+constexpr Eigen::Index kRowGroup = 384;
+
+// Adds the rows [lo, hi) (tree-order dofs, on the kRowGroup grid) of
+// block b times Xt to Yt.
 void add_block_rows(const HBlock& b, const Cluster& r, const Cluster& c, int row_dofs, int col_dofs,
                     const Eigen::MatrixXd& Xt, Eigen::Index lo, Eigen::Index hi,
                     Eigen::MatrixXd& Yt) {
   const Eigen::Index r0 = row_dofs * Eigen::Index(r.begin), r1 = row_dofs * Eigen::Index(r.end);
   const Eigen::Index a = std::max(lo, r0), z = std::min(hi, r1);
-  if (a >= z) return;
+  if (a >= z || (b.low_rank && b.rank() == 0)) return;
   const auto x = Xt.middleRows(col_dofs * Eigen::Index(c.begin), col_dofs * Eigen::Index(c.size()));
-  auto y = Yt.middleRows(a, z - a);
-  if (b.is_single()) {
-    if (b.low_rank) {
-      const Eigen::MatrixXd w = b.v_single.transpose().cast<double>() * x;
-      y.noalias() += b.u_single.middleRows(a - r0, z - a).cast<double>() * w;
-    } else {
-      y.noalias() += b.dense_single.middleRows(a - r0, z - a).cast<double>() * x;
-    }
-  } else if (b.low_rank) {
-    if (b.factors.rank() == 0) return;
-    const Eigen::MatrixXd w = b.factors.V.transpose() * x;
-    y.noalias() += b.factors.U.middleRows(a - r0, z - a) * w;
-  } else {
-    y.noalias() += b.dense.middleRows(a - r0, z - a) * x;
+  Eigen::MatrixXd w;  // V^T x of a low-rank block, whole
+  if (b.low_rank)
+    w = b.is_single() ? Eigen::MatrixXd(b.v_single.transpose().cast<double>() * x)
+                      : Eigen::MatrixXd(b.factors.V.transpose() * x);
+  for (Eigen::Index g0 = a; g0 < z;) {
+    const Eigen::Index g1 = std::min(z, (g0 / kRowGroup + 1) * kRowGroup);
+    auto y = Yt.middleRows(g0, g1 - g0);
+    const Eigen::Index i0 = g0 - r0, rows = g1 - g0;
+    if (b.low_rank && b.is_single())
+      y.noalias() += b.u_single.middleRows(i0, rows).cast<double>() * w;
+    else if (b.low_rank)
+      y.noalias() += b.factors.U.middleRows(i0, rows) * w;
+    else if (b.is_single())
+      y.noalias() += b.dense_single.middleRows(i0, rows).cast<double>() * x;
+    else
+      y.noalias() += b.dense.middleRows(i0, rows) * x;
+    g0 = g1;
   }
 }
 
@@ -107,8 +116,10 @@ Eigen::MatrixXd HMatrix::apply(const Eigen::MatrixXd& X, int threads) const {
   const int t_count = std::max(1, std::min<int>(threads, static_cast<int>(m / 3000) + 1));
   auto run = [&](int t) {
     // Row ranges on entity boundaries.
-    const Eigen::Index lo = row_dofs_ * (Eigen::Index(rows_.order.size()) * t / t_count);
-    const Eigen::Index hi = row_dofs_ * (Eigen::Index(rows_.order.size()) * (t + 1) / t_count);
+    // Row ranges on the kRowGroup grid.
+    const Eigen::Index groups = (m + kRowGroup - 1) / kRowGroup;
+    const Eigen::Index lo = std::min(m, kRowGroup * (groups * t / t_count));
+    const Eigen::Index hi = std::min(m, kRowGroup * (groups * (t + 1) / t_count));
     for (const HBlock& b : blocks_)
       add_block_rows(b, rows_.clusters[b.row], cols_.clusters[b.col], row_dofs_, col_dofs_, Xt, lo,
                      hi, Yt);

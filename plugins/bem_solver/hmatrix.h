@@ -60,8 +60,9 @@ class HMatrix {
   const ClusterTree& rows() const { return rows_; }
   const ClusterTree& cols() const { return cols_; }
 
-  // Y = A X. Rows are split over threads; every output row sums its blocks
-  // in block order, so the result does not depend on the thread count.
+  // Y = A X. Rows are split over threads in fixed groups; every output row
+  // sums its blocks in block order, so the result does not depend on the
+  // thread count.
   Eigen::MatrixXd apply(const Eigen::MatrixXd& X, int threads) const;
   HMatrixFigures figures() const;
 

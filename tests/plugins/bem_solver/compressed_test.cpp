@@ -294,9 +294,11 @@ TEST_CASE("compressed solve: the same result for one or two threads, auto takes 
   ParamValues one = with_method("compressed"), two = with_method("compressed");
   one.set("threads", 1LL);
   two.set("threads", 2LL);
-  const auto a = run_solver({icosphere(1.0, 3)}, general_field(), kRock, one);
-  const auto b = run_solver({icosphere(1.0, 3)}, general_field(), kRock, two);
+  // 2,562 nodes: enough rows for the products of H to use both threads.
+  const auto a = run_solver({icosphere(1.0, 4)}, general_field(), kRock, one);
+  const auto b = run_solver({icosphere(1.0, 4)}, general_field(), kRock, two);
   CHECK(wall_field(*a, "displacement") == wall_field(*b, "displacement"));
+  CHECK(wall_field(*a, "stress") == wall_field(*b, "stress"));
   // Above compressed_min_nodes, auto takes the compressed solver when its
   // estimated matrix holds below 50% of the dense one's numbers: four spheres far apart
   // (mostly low-rank interactions), not one sphere of as many nodes.

@@ -18,8 +18,10 @@ namespace adit::bem::test {
 namespace {
 
 TEST_CASE("blocks rounded to single precision: half the memory, products as in double") {
-  const BoundaryMesh mesh = build_boundary_mesh(
-      {closed_box({0, 0, 0}, {15, 25, 30}, 2.0), closed_box({25, 0, 0}, {40, 25, 30}, 2.0)});
+  // A sphere and a box stope beside it: low-rank blocks, and dense ones
+  // near and far.
+  const BoundaryMesh mesh =
+      build_boundary_mesh({geodesic_sphere(5.0, 12), closed_box({8, -8, -10}, {20, 8, 10}, 2.5)});
   const ElasticConstants elastic(30000.0, 0.2);
   const QuadratureSettings quadrature = make_quadrature_settings(6, 2.0, 4.0, 10.0);
   CompressedOptions options;
@@ -56,8 +58,9 @@ TEST_CASE("blocks rounded to single precision: half the memory, products as in d
   // Rounding alone is 6e-8 of each number; the products sum in double.
   CHECK(difference > 0);
   CHECK(difference < 1e-7);
-  // Still the same for one thread or two.
-  CHECK((singles.apply(X, 1) - ys).norm() == 0);
+  // The same to the last bit on one thread or two.
+  CHECK(singles.apply(X, 1) == ys);
+  CHECK(doubles.apply(X, 1) == yd);
 }
 
 }  // namespace
