@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -77,7 +78,8 @@ void print_stages(const bem::CompressedFigures& f, std::size_t nodes) {
 struct Growth {
   double nodes, wall, cpu;
 };
-std::vector<Growth> sphere_growth;
+// Compressed solves of each sequence (spheres, stopes), in order.
+std::map<std::string, std::vector<Growth>> growth;
 
 std::unique_ptr<Solution> run_case(const Row& row, const std::vector<TriangleSurface>& surfaces,
                                    const std::string& method, long threads) {
@@ -108,15 +110,16 @@ std::unique_ptr<Solution> run_case(const Row& row, const std::vector<TriangleSur
               peak_memory_mb(), 100.0 * matrix_mb / (8 * n_dof * n_dof / 1e6), errors);
   if (compressed) print_stages(figures, st.nodes);
   std::fflush(stdout);
-  if (row.sphere && compressed)
-    sphere_growth.push_back({double(st.nodes), st.assembly_seconds + st.solve_seconds, cpu});
+  if (compressed)
+    growth[row.model].push_back({double(st.nodes), st.assembly_seconds + st.solve_seconds, cpu});
   return solution;
 }
 
 // Slope of log(time) against log(N) between successive sizes and over the
 // whole sequence; N log N has a slope of about 1.1 over these sizes.
-void print_growth() {
-  if (sphere_growth.size() < 2) return;
+void print_growth(const std::string& model) {
+  const std::vector<Growth>& series = growth[model];
+  if (series.size() < 2) return;
   auto slope = [](const Growth& a, const Growth& b, double Growth::*t) {
     return std::log(b.*t / a.*t) / std::log(b.nodes / a.nodes);
   };
@@ -125,13 +128,15 @@ void print_growth() {
            std::log(b.nodes / a.nodes);
   };
   std::printf(
-      "growth of the compressed sphere solves (time ~ N^k; N log N would give the last column):\n");
-  for (std::size_t k = 1; k < sphere_growth.size(); ++k) {
-    const Growth &a = sphere_growth[k - 1], &b = sphere_growth[k];
+      "growth of the compressed %s solves (time ~ N^k; N log N would give the last column):\n",
+      model.c_str());
+  for (std::size_t k = 1; k < series.size(); ++k) {
+    const Growth &a = series[k - 1], &b = series[k];
     std::printf("  %6.0f -> %6.0f nodes: k = %.2f (wall), %.2f (cpu); N log N: %.2f\n", a.nodes,
                 b.nodes, slope(a, b, &Growth::wall), slope(a, b, &Growth::cpu), nlogn(a, b));
   }
-  const Growth &a = sphere_growth.front(), &b = sphere_growth.back();
+  if (series.size() < 3) return;
+  const Growth &a = series.front(), &b = series.back();
   std::printf("  %6.0f -> %6.0f nodes: k = %.2f (wall), %.2f (cpu); N log N: %.2f\n", a.nodes,
               b.nodes, slope(a, b, &Growth::wall), slope(a, b, &Growth::cpu), nlogn(a, b));
   std::fflush(stdout);
@@ -241,7 +246,7 @@ int main(int argc, char** argv) {
     auto solution = run_case(row, mesh, "compressed", threads);
     if (frequency == 45) grid_sphere = std::move(solution);
   }
-  print_growth();
+  print_growth("sphere");
   for (int segments : {24, 40, 56}) {
     const std::vector<TriangleSurface> mesh = caverns(segments);
     const std::size_t nodes = node_count(mesh);
@@ -265,6 +270,7 @@ int main(int argc, char** argv) {
           "  stopes %zu nodes: compressed against dense wall stresses: %.2e of the largest\n",
           nodes, wall_stress_difference(*dense, *compressed));
   }
+  print_growth("stopes");
   // Two 2,562-node spheres (5,124 nodes), 12 m apart.
   const std::vector<TriangleSurface> pair = {geodesic_sphere(kRadius, 16, {-6.0 - kRadius, 0, 0}),
                                              geodesic_sphere(kRadius, 16, {6.0 + kRadius, 0, 0})};
