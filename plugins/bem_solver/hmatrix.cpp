@@ -115,7 +115,6 @@ Eigen::MatrixXd HMatrix::apply(const Eigen::MatrixXd& X, int threads) const {
   Eigen::MatrixXd Yt = Eigen::MatrixXd::Zero(m, X.cols());
   const int t_count = std::max(1, std::min<int>(threads, static_cast<int>(m / 3000) + 1));
   auto run = [&](int t) {
-    // Row ranges on entity boundaries.
     // Row ranges on the kRowGroup grid.
     const Eigen::Index groups = (m + kRowGroup - 1) / kRowGroup;
     const Eigen::Index lo = std::min(m, kRowGroup * (groups * t / t_count));
