@@ -32,11 +32,10 @@ bool uses_lu(const SolveOptions& o, std::size_t nodes) {
 
 [[noreturn]] void refuse(const std::string& what, std::size_t nodes, double need, double limit,
                          const std::string& advice) {
-  throw NotEnoughMemory("the " + what + " needs about " + format_bytes(need) + " for " +
-                        std::to_string(nodes) + " nodes, more than the " + format_bytes(limit) +
-                        " allowed (parameter memory_limit, 0: 90% of the "
-                        "available memory): " +
-                        advice);
+  throw NotEnoughMemory(
+      "the " + what + " needs about " + format_bytes(need) + " for " + std::to_string(nodes) +
+      " nodes, more than the " + format_bytes(limit) +
+      " allowed (parameter memory_limit, 0: 90% of the available memory): " + advice);
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -73,24 +72,21 @@ std::vector<ParamDesc> BemSolver::parameters() const {
       integer_param("threads", 0, 0, 256,
                     "Worker threads for assembly and evaluation (0: all cores)."),
       choice_param("method", "auto", {"auto", "dense", "compressed", "lu", "gmres"},
-                   "dense: the full matrix, by LU or GMRES (lu, gmres to force one); compressed: a "
-                   "hierarchical "
-                   "matrix (ACA) with GMRES, for large models; auto: compressed from "
-                   "compressed_min_nodes on where it "
-                   "is faster, or when the dense matrix would not fit in memory."),
+                   "dense: the full matrix, by LU or GMRES (lu, gmres to force one); "
+                   "compressed: a hierarchical matrix (ACA) with GMRES, for large models; "
+                   "auto: compressed from compressed_min_nodes on where it is faster, "
+                   "or when the dense matrix would not fit in memory."),
       integer_param("lu_max_nodes", 1500, 0, 1e9,
                     "Dense solver: LU up to this many nodes, GMRES above."),
       integer_param("compressed_min_nodes", 3000, 0, 1e9,
                     "With method auto: from this many nodes, the compressed solver when its "
-                    "estimated matrix holds "
-                    "below 50% of the dense one's numbers, where it is faster (below 3,000 nodes "
-                    "dense is faster)."),
+                    "estimated matrix holds below 50% of the dense one's numbers, "
+                    "where it is faster (below 3,000 nodes dense is faster)."),
       real_param("tolerance", 1e-5, "",
-                 "Relative accuracy of the linear algebra: GMRES residual, and for the compressed "
-                 "solver also "
-                 "its low-rank blocks (from 4e-6 up, its blocks are stored in single precision, "
-                 "all but the diagonal "
-                 "ones: half the memory, rounding 2^-24 of each number).",
+                 "Relative accuracy of the linear algebra: GMRES residual, and for the "
+                 "compressed solver also its low-rank blocks (from 4e-6 up, its blocks are "
+                 "stored in single precision, all but the diagonal ones: half the memory, "
+                 "rounding 2^-24 of each number).",
                  1e-14, 1e-2),
       real_param("memory_limit", 0.0, "GB",
                  "Memory a solve may use (0: 90% of the memory available at the start).", 0.0, 1e6),
@@ -106,13 +102,13 @@ std::vector<ParamDesc> BemSolver::parameters() const {
       real_param("one_point_ratio", 10.0, "",
                  "Beyond this distance ratio one quadrature point per element is used.", 0.5, 1000),
       real_param("wall_blend_fraction", 0.5, "",
-                 "Points nearer the wall than this fraction of the element size blend wall and "
-                 "interior values.",
+                 "Points nearer the wall than this fraction of the element size "
+                 "blend wall and interior values.",
                  0.0, 5.0),
       choice_param("field_evaluation", "auto", {"auto", "direct", "fast"},
-                   "Stresses at points: direct sums over all elements, or fast (clustered far "
-                   "field by Chebyshev "
-                   "interpolation at the tolerance, direct near the walls); auto: fast from 1e7 "
+                   "Stresses at points: direct sums over all elements, or fast (clustered "
+                   "far field by Chebyshev interpolation at the tolerance, direct near the "
+                   "walls); auto: fast from 1e7 "
                    "point-element pairs."),
       real_param("feature_angle", 30.0, "deg",
                  "Wall stresses are averaged to nodes across edges sharper than this.", 0.0, 180.0),
