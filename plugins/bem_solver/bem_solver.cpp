@@ -43,12 +43,11 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 // auto: the compressed solver's time follows the numbers its matrix
-// holds, about 1.8 times the dense solver's CPU per number (bench_bem_compressed
-// at one thread, single-precision blocks: 140 against 79 ns on the
-// 2,562-node sphere, 134 against 70 at 4,842, 179 against 103 on the
-// 4,104-node block of stopes), so it is faster below about 55% of the
-// dense matrix's 9 N^2 numbers, 60% estimated (the estimate is ~1.09x what
-// is stored); 50% estimated leaves the break-even to the dense solve.
+// holds, 1.4 to 1.9 times the dense solver's CPU per number
+// (bench_bem_compressed, README: spheres of 2,562 and 4,842 nodes and a
+// 4,104-node block of stopes), so it is faster below 53 to 71% of the
+// dense matrix's 9 N^2 numbers; 50% estimated (the estimate is 5-16% above
+// what is stored) leaves the break-even to the dense solve.
 bool compressed_is_faster(const CompressedPlan& plan, std::size_t nodes) {
   const double dense_entries = 9.0 * double(nodes) * double(nodes);
   return plan.matrix_entries <= 0.5 * dense_entries;
