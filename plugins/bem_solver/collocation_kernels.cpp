@@ -1,6 +1,7 @@
 #include "collocation_kernels.h"
 
 #include "far_field_basis.h"
+#include "one_point_tractions.h"
 
 #include <vector>
 
@@ -75,43 +76,100 @@ struct ElementStamps {
   }
 };
 
+// A strip's elements in the order they are summed, each with its slot
+// among the one-point pairs or kNear (per thread, reused).
+struct StripPairs {
+  static constexpr std::size_t kNear = ~std::size_t{0}, kSkip = kNear - 1;
+  std::vector<std::uint32_t> items;  // elements (row strip) or rows (column strip)
+  std::vector<std::size_t> slots;
+  OnePointTractions far;
+  void clear() {
+    items.clear();
+    slots.clear();
+    far.clear();
+  }
+  // Queues pair (x, e) as one-point when far enough.
+  void add(const CollocationContext& c, std::uint32_t item, Vec3 x, const Element& e) {
+    const Vec3 rc = e.centroid - x;
+    items.push_back(item);
+    slots.push_back(is_far(c, rc, e) ? far.add(rc, e.normal) : kNear);
+  }
+};
+
+// The one-point rule's share of each vertex, as traction_from_node() forms it.
+void one_point_shares(const double* T, double area, Mat3 (&h)[3]) {
+  for (int a = 0; a < 3; ++a) {
+    h[a] = Mat3{};
+    for (int k = 0; k < 9; ++k) h[a][k] += (area / 3.0) * T[k];
+  }
+}
+
 }  // namespace
 
+// Entries are sums over elements in a fixed order, the one-point ones
+// evaluated in batches first (one_point_tractions.h): the same values as
+// traction_from_node() for each pair, summed in the same order.
 void TractionKernel::row_strip(std::uint32_t row_position, const Cluster& cols,
                                Eigen::Ref<Eigen::MatrixXd> out) const {
   out.setZero();
   const std::uint32_t i = nodes_.order[row_position];
+  const Vec3 x = c_.mesh.nodes[i];
   thread_local ElementStamps stamps;
+  thread_local StripPairs pairs;
   stamps.start(c_.mesh.elements.size());
+  pairs.clear();
   // Each element touching the column cluster is integrated once and
   // scattered to its vertices inside the cluster.
   for (std::uint32_t q = cols.begin; q < cols.end; ++q)
-    for (std::uint32_t ei : c_.mesh.node_elements[nodes_.order[q]]) {
-      if (!stamps.first_visit(ei)) continue;
-      const Element& e = c_.mesh.elements[ei];
-      Mat3 h[3];
+    for (std::uint32_t ei : c_.mesh.node_elements[nodes_.order[q]])
+      if (stamps.first_visit(ei)) pairs.add(c_, ei, x, c_.mesh.elements[ei]);
+  pairs.far.evaluate(c_.elastic);
+  for (std::size_t k = 0; k < pairs.items.size(); ++k) {
+    const Element& e = c_.mesh.elements[pairs.items[k]];
+    Mat3 h[3];
+    if (pairs.slots[k] == StripPairs::kNear)
       traction_from_node(c_, i, e, h);
-      for (int a = 0; a < 3; ++a) {
-        const std::uint32_t j = e.nodes[a], pos = nodes_.position[j];
-        if (j == i || pos < cols.begin || pos >= cols.end) continue;
-        put(h[a], out, 0, 3 * (pos - cols.begin), true);
-      }
+    else
+      one_point_shares(pairs.far.slot(pairs.slots[k]), e.area, h);
+    for (int a = 0; a < 3; ++a) {
+      const std::uint32_t j = e.nodes[a], pos = nodes_.position[j];
+      if (j == i || pos < cols.begin || pos >= cols.end) continue;
+      put(h[a], out, 0, 3 * (pos - cols.begin), true);
     }
+  }
 }
 
 void TractionKernel::col_strip(std::uint32_t col_position, const Cluster& rows,
                                Eigen::Ref<Eigen::MatrixXd> out) const {
   out.setZero();
   const std::uint32_t j = nodes_.order[col_position];
-  for (std::uint32_t q = rows.begin; q < rows.end; ++q) {
-    const std::uint32_t i = nodes_.order[q];
-    if (i == j) continue;
-    for (std::uint32_t ei : c_.mesh.node_elements[j]) {
-      const Element& e = c_.mesh.elements[ei];
+  thread_local StripPairs pairs;
+  // Element by element over all rows: each row still sums the elements at
+  // node j in their order.
+  for (std::uint32_t ei : c_.mesh.node_elements[j]) {
+    const Element& e = c_.mesh.elements[ei];
+    int vertex = 0;
+    while (e.nodes[vertex] != j) ++vertex;
+    pairs.clear();
+    for (std::uint32_t q = rows.begin; q < rows.end; ++q) {
+      const std::uint32_t i = nodes_.order[q];
+      if (i == j) {
+        pairs.items.push_back(i);
+        pairs.slots.push_back(StripPairs::kSkip);
+      } else {
+        pairs.add(c_, i, c_.mesh.nodes[i], e);
+      }
+    }
+    pairs.far.evaluate(c_.elastic);
+    for (std::uint32_t q = rows.begin; q < rows.end; ++q) {
+      const std::size_t k = q - rows.begin, slot = pairs.slots[k];
+      if (slot == StripPairs::kSkip) continue;
       Mat3 h[3];
-      traction_from_node(c_, i, e, h);
-      for (int a = 0; a < 3; ++a)
-        if (e.nodes[a] == j) put(h[a], out, 3 * (q - rows.begin), 0, true);
+      if (slot == StripPairs::kNear)
+        traction_from_node(c_, pairs.items[k], e, h);
+      else
+        one_point_shares(pairs.far.slot(slot), e.area, h);
+      put(h[vertex], out, 3 * (q - rows.begin), 0, true);
     }
   }
 }

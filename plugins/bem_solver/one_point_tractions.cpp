@@ -1,0 +1,69 @@
+#include "one_point_tractions.h"
+
+#include <algorithm>
+
+namespace adit::bem {
+
+namespace {
+
+constexpr int kLanes = 8;
+
+// kelvin_t() on kLanes pairs, component arrays in and out: the loop over
+// lanes is what the compiler vectorises.
+struct Lanes {
+  double rx[kLanes], ry[kLanes], rz[kLanes], nx[kLanes], ny[kLanes], nz[kLanes];
+  double t[9][kLanes];
+
+  void evaluate(const ElasticConstants& c) {
+    const double b = 1.0 - 2.0 * c.nu;
+    for (int l = 0; l < kLanes; ++l) {
+      const double r2 = rx[l] * rx[l] + ry[l] * ry[l] + rz[l] * rz[l];
+      const double inv_r = 1.0 / std::sqrt(r2);
+      const double d[3] = {rx[l] * inv_r, ry[l] * inv_r, rz[l] * inv_r};
+      const double nn[3] = {nx[l], ny[l], nz[l]};
+      const double drdn = d[0] * nn[0] + d[1] * nn[1] + d[2] * nn[2];
+      const double ft = c.ct * inv_r * inv_r;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          const double delta = i == j ? 1.0 : 0.0;
+          t[3 * i + j][l] =
+              ft * (drdn * (b * delta + 3.0 * d[i] * d[j]) - b * (d[i] * nn[j] - d[j] * nn[i]));
+        }
+    }
+  }
+};
+
+}  // namespace
+
+std::size_t OnePointTractions::add(Vec3 r, Vec3 n) {
+  if (3 * queued_ == r_.size()) {
+    const std::size_t room = std::max<std::size_t>(64, 2 * queued_);
+    r_.resize(3 * room);
+    n_.resize(3 * room);
+  }
+  double* rk = r_.data() + 3 * queued_;
+  double* nk = n_.data() + 3 * queued_;
+  rk[0] = r.x, rk[1] = r.y, rk[2] = r.z;
+  nk[0] = n.x, nk[1] = n.y, nk[2] = n.z;
+  return queued_++;
+}
+
+void OnePointTractions::evaluate(const ElasticConstants& c) {
+  t_.resize(9 * queued_);
+  Lanes lanes;
+  for (std::size_t k0 = 0; k0 < queued_; k0 += kLanes) {
+    const int used = static_cast<int>(std::min<std::size_t>(kLanes, queued_ - k0));
+    for (int l = 0; l < kLanes; ++l) {
+      // Unused lanes get a harmless pair (no division by zero).
+      const double* r = l < used ? r_.data() + 3 * (k0 + l) : nullptr;
+      const double* n = l < used ? n_.data() + 3 * (k0 + l) : nullptr;
+      lanes.rx[l] = r ? r[0] : 1.0, lanes.ry[l] = r ? r[1] : 0.0, lanes.rz[l] = r ? r[2] : 0.0;
+      lanes.nx[l] = n ? n[0] : 1.0, lanes.ny[l] = n ? n[1] : 0.0, lanes.nz[l] = n ? n[2] : 0.0;
+    }
+    lanes.evaluate(c);
+    for (int l = 0; l < used; ++l)
+      for (int m = 0; m < 9; ++m) t_[9 * (k0 + l) + m] = lanes.t[m][l];
+  }
+}
+
+}  // namespace adit::bem
