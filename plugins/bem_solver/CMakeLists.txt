@@ -44,7 +44,10 @@ target_compile_options(adit_bem PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3> 
 # Eigen for the same instructions: Eigen's inline functions mixed across
 # instruction sets would disagree on alignment. No Eigen type crosses the
 # SDK's headers, so other plugins load beside it whatever they were built
-# for.
+# for. No contraction of a * b + c into one fused step in our own code
+# (Eigen's kernels use FMA explicitly): an expression then rounds the same
+# in scalar and vectorised code, so a strip's batched far entries equal the
+# dense assembly's to the last bit (test_bem_one_point_tractions).
 option(ADIT_BEM_X86_64_V3 "Compile the BEM solver for x86-64-v3 (AVX2, FMA) when this machine runs it" ON)
 if(ADIT_BEM_X86_64_V3)
   include(CheckCXXSourceRuns)
@@ -54,7 +57,7 @@ if(ADIT_BEM_X86_64_V3)
   ]] ADIT_HOST_RUNS_X86_64_V3)
   unset(CMAKE_REQUIRED_FLAGS)
   if(ADIT_HOST_RUNS_X86_64_V3)
-    target_compile_options(adit_bem PUBLIC -march=x86-64-v3)
+    target_compile_options(adit_bem PUBLIC -march=x86-64-v3 -ffp-contract=off)
   endif()
 endif()
 
