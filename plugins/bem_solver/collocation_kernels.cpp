@@ -76,39 +76,95 @@ struct ElementStamps {
   }
 };
 
-// A strip's elements in the order they are summed, each with its slot
-// among the one-point pairs or kNear (per thread, reused).
-struct StripPairs {
-  static constexpr std::size_t kNear = ~std::size_t{0}, kSkip = kNear - 1;
-  std::vector<std::uint32_t> items;  // elements (row strip) or rows (column strip)
-  std::vector<std::size_t> slots;
-  OnePointTractions far;
+// The pairs (node, element) of one strip in the order they are summed, and
+// how each is integrated: its fixed rule's points queued for a batched
+// kernel evaluation (one_point_tractions.h), or node by node when it is
+// singular or subdivided. Per thread, reused.
+class StripPairs {
+ public:
   void clear() {
-    items.clear();
-    slots.clear();
-    far.clear();
+    pairs_.clear();
+    points_.clear();
+    tractions_.clear();
   }
-  // Queues pair (x, e) as one-point when far enough.
-  void add(const CollocationContext& c, std::uint32_t item, Vec3 x, const Element& e) {
-    const Vec3 rc = e.centroid - x;
-    items.push_back(item);
-    slots.push_back(is_far(c, rc, e) ? far.add(rc, e.normal) : kNear);
-  }
-};
+  std::size_t size() const { return pairs_.size(); }
+  std::size_t points() const { return points_.size(); }
+  std::uint32_t item(std::size_t k) const { return pairs_[k].item; }
 
-// The one-point rule's share of each vertex, as traction_from_node() forms it.
-void one_point_shares(const double* T, double area, Mat3 (&h)[3]) {
-  for (int a = 0; a < 3; ++a) {
-    h[a] = Mat3{};
-    for (int k = 0; k < 9; ++k) h[a][k] += (area / 3.0) * T[k];
+  // Element e seen from node i at x, by the rule traction_from_node() takes.
+  void add(const CollocationContext& c, std::uint32_t item, std::uint32_t i, Vec3 x,
+           const Element& e) {
+    const Vec3 rc = e.centroid - x;
+    const auto first = static_cast<std::uint32_t>(points_.size());
+    if (is_far(c, rc, e)) {
+      queue(rc, e.normal, {}, 0);
+      pairs_.push_back({Kind::kCentroid, item, first, 1});
+      return;
+    }
+    const Vec3 p[3] = {c.mesh.nodes[e.nodes[0]], c.mesh.nodes[e.nodes[1]],
+                       c.mesh.nodes[e.nodes[2]]};
+    const bool vertex = e.nodes[0] == i || e.nodes[1] == i || e.nodes[2] == i;
+    const std::vector<TrianglePoint>* rule =
+        vertex ? nullptr
+               : detail::graded_rule(c.quadrature,
+                                     detail::graded_ratio(x, p, detail::kWholeTriangle, e.size), 0);
+    if (!rule) {
+      pairs_.push_back({Kind::kNode, item, 0, 0});
+      return;
+    }
+    auto point = [&](const Bary& N, Vec3 y, double w) { queue(y - x, e.normal, N, w); };
+    detail::apply_rule(*rule, p, detail::kWholeTriangle, e.area, point);
+    pairs_.push_back({Kind::kRule, item, first, static_cast<std::uint32_t>(rule->size())});
   }
-}
+
+  void evaluate(const ElasticConstants& elastic) { tractions_.evaluate(elastic); }
+
+  // int N_a T over the element of pair k, as traction_from_node() sums it.
+  void integral(const CollocationContext& c, std::size_t k, std::uint32_t i, const Element& e,
+                Mat3 (&h)[3]) const {
+    const Pair& pair = pairs_[k];
+    if (pair.kind == Kind::kNode) return traction_from_node(c, i, e, h);
+    h[0] = h[1] = h[2] = Mat3{};
+    for (std::uint32_t q = pair.first; q < pair.first + pair.count; ++q) {
+      const double* T = tractions_.slot(q);
+      for (int a = 0; a < 3; ++a) {
+        const double s =
+            pair.kind == Kind::kCentroid ? e.area / 3.0 : points_[q].N[a] * points_[q].w;
+        for (int m = 0; m < 9; ++m) h[a][m] += s * T[m];
+      }
+    }
+  }
+
+ private:
+  enum class Kind : std::uint8_t { kNode, kCentroid, kRule };
+  struct Pair {
+    Kind kind;
+    std::uint32_t item;          // element (row strip) or row (column strip)
+    std::uint32_t first, count;  // its points
+  };
+  struct Point {
+    Bary N;
+    double w;
+  };
+  void queue(Vec3 r, Vec3 n, const Bary& N, double w) {
+    tractions_.add(r, n);
+    points_.push_back({N, w});
+  }
+
+  std::vector<Pair> pairs_;
+  std::vector<Point> points_;  // one per queued traction, in slot order
+  OnePointTractions tractions_;
+};
 
 }  // namespace
 
-// Entries are sums over elements in a fixed order, the one-point ones
-// evaluated in batches first (one_point_tractions.h): the same values as
-// traction_from_node() for each pair, summed in the same order.
+// Pairs are queued and summed in chunks of about this many kernel points,
+// so the queue stays in cache.
+constexpr std::size_t kChunkPoints = 256;
+
+// Entries are sums over elements in a fixed order, the fixed rules' kernels
+// evaluated in batches first: the same values as traction_from_node() for
+// each pair, summed in the same order.
 void TractionKernel::row_strip(std::uint32_t row_position, const Cluster& cols,
                                Eigen::Ref<Eigen::MatrixXd> out) const {
   out.setZero();
@@ -120,23 +176,27 @@ void TractionKernel::row_strip(std::uint32_t row_position, const Cluster& cols,
   pairs.clear();
   // Each element touching the column cluster is integrated once and
   // scattered to its vertices inside the cluster.
-  for (std::uint32_t q = cols.begin; q < cols.end; ++q)
-    for (std::uint32_t ei : c_.mesh.node_elements[nodes_.order[q]])
-      if (stamps.first_visit(ei)) pairs.add(c_, ei, x, c_.mesh.elements[ei]);
-  pairs.far.evaluate(c_.elastic);
-  for (std::size_t k = 0; k < pairs.items.size(); ++k) {
-    const Element& e = c_.mesh.elements[pairs.items[k]];
-    Mat3 h[3];
-    if (pairs.slots[k] == StripPairs::kNear)
-      traction_from_node(c_, i, e, h);
-    else
-      one_point_shares(pairs.far.slot(pairs.slots[k]), e.area, h);
-    for (int a = 0; a < 3; ++a) {
-      const std::uint32_t j = e.nodes[a], pos = nodes_.position[j];
-      if (j == i || pos < cols.begin || pos >= cols.end) continue;
-      put(h[a], out, 0, 3 * (pos - cols.begin), true);
+  auto sum_queued = [&] {
+    pairs.evaluate(c_.elastic);
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const Element& e = c_.mesh.elements[pairs.item(k)];
+      Mat3 h[3];
+      pairs.integral(c_, k, i, e, h);
+      for (int a = 0; a < 3; ++a) {
+        const std::uint32_t j = e.nodes[a], pos = nodes_.position[j];
+        if (j == i || pos < cols.begin || pos >= cols.end) continue;
+        put(h[a], out, 0, 3 * (pos - cols.begin), true);
+      }
     }
-  }
+    pairs.clear();
+  };
+  for (std::uint32_t q = cols.begin; q < cols.end; ++q)
+    for (std::uint32_t ei : c_.mesh.node_elements[nodes_.order[q]]) {
+      if (!stamps.first_visit(ei)) continue;
+      pairs.add(c_, ei, i, x, c_.mesh.elements[ei]);
+      if (pairs.points() >= kChunkPoints) sum_queued();
+    }
+  sum_queued();
 }
 
 void TractionKernel::col_strip(std::uint32_t col_position, const Cluster& rows,
@@ -151,26 +211,23 @@ void TractionKernel::col_strip(std::uint32_t col_position, const Cluster& rows,
     int vertex = 0;
     while (e.nodes[vertex] != j) ++vertex;
     pairs.clear();
+    auto sum_queued = [&] {
+      pairs.evaluate(c_.elastic);
+      for (std::size_t k = 0; k < pairs.size(); ++k) {
+        const std::uint32_t q = pairs.item(k);
+        Mat3 h[3];
+        pairs.integral(c_, k, nodes_.order[q], e, h);
+        put(h[vertex], out, 3 * Eigen::Index(q - rows.begin), 0, true);
+      }
+      pairs.clear();
+    };
     for (std::uint32_t q = rows.begin; q < rows.end; ++q) {
       const std::uint32_t i = nodes_.order[q];
-      if (i == j) {
-        pairs.items.push_back(i);
-        pairs.slots.push_back(StripPairs::kSkip);
-      } else {
-        pairs.add(c_, i, c_.mesh.nodes[i], e);
-      }
+      if (i == j) continue;
+      pairs.add(c_, q, i, c_.mesh.nodes[i], e);
+      if (pairs.points() >= kChunkPoints) sum_queued();
     }
-    pairs.far.evaluate(c_.elastic);
-    for (std::uint32_t q = rows.begin; q < rows.end; ++q) {
-      const std::size_t k = q - rows.begin, slot = pairs.slots[k];
-      if (slot == StripPairs::kSkip) continue;
-      Mat3 h[3];
-      if (slot == StripPairs::kNear)
-        traction_from_node(c_, pairs.items[k], e, h);
-      else
-        one_point_shares(pairs.far.slot(slot), e.area, h);
-      put(h[vertex], out, 3 * (q - rows.begin), 0, true);
-    }
+    sum_queued();
   }
 }
 
