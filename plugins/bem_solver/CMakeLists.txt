@@ -23,7 +23,7 @@ add_library(adit_bem STATIC
   hmatrix.cpp
   linear_solvers.cpp
   low_rank.cpp
-  one_point_tractions.cpp
+  kelvin_batch.cpp
   parallel.cpp
   triangle_quadrature.cpp
   wall_stress.cpp)

@@ -3,6 +3,8 @@
 #include "far_field_basis.h"
 #include "parallel.h"
 
+#include <algorithm>
+
 namespace adit::bem {
 
 namespace {
@@ -41,11 +43,13 @@ void write_rhs(const RowMoments& m, std::size_t node, Eigen::MatrixXd& rhs) {
   }
 }
 
-void assemble_row(const BoundaryMesh& mesh, const ElasticConstants& elastic, const QuadratureSettings& quad,
-                  std::size_t i, BemSystem& system) {
+void assemble_row(const BoundaryMesh& mesh, const ElasticConstants& elastic,
+                  const QuadratureSettings& quad, std::size_t i, BemSystem& system) {
   const Vec3 x = mesh.nodes[i];
   RowMoments moments;
-  double* h_rows[3] = {system.H.row(3 * i).data(), system.H.row(3 * i + 1).data(), system.H.row(3 * i + 2).data()};
+  double* h_rows[3] = {system.H.row(3 * i).data(), system.H.row(3 * i + 1).data(),
+                       system.H.row(3 * i + 2).data()};
+  for (double* row : h_rows) std::fill_n(row, system.H.cols(), 0.0);
   const double far2 = quad.far_ratio * quad.far_ratio;
   for (const Element& e : mesh.elements) {
     const Vec3 rc = e.centroid - x;
@@ -113,7 +117,9 @@ BemSystem assemble_system(const BoundaryMesh& mesh, const ElasticConstants& elas
                           const QuadratureSettings& quadrature, int threads, Progress& progress) {
   const std::size_t n_dof = 3 * mesh.nodes.size();
   BemSystem system;
-  system.H = RowMatrix::Zero(n_dof, n_dof);
+  // Each row is zeroed by the thread that assembles it: zeroing and first
+  // touching 72 N^2 bytes on one thread took a quarter of the assembly.
+  system.H.resize(n_dof, n_dof);
   system.rhs = Eigen::MatrixXd::Zero(n_dof, kBasisCount);
   parallel_chunks(mesh.nodes.size(), threads, progress, "assembling the boundary-element matrix",
                   [&](std::size_t begin, std::size_t end, WorkCounter& counter) {

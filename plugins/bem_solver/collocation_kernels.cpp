@@ -1,7 +1,7 @@
 #include "collocation_kernels.h"
 
 #include "far_field_basis.h"
-#include "one_point_tractions.h"
+#include "kelvin_batch.h"
 
 #include <vector>
 
@@ -76,22 +76,23 @@ struct ElementStamps {
   }
 };
 
-// The pairs (node, element) of one strip in the order they are summed, and
-// how each is integrated: its fixed rule's points queued for a batched
-// kernel evaluation (one_point_tractions.h), or node by node when it is
-// singular or subdivided. Per thread, reused.
+// Pairs (node, element) in the order they are summed, and how each is
+// integrated: its fixed rule's points queued for a batched kernel
+// evaluation (kelvin_batch.h), or pair by pair when it is singular or
+// subdivided. Per thread, reused.
 class StripPairs {
  public:
   void clear() {
     pairs_.clear();
     points_.clear();
-    tractions_.clear();
+    kernels_.clear();
   }
   std::size_t size() const { return pairs_.size(); }
   std::size_t points() const { return points_.size(); }
   std::uint32_t item(std::size_t k) const { return pairs_[k].item; }
 
-  // Element e seen from node i at x, by the rule traction_from_node() takes.
+  // Element e seen from node i at x, by the rule traction_from_node() and
+  // single_layer_from_node() take.
   void add(const CollocationContext& c, std::uint32_t item, std::uint32_t i, Vec3 x,
            const Element& e) {
     const Vec3 rc = e.centroid - x;
@@ -117,21 +118,51 @@ class StripPairs {
     pairs_.push_back({Kind::kRule, item, first, static_cast<std::uint32_t>(rule->size())});
   }
 
-  void evaluate(const ElasticConstants& elastic) { tractions_.evaluate(elastic); }
+  void evaluate_tractions(const ElasticConstants& elastic) { kernels_.evaluate_tractions(elastic); }
+  void evaluate_displacements(const ElasticConstants& elastic) {
+    kernels_.evaluate_displacements(elastic);
+  }
 
-  // int N_a T over the element of pair k, as traction_from_node() sums it.
-  void integral(const CollocationContext& c, std::size_t k, std::uint32_t i, const Element& e,
-                Mat3 (&h)[3]) const {
+  // int N_a T over the element of pair k, as traction_from_node() sums it
+  // (after evaluate_tractions()).
+  void traction_integral(const CollocationContext& c, std::size_t k, std::uint32_t i,
+                         const Element& e, Mat3 (&h)[3]) const {
     const Pair& pair = pairs_[k];
     if (pair.kind == Kind::kNode) return traction_from_node(c, i, e, h);
     h[0] = h[1] = h[2] = Mat3{};
     for (std::uint32_t q = pair.first; q < pair.first + pair.count; ++q) {
-      const double* T = tractions_.slot(q);
+      const double* T = kernels_.slot(q);
       for (int a = 0; a < 3; ++a) {
         const double s =
             pair.kind == Kind::kCentroid ? e.area / 3.0 : points_[q].N[a] * points_[q].w;
         for (int m = 0; m < 9; ++m) h[a][m] += s * T[m];
       }
+    }
+  }
+
+  // g = int U and g_z = int U z over the element of pair k, as
+  // single_layer_from_node() sums them (after evaluate_displacements()).
+  void single_layer(const CollocationContext& c, std::size_t k, std::uint32_t i, const Element& e,
+                    Mat3& g, Mat3& g_z) const {
+    const Pair& pair = pairs_[k];
+    if (pair.kind == Kind::kNode) return single_layer_from_node(c, i, e, g, g_z);
+    g = g_z = Mat3{};
+    if (pair.kind == Kind::kCentroid) {
+      const double* U = kernels_.slot(pair.first);
+      for (int m = 0; m < 9; ++m) g[m] += e.area * U[m];
+      for (int m = 0; m < 9; ++m) g_z[m] += (e.area * e.centroid.z) * U[m];
+      return;
+    }
+    Mat3 ga[3] = {};
+    for (std::uint32_t q = pair.first; q < pair.first + pair.count; ++q) {
+      const double* U = kernels_.slot(q);
+      for (int a = 0; a < 3; ++a)
+        for (int m = 0; m < 9; ++m) ga[a][m] += (points_[q].N[a] * points_[q].w) * U[m];
+    }
+    for (int a = 0; a < 3; ++a) {
+      const double z = c.mesh.nodes[e.nodes[a]].z;
+      for (int m = 0; m < 9; ++m) g[m] += 1.0 * ga[a][m];
+      for (int m = 0; m < 9; ++m) g_z[m] += z * ga[a][m];
     }
   }
 
@@ -147,13 +178,13 @@ class StripPairs {
     double w;
   };
   void queue(Vec3 r, Vec3 n, const Bary& N, double w) {
-    tractions_.add(r, n);
+    kernels_.add(r, n);
     points_.push_back({N, w});
   }
 
   std::vector<Pair> pairs_;
-  std::vector<Point> points_;  // one per queued traction, in slot order
-  OnePointTractions tractions_;
+  std::vector<Point> points_;  // one per queued kernel, in slot order
+  KelvinBatch kernels_;
 };
 
 }  // namespace
@@ -177,11 +208,11 @@ void TractionKernel::row_strip(std::uint32_t row_position, const Cluster& cols,
   // Each element touching the column cluster is integrated once and
   // scattered to its vertices inside the cluster.
   auto sum_queued = [&] {
-    pairs.evaluate(c_.elastic);
+    pairs.evaluate_tractions(c_.elastic);
     for (std::size_t k = 0; k < pairs.size(); ++k) {
       const Element& e = c_.mesh.elements[pairs.item(k)];
       Mat3 h[3];
-      pairs.integral(c_, k, i, e, h);
+      pairs.traction_integral(c_, k, i, e, h);
       for (int a = 0; a < 3; ++a) {
         const std::uint32_t j = e.nodes[a], pos = nodes_.position[j];
         if (j == i || pos < cols.begin || pos >= cols.end) continue;
@@ -212,11 +243,11 @@ void TractionKernel::col_strip(std::uint32_t col_position, const Cluster& rows,
     while (e.nodes[vertex] != j) ++vertex;
     pairs.clear();
     auto sum_queued = [&] {
-      pairs.evaluate(c_.elastic);
+      pairs.evaluate_tractions(c_.elastic);
       for (std::size_t k = 0; k < pairs.size(); ++k) {
         const std::uint32_t q = pairs.item(k);
         Mat3 h[3];
-        pairs.integral(c_, k, nodes_.order[q], e, h);
+        pairs.traction_integral(c_, k, nodes_.order[q], e, h);
         put(h[vertex], out, 3 * Eigen::Index(q - rows.begin), 0, true);
       }
       pairs.clear();
@@ -255,6 +286,28 @@ void single_layer_from_node(const CollocationContext& c, std::uint32_t i, const 
     add_scaled(g, ga[a], 1.0);
     add_scaled(g_z, ga[a], p[a].z);
   }
+}
+
+void single_layers_from_node(const CollocationContext& c, std::uint32_t i,
+                             const std::uint32_t* elements, std::size_t count, std::vector<Mat3>& g,
+                             std::vector<Mat3>& g_z) {
+  g.resize(count);
+  g_z.resize(count);
+  thread_local StripPairs pairs;
+  const Vec3 x = c.mesh.nodes[i];
+  std::size_t done = 0;
+  auto sum_queued = [&] {
+    pairs.evaluate_displacements(c.elastic);
+    for (std::size_t k = 0; k < pairs.size(); ++k, ++done)
+      pairs.single_layer(c, k, i, c.mesh.elements[pairs.item(k)], g[done], g_z[done]);
+    pairs.clear();
+  };
+  pairs.clear();
+  for (std::size_t k = 0; k < count; ++k) {
+    pairs.add(c, elements[k], i, x, c.mesh.elements[elements[k]]);
+    if (pairs.points() >= kChunkPoints) sum_queued();
+  }
+  sum_queued();
 }
 
 }  // namespace adit::bem

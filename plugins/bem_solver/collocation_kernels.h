@@ -43,4 +43,11 @@ class TractionKernel final : public StripKernel {
 void single_layer_from_node(const CollocationContext& c, std::uint32_t i, const Element& e, Mat3& g,
                             Mat3& g_z);
 
+// The same for node i and each of `count` elements (g[k], g_z[k] for
+// elements[k]), the fixed rules' kernels evaluated in batches: the same
+// values to the last bit.
+void single_layers_from_node(const CollocationContext& c, std::uint32_t i,
+                             const std::uint32_t* elements, std::size_t count, std::vector<Mat3>& g,
+                             std::vector<Mat3>& g_z);
+
 }  // namespace adit::bem

@@ -15,7 +15,9 @@
 //   const Source& source(std::uint32_t element) const;   // its point source
 //   void add_source(const Source&, Vec3 x, Value&) const;
 //   void add_far(std::uint32_t element, Vec3 x, Value&) const;  // the one-point rule
-//   void add_near(std::uint32_t element, std::uint32_t target, Vec3 x, Value&) const;
+//   // the near elements elements[0..count) of a target, in that order:
+//   void add_near(const std::uint32_t* elements, std::size_t count, std::uint32_t target,
+//                 Vec3 x, Value&) const;
 #pragma once
 
 #include "chebyshev_box.h"
@@ -111,8 +113,8 @@ std::vector<typename Payload::Value> sum_far_pairs(
                         Value& out = sums[target];
                         for (int col : plan.near_of[leaf]) {
                           const Cluster& c = elements.clusters[col];
-                          for (std::uint32_t q = c.begin; q < c.end; ++q)
-                            payload.add_near(elements.order[q], target, x, out);
+                          payload.add_near(elements.order.data() + c.begin, c.size(), target, x,
+                                           out);
                         }
                         for (int b : chain) {
                           for (const FarPair& pair : plan.far_of[b]) {

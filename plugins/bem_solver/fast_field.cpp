@@ -34,8 +34,10 @@ struct FieldPayload {
   void add_far(std::uint32_t e, Vec3 x, RawEvaluation& out) const {
     bem::add_far(elastic, state.far[e], x, out);
   }
-  void add_near(std::uint32_t e, std::uint32_t, Vec3 x, RawEvaluation& out) const {
-    add_element(mesh, elastic, state, quad, x, e, out);
+  void add_near(const std::uint32_t* elements, std::size_t count, std::uint32_t, Vec3 x,
+                RawEvaluation& out) const {
+    for (std::size_t k = 0; k < count; ++k)
+      add_element(mesh, elastic, state, quad, x, elements[k], out);
   }
   static void add_scaled(RawEvaluation& to, const RawEvaluation& from, double w) {
     for (int c = 0; c < 6; ++c) to.stress[c] += w * from.stress[c];

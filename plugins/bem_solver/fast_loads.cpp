@@ -86,11 +86,12 @@ struct LoadPayload {
     add_point_loads(context.elastic, s.strength, s.position, x, out);
   }
   void add_far(std::uint32_t e, Vec3 x, Loads& out) const { add_source(sources[e], x, out); }
-  void add_near(std::uint32_t e, std::uint32_t node, Vec3, Loads& out) const {
-    const Element& element = context.mesh.elements[e];
-    Mat3 g, g_z;
-    single_layer_from_node(context, node, element, g, g_z);
-    add_basis_loads(g, g_z, element.normal, out);
+  void add_near(const std::uint32_t* elements, std::size_t count, std::uint32_t node, Vec3,
+                Loads& out) const {
+    thread_local std::vector<Mat3> g, g_z;
+    single_layers_from_node(context, node, elements, count, g, g_z);
+    for (std::size_t k = 0; k < count; ++k)
+      add_basis_loads(g[k], g_z[k], context.mesh.elements[elements[k]].normal, out);
   }
   static void add_scaled(Loads& to, const Loads& from, double w) { add_loads(to, from, w); }
 };

@@ -13,7 +13,7 @@ adit_add_test(test_bem_tunnel SOURCES tunnel_test.cpp LIBRARIES adit_bem_testing
 adit_add_test(test_bem_compressed SOURCES compressed_test.cpp LIBRARIES adit_bem_testing)
 adit_add_test(test_bem_low_rank SOURCES low_rank_test.cpp LIBRARIES adit_bem_testing)
 adit_add_test(test_bem_hmatrix SOURCES hmatrix_test.cpp LIBRARIES adit_bem_testing)
-adit_add_test(test_bem_one_point_tractions SOURCES one_point_tractions_test.cpp LIBRARIES adit_bem_testing)
+adit_add_test(test_bem_kelvin_batch SOURCES kelvin_batch_test.cpp LIBRARIES adit_bem_testing)
 adit_add_test(test_bem_collocation_kernels SOURCES collocation_kernels_test.cpp LIBRARIES adit_bem_testing)
 adit_add_test(test_bem_test_meshes SOURCES test_meshes_test.cpp LIBRARIES adit_bem_testing)
 adit_add_test(test_bem_fast_field SOURCES fast_field_test.cpp LIBRARIES adit_bem_testing)

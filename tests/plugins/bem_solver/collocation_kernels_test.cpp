@@ -1,7 +1,8 @@
 // The strips of H that the compressed solver reads against the dense
 // assembly's matrix: every rule (Duffy, subdivision, 7, 3 and 1 point) is
 // chosen per pair as the dense assembly chooses it, so the entries agree to
-// rounding, whether a strip is a row or a column and whatever the cluster.
+// rounding, whether a strip is a row or a column and whatever the cluster;
+// the loads' batched single-layer integrals equal the pair-by-pair ones.
 #include "collocation_kernels.h"
 #include "bem_system.h"
 #include "compressed_system.h"
@@ -56,6 +57,28 @@ TEST_CASE("row and column strips of H equal the dense assembly's entries") {
   INFO("largest difference " << worst / scale << " of the largest entry");
   CHECK(worst <= tolerance);
   CHECK(mesh.nodes.size() > 400);
+}
+
+TEST_CASE("batched single-layer integrals equal single_layer_from_node to the last bit") {
+  const BoundaryMesh mesh =
+      build_boundary_mesh({geodesic_sphere(5.0, 6), closed_box({8, -8, -10}, {20, 8, 10}, 2.5)});
+  const ElasticConstants elastic(30000.0, 0.2);
+  const QuadratureSettings quadrature = make_quadrature_settings(6, 2.0, 4.0, 10.0);
+  const CollocationContext context{mesh, elastic, quadrature};
+  // Every element, so every rule and more than one chunk of kernel points.
+  std::vector<std::uint32_t> elements(mesh.elements.size());
+  for (std::size_t e = 0; e < elements.size(); ++e) elements[e] = static_cast<std::uint32_t>(e);
+  std::vector<Mat3> g, g_z;
+  for (std::uint32_t i = 0; i < mesh.nodes.size(); i += 37) {
+    single_layers_from_node(context, i, elements.data(), elements.size(), g, g_z);
+    REQUIRE(g.size() == elements.size());
+    for (std::size_t k = 0; k < elements.size(); ++k) {
+      Mat3 one, one_z;
+      single_layer_from_node(context, i, mesh.elements[k], one, one_z);
+      REQUIRE(g[k] == one);
+      REQUIRE(g_z[k] == one_z);
+    }
+  }
 }
 
 }  // namespace

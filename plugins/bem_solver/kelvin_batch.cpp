@@ -1,4 +1,4 @@
-#include "one_point_tractions.h"
+#include "kelvin_batch.h"
 
 #include <algorithm>
 
@@ -8,12 +8,15 @@ namespace {
 
 constexpr int kLanes = 8;
 
-// kelvin_t() on kLanes pairs, component arrays in and out: the loop over
-// lanes is what the compiler vectorises.
+// Component arrays in and out: the loops over lanes are what the compiler
+// vectorises.
 struct Lanes {
   double rx[kLanes], ry[kLanes], rz[kLanes], nx[kLanes], ny[kLanes], nz[kLanes];
-  double t[9][kLanes];
+  double value[9][kLanes];
+};
 
+// kelvin_t() lane by lane.
+struct TractionLanes : Lanes {
   void evaluate(const ElasticConstants& c) {
     const double b = 1.0 - 2.0 * c.nu;
     for (int l = 0; l < kLanes; ++l) {
@@ -26,8 +29,26 @@ struct Lanes {
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
           const double delta = i == j ? 1.0 : 0.0;
-          t[3 * i + j][l] =
+          value[3 * i + j][l] =
               ft * (drdn * (b * delta + 3.0 * d[i] * d[j]) - b * (d[i] * nn[j] - d[j] * nn[i]));
+        }
+    }
+  }
+};
+
+// kelvin_u() lane by lane.
+struct DisplacementLanes : Lanes {
+  void evaluate(const ElasticConstants& c) {
+    const double a = 3.0 - 4.0 * c.nu;
+    for (int l = 0; l < kLanes; ++l) {
+      const double r2 = rx[l] * rx[l] + ry[l] * ry[l] + rz[l] * rz[l];
+      const double inv_r = 1.0 / std::sqrt(r2);
+      const double d[3] = {rx[l] * inv_r, ry[l] * inv_r, rz[l] * inv_r};
+      const double fu = c.cu * inv_r;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          const double delta = i == j ? 1.0 : 0.0;
+          value[3 * i + j][l] = fu * (a * delta + d[i] * d[j]);
         }
     }
   }
@@ -35,7 +56,7 @@ struct Lanes {
 
 }  // namespace
 
-std::size_t OnePointTractions::add(Vec3 r, Vec3 n) {
+std::size_t KelvinBatch::add(Vec3 r, Vec3 n) {
   if (3 * queued_ == r_.size()) {
     const std::size_t room = std::max<std::size_t>(64, 2 * queued_);
     r_.resize(3 * room);
@@ -48,9 +69,10 @@ std::size_t OnePointTractions::add(Vec3 r, Vec3 n) {
   return queued_++;
 }
 
-void OnePointTractions::evaluate(const ElasticConstants& c) {
-  t_.resize(9 * queued_);
-  Lanes lanes;
+template <class L>
+void KelvinBatch::evaluate(const ElasticConstants& c) {
+  values_.resize(9 * queued_);
+  L lanes;
   for (std::size_t k0 = 0; k0 < queued_; k0 += kLanes) {
     const int used = static_cast<int>(std::min<std::size_t>(kLanes, queued_ - k0));
     for (int l = 0; l < kLanes; ++l) {
@@ -62,8 +84,15 @@ void OnePointTractions::evaluate(const ElasticConstants& c) {
     }
     lanes.evaluate(c);
     for (int l = 0; l < used; ++l)
-      for (int m = 0; m < 9; ++m) t_[9 * (k0 + l) + m] = lanes.t[m][l];
+      for (int m = 0; m < 9; ++m) values_[9 * (k0 + l) + m] = lanes.value[m][l];
   }
+}
+
+void KelvinBatch::evaluate_tractions(const ElasticConstants& c) {
+  evaluate<TractionLanes>(c);
+}
+void KelvinBatch::evaluate_displacements(const ElasticConstants& c) {
+  evaluate<DisplacementLanes>(c);
 }
 
 }  // namespace adit::bem
