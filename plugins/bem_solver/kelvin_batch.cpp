@@ -13,6 +13,15 @@ constexpr int kLanes = 8;
 struct Lanes {
   double rx[kLanes], ry[kLanes], rz[kLanes], nx[kLanes], ny[kLanes], nz[kLanes];
   double value[9][kLanes];
+
+  // 1 / |r| and the unit vector d = r / |r| of lane l, rounded as in
+  // kelvin_kernels.h.
+  double direction(int l, double (&d)[3]) const {
+    const double r2 = rx[l] * rx[l] + ry[l] * ry[l] + rz[l] * rz[l];
+    const double inv_r = 1.0 / std::sqrt(r2);
+    d[0] = rx[l] * inv_r, d[1] = ry[l] * inv_r, d[2] = rz[l] * inv_r;
+    return inv_r;
+  }
 };
 
 // kelvin_t() lane by lane.
@@ -20,9 +29,8 @@ struct TractionLanes : Lanes {
   void evaluate(const ElasticConstants& c) {
     const double b = 1.0 - 2.0 * c.nu;
     for (int l = 0; l < kLanes; ++l) {
-      const double r2 = rx[l] * rx[l] + ry[l] * ry[l] + rz[l] * rz[l];
-      const double inv_r = 1.0 / std::sqrt(r2);
-      const double d[3] = {rx[l] * inv_r, ry[l] * inv_r, rz[l] * inv_r};
+      double d[3];
+      const double inv_r = direction(l, d);
       const double nn[3] = {nx[l], ny[l], nz[l]};
       const double drdn = d[0] * nn[0] + d[1] * nn[1] + d[2] * nn[2];
       const double ft = c.ct * inv_r * inv_r;
@@ -41,9 +49,8 @@ struct DisplacementLanes : Lanes {
   void evaluate(const ElasticConstants& c) {
     const double a = 3.0 - 4.0 * c.nu;
     for (int l = 0; l < kLanes; ++l) {
-      const double r2 = rx[l] * rx[l] + ry[l] * ry[l] + rz[l] * rz[l];
-      const double inv_r = 1.0 / std::sqrt(r2);
-      const double d[3] = {rx[l] * inv_r, ry[l] * inv_r, rz[l] * inv_r};
+      double d[3];
+      const double inv_r = direction(l, d);
       const double fu = c.cu * inv_r;
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {

@@ -18,12 +18,15 @@
 namespace adit::bem::test {
 namespace {
 
-TEST_CASE("row and column strips of H equal the dense assembly's entries") {
-  // A sphere beside a box: pairs from coincident to 30 element sizes apart.
-  const BoundaryMesh mesh =
-      build_boundary_mesh({geodesic_sphere(5.0, 6), closed_box({8, -8, -10}, {20, 8, 10}, 2.5)});
-  const ElasticConstants elastic(30000.0, 0.2);
+// Pairs from coincident to 30 element sizes apart.
+struct SphereBesideStope {
+  const BoundaryMesh mesh = build_boundary_mesh(sphere_beside_stope(6));
+  const ElasticConstants elastic{30000.0, 0.2};
   const QuadratureSettings quadrature = make_quadrature_settings(6, 2.0, 4.0, 10.0);
+};
+
+TEST_CASE_METHOD(SphereBesideStope,
+                 "row and column strips of H equal the dense assembly's entries") {
   SilentProgress progress;
   const BemSystem dense = assemble_system(mesh, elastic, quadrature, 1, progress);
   const CompressedPlan plan = plan_compressed(mesh, elastic, quadrature, CompressedOptions{});
@@ -59,11 +62,8 @@ TEST_CASE("row and column strips of H equal the dense assembly's entries") {
   CHECK(mesh.nodes.size() > 400);
 }
 
-TEST_CASE("batched single-layer integrals equal single_layer_from_node to the last bit") {
-  const BoundaryMesh mesh =
-      build_boundary_mesh({geodesic_sphere(5.0, 6), closed_box({8, -8, -10}, {20, 8, 10}, 2.5)});
-  const ElasticConstants elastic(30000.0, 0.2);
-  const QuadratureSettings quadrature = make_quadrature_settings(6, 2.0, 4.0, 10.0);
+TEST_CASE_METHOD(SphereBesideStope,
+                 "batched single-layer integrals equal single_layer_from_node to the last bit") {
   const CollocationContext context{mesh, elastic, quadrature};
   // Every element, so every rule and more than one chunk of kernel points.
   std::vector<std::uint32_t> elements(mesh.elements.size());

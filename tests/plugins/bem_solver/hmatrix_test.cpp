@@ -20,8 +20,7 @@ namespace {
 TEST_CASE("blocks rounded to single precision: half the memory, products as in double") {
   // A sphere and a box stope beside it: low-rank blocks, and dense ones
   // near and far.
-  const BoundaryMesh mesh =
-      build_boundary_mesh({geodesic_sphere(5.0, 12), closed_box({8, -8, -10}, {20, 8, 10}, 2.5)});
+  const BoundaryMesh mesh = build_boundary_mesh(sphere_beside_stope(12));
   const ElasticConstants elastic(30000.0, 0.2);
   const QuadratureSettings quadrature = make_quadrature_settings(6, 2.0, 4.0, 10.0);
   CompressedOptions options;

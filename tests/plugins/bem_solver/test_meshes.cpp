@@ -177,4 +177,8 @@ TriangleSurface closed_box(Vec3 lo, Vec3 hi, double spacing) {
   return s;
 }
 
+std::vector<TriangleSurface> sphere_beside_stope(int frequency) {
+  return {geodesic_sphere(5.0, frequency), closed_box({8, -8, -10}, {20, 8, 10}, 2.5)};
+}
+
 }  // namespace adit::bem::test

@@ -4,6 +4,8 @@
 
 #include <adit/geometry.h>
 
+#include <vector>
+
 namespace adit::bem::test {
 
 // Icosahedron subdivided `level` times, projected on the sphere:
@@ -21,5 +23,10 @@ TriangleSurface cylinder(double radius, double z0, double z1, int segments);
 // Closed box [lo, hi] meshed on a grid of about `spacing` per side (each
 // square split in two), normals out of the box: a stope.
 TriangleSurface closed_box(Vec3 lo, Vec3 hi, double spacing);
+
+// A sphere of radius 5 at the origin (geodesic, `frequency`) and a box
+// stope 3 m beside it: element pairs from coincident to far apart, and
+// blocks dense near and far and low-rank between the two.
+std::vector<TriangleSurface> sphere_beside_stope(int frequency);
 
 }  // namespace adit::bem::test
